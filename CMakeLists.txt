@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.18)
+project(diskcert VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  message(FATAL_ERROR "diskcert relies on GCC's -frounding-math for directed rounding; use g++.")
+endif()
+# Directed rounding: without -frounding-math GCC may constant-fold or reorder floating-point
+# operations across fesetround() and silently turn outward rounding into round-to-nearest.
+# -ffp-contract=off forbids fused multiply-add contraction, which would change the rounding of
+# a*b+c expressions that Boost.Interval evaluates under a set rounding mode.
+add_compile_options(-frounding-math -ffp-contract=off -Wall -Wextra)
+
+find_package(Boost 1.70 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_path(MPFR_INCLUDE_DIR mpfr.h REQUIRED)
+find_library(MPFR_LIBRARY mpfr REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE DISKCERT_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT DISKCERT_GIT_COMMIT)
+  set(DISKCERT_GIT_COMMIT "unknown")
+endif()
+configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/diskcert_version.hpp @ONLY)
+
+add_library(diskcert_core STATIC
+  src/interval/mp_real.cpp
+  src/interval/decimal.cpp
+  src/interval/selftest.cpp
+  src/interval/rounding.cpp
+  src/model/evaluate.cpp
+  src/report/json.cpp
+  src/cli/cli.cpp
+  src/cli/eval.cpp
+  src/cli/bench.cpp)
+target_include_directories(diskcert_core PUBLIC src ${CMAKE_BINARY_DIR}/generated ${MPFR_INCLUDE_DIR})
+target_link_libraries(diskcert_core PUBLIC Boost::boost Eigen3::Eigen ${MPFR_LIBRARY} ${GMP_LIBRARY})
+target_compile_definitions(diskcert_core PUBLIC EIGEN_MPL2_ONLY)
+
+add_executable(diskcert src/cli/main.cpp)
+target_link_libraries(diskcert PRIVATE diskcert_core)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

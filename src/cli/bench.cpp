@@ -1,0 +1,72 @@
+// diskcert bench: wall time of one (delta, rho) evaluation on the resonance curves.
+// Prints medians over repeated runs (the machines are shared and noisy) and the radius
+// reached, for double intervals and MPFR intervals at 128 and 256 bits.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+#include "cli/cli.hpp"
+#include "interval/decimal.hpp"
+#include "model/evaluate.hpp"
+
+namespace diskcert {
+
+namespace {
+
+struct bench_row {
+  std::string arithmetic;
+  int region;
+  double median_ms, min_ms, radius_delta, radius_rho;
+  int evaluations;
+};
+
+template <class I>
+bench_row bench_one(const std::string& name, int l, const std::string& b_text, int repeat) {
+  const I b = parse_interval<I>(b_text);
+  std::vector<double> ms;
+  evaluation<I> ev;
+  for (int r = 0; r < repeat; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ev = evaluate_resonant<I>(l, b, q_delta | q_rho);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return {name, l, ms[ms.size() / 2], ms.front(), radius_upper(*ev.delta), radius_upper(*ev.rho), ev.quad.evaluations};
+}
+
+}  // namespace
+
+int cmd_bench(const std::vector<std::string>& args, std::ostream& out) {
+  const option_map o(args, {{"repeat", true}, {"arith", true}});
+  const int repeat = static_cast<int>(parse_integer(o.get("repeat").value_or("21"), 1, 100000, "--repeat"));
+  const std::string arith = o.get("arith").value_or("all");
+  if (arith != "all" && arith != "double" && arith != "mpfr") throw usage_error("--arith must be all, double or mpfr");
+  // One point inside each published section (the paper's midpoints, as decimals).
+  const std::vector<std::pair<int, std::string>> points = {{1, "1.22"}, {2, "0.626"}, {3, "0.42"}};
+  std::vector<bench_row> rows;
+  for (const auto& [l, b] : points) {
+    if (arith != "mpfr") rows.push_back(bench_one<idouble>("double", l, b, repeat));
+    if (arith != "double") for (int bits : {128, 256}) {
+      precision_guard g(bits);
+      rows.push_back(bench_one<imp>("mpfr-" + std::to_string(bits), l, b, repeat));
+    }
+  }
+  std::ostringstream s;
+  s << "diskcert bench: one evaluation of (delta, rho) on the resonance curve, " << repeat << " runs each, one thread\n";
+  s << "region  b      arithmetic   median_ms   min_ms  node_evals  radius(delta)  radius(rho)  ratio_to_double\n";
+  double base = 0;
+  for (const auto& r : rows) {
+    if (r.arithmetic == "double") base = r.median_ms;
+    char line[256];
+    std::snprintf(line, sizeof line, "%-7d %-6s %-12s %9.3f %8.3f %11d %14.3e %12.3e %10.1f\n", r.region,
+                  points[static_cast<size_t>(r.region - 1)].second.c_str(), r.arithmetic.c_str(), r.median_ms, r.min_ms,
+                  r.evaluations, r.radius_delta, r.radius_rho, base > 0 ? r.median_ms / base : 0.0);
+    s << line;
+    (void)base;
+  }
+  out << s.str();
+  return 0;
+}
+
+}  // namespace diskcert

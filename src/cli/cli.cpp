@@ -1,0 +1,85 @@
+#include "cli/cli.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+
+#include "diskcert_version.hpp"
+#include "interval/selftest.hpp"
+
+namespace diskcert {
+
+option_map::option_map(const std::vector<std::string>& args, const std::map<std::string, bool>& allowed) {
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a.rfind("--", 0) != 0) throw usage_error("unexpected argument '" + a + "'");
+    std::string name = a.substr(2), val;
+    bool inline_val = false;
+    if (const auto eq = name.find('='); eq != std::string::npos) { val = name.substr(eq + 1); name = name.substr(0, eq); inline_val = true; }
+    const auto it = allowed.find(name);
+    if (it == allowed.end()) throw usage_error("unknown option '--" + name + "'");
+    if (values_.count(name)) throw usage_error("option '--" + name + "' given twice");
+    if (it->second && !inline_val) {
+      if (i + 1 >= args.size()) throw usage_error("option '--" + name + "' needs a value");
+      val = args[++i];
+    }
+    values_[name] = val;
+  }
+}
+
+std::optional<std::string> option_map::get(const std::string& name) const {
+  const auto it = values_.find(name);
+  if (it == values_.end()) return std::nullopt;
+  return it->second;
+}
+
+long parse_integer(const std::string& text, long lo, long hi, const std::string& what) {
+  if (text.empty() || text.find_first_not_of("+-0123456789") != std::string::npos)
+    throw usage_error(what + " must be an integer, got '" + text + "'");
+  errno = 0;
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (errno != 0 || *end != '\0') throw usage_error(what + " must be an integer, got '" + text + "'");
+  if (v < lo || v > hi) throw usage_error(what + " must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " + text);
+  return v;
+}
+
+namespace {
+const char* kUsage =
+    "usage: diskcert <command> [options]\n"
+    "commands:\n"
+    "  eval   --region L --b B | --a A --b B  [--prec BITS] [--format json|text] [--only LIST]\n"
+    "         rigorous enclosures of A, lambda, kappa, c20, c11, c02, delta, d, e, rho\n"
+    "  bench  [--repeat N]   median time and radius of one (delta, rho) evaluation\n"
+    "  version\n";
+}
+
+int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  if (args.empty() || args[0] == "--help" || args[0] == "help") {
+    (args.empty() ? err : out) << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  const std::string cmd = args[0];
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (cmd == "version") {
+    out << "diskcert " << DISKCERT_VERSION << " (" << DISKCERT_GIT_COMMIT << ")\n";
+    return 0;
+  }
+  const std::string failure = rounding_self_test();
+  if (!failure.empty()) {
+    err << "diskcert: rounding self-test failed, refusing to certify: " << failure << "\n";
+    return 3;
+  }
+  try {
+    if (cmd == "eval") return cmd_eval(rest, out);
+    if (cmd == "bench") return cmd_bench(rest, out);
+    throw usage_error("unknown command '" + cmd + "' (try diskcert --help)");
+  } catch (const usage_error& e) {
+    err << "diskcert " << cmd << ": " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    err << "diskcert " << cmd << ": verification failed: " << e.what() << "\n";
+    return 4;
+  }
+}
+
+}  // namespace diskcert

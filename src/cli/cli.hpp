@@ -1,0 +1,38 @@
+#pragma once
+// Command-line front end.  run_cli never writes half a result: each command renders its
+// whole output into a string and prints it only when it has succeeded.
+//
+// Exit codes: 0 success; 2 bad input or usage (one line on stderr); 3 the rounding
+// self-test failed, nothing is certified; 4 a verification step failed unexpectedly.
+#include <map>
+#include <optional>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace diskcert {
+
+struct usage_error : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+// "--name value" options.  Each allowed option is listed with whether it takes a value;
+// unknown, repeated or value-less options raise usage_error.
+class option_map {
+public:
+  option_map(const std::vector<std::string>& args, const std::map<std::string, bool>& allowed);
+  std::optional<std::string> get(const std::string& name) const;
+  bool has(const std::string& name) const { return values_.count(name) != 0; }
+private:
+  std::map<std::string, std::string> values_;
+};
+
+// Strict integer parse in [lo, hi]; `what` names the option in the message.
+long parse_integer(const std::string& text, long lo, long hi, const std::string& what);
+
+int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int cmd_eval(const std::vector<std::string>& args, std::ostream& out);
+int cmd_bench(const std::vector<std::string>& args, std::ostream& out);
+
+}  // namespace diskcert

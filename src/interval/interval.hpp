@@ -1,0 +1,80 @@
+#pragma once
+// The generic interface over diskcert's two interval arithmetics (idouble, imp).
+//
+// Numerical code in diskcert is written once, as templates over an interval type I,
+// and uses only: Boost.Interval's operators and elementary functions (whose
+// endpoints are rounded by rounding.hpp), the helpers below, and interval_traits<I>.
+// interval_traits<I> moves endpoints between I and MPFR without rounding in the
+// wrong direction, which is all that decimal input/output and reports need.
+#include <boost/numeric/interval.hpp>
+#include <mpfr.h>
+
+#include <string>
+
+#include "interval/rounding.hpp"
+
+namespace diskcert {
+
+template <class I>
+struct interval_traits;
+
+template <>
+struct interval_traits<idouble> {
+  using endpoint = double;
+  static constexpr const char* name = "double intervals (IEEE binary64, outward rounding)";
+  static mpfr_prec_t precision() { return 53; }
+  // Exact: a double fits in 53 bits.
+  static void to_mpfr(mpfr_ptr out, double x) { mpfr_set_prec(out, 53); mpfr_set_d(out, x, MPFR_RNDN); }
+  static double from_mpfr(mpfr_srcptr x, mpfr_rnd_t rnd) { return mpfr_get_d(x, rnd); }
+};
+
+template <>
+struct interval_traits<imp> {
+  using endpoint = mp_real;
+  static constexpr const char* name = "MPFR intervals (outward rounding)";
+  static mpfr_prec_t precision() { return working_precision(); }
+  static void to_mpfr(mpfr_ptr out, const mp_real& x) { mpfr_set_prec(out, x.precision()); mpfr_set(out, x.get(), MPFR_RNDN); }
+  static mp_real from_mpfr(mpfr_srcptr x, mpfr_rnd_t rnd) {
+    auto r = mp_real::with_precision(working_precision());
+    mpfr_set(r.get(), x, rnd);
+    return r;
+  }
+};
+
+// Small helpers, each exact or outward.
+template <class I>
+I make_interval(int lo, int hi) { return I(typename interval_traits<I>::endpoint(lo), typename interval_traits<I>::endpoint(hi)); }
+template <class I>
+I constant_pi() { return boost::numeric::interval_lib::pi<I>(); }
+
+template <class I>
+bool certainly_positive(const I& x) { return x.lower() > 0; }
+template <class I>
+bool certainly_negative(const I& x) { return x.upper() < 0; }
+template <class I>
+bool contains_zero(const I& x) { return boost::numeric::zero_in(x); }
+
+// Point interval at the (rounded-to-nearest) midpoint: a place to evaluate, not a bound.
+template <class I>
+I midpoint_interval(const I& x) { return I(boost::numeric::median(x)); }
+
+// Upper bound of the radius (half width), as a double: for reports and heuristics.
+template <class I>
+double radius_upper(const I& x);
+
+// Upper bound of |x| as a double (rounded up).
+template <class I>
+double magnitude_upper(const I& x);
+
+// log2 of an upper bound of the radius / of |x| (-inf for 0), for any magnitude: used by
+// heuristics (convergence tests, tolerances) where doubles would under- or overflow.
+template <class I>
+double log2_radius(const I& x);
+template <class I>
+double log2_magnitude(const I& x);
+
+// The midpoint as a double, rounded to nearest: an estimate, for heuristics only.
+template <class I>
+double mid_estimate(const I& x);
+
+}  // namespace diskcert

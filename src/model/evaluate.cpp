@@ -1,0 +1,214 @@
+#include "model/evaluate.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "model/first_approximation.hpp"
+#include "model/normal_form.hpp"
+#include "model/resonance.hpp"
+
+namespace diskcert {
+
+const std::vector<std::pair<std::string, quantity>>& quantity_names() {
+  static const std::vector<std::pair<std::string, quantity>> names = {
+      {"a", q_a},         {"A", q_A},     {"abs_A", q_abs_A}, {"lambda", q_lambda}, {"kappa", q_kappa}, {"c20", q_c20},
+      {"c11", q_c11},     {"c02", q_c02}, {"delta", q_delta}, {"d", q_d},           {"e", q_e},         {"rho", q_rho}};
+  return names;
+}
+
+unsigned quantity_closure(unsigned w) {
+  w |= q_a;
+  if (w & q_rho) w |= q_d | q_e;
+  if (w & q_delta) w |= q_c20 | q_c11 | q_c02 | q_lambda;
+  if (w & (q_c11 | q_c02 | q_d | q_e)) w |= q_kappa;
+  if (w & q_kappa) w |= q_lambda;
+  if (w & q_lambda) w |= q_A;
+  if (w & q_abs_A) w |= q_A;
+  return w;
+}
+
+namespace {
+
+class stopwatch {
+public:
+  explicit stopwatch(std::vector<step_time>& log) : log_(log), t0_(std::chrono::steady_clock::now()) {}
+  void lap(const std::string& step) {
+    const auto t = std::chrono::steady_clock::now();
+    log_.push_back({step, std::chrono::duration<double>(t - t0_).count()});
+    t0_ = t;
+  }
+private:
+  std::vector<step_time>& log_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+// c11, c02, d, e by validated quadrature over one flight [0, 2 pi].
+template <class I>
+void compute_integrals(evaluation<I>& ev, const model_params<I>& p, unsigned want) {
+  const unsigned mask = ((want & q_c11) ? want_c11 : 0u) | ((want & q_c02) ? want_c02 : 0u) | ((want & (q_d | q_e)) ? want_de : 0u);
+  if (mask == 0) return;
+  const auto f = [&](const auto& v) { return normal_form_integrands(p, v, mask); };
+  const I pi = constant_pi<I>();
+  const I two_pi = I(2) * pi;
+  // Tolerance from the integrand's size: truncation error below the rounding level.
+  std::array<double, 4> log2_scale;
+  log2_scale.fill(-std::numeric_limits<double>::infinity());
+  for (int j = 0; j < 5; ++j) {
+    const auto vals = f(two_pi * I(2 * j + 1) / I(10));
+    for (size_t k = 0; k < 4; ++k) log2_scale[k] = std::max(log2_scale[k], log2_magnitude(vals[k]));
+  }
+  std::array<double, 4> tol;
+  const double prec = static_cast<double>(interval_traits<I>::precision());
+  for (size_t k = 0; k < 4; ++k)
+    tol[k] = std::isfinite(log2_scale[k]) ? log2_scale[k] - prec + 4.0 : 0.0;
+  quadrature_options opts;
+  opts.max_nodes = prec <= 53 ? 48 : (prec <= 512 ? 128 : 256);
+  const auto res = integrate<I, 4>(f, I(0), two_pi, tol, opts);
+  ev.quad = res.stats;
+  ev.integrals_done = true;
+  const I four_pi = I(4) * pi;
+  if (want & q_c11) ev.c11 = res.value[0] / two_pi;
+  if (want & q_c02) ev.c02 = res.value[1] / four_pi;
+  if (want & q_d) ev.d = res.value[2] / four_pi;
+  if (want & q_e) ev.e = res.value[3] / four_pi;
+}
+
+template <class I>
+void finish_nonlinear(evaluation<I>& ev, model_params<I>& p, unsigned want, stopwatch& sw) {
+  if (want & q_c20) ev.c20 = c20_of(p.a, p.b);
+  if (!(want & (q_c11 | q_c02 | q_d | q_e))) return;
+  p.finish();
+  compute_integrals(ev, p, want);
+  sw.lap("quadrature of c11, c02, d, e");
+  if (want & q_delta) ev.delta = *ev.c20 * boost::numeric::square(*ev.lambda) - *ev.c11 * *ev.lambda + *ev.c02;
+  if (want & q_rho) ev.rho = sqrt(boost::numeric::square(*ev.d) + boost::numeric::square(*ev.e));
+}
+
+}  // namespace
+
+template <class I>
+evaluation<I> evaluate_resonant(int l, const I& b, unsigned want) {
+  want = quantity_closure(want);
+  evaluation<I> ev;
+  stopwatch sw(ev.timings);
+  ev.region = l;
+  ev.on_resonance_curve = true;
+  ev.n = 2 * l - 1;
+  ev.b = b;
+  const resonance_root<I> root = resonance_abscissa<I>(l, b);
+  ev.a = root.a;
+  ev.resonance_box = root.X0;
+  ev.newton_steps = root.newton_steps;
+  sw.lap("resonance abscissa a(b) by interval Newton");
+  ev.A = monodromy_half_trace(root.a, b);
+  if (want & q_abs_A) ev.abs_A = abs(*ev.A);
+  model_params<I> p;
+  p.region = l;
+  p.n = 2 * l - 1;
+  p.a = root.a;
+  p.b = b;
+  p.lambda = I(2 * l - 1) / I(4);  // exact on the curve
+  ev.lambda = p.lambda;
+  if (want & q_kappa) {
+    const I s = sin(I(2) * root.a);
+    if (boost::numeric::zero_in(s)) throw std::runtime_error("sin 2a encloses 0: a too close to a border of the region");
+    p.kappa = sqrt(I(1) / abs(s));
+    ev.kappa = p.kappa;
+  }
+  sw.lap("A, lambda, kappa");
+  finish_nonlinear(ev, p, want, sw);
+  if (ev.delta && ev.rho) {
+    ev.stability_margin = abs(*ev.delta) - *ev.rho;
+    if (ev.stability_margin->lower() > 0) {
+      ev.verdict = "stable";
+      ev.verdict_reason = "|delta| - rho > 0 certified on the resonance curve (6.9)";
+    } else if (ev.stability_margin->upper() < 0) {
+      ev.verdict = "unstable";
+      ev.verdict_reason = "|delta| - rho < 0 certified on the resonance curve (6.9)";
+    } else {
+      ev.verdict = "undecided";
+      ev.verdict_reason = "the enclosure of |delta| - rho contains 0: fourth-order terms do not decide";
+    }
+  }
+  return ev;
+}
+
+template <class I>
+evaluation<I> evaluate_point(const I& a, const I& b, unsigned want) {
+  if (!(a.lower() > 0)) throw std::invalid_argument("a must be > 0");
+  if (!(b.lower() > 0)) throw std::invalid_argument("b must be > 0");
+  want = quantity_closure(want);
+  evaluation<I> ev;
+  stopwatch sw(ev.timings);
+  ev.a = a;
+  ev.b = b;
+  const auto l = strip_of(a);
+  if (!l) throw std::invalid_argument("a is too close to a line a = k pi/2 (a border between regions) to place it at this precision");
+  ev.region = *l;
+  const I A = monodromy_half_trace(a, b);
+  ev.A = A;
+  ev.abs_A = abs(A);
+  sw.lap("A");
+  if (A.lower() > 1 || A.upper() < -1) {
+    ev.verdict = "unstable_first_approximation";
+    ev.verdict_reason = "|A| > 1 certified (5.3)";
+    return ev;
+  }
+  if (!(A.lower() > -1 && A.upper() < 1)) {
+    ev.verdict = "undecided";
+    ev.verdict_reason = "the enclosure of A contains -1 or 1: on the border of the stability region";
+    return ev;
+  }
+  if (!(want & q_abs_A)) ev.abs_A.reset();
+  model_params<I> p;
+  p.region = *l;
+  p.a = a;
+  p.b = b;
+  p.lambda = characteristic_exponent(A, *l);
+  ev.lambda = p.lambda;
+  // resonance 4 lambda = n possible?
+  const I four_lambda = I(4) * p.lambda;
+  const double lo = std::ceil(mid_estimate(I(four_lambda.lower()))), hi = std::floor(mid_estimate(I(four_lambda.upper())));
+  std::vector<int> candidates;
+  for (double k = lo - 1; k <= hi + 1; ++k)
+    if (boost::numeric::in(I(k).lower(), four_lambda)) candidates.push_back(static_cast<int>(k));
+  if (candidates.size() == 1) { ev.n = candidates[0]; p.n = candidates[0]; p.detuned = true; }
+  if (want & q_kappa) {
+    if (boost::numeric::zero_in(sin(I(2) * a))) throw std::runtime_error("sin 2a encloses 0");
+    p.kappa = kappa_of(sin_two_pi_lambda(A, *l), a);
+    ev.kappa = p.kappa;
+  }
+  sw.lap("lambda, kappa");
+  const unsigned want_nl = ev.n ? want : (want & ~(q_d | q_e | q_rho));
+  finish_nonlinear(ev, p, want_nl, sw);
+  if (!ev.delta) return ev;
+  const bool delta_nonzero = !boost::numeric::zero_in(*ev.delta);
+  if (candidates.empty()) {
+    ev.verdict = delta_nonzero ? "stable" : "undecided";
+    ev.verdict_reason = delta_nonzero ? "4 lambda is not an integer and delta != 0 certified (6.8)"
+                                      : "the enclosure of delta contains 0 (6.8): fourth-order terms do not decide";
+  } else if (candidates.size() == 1 && ev.rho) {
+    ev.stability_margin = abs(*ev.delta) - *ev.rho;
+    if (delta_nonzero && ev.stability_margin->lower() > 0) {
+      ev.verdict = "stable";
+      ev.verdict_reason = "4 lambda may be the integer n; both delta != 0 (6.8) and |delta| > rho (6.9) certified";
+    } else {
+      ev.verdict = "undecided";
+      ev.verdict_reason = "4 lambda may equal " + std::to_string(candidates[0]) +
+                          " (resonance not excluded) and the tests (6.8), (6.9) do not agree on stability";
+    }
+  } else {
+    ev.verdict = "undecided";
+    ev.verdict_reason = candidates.size() > 1 ? "the enclosure of 4 lambda contains several integers" : "resonance possible; rho not computed";
+  }
+  return ev;
+}
+
+template evaluation<idouble> evaluate_resonant<idouble>(int, const idouble&, unsigned);
+template evaluation<imp> evaluate_resonant<imp>(int, const imp&, unsigned);
+template evaluation<idouble> evaluate_point<idouble>(const idouble&, const idouble&, unsigned);
+template evaluation<imp> evaluate_point<imp>(const imp&, const imp&, unsigned);
+
+}  // namespace diskcert

@@ -1,0 +1,70 @@
+#pragma once
+// The evaluation chain at one parameter point: what `diskcert eval` computes.
+//
+// evaluate_resonant<I>(l, b, want): the point of the resonance curve of region l at b
+//   (b a box, b > 0).  a is enclosed by resonance.hpp; on the curve A = 0 exactly, so
+//   lambda = (2l-1)/4 and n = 2l-1 exactly, and kappa = |sin 2a|^(-1/2).
+// evaluate_point<I>(a, b, want): any point.  The strip l follows from a; A by (5.3);
+//   if |A| >= 1 is certain, only a, A, |A| and the verdict unstable_first_approximation
+//   are returned; if |A| < 1 is certain, lambda by (5.5), kappa by (6.3), and d, e, rho
+//   only when the enclosure of 4 lambda contains an integer n (the point may be resonant).
+//
+// Every returned interval encloses the exact quantity for all (a, b) in the input boxes.
+// `want` lists the quantities asked for; only those and what they depend on are computed
+// (A and lambda need no integral; c11 needs K2 only; c02, d, e need K4).
+//
+// Verdicts (the conclusion of (5.3), (6.8), (6.9), never stronger than the enclosures):
+//   unstable_first_approximation : |A| > 1 certified;
+//   stable   : on the curve, |delta| - rho > 0 certified; off it, 4 lambda excludes every
+//              integer and 0 is not in delta, or both tests hold;
+//   unstable : on the curve, |delta| - rho < 0 certified;
+//   undecided: anything else (an enclosure straddles the decision boundary, or the point
+//              cannot be placed), or a quantity the verdict needs was not asked for.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "interval/interval.hpp"
+#include "quadrature/validated_integral.hpp"
+
+namespace diskcert {
+
+enum quantity : unsigned {
+  q_a = 1u << 0, q_A = 1u << 1, q_abs_A = 1u << 2, q_lambda = 1u << 3, q_kappa = 1u << 4, q_c20 = 1u << 5,
+  q_c11 = 1u << 6, q_c02 = 1u << 7, q_delta = 1u << 8, q_d = 1u << 9, q_e = 1u << 10, q_rho = 1u << 11,
+  q_all = (1u << 12) - 1
+};
+
+// Quantity names as used by --only and the JSON keys, in output order.
+const std::vector<std::pair<std::string, quantity>>& quantity_names();
+// The closure of `want` under "needs".
+unsigned quantity_closure(unsigned want);
+
+struct step_time {
+  std::string step;
+  double seconds;
+};
+
+template <class I>
+struct evaluation {
+  int region = 0;
+  std::optional<int> n;  // resonance order used for d, e (on the curve: 2l-1)
+  bool on_resonance_curve = false;
+  std::optional<I> a, b, A, abs_A, lambda, kappa, c20, c11, c02, delta, d, e, rho;
+  std::string verdict;   // empty if the asked-for quantities do not decide it
+  std::string verdict_reason;
+  // proof data
+  std::optional<I> resonance_box;     // X0 of the interval Newton test (on the curve)
+  int newton_steps = 0;
+  std::optional<I> stability_margin;  // |delta| - rho (on the curve)
+  quadrature_stats quad;
+  bool integrals_done = false;
+  std::vector<step_time> timings;
+};
+
+template <class I>
+evaluation<I> evaluate_resonant(int l, const I& b, unsigned want);
+template <class I>
+evaluation<I> evaluate_point(const I& a, const I& b, unsigned want);
+
+}  // namespace diskcert

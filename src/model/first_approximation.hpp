@@ -1,0 +1,61 @@
+#pragma once
+// Section 5 of the paper: the linear problem.  All functions return enclosures of the
+// exact quantity for every (a, b) in the given boxes.
+//
+//   A(a, b)        = cos 2a + a b sin 2a                                     (5.3)
+//   strip l        : (l-1) pi/2 < a < l pi/2
+//   lambda(A, l)   = arccos(A)/(2 pi) + (l-1)/2   (l odd)
+//                  = -arccos(A)/(2 pi) + l/2      (l even)                  (5.5)
+//   X(v)           : the fundamental matrix (5.2) with the misprints of the source
+//                    corrected as in MODEL.md section 6 (x11 = f3^(-1/2)(cos s + ab sin s)).
+#include <Eigen/Core>
+#include <optional>
+#include <stdexcept>
+
+#include "interval/eigen_support.hpp"
+#include "interval/interval.hpp"
+
+namespace diskcert {
+
+template <class I>
+I monodromy_half_trace(const I& a, const I& b) {
+  const I two_a = I(2) * a;
+  return cos(two_a) + a * b * sin(two_a);
+}
+
+// The strip index l with (l-1) pi/2 < a < l pi/2 for every a in the box, or nullopt if the
+// box touches a line a = k pi/2 (then the region cannot be decided at this precision).
+template <class I>
+std::optional<int> strip_of(const I& a) {
+  if (!(a.lower() > 0)) return std::nullopt;
+  const I q = I(2) * a / constant_pi<I>();
+  const double lo = mid_estimate(I(q.lower())), hi = mid_estimate(I(q.upper()));
+  const double fl = std::floor(lo), fh = std::floor(hi);
+  if (fl != fh) return std::nullopt;
+  // Confirm rigorously: fl < q.lower() and q.upper() < fl + 1.
+  if (!(q.lower() > I(fl).upper() && q.upper() < I(fl + 1).lower())) return std::nullopt;
+  return static_cast<int>(fl) + 1;
+}
+
+// sin(2 pi lambda) = (-1)^(l-1) sqrt(1 - A^2): exact identity given (5.5), and much
+// tighter than evaluating sin of an enclosure of lambda.
+template <class I>
+I sin_two_pi_lambda(const I& A, int l) {
+  const I s = sqrt((I(1) - A) * (I(1) + A));
+  return (l % 2 == 1) ? s : -s;
+}
+
+template <class I>
+I characteristic_exponent(const I& A, int l) {
+  const I t = acos(A) / (I(2) * constant_pi<I>());
+  return (l % 2 == 1) ? t + I(l - 1) / I(2) : I(l) / I(2) - t;
+}
+
+// kappa = (sin 2 pi lambda / sin 2a)^(1/2), (6.3).  In region l both sines have the sign
+// (-1)^(l-1); the quotient is formed from their absolute values.
+template <class I>
+I kappa_of(const I& sin2pilambda, const I& a) {
+  return sqrt(abs(sin2pilambda) / abs(sin(I(2) * a)));
+}
+
+}  // namespace diskcert

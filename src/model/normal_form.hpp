@@ -1,0 +1,223 @@
+#pragma once
+// Sections 4 and 6 of the paper: the Hamiltonian coefficients along one free flight, the
+// normalising transformation and the integrands of (6.7) and (6.9).
+//
+// Everything here is generic in two types: I, the real interval type of the parameters,
+// and V, the type of the flight variable v (I itself at quadrature nodes, cinterval<I>
+// on the Bernstein-ellipse boxes of the error bound).  Every function returns an
+// enclosure of the exact expression for all parameters in the parameter boxes and all
+// v in the V box.  One formula, one place:
+//   flight_functions : f1, f2, f3, f4 (4.2), (4.7) and cos s, sin s, s = a v/pi
+//   fundamental_matrix : X(v) (5.2), misprints corrected (MODEL.md section 6)
+//   normalising_matrix : N(v) (6.3)
+//   hamiltonian_coefficients : h20, h02, h22, h40 (4.7)
+//   normal_form_integrands / printed_integrands : the k_ij of K2 and K4 (6.6) combined into
+//       [0] k20 + k02                         (integrand of 2 pi c11)
+//       [1] 3 k40 + k22 + 3 k04               (integrand of 4 pi c02)
+//       [2] F sin nv - G cos nv               (integrand of 4 pi d)
+//       [3] F cos nv + G sin nv               (integrand of 4 pi e)
+//     with F = k40 - k22 + k04, G = k13 - k31.
+#include <Eigen/Core>
+#include <array>
+
+#include "interval/eigen_support.hpp"
+#include "interval/interval.hpp"
+
+namespace diskcert {
+
+// The v-independent quantities of one parameter point, as enclosures.
+template <class I>
+struct model_params {
+  int region = 0;   // l
+  int n = 0;        // resonance order 4 lambda = n used for d, e (0: none)
+  bool detuned = false;  // true unless 4 lambda = n holds exactly (the point is on a resonance curve)
+  I a, b, lambda, kappa;
+  // derived, computed once by finish()
+  I ab, a2b2, half_a2b, inv_kappa, inv_pi, a_over_2pi, c20, h20c, h02c, half_lambda, inv24, c17_4, c25_4;
+
+  void finish() {
+    const I pi = constant_pi<I>();
+    ab = a * b;
+    a2b2 = boost::numeric::square(ab);
+    half_a2b = a * a * b / I(2);
+    inv_kappa = I(1) / kappa;
+    inv_pi = I(1) / pi;
+    a_over_2pi = a / (I(2) * pi);
+    c20 = -(I(2) * boost::numeric::square(pi)) / (boost::numeric::square(boost::numeric::square(a)) * boost::numeric::square(b));
+    h20c = I(4) * pi / ab;
+    h02c = -(I(4) * pi / ab);
+    half_lambda = lambda / I(2);
+    inv24 = I(1) / I(24);
+    c17_4 = I(17) / I(4);
+    c25_4 = I(25) / I(4);
+  }
+};
+
+// c20 = -2 pi^2 / (a^4 b^2) (4.7), as a stand-alone formula for callers without params.
+template <class I>
+I c20_of(const I& a, const I& b) {
+  const I pi = constant_pi<I>();
+  return -(I(2) * boost::numeric::square(pi)) / (boost::numeric::square(boost::numeric::square(a)) * boost::numeric::square(b));
+}
+
+template <class V>
+struct flight_functions {
+  V f1, f2, f3, inv_f3, sqrt_f3, inv_sqrt_f3, f4, cos_s, sin_s;
+};
+
+template <class I, class V>
+flight_functions<V> flight(const model_params<I>& p, const V& v) {
+  flight_functions<V> r;
+  const V t = v * p.inv_pi;
+  r.f1 = I(1) - t;
+  r.f2 = t * (I(2) - t);
+  const V e = r.f2 * p.half_a2b;  // f3 = exp(2e), computed from exp(+-e) to get f3^(+-1/2) too
+  r.sqrt_f3 = exp(e);
+  r.inv_sqrt_f3 = exp(-e);
+  r.f3 = r.sqrt_f3 * r.sqrt_f3;
+  r.inv_f3 = r.inv_sqrt_f3 * r.inv_sqrt_f3;
+  r.f4 = r.f1 * r.f1 * p.a2b2 + (I(1) - p.b);
+  const V s = t * p.a;
+  r.cos_s = cos(s);
+  r.sin_s = sin(s);
+  return r;
+}
+
+template <class V>
+using mat2 = Eigen::Matrix<V, 2, 2>;
+
+template <class I, class V>
+mat2<V> fundamental_matrix(const model_params<I>& p, const flight_functions<V>& ff) {
+  mat2<V> X;
+  X(0, 0) = ff.inv_sqrt_f3 * (ff.cos_s + ff.sin_s * p.ab);
+  X(0, 1) = ff.inv_sqrt_f3 * ff.sin_s;
+  X(1, 0) = ff.sqrt_f3 * ((I(1) - ff.f1) * ff.cos_s * p.ab - (I(1) + ff.f1 * p.a2b2) * ff.sin_s);
+  X(1, 1) = ff.sqrt_f3 * (ff.cos_s - ff.f1 * ff.sin_s * p.ab);
+  return X;
+}
+
+template <class I, class V>
+mat2<V> normalising_matrix(const model_params<I>& p, const mat2<V>& X, const V& v) {
+  const V lv = v * p.lambda;
+  const V cl = cos(lv), sl = sin(lv);
+  mat2<V> N;
+  N(0, 0) = X(0, 1) * cl * p.kappa - X(0, 0) * sl * p.inv_kappa;
+  N(0, 1) = -(X(0, 1) * sl * p.kappa) - X(0, 0) * cl * p.inv_kappa;
+  N(1, 0) = X(1, 1) * cl * p.kappa - X(1, 0) * sl * p.inv_kappa;
+  N(1, 1) = -(X(1, 1) * sl * p.kappa) - X(1, 0) * cl * p.inv_kappa;
+  return N;
+}
+
+template <class V>
+struct hamiltonian_coefficients {
+  V h20, h02, h22, h40;
+};
+
+template <class I, class V>
+hamiltonian_coefficients<V> hamiltonian(const model_params<I>& p, const flight_functions<V>& ff) {
+  hamiltonian_coefficients<V> h;
+  const V f1sq = ff.f1 * ff.f1;
+  h.h20 = ff.f3 * (f1sq * p.b + ff.f2 * ff.f4) * p.h20c;
+  h.h02 = ff.f2 * ff.inv_f3 * p.h02c;
+  h.h22 = p.c17_4 - ff.inv_f3 * p.c25_4;
+  h.h40 = ff.f3 * ((I(50) - ff.f3 * I(42)) + f1sq * p.a2b2 * (I(50) - ff.f3 * I(54)) - (I(50) - ff.f3 * I(51)) * p.b) * p.inv24;
+  return h;
+}
+
+// Binary forms in (y1, y2): quadratic {c_20, c_11, c_02}, quartic {c_40, c_31, c_22, c_13, c_04}.
+template <class V> using form2 = std::array<V, 3>;
+template <class V> using form4 = std::array<V, 5>;
+
+namespace detail {
+template <class V>
+form4<V> product(const form2<V>& A, const form2<V>& B) {
+  return {A[0] * B[0], A[0] * B[1] + A[1] * B[0], A[0] * B[2] + A[1] * B[1] + A[2] * B[0], A[1] * B[2] + A[2] * B[1], A[2] * B[2]};
+}
+}  // namespace detail
+
+enum integrand_mask : unsigned { want_c11 = 1u, want_c02 = 2u, want_de = 4u };
+
+namespace detail {
+// The combinations of the k_ij that (6.7) and (6.9) integrate, from the two rows (r1, r2)
+// of a matrix M with x = M z:  x1 = r1 . z, x2 = r2 . z.  Returns
+//   [0] k20 + k02, [1] 3 k40 + k22 + 3 k04, and F = k40 - k22 + k04, G = k13 - k31 in [2], [3].
+template <class I, class V>
+std::array<V, 4> form_combinations(const model_params<I>& p, const flight_functions<V>& ff, const hamiltonian_coefficients<V>& h,
+                                   const V& r11, const V& r12, const V& r21, const V& r22, unsigned mask) {
+  const I two(2);
+  const form2<V> X1 = {r11 * r11, r11 * r12 * two, r12 * r12};  // x1^2
+  const form2<V> X2 = {r21 * r21, r21 * r22 * two, r22 * r22};  // x2^2
+  const V P = ff.f3 * ff.f4 * p.a_over_2pi;  // h2 = P x1^2 + Q x2^2   (5.1)
+  const V Q = ff.inv_f3 * p.a_over_2pi;
+  // dS1/dv by (6.4); |y|^2 = |z|^2 since the two differ by a rotation
+  const form2<V> S = {p.half_lambda - (P * X1[0] + Q * X2[0]), -(P * X1[1] + Q * X2[1]), p.half_lambda - (P * X1[2] + Q * X2[2])};
+  const form2<V> Q1 = {h.h20 * X1[0] + h.h02 * X2[0], h.h20 * X1[1] + h.h02 * X2[1], h.h20 * X1[2] + h.h02 * X2[2]};
+  std::array<V, 4> out;
+  out.fill(V(I(0)));
+  if (mask & want_c11) out[0] = (S[0] + S[2]) * (two * p.c20) + Q1[0] + Q1[2];
+  if (mask & (want_c02 | want_de)) {
+    const form4<V> SS = product(S, S), QS = product(Q1, S), XX = product(X1, X2), X11 = product(X1, X1);
+    form4<V> k;
+    for (int i = 0; i < 5; ++i) k[i] = SS[i] * p.c20 + QS[i] + XX[i] * h.h22 + X11[i] * h.h40;
+    out[1] = (k[0] + k[4]) * I(3) + k[2];
+    out[2] = k[0] - k[2] + k[4];
+    out[3] = k[3] - k[1];
+  }
+  return out;
+}
+}  // namespace detail
+
+// The integrands as the paper prints them: x = N(v) y with N of (6.3), and the factors
+// sin nv, cos nv of (6.9).  Kept as the reference the invariant form is tested against.
+template <class I, class V>
+std::array<V, 4> printed_integrands(const model_params<I>& p, const V& v, unsigned mask) {
+  const flight_functions<V> ff = flight(p, v);
+  const mat2<V> X = fundamental_matrix(p, ff);
+  const mat2<V> N = normalising_matrix(p, X, v);
+  const hamiltonian_coefficients<V> h = hamiltonian(p, ff);
+  auto c = detail::form_combinations(p, ff, h, N(0, 0), N(0, 1), N(1, 0), N(1, 1), mask);
+  std::array<V, 4> out = {c[0], c[1], V(I(0)), V(I(0))};
+  if (mask & want_de) {
+    const V nv = v * I(p.n);
+    const V cn = cos(nv), sn = sin(nv);
+    out[2] = c[2] * sn - c[3] * cn;  // F sin nv - G cos nv
+    out[3] = c[2] * cn + c[3] * sn;  // F cos nv + G sin nv
+  }
+  return out;
+}
+
+// The same integrands (same integrals over [0, 2 pi]), in the rotated variables
+// z = R(lambda v) y.  Since N(v) = N0(v) R(lambda v) with N0 = [[k x12, -x11/k], [k x22, -x21/k]],
+// x = N0 z, and |y| = |z|:
+//   * k20 + k02 and 3 k40 + k22 + 3 k04 are rotation invariants: the same function of v in
+//     y and in z, pointwise;
+//   * F + iG is 16 times the zeta^4 coefficient (zeta = y1 + i y2) of K4, so it picks up
+//     exp(4 i lambda v) under the rotation: F + iG = (F_z + i G_z) exp(4 i lambda v), and
+//     e - i d = (1/4 pi) Int (F_z + i G_z) exp(i (4 lambda - n) v) dv.
+// On the resonance curve 4 lambda = n exactly and the oscillating factors cancel: the
+// integrands [2], [3] are -G_z and F_z.  Off it (p.detuned) the phase psi = (4 lambda - n) v
+// is kept.  No cos(lambda v), sin(lambda v), sin nv or cos nv remain: fewer enclosures to
+// widen, no growth on the Bernstein ellipse, and no oscillation in high regions.
+template <class I, class V>
+std::array<V, 4> normal_form_integrands(const model_params<I>& p, const V& v, unsigned mask) {
+  const flight_functions<V> ff = flight(p, v);
+  const mat2<V> X = fundamental_matrix(p, ff);
+  const hamiltonian_coefficients<V> h = hamiltonian(p, ff);
+  auto c = detail::form_combinations(p, ff, h, X(0, 1) * p.kappa, -(X(0, 0) * p.inv_kappa), X(1, 1) * p.kappa,
+                                     -(X(1, 0) * p.inv_kappa), mask);
+  std::array<V, 4> out = {c[0], c[1], V(I(0)), V(I(0))};
+  if (mask & want_de) {
+    if (p.detuned) {
+      const V psi = v * (I(4) * p.lambda - I(p.n));
+      const V cp = cos(psi), sp = sin(psi);
+      out[2] = -(c[2] * sp + c[3] * cp);
+      out[3] = c[2] * cp - c[3] * sp;
+    } else {
+      out[2] = -c[3];
+      out[3] = c[2];
+    }
+  }
+  return out;
+}
+
+}  // namespace diskcert
