@@ -1,1 +1,16 @@
-# placeholder, filled below
+find_package(Boost 1.70 REQUIRED COMPONENTS unit_test_framework)
+
+# One executable per area; each registered with CTest.
+function(diskcert_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE diskcert_core Boost::unit_test_framework)
+  target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK DISKCERT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  add_test(NAME ${name} COMMAND ${name} --log_level=message)
+endfunction()
+
+diskcert_test(test_interval)
+diskcert_test(test_itf1788)
+diskcert_test(test_quadrature)
+diskcert_test(test_model)
+diskcert_test(test_containment)
+diskcert_test(test_cli)

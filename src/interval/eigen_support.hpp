@@ -4,6 +4,7 @@
 // enclosures.  Eigen then only forms sums and products with the scalar's own
 // operators, which are outward rounded; nothing here rounds.
 #include <Eigen/Core>
+#include <Eigen/LU>  // determinant() of the 2x2 matrices
 #include <boost/numeric/interval.hpp>
 
 #include "interval/complex_interval.hpp"

@@ -1,0 +1,139 @@
+// The command line: every error path gives one line on stderr, nothing on stdout and exit
+// code 2; the JSON contract of `diskcert eval` (keys named by the issue); --only computes
+// only what it must.
+#define BOOST_TEST_MODULE cli
+#include <boost/test/unit_test.hpp>
+
+#include <regex>
+#include <sstream>
+
+#include "cli/cli.hpp"
+#include "interval/decimal.hpp"
+#include "model/evaluate.hpp"
+#include "test_support.hpp"
+
+using namespace diskcert;
+
+namespace {
+struct run_result {
+  int code;
+  std::string out, err;
+};
+run_result run(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int code = run_cli(args, out, err);
+  return {code, out.str(), err.str()};
+}
+bool has_key(const std::string& json, const std::string& key) { return json.find("\"" + key + "\":") != std::string::npos; }
+std::string enclosure_lo(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\": \\{\\s*\"lo\": \"([^\"]+)\",\\s*\"hi\": \"([^\"]+)\"");
+  std::smatch m;
+  return std::regex_search(json, m, re) ? m[1].str() : "";
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(bad_input_is_rejected_with_exit_code_2) {
+  const std::vector<std::vector<std::string>> bad = {
+      {"eval", "--region", "1", "--b", "0"},       {"eval", "--region", "1", "--b", "-1"},
+      {"eval", "--region", "1", "--b", "nan"},     {"eval", "--region", "1", "--b", "NaN"},
+      {"eval", "--region", "1", "--b", "inf"},     {"eval", "--region", "1", "--b", "1.2.3"},
+      {"eval", "--region", "0", "--b", "1"},       {"eval", "--region", "-3", "--b", "1"},
+      {"eval", "--region", "x", "--b", "1"},       {"eval", "--region", "1.5", "--b", "1"},
+      {"eval", "--a", "0", "--b", "1"},            {"eval", "--a", "-1", "--b", "1"},
+      {"eval", "--a", "nan", "--b", "1"},          {"eval", "--a", "1.0", "--b", "0"},
+      {"eval", "--region", "1"},                   {"eval", "--b", "1"},
+      {"eval", "--region", "1", "--a", "1", "--b", "1"},
+      {"eval", "--region", "1", "--b", "1", "--prec", "32"},
+      {"eval", "--region", "1", "--b", "1", "--prec", "5000"},
+      {"eval", "--region", "1", "--b", "1", "--prec", "abc"},
+      {"eval", "--region", "1", "--b", "1", "--format", "xml"},
+      {"eval", "--region", "1", "--b", "1", "--only", "delta,foo"},
+      {"eval", "--region", "1", "--b", "1", "--only", ""},
+      {"eval", "--region", "1", "--b", "1", "--bogus", "1"},
+      {"eval", "--region", "1", "--b", "1", "--b", "2"},
+      {"eval", "--region", "1", "--b"},
+      {"eval", "stray"},
+      {"frobnicate"},
+      {},
+      {"eval", "--a", "3.14159265358979323846264338327950288", "--b", "1"},  // a on a line k pi/2 to double precision
+  };
+  for (const auto& args : bad) {
+    const auto r = run(args);
+    std::string joined;
+    for (const auto& a : args) joined += a + " ";
+    BOOST_TEST(r.code == 2, "exit code " << r.code << " for: " << joined);
+    BOOST_TEST(r.out.empty(), "stdout not empty for: " << joined);
+    BOOST_TEST(!r.err.empty(), "no message for: " << joined);
+    BOOST_TEST(std::count(r.err.begin(), r.err.end(), '\n') <= 12, "message too long for: " << joined);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(eval_json_contract_on_the_resonance_curve) {
+  const auto r = run({"eval", "--region", "1", "--b", "1.22", "--format", "json"});
+  BOOST_TEST_REQUIRE(r.code == 0);
+  for (const char* k : {"a", "A", "abs_A", "lambda", "kappa", "c20", "c11", "c02", "delta", "d", "e", "rho", "region", "n",
+                        "precision_bits", "verdict", "seconds"})
+    BOOST_TEST(has_key(r.out, k), "missing key " << k);
+  BOOST_TEST(r.out.find("\"verdict\": \"unstable\"") != std::string::npos);
+  BOOST_TEST(r.out.find("\"n\": 1") != std::string::npos);
+  BOOST_TEST(r.out.find("\"precision_bits\": 53") != std::string::npos);
+  // the printed decimal ends are themselves an enclosure of the engine's interval
+  const idouble b = parse_interval<idouble>("1.22");
+  const auto ev = evaluate_resonant<idouble>(1, b, q_delta);
+  const std::string lo = enclosure_lo(r.out, "delta");
+  BOOST_TEST_REQUIRE(!lo.empty());
+  testing_support::mp x(200);
+  mpfr_set_str(x.v, lo.c_str(), 10, MPFR_RNDN);
+  BOOST_TEST(mpfr_cmp_d(x.v, ev.delta->lower()) <= 0);
+  BOOST_TEST(lo.size() >= 17u);
+}
+
+BOOST_AUTO_TEST_CASE(eval_json_at_high_precision_prints_more_digits) {
+  const auto r = run({"eval", "--region", "2", "--b", "0.62", "--prec", "256", "--format", "json", "--only", "delta,rho"});
+  BOOST_TEST_REQUIRE(r.code == 0);
+  BOOST_TEST(r.out.find("\"precision_bits\": 256") != std::string::npos);
+  BOOST_TEST(enclosure_lo(r.out, "delta").size() >= 78u);
+  BOOST_TEST(!has_key(r.out, "c11"));  // not asked for: absent
+  BOOST_TEST(has_key(r.out, "rho"));
+}
+
+BOOST_AUTO_TEST_CASE(only_computes_what_it_needs) {
+  const idouble a = parse_interval<idouble>("1.0"), b = parse_interval<idouble>("0.5");
+  const auto ev = evaluate_point<idouble>(a, b, q_A | q_lambda);
+  BOOST_TEST(!ev.integrals_done);  // no integral evaluated
+  BOOST_TEST(ev.lambda.has_value());
+  BOOST_TEST(!ev.delta.has_value());
+  BOOST_TEST(!ev.c11.has_value());
+  const auto r = run({"eval", "--a", "1.0", "--b", "0.5", "--only", "A,lambda", "--format", "json"});
+  BOOST_TEST_REQUIRE(r.code == 0);
+  BOOST_TEST((has_key(r.out, "A") && has_key(r.out, "lambda")));
+  BOOST_TEST((!has_key(r.out, "delta") && !has_key(r.out, "c02") && !has_key(r.out, "rho") && !has_key(r.out, "kappa")));
+  BOOST_TEST(r.out.find("\"quadrature\"") == std::string::npos);
+  BOOST_TEST(r.out.find("\"verdict\": null") != std::string::npos);
+  const auto c11_only = evaluate_resonant<idouble>(1, b, q_c11);
+  BOOST_TEST((c11_only.c11.has_value() && !c11_only.c02.has_value() && !c11_only.d.has_value()));
+}
+
+BOOST_AUTO_TEST_CASE(first_approximation_instability_gets_nothing_else) {
+  const auto r = run({"eval", "--a", "2.0", "--b", "0.3", "--format", "json"});
+  BOOST_TEST_REQUIRE(r.code == 0);
+  BOOST_TEST(r.out.find("\"verdict\": \"unstable_first_approximation\"") != std::string::npos);
+  BOOST_TEST(has_key(r.out, "A"));
+  for (const char* k : {"lambda", "kappa", "c11", "c02", "delta", "d", "e", "rho"}) BOOST_TEST(!has_key(r.out, k), k);
+}
+
+BOOST_AUTO_TEST_CASE(non_resonant_point_has_no_d_e_rho) {
+  const auto r = run({"eval", "--a", "1.0", "--b", "0.5", "--format", "json"});
+  BOOST_TEST_REQUIRE(r.code == 0);
+  BOOST_TEST(r.out.find("\"n\": null") != std::string::npos);
+  BOOST_TEST((has_key(r.out, "delta") && !has_key(r.out, "rho") && !has_key(r.out, "d")));
+  BOOST_TEST(r.out.find("\"verdict\": \"stable\"") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(text_output_and_version) {
+  const auto r = run({"eval", "--region", "3", "--b", "0.42"});
+  BOOST_TEST(r.code == 0);
+  BOOST_TEST(r.out.find("verdict: unstable") != std::string::npos);
+  BOOST_TEST(run({"version"}).out.find("diskcert") == 0u);
+  BOOST_TEST(run({"--help"}).code == 0);
+}

@@ -1,0 +1,98 @@
+// Rigorous Gauss-Legendre rules and the validated integral.
+#define BOOST_TEST_MODULE quadrature
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+
+#include "quadrature/validated_integral.hpp"
+#include "test_support.hpp"
+
+using namespace diskcert;
+using testing_support::mp;
+
+// Gauss rules integrate x^(2k) exactly for 2k <= 2m-1; their nodes are roots of P_m.
+template <class I>
+void check_rule(int m) {
+  const gl_rule<I>& r = gauss_legendre<I>(m);
+  BOOST_TEST_REQUIRE(static_cast<int>(r.nodes.size()) == m);
+  for (int k = 0; 2 * k <= 2 * m - 1; k += std::max(1, m / 6)) {
+    I s(0);
+    for (int i = 0; i < m; ++i) s += r.weights[i] * (k == 0 ? I(1) : boost::numeric::pow(r.nodes[i], 2 * k));
+    mp exact(300);
+    mpfr_set_ui(exact.v, 2, MPFR_RNDN);
+    mpfr_div_ui(exact.v, exact.v, 2 * k + 1, MPFR_RNDN);
+    BOOST_TEST(testing_support::contains(s, exact.v), "m=" << m << " k=" << k);
+    BOOST_TEST(log2_radius(s) < -static_cast<double>(interval_traits<I>::precision()) + 12);
+  }
+  for (int i = 0; i < m; ++i) {
+    BOOST_TEST(boost::numeric::zero_in(detail::legendre_recurrence<I>(m)(r.nodes[i]).first));
+    if (i > 0) BOOST_TEST((r.nodes[i - 1].upper() < r.nodes[i].lower()));  // ascending, separated
+  }
+}
+
+BOOST_AUTO_TEST_CASE(rules_are_exact_on_polynomials_double) {
+  for (int m : {2, 3, 8, 17, 48}) check_rule<idouble>(m);
+}
+
+BOOST_AUTO_TEST_CASE(rules_are_exact_on_polynomials_mpfr) {
+  for (int bits : {64, 256}) {
+    precision_guard g(bits);
+    for (int m : {2, 5, 32, 96}) check_rule<imp>(m);
+  }
+}
+
+// int_0^{2 pi} e^v cos(3v) dv = (e^{2 pi} - 1)/10 exactly.
+template <class I>
+void check_known_integral(double log2_tol) {
+  const auto f = [](const auto& v) { return std::array<std::decay_t<decltype(v)>, 1>{exp(v) * cos(v * I(3))}; };
+  const I two_pi = I(2) * constant_pi<I>();
+  const auto res = integrate<I, 1>(f, I(0), two_pi, {log2_tol});
+  mp exact(400);
+  mpfr_const_pi(exact.v, MPFR_RNDN);
+  mpfr_mul_ui(exact.v, exact.v, 2, MPFR_RNDN);
+  mpfr_exp(exact.v, exact.v, MPFR_RNDN);
+  mpfr_sub_ui(exact.v, exact.v, 1, MPFR_RNDN);
+  mpfr_div_ui(exact.v, exact.v, 10, MPFR_RNDN);
+  BOOST_TEST(testing_support::contains(res.value[0], exact.v));
+  BOOST_TEST(log2_radius(res.value[0]) < log2_tol + 12);
+  // a mutated value (one part in 2^(tol+20) off) lies outside: the enclosure is tight
+  mp off(400);
+  mpfr_mul_2si(off.v, exact.v, static_cast<long>(log2_tol) + 20, MPFR_RNDN);
+  mpfr_add(off.v, exact.v, off.v, MPFR_RNDN);
+  BOOST_TEST(!testing_support::contains(res.value[0], off.v));
+  BOOST_TEST(res.stats.panels >= 1);
+}
+
+BOOST_AUTO_TEST_CASE(known_integral_is_enclosed) {
+  check_known_integral<idouble>(-40);
+  for (int bits : {128, 256}) {
+    precision_guard g(bits);
+    check_known_integral<imp>(-static_cast<double>(bits) + 10);
+  }
+}
+
+// An integrand with a nearby singularity (1/(1 + 25 x^2), poles at +-i/5) forces the
+// subdivision; the result still encloses the exact value (2/5) atan(5).
+BOOST_AUTO_TEST_CASE(runge_integrand_forces_subdivision) {
+  const auto f = [](const auto& v) {
+    using V = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<V, idouble>) {
+      return std::array<V, 1>{idouble(1) / (idouble(1) + idouble(25) * square(v))};
+    } else {
+      // on the complex boxes: bound |1/(1 + 25 z^2)| crudely by 1/dist; here simply evaluate
+      // the real and imaginary parts of 1/(1+25 z^2) = conj(w)/|w|^2, w = 1 + 25 z^2
+      const auto w = V(idouble(1)) + idouble(25) * (v * v);
+      const idouble n = square(w.re) + square(w.im);
+      return std::array<V, 1>{V(w.re / n, -(w.im / n))};
+    }
+  };
+  const auto res = integrate<idouble, 1>(f, idouble(-1), idouble(1), {-40.0});
+  mp exact(200);
+  mpfr_set_ui(exact.v, 5, MPFR_RNDN);
+  mpfr_atan(exact.v, exact.v, MPFR_RNDN);
+  mpfr_mul_ui(exact.v, exact.v, 2, MPFR_RNDN);
+  mpfr_div_ui(exact.v, exact.v, 5, MPFR_RNDN);
+  BOOST_TEST(testing_support::contains(res.value[0], exact.v));
+  BOOST_TEST(res.stats.panels > 2);
+  BOOST_TEST(log2_radius(res.value[0]) < -30);
+}

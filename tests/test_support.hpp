@@ -1,0 +1,60 @@
+#pragma once
+// Helpers shared by the tests: exact comparisons of enclosures with MPFR numbers.
+#include <mpfr.h>
+
+#include <random>
+#include <string>
+
+#include "interval/interval.hpp"
+
+namespace testing_support {
+
+struct mp {
+  explicit mp(mpfr_prec_t p = 256) { mpfr_init2(v, p); }
+  ~mp() { mpfr_clear(v); }
+  mp(const mp&) = delete;
+  mp& operator=(const mp&) = delete;
+  mpfr_t v;
+};
+
+// Exact: is lo(x) - tol <= r <= hi(x) + tol, with tol = rel * max(1, |r|)?
+template <class I>
+bool contains(const I& x, mpfr_srcptr r, double rel = 0.0) {
+  mp lo(4200), hi(4200), tol(128);
+  diskcert::interval_traits<I>::to_mpfr(lo.v, x.lower());
+  diskcert::interval_traits<I>::to_mpfr(hi.v, x.upper());
+  mpfr_set_prec(tol.v, 128);
+  mpfr_abs(tol.v, r, MPFR_RNDU);
+  if (mpfr_cmp_ui(tol.v, 1) < 0) mpfr_set_ui(tol.v, 1, MPFR_RNDU);
+  mpfr_mul_d(tol.v, tol.v, rel, MPFR_RNDU);
+  mp l(4300), h(4300);
+  mpfr_sub(l.v, lo.v, tol.v, MPFR_RNDD);
+  mpfr_add(h.v, hi.v, tol.v, MPFR_RNDU);
+  return mpfr_cmp(l.v, r) <= 0 && mpfr_cmp(r, h.v) <= 0;
+}
+
+// Do the two enclosures intersect?
+template <class I, class J>
+bool overlap(const I& x, const J& y) {
+  mp xl(4200), xh(4200), yl(4200), yh(4200);
+  diskcert::interval_traits<I>::to_mpfr(xl.v, x.lower());
+  diskcert::interval_traits<I>::to_mpfr(xh.v, x.upper());
+  diskcert::interval_traits<J>::to_mpfr(yl.v, y.lower());
+  diskcert::interval_traits<J>::to_mpfr(yh.v, y.upper());
+  return mpfr_cmp(xl.v, yh.v) <= 0 && mpfr_cmp(yl.v, xh.v) <= 0;
+}
+
+// A decimal string with `digits` significant digits, uniformly in [lo, hi].
+inline std::string random_decimal(std::mt19937_64& rng, double lo, double hi, int digits = 12) {
+  std::uniform_real_distribution<double> u(lo, hi);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, u(rng));
+  return buf;
+}
+
+inline unsigned long long test_seed() {
+  if (const char* s = std::getenv("DISKCERT_TEST_SEED")) return std::strtoull(s, nullptr, 10);
+  return 20261214ULL;
+}
+
+}  // namespace testing_support
