@@ -2,45 +2,82 @@
 // Forward-mode automatic differentiation: dual<T> carries a value and one derivative,
 // both of type T (an interval type, or a complex interval).  With T an interval type,
 // (x.v, x.d) encloses (f(t), f'(t)) for every t in the input box when the input is
-// dual(t_box, 1): every rule below is the exact derivative rule evaluated in T.
-// Used for the identities of the linear theory (X' = J S X, the normal form (6.4)) and,
-// later, for derivatives in the parameters.
+// dual(t_box, 1): every rule below is the exact derivative rule evaluated in T, so the
+// enclosure property of T carries over to both components.
+//
+// Mixed operations dual<T> (op) dual<U> and with plain T or U are defined whenever T (op) U
+// is; this lets a flight variable of type dual<cinterval<I>> meet parameters of type
+// dual<I>, as the quadrature error bounds of b-derivatives need.
 #include <Eigen/Core>
+#include <stdexcept>
+#include <type_traits>
 
 #include "interval/eigen_support.hpp"
+#include "interval/interval.hpp"
 
 namespace diskcert {
 
 template <class T>
 struct dual {
+  using value_type = T;
   T v, d;
   dual() : v(0), d(0) {}
   dual(const T& value) : v(value), d(0) {}  // NOLINT: constants have derivative 0
+  template <class A, class = std::enable_if_t<std::is_arithmetic_v<A>>>
+  dual(A value) : v(value), d(0) {}  // NOLINT
   dual(const T& value, const T& deriv) : v(value), d(deriv) {}
+  template <class U, class = std::enable_if_t<!std::is_same_v<U, T> && std::is_constructible_v<T, const U&>>>
+  dual(const dual<U>& o) : v(o.v), d(o.d) {}  // NOLINT: widening, e.g. real to complex
 };
 
-template <class T> dual<T> operator+(const dual<T>& x, const dual<T>& y) { return {x.v + y.v, x.d + y.d}; }
-template <class T> dual<T> operator-(const dual<T>& x, const dual<T>& y) { return {x.v - y.v, x.d - y.d}; }
+template <class T> struct is_dual : std::false_type {};
+template <class T> struct is_dual<dual<T>> : std::true_type {};
+
+template <class T, class U> auto operator+(const dual<T>& x, const dual<U>& y) { return dual<decltype(x.v + y.v)>{x.v + y.v, x.d + y.d}; }
+template <class T, class U> auto operator-(const dual<T>& x, const dual<U>& y) { return dual<decltype(x.v - y.v)>{x.v - y.v, x.d - y.d}; }
+template <class T, class U> auto operator*(const dual<T>& x, const dual<U>& y) {
+  return dual<decltype(x.v * y.v)>{x.v * y.v, x.d * y.v + x.v * y.d};
+}
 template <class T> dual<T> operator-(const dual<T>& x) { return {-x.v, -x.d}; }
-template <class T> dual<T> operator*(const dual<T>& x, const dual<T>& y) { return {x.v * y.v, x.d * y.v + x.v * y.d}; }
 template <class T> dual<T> operator/(const dual<T>& x, const dual<T>& y) {
   const T q = x.v / y.v;
   return {q, (x.d - q * y.d) / y.v};
 }
-template <class T> dual<T>& operator+=(dual<T>& x, const dual<T>& y) { return x = x + y; }
-// Mixed operations with a constant of type T.
-template <class T> dual<T> operator+(const dual<T>& x, const T& c) { return {x.v + c, x.d}; }
-template <class T> dual<T> operator+(const T& c, const dual<T>& x) { return {c + x.v, x.d}; }
-template <class T> dual<T> operator-(const dual<T>& x, const T& c) { return {x.v - c, x.d}; }
-template <class T> dual<T> operator-(const T& c, const dual<T>& x) { return {c - x.v, -x.d}; }
-template <class T> dual<T> operator*(const dual<T>& x, const T& c) { return {x.v * c, x.d * c}; }
-template <class T> dual<T> operator*(const T& c, const dual<T>& x) { return {c * x.v, c * x.d}; }
+template <class T, class U> dual<T>& operator+=(dual<T>& x, const dual<U>& y) { return x = x + y; }
+
+// With constants (derivative 0) of a non-dual type C.
+template <class T, class C, class = std::enable_if_t<!is_dual<C>::value>>
+auto operator+(const dual<T>& x, const C& c) -> dual<decltype(x.v + c)> { return {x.v + c, decltype(x.v + c)(x.d)}; }
+template <class T, class C, class = std::enable_if_t<!is_dual<C>::value>>
+auto operator+(const C& c, const dual<T>& x) -> dual<decltype(c + x.v)> { return {c + x.v, decltype(c + x.v)(x.d)}; }
+template <class T, class C, class = std::enable_if_t<!is_dual<C>::value>>
+auto operator-(const dual<T>& x, const C& c) -> dual<decltype(x.v - c)> { return {x.v - c, decltype(x.v - c)(x.d)}; }
+template <class T, class C, class = std::enable_if_t<!is_dual<C>::value>>
+auto operator-(const C& c, const dual<T>& x) -> dual<decltype(c - x.v)> { return {c - x.v, decltype(c - x.v)(-x.d)}; }
+template <class T, class C, class = std::enable_if_t<!is_dual<C>::value>>
+auto operator*(const dual<T>& x, const C& c) -> dual<decltype(x.v * c)> { return {x.v * c, x.d * c}; }
+template <class T, class C, class = std::enable_if_t<!is_dual<C>::value>>
+auto operator*(const C& c, const dual<T>& x) -> dual<decltype(c * x.v)> { return {c * x.v, c * x.d}; }
 
 template <class T> dual<T> exp(const dual<T>& x) { const T e = exp(x.v); return {e, e * x.d}; }
 template <class T> dual<T> sin(const dual<T>& x) { return {sin(x.v), cos(x.v) * x.d}; }
 template <class T> dual<T> cos(const dual<T>& x) { return {cos(x.v), -(sin(x.v) * x.d)}; }
 template <class T> dual<T> sqrt(const dual<T>& x) { const T r = sqrt(x.v); return {r, x.d / (T(2) * r)}; }
-template <class T> dual<T> square(const dual<T>& x) { return x * x; }
+template <class T> dual<T> square(const dual<T>& x) { return {square(x.v), T(2) * x.v * x.d}; }
+// |x| where the sign of x is certain (throws otherwise: |x| is not differentiable at 0).
+template <class T> dual<T> abs(const dual<T>& x) {
+  if (x.v.lower() > 0) return x;
+  if (x.v.upper() < 0) return -x;
+  throw std::domain_error("abs of a dual number whose value may be 0");
+}
+
+template <class T>
+auto lower_of(const dual<T>& x) { return lower_of(x.v); }
+
+template <class T>
+struct constants<dual<T>> {
+  static dual<T> pi() { return dual<T>(constant_pi<T>()); }
+};
 
 }  // namespace diskcert
 

@@ -44,8 +44,24 @@ struct interval_traits<imp> {
 // Small helpers, each exact or outward.
 template <class I>
 I make_interval(int lo, int hi) { return I(typename interval_traits<I>::endpoint(lo), typename interval_traits<I>::endpoint(hi)); }
+// pi as an enclosure of type I (specialised for dual numbers in autodiff/dual.hpp).
 template <class I>
-I constant_pi() { return boost::numeric::interval_lib::pi<I>(); }
+struct constants {
+  static I pi() { return boost::numeric::interval_lib::pi<I>(); }
+};
+template <class I>
+I constant_pi() { return constants<I>::pi(); }
+
+// x^2 for any of diskcert's scalar types (Boost's square for intervals, found by ADL otherwise).
+template <class T>
+T sq(const T& x) {
+  using boost::numeric::square;
+  return square(x);
+}
+
+// The lower end of an interval, or of the value part of a dual number (autodiff/dual.hpp).
+template <class I>
+auto lower_of(const I& x) { return x.lower(); }
 
 template <class I>
 bool certainly_positive(const I& x) { return x.lower() > 0; }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "model/first_approximation.hpp"
+#include "model/flight_integrals.hpp"
 #include "model/normal_form.hpp"
 #include "model/resonance.hpp"
 
@@ -49,30 +50,12 @@ template <class I>
 void compute_integrals(evaluation<I>& ev, const model_params<I>& p, unsigned want) {
   const unsigned mask = ((want & q_c11) ? want_c11 : 0u) | ((want & q_c02) ? want_c02 : 0u) | ((want & (q_d | q_e)) ? want_de : 0u);
   if (mask == 0) return;
-  const auto f = [&](const auto& v) { return normal_form_integrands(p, v, mask); };
-  const I pi = constant_pi<I>();
-  const I two_pi = I(2) * pi;
-  // Tolerance from the integrand's size: truncation error below the rounding level.
-  std::array<double, 4> log2_scale;
-  log2_scale.fill(-std::numeric_limits<double>::infinity());
-  for (int j = 0; j < 5; ++j) {
-    const auto vals = f(two_pi * I(2 * j + 1) / I(10));
-    for (size_t k = 0; k < 4; ++k) log2_scale[k] = std::max(log2_scale[k], log2_magnitude(vals[k]));
-  }
-  std::array<double, 4> tol;
-  const double prec = static_cast<double>(interval_traits<I>::precision());
-  for (size_t k = 0; k < 4; ++k)
-    tol[k] = std::isfinite(log2_scale[k]) ? log2_scale[k] - prec + 4.0 : 0.0;
-  quadrature_options opts;
-  opts.max_nodes = prec <= 53 ? 48 : (prec <= 512 ? 128 : 256);
-  const auto res = integrate<I, 4>(f, I(0), two_pi, tol, opts);
-  ev.quad = res.stats;
+  const auto c = coefficients_from_integrals(flight_integrals(p, mask, ev.quad));
   ev.integrals_done = true;
-  const I four_pi = I(4) * pi;
-  if (want & q_c11) ev.c11 = res.value[0] / two_pi;
-  if (want & q_c02) ev.c02 = res.value[1] / four_pi;
-  if (want & q_d) ev.d = res.value[2] / four_pi;
-  if (want & q_e) ev.e = res.value[3] / four_pi;
+  if (want & q_c11) ev.c11 = c.c11;
+  if (want & q_c02) ev.c02 = c.c02;
+  if (want & q_d) ev.d = c.d;
+  if (want & q_e) ev.e = c.e;
 }
 
 template <class I>
@@ -82,8 +65,8 @@ void finish_nonlinear(evaluation<I>& ev, model_params<I>& p, unsigned want, stop
   p.finish();
   compute_integrals(ev, p, want);
   sw.lap("quadrature of c11, c02, d, e");
-  if (want & q_delta) ev.delta = *ev.c20 * boost::numeric::square(*ev.lambda) - *ev.c11 * *ev.lambda + *ev.c02;
-  if (want & q_rho) ev.rho = sqrt(boost::numeric::square(*ev.d) + boost::numeric::square(*ev.e));
+  if (want & q_delta) ev.delta = delta_of(*ev.c20, *ev.c11, *ev.c02, *ev.lambda);
+  if (want & q_rho) ev.rho = rho_of(*ev.d, *ev.e);
 }
 
 }  // namespace
@@ -112,9 +95,7 @@ evaluation<I> evaluate_resonant(int l, const I& b, unsigned want) {
   p.lambda = I(2 * l - 1) / I(4);  // exact on the curve
   ev.lambda = p.lambda;
   if (want & q_kappa) {
-    const I s = sin(I(2) * root.a);
-    if (boost::numeric::zero_in(s)) throw std::runtime_error("sin 2a encloses 0: a too close to a border of the region");
-    p.kappa = sqrt(I(1) / abs(s));
+    p.kappa = resonant_kappa(root.a, l);
     ev.kappa = p.kappa;
   }
   sw.lap("A, lambda, kappa");
@@ -176,7 +157,6 @@ evaluation<I> evaluate_point(const I& a, const I& b, unsigned want) {
     if (boost::numeric::in(I(k).lower(), four_lambda)) candidates.push_back(static_cast<int>(k));
   if (candidates.size() == 1) { ev.n = candidates[0]; p.n = candidates[0]; p.detuned = true; }
   if (want & q_kappa) {
-    if (boost::numeric::zero_in(sin(I(2) * a))) throw std::runtime_error("sin 2a encloses 0");
     p.kappa = kappa_of(sin_two_pi_lambda(A, *l), a);
     ev.kappa = p.kappa;
   }

@@ -52,10 +52,19 @@ I characteristic_exponent(const I& A, int l) {
 }
 
 // kappa = (sin 2 pi lambda / sin 2a)^(1/2), (6.3).  In region l both sines have the sign
-// (-1)^(l-1); the quotient is formed from their absolute values.
+// (-1)^(l-1), so the quotient is positive; a box too close to a border (sin 2a or
+// sin 2 pi lambda near 0) is rejected rather than given a meaningless enclosure.
 template <class I>
 I kappa_of(const I& sin2pilambda, const I& a) {
-  return sqrt(abs(sin2pilambda) / abs(sin(I(2) * a)));
+  const I q = sin2pilambda / sin(I(2) * a);
+  if (!(lower_of(q) > 0)) throw std::domain_error("kappa: sin 2 pi lambda / sin 2a is not certainly positive (too close to a region border)");
+  return sqrt(q);
+}
+
+// On the resonance curve of region l: sin 2 pi lambda = sin((2l-1) pi/2) = (-1)^(l-1) exactly.
+template <class I>
+I resonant_kappa(const I& a, int l) {
+  return kappa_of(I(l % 2 == 1 ? 1 : -1), a);
 }
 
 }  // namespace diskcert

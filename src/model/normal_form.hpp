@@ -25,6 +25,12 @@
 
 namespace diskcert {
 
+// c20 = -2 pi^2 / (a^4 b^2) (4.7), as a stand-alone formula for callers without params.
+template <class I>
+I c20_of(const I& a, const I& b) {
+  return -(I(2) * sq(constant_pi<I>())) / (sq(sq(a)) * sq(b));
+}
+
 // The v-independent quantities of one parameter point, as enclosures.
 template <class I>
 struct model_params {
@@ -38,12 +44,12 @@ struct model_params {
   void finish() {
     const I pi = constant_pi<I>();
     ab = a * b;
-    a2b2 = boost::numeric::square(ab);
+    a2b2 = sq(ab);
     half_a2b = a * a * b / I(2);
     inv_kappa = I(1) / kappa;
     inv_pi = I(1) / pi;
     a_over_2pi = a / (I(2) * pi);
-    c20 = -(I(2) * boost::numeric::square(pi)) / (boost::numeric::square(boost::numeric::square(a)) * boost::numeric::square(b));
+    c20 = c20_of(a, b);
     h20c = I(4) * pi / ab;
     h02c = -(I(4) * pi / ab);
     half_lambda = lambda / I(2);
@@ -53,12 +59,12 @@ struct model_params {
   }
 };
 
-// c20 = -2 pi^2 / (a^4 b^2) (4.7), as a stand-alone formula for callers without params.
-template <class I>
-I c20_of(const I& a, const I& b) {
-  const I pi = constant_pi<I>();
-  return -(I(2) * boost::numeric::square(pi)) / (boost::numeric::square(boost::numeric::square(a)) * boost::numeric::square(b));
-}
+// delta = c20 lambda^2 - c11 lambda + c02  (6.8)
+template <class T>
+T delta_of(const T& c20, const T& c11, const T& c02, const T& lambda) { return c20 * sq(lambda) - c11 * lambda + c02; }
+// rho = sqrt(d^2 + e^2)  (6.9)
+template <class T>
+T rho_of(const T& d, const T& e) { return sqrt(sq(d) + sq(e)); }
 
 template <class V>
 struct flight_functions {
