@@ -38,13 +38,16 @@ add_library(diskcert_core STATIC
   src/interval/selftest.cpp
   src/interval/rounding.cpp
   src/model/evaluate.cpp
+  src/certify/certify.cpp
   src/report/json.cpp
+  src/report/certificate.cpp
+  src/cli/certify.cpp
   src/cli/cli.cpp
   src/cli/eval.cpp
   src/cli/bench.cpp)
 target_include_directories(diskcert_core PUBLIC src ${CMAKE_BINARY_DIR}/generated ${MPFR_INCLUDE_DIR})
 target_link_libraries(diskcert_core PUBLIC Boost::boost Eigen3::Eigen ${MPFR_LIBRARY} ${GMP_LIBRARY})
-target_compile_definitions(diskcert_core PUBLIC EIGEN_MPL2_ONLY)
+target_compile_definitions(diskcert_core PUBLIC EIGEN_MPL2_ONLY DISKCERT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(diskcert src/cli/main.cpp)
 target_link_libraries(diskcert PRIVATE diskcert_core)

@@ -49,6 +49,8 @@ const char* kUsage =
     "commands:\n"
     "  eval   --region L --b B | --a A --b B  [--prec BITS] [--format json|text] [--only LIST]\n"
     "         rigorous enclosures of A, lambda, kappa, c20, c11, c02, delta, d, e, rho\n"
+    "  certify --region L [--width W] [--range LO,HI] [--endpoints-only] [--format json|md|text]\n"
+    "         certified instability sections of the resonance curve of region L\n"
     "  bench  [--repeat N]   median time and radius of one (delta, rho) evaluation\n"
     "  version\n";
 }
@@ -72,6 +74,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   try {
     if (cmd == "eval") return cmd_eval(rest, out);
     if (cmd == "bench") return cmd_bench(rest, out);
+    if (cmd == "certify") return cmd_certify(rest, out);
     throw usage_error("unknown command '" + cmd + "' (try diskcert --help)");
   } catch (const usage_error& e) {
     err << "diskcert " << cmd << ": " << e.what() << "\n";

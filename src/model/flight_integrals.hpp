@@ -3,10 +3,13 @@
 // quadrature (quadrature/validated_integral.hpp), and the coefficients they give.
 //
 // flight_integrals<I>(p, mask, stats): p holds the parameters as intervals (P = I) or as
-// dual numbers in b (P = dual<I>).  In the dual case the integrand is differentiated
-// under the integral sign (it is entire in v and smooth in the parameters), and value and
-// derivative are integrated as separate components, each with its own truncation bound:
-// the result encloses (integral, d/db integral) for every b in the box.
+// dual numbers in b (P = dual<I>, or dual<dual<I>> for second derivatives).  With duals the
+// integrand is differentiated under the integral sign (it is entire in v and smooth in the
+// parameters), and every derivative component is integrated separately, each with its own
+// truncation bound: the result encloses (integral, d/db integral, ...) for every b in the box.
+//
+// quad_bits > 0 asks for a truncation error of about 2^-quad_bits relative to the integrand's
+// size instead of the working precision: cheaper, still rigorous (the bound is added).
 //
 // Returned: {Int(k20+k02), Int(3k40+k22+3k04), 4 pi d, 4 pi e} of normal_form.hpp; the
 // entries not in `mask` are 0.
@@ -21,27 +24,55 @@
 
 namespace diskcert {
 
+// The interval type under (possibly nested) dual numbers, and how many interval components
+// a value of type P carries: 1 for an interval, 2 for dual<I>, 4 for dual<dual<I>>.
 template <class P>
-struct scalar_base { using type = P; };
+struct scalar_base { using type = P; static constexpr size_t width = 1; };
 template <class T>
-struct scalar_base<dual<T>> { using type = T; };
+struct scalar_base<dual<T>> { using type = typename scalar_base<T>::type; static constexpr size_t width = 2 * scalar_base<T>::width; };
+
+// The same nesting of duals over another base type (real -> complex intervals).
+template <class P, class B>
+struct rebase { using type = B; };
+template <class T, class B>
+struct rebase<dual<T>, B> { using type = dual<typename rebase<T, B>::type>; };
+
+namespace detail {
+template <class X, class Out>
+void flatten_into(const X& x, Out* out) {
+  if constexpr (is_dual<X>::value) {
+    constexpr size_t half = scalar_base<X>::width / 2;
+    flatten_into(x.v, out);
+    flatten_into(x.d, out + half);
+  } else {
+    *out = x;
+  }
+}
+template <class P, class I>
+P unflatten_from(const I* in) {
+  if constexpr (is_dual<P>::value) {
+    using T = typename P::value_type;
+    constexpr size_t half = scalar_base<P>::width / 2;
+    return P(unflatten_from<T>(in), unflatten_from<T>(in + half));
+  } else {
+    return *in;
+  }
+}
+}  // namespace detail
 
 template <class P>
-std::array<P, 4> flight_integrals(const model_params<P>& p, unsigned mask, quadrature_stats& stats) {
+std::array<P, 4> flight_integrals(const model_params<P>& p, unsigned mask, quadrature_stats& stats, int quad_bits = 0) {
   using I = typename scalar_base<P>::type;
-  constexpr bool is_jet = is_dual<P>::value;
-  constexpr size_t K = is_jet ? 8 : 4;
+  constexpr size_t W = scalar_base<P>::width;
+  constexpr size_t K = 4 * W;
   // f(v) for v in I (nodes) or cinterval<I> (ellipse boxes), flattened to K components
   const auto f = [&](const auto& v) {
     using VV = std::decay_t<decltype(v)>;
-    if constexpr (is_jet) {
-      const auto vals = normal_form_integrands(p, dual<VV>(v), mask);
-      std::array<VV, 8> out;
-      for (size_t k = 0; k < 4; ++k) { out[k] = vals[k].v; out[4 + k] = vals[k].d; }
-      return out;
-    } else {
-      return normal_form_integrands(p, v, mask);
-    }
+    using V = typename rebase<P, VV>::type;
+    const auto vals = normal_form_integrands(p, V(v), mask);
+    std::array<VV, K> out;
+    for (size_t k = 0; k < 4; ++k) detail::flatten_into(vals[k], out.data() + k * W);
+    return out;
   };
   const I two_pi = I(2) * constant_pi<I>();
   // Tolerance from the integrand's size: truncation error below the rounding level.
@@ -52,17 +83,15 @@ std::array<P, 4> flight_integrals(const model_params<P>& p, unsigned mask, quadr
     for (size_t k = 0; k < K; ++k) log2_scale[k] = std::max(log2_scale[k], log2_magnitude(vals[k]));
   }
   const double prec = static_cast<double>(interval_traits<I>::precision());
+  const double bits = quad_bits > 0 ? std::min<double>(quad_bits, prec - 4.0) : prec - 4.0;
   std::array<double, K> tol;
-  for (size_t k = 0; k < K; ++k) tol[k] = std::isfinite(log2_scale[k]) ? log2_scale[k] - prec + 4.0 : 0.0;
+  for (size_t k = 0; k < K; ++k) tol[k] = std::isfinite(log2_scale[k]) ? log2_scale[k] - bits : 0.0;
   quadrature_options opts;
   opts.max_nodes = prec <= 53 ? 48 : (prec <= 512 ? 128 : 256);
   const auto res = integrate<I, K>(f, I(0), two_pi, tol, opts);
   stats = res.stats;
   std::array<P, 4> out;
-  for (size_t k = 0; k < 4; ++k) {
-    if constexpr (is_jet) out[k] = P(res.value[k], res.value[4 + k]);
-    else out[k] = res.value[k];
-  }
+  for (size_t k = 0; k < 4; ++k) out[k] = detail::unflatten_from<P>(res.value.data() + k * W);
   return out;
 }
 

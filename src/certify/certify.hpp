@@ -1,0 +1,102 @@
+#pragma once
+// Certification of the instability sections of one resonance curve (the product's main job).
+//
+// certify_region(opts):
+//  1. whole curve (opts.whole_curve): branch and bound over opts.range in double intervals
+//     (branch_and_bound.hpp); boxes it cannot decide are retried in MPFR intervals at 128
+//     and then 256 bits; what is still undecided is reported, never hidden;
+//     endpoints only (whole_curve = false): brackets of +-opts.bracket around the published
+//     values are checked like branch-and-bound boxes (sign change + monotonicity);
+//  2. every zero of delta + rho (left ends), delta - rho (right ends) and delta is refined by
+//     root_refine.hpp to a bracket of width <= opts.width, in MPFR intervals at a precision
+//     chosen from the width and raised (twice at most) when a sign cannot be decided;
+//  3. the sections are read off the zeros in order (a left end opens one, a right end closes
+//     it; between them |delta| < rho on every box), and each published endpoint is compared
+//     with its certified counterpart: inside the section?  correctly rounded to its printed
+//     digits?  at what certified distance?
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "certify/curve_functions.hpp"
+#include "interval/mp_real.hpp"
+
+namespace diskcert {
+
+struct published_endpoint {
+  int region = 0;
+  std::string side;     // left | right
+  std::string printed;  // exactly as printed, e.g. "1.18188"
+  std::string source;   // where it is printed
+};
+
+// Reads data/published_sections.csv-style files: region,side,printed,source (header line,
+// '#' comments).  Throws std::invalid_argument naming file and line on a malformed line.
+std::vector<published_endpoint> read_published(const std::string& path);
+std::string default_published_path();
+
+struct certify_options {
+  int region = 1;
+  std::string range_lo = "0.05", range_hi = "20";
+  double width = 1e-30;
+  bool whole_curve = true;
+  std::string bracket = "2e-3";  // endpoints-only mode: half-width of the initial brackets
+  std::vector<published_endpoint> published;  // those of this region are used
+  std::function<void(const std::string&)> progress;  // may be empty
+};
+
+struct certified_root {
+  std::string side;  // left | right | delta_zero
+  std::string function;  // "delta + rho" ...
+  bool exists = false, unique = false;
+  mp_real lo, hi;  // exact bracket ends
+  int precision_bits = 0;
+  int steps = 0;
+  double seconds = 0;
+  // certificate strings (outward decimals)
+  std::string g_at_lo_lo, g_at_lo_hi, g_at_hi_lo, g_at_hi_hi, derivative_lo, derivative_hi;
+  std::string note;
+};
+
+struct published_check {
+  published_endpoint pub;
+  std::optional<size_t> root;             // index into roots
+  std::optional<bool> inside_section;     // null when no certified section to compare with
+  std::optional<std::string> correctly_rounded;  // certified endpoint rounded to the printed digits
+  std::optional<bool> published_correctly_rounded;
+  std::string distance_lo, distance_hi;   // published - certified endpoint, outward
+};
+
+struct undecided_box {
+  std::string lo, hi, note;
+};
+
+struct certify_result {
+  int region = 0, n = 0;
+  std::string range_lo, range_hi;
+  bool whole_curve = false;
+  bool whole_curve_certified = false;
+  int boxes = 0, boxes_evaluated = 0, boxes_mpfr = 0;
+  std::vector<undecided_box> undecided;
+  std::vector<certified_root> roots;               // sorted by position
+  std::vector<std::pair<size_t, size_t>> sections;  // (left root, right root)
+  std::vector<published_check> published;
+  std::vector<std::pair<std::string, double>> timings;
+  std::string structure_note;  // when the zeros do not pair into sections
+  double seconds = 0;
+  double width = 0;
+};
+
+certify_result certify_region(const certify_options& opts);
+
+// Decimal rounding to `decimals` places of every number in [lo, hi]: the common result, or
+// nullopt when a rounding boundary lies inside (the rounding is not decided).
+std::optional<std::string> round_decimals(const mp_real& lo, const mp_real& hi, int decimals);
+
+// Outward decimal and exact hexadecimal strings of an MPFR number.
+std::string decimal_down(const mp_real& x, int digits);
+std::string decimal_up(const mp_real& x, int digits);
+std::string exact_hex(const mp_real& x);
+
+}  // namespace diskcert

@@ -1,0 +1,96 @@
+#pragma once
+// The three functions of b whose zeros the certification of a resonance curve looks for:
+//   left  : g-(b) = delta + rho   (a zero with delta < 0 is a left end of an instability section)
+//   right : g+(b) = delta - rho   (a zero with delta > 0 is a right end)
+//   delta : delta(b)              (where the dashed curves delta = 0 cross the resonance curve)
+// The motion on the curve is unstable exactly where g- > 0 and g+ < 0 (|delta| < rho).
+//
+// curve_sample<I>(l, B) gives, for a b-box B, enclosures over B of the three functions (the
+// centred form around the midpoint m of B intersected with the naive box evaluation) and of
+// their derivatives; curve_point<I>(l, b) their values at a point (a thin box).
+#include <array>
+#include <limits>
+#include <string>
+
+#include "model/curve_jet.hpp"
+#include "model/evaluate.hpp"
+
+namespace diskcert {
+
+enum class curve_fn { left = 0, right = 1, delta = 2 };
+inline const char* curve_fn_name(curve_fn f) { return f == curve_fn::left ? "left" : (f == curve_fn::right ? "right" : "delta_zero"); }
+inline const char* curve_fn_formula(curve_fn f) {
+  return f == curve_fn::left ? "delta + rho" : (f == curve_fn::right ? "delta - rho" : "delta");
+}
+
+// +1 / -1 if the enclosure is certainly positive / negative, 0 if it contains 0.
+template <class I>
+int certain_sign(const I& x) {
+  if (x.lower() > 0) return 1;
+  if (x.upper() < 0) return -1;
+  return 0;
+}
+
+template <class I>
+struct curve_values {
+  I delta, rho;
+  std::array<I, 3> g;  // left, right, delta
+};
+
+template <class I>
+curve_values<I> make_values(const I& delta, const I& rho) {
+  return {delta, rho, {delta + rho, delta - rho, delta}};
+}
+
+template <class I>
+curve_values<I> curve_point(int l, const I& b, int quad_bits = 0) {
+  const curve_jet<I> j = resonance_curve_jet(l, b, 1, quad_bits);
+  return make_values(j.delta[0], rho_of(j.d[0], j.e[0]));
+}
+
+template <class I>
+struct curve_box_sample {
+  curve_values<I> value;       // over the box
+  std::array<I, 3> derivative;  // over the box; entire where not differentiable
+  int quad_nodes = 0;
+};
+
+// Enclosures over the box B with midpoint m, t = B - m, for q = delta, d, e:
+//   order 1 (centred form):      q(B) in q(m) + q'(B) t,                 q'(B) from a first-order jet over B;
+//   order 2 (second-order form): q(B) in q(m) + q'(m) t + q''(B) t^2/2,  q'(B) in q'(m) + q''(B) t,
+// with q(m), q'(m) from a first-order jet at the point m (tight) and q''(B) from a second-order
+// jet over the box (wide, but multiplied by t^2); each intersected with the naive enclosure.
+// rho and g+- follow; rho' = (d d' + e e') / rho only where rho > 0 is certain on the box;
+// elsewhere the derivatives of g+- are left entire (unknown).
+template <class I>
+curve_box_sample<I> curve_sample(int l, const I& B, int quad_bits = 0, int order = 2) {
+  const I m = midpoint_interval(B);
+  const I t = B - m;
+  const curve_jet<I> at_mid = resonance_curve_jet(l, m, 1, quad_bits);
+  const curve_jet<I> box = resonance_curve_jet(l, B, order, quad_bits);
+  const I half_t2 = sq(t) / I(2);
+  const auto value = [&](const std::array<I, 3>& pm, const std::array<I, 3>& pb) {
+    if (order == 1) return boost::numeric::intersect(pb[0], pm[0] + pb[1] * t);
+    return boost::numeric::intersect(pb[0], pm[0] + pm[1] * t + pb[2] * half_t2);
+  };
+  const auto slope = [&](const std::array<I, 3>& pm, const std::array<I, 3>& pb) {
+    if (order == 1) return pb[1];
+    return boost::numeric::intersect(pb[1], pm[1] + pb[2] * t);
+  };
+  const I delta = value(at_mid.delta, box.delta), d = value(at_mid.d, box.d), e = value(at_mid.e, box.e);
+  const I ddelta = slope(at_mid.delta, box.delta), dd = slope(at_mid.d, box.d), de = slope(at_mid.e, box.e);
+  const I rho = rho_of(d, e);
+  curve_box_sample<I> s;
+  s.value = make_values(delta, rho);
+  if ((sq(d) + sq(e)).lower() > 0) {
+    const I drho = (d * dd + e * de) / rho;
+    s.derivative = {ddelta + drho, ddelta - drho, ddelta};
+  } else {
+    const I whole(-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+    s.derivative = {whole, whole, ddelta};
+  }
+  s.quad_nodes = box.quad.evaluations + at_mid.quad.evaluations;
+  return s;
+}
+
+}  // namespace diskcert

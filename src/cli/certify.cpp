@@ -1,0 +1,66 @@
+// diskcert certify: the instability sections of one resonance curve, certified.
+#include <iostream>
+#include <unistd.h>
+
+#include "cli/cli.hpp"
+#include "interval/decimal.hpp"
+#include "report/certificate.hpp"
+
+namespace diskcert {
+
+namespace {
+// Progress on a terminal only: CI and pipes stay quiet.
+std::function<void(const std::string&)> terminal_progress() {
+  if (!isatty(STDERR_FILENO) || std::getenv("CI")) return {};
+  return [](const std::string& s) { std::cerr << "\r\033[K" << s.substr(0, 100) << std::flush; };
+}
+}  // namespace
+
+certify_options parse_certify_options(const option_map& o) {
+  certify_options c;
+  if (!o.has("region")) throw usage_error("--region is required");
+  c.region = static_cast<int>(parse_integer(*o.get("region"), 1, 1000, "--region"));
+  if (o.has("width")) {
+    const std::string w = *o.get("width");
+    if (!is_decimal_literal(w)) throw usage_error("--width must be a decimal such as 1e-30, got '" + w + "'");
+    c.width = std::stod(w);
+    if (!(c.width > 0 && c.width < 1)) throw usage_error("--width must be in (0, 1), got '" + w + "'");
+    if (c.width < 1e-300) throw usage_error("--width below 1e-300 is not supported");
+  }
+  if (o.has("range")) {
+    const std::string r = *o.get("range");
+    const auto comma = r.find(',');
+    if (comma == std::string::npos) throw usage_error("--range must be LO,HI, got '" + r + "'");
+    c.range_lo = r.substr(0, comma);
+    c.range_hi = r.substr(comma + 1);
+    if (!is_decimal_literal(c.range_lo) || !is_decimal_literal(c.range_hi)) throw usage_error("--range ends must be decimals, got '" + r + "'");
+    const idouble lo = parse_interval<idouble>(c.range_lo), hi = parse_interval<idouble>(c.range_hi);
+    if (!(lo.lower() > 0)) throw usage_error("--range must lie in b > 0");
+    if (!(hi.lower() > lo.upper())) throw usage_error("--range needs LO < HI");
+  }
+  if (o.has("endpoints-only")) c.whole_curve = false;
+  try {
+    c.published = read_published(o.get("published").value_or(default_published_path()));
+  } catch (const std::invalid_argument& e) {
+    throw usage_error(e.what());
+  }
+  return c;
+}
+
+int cmd_certify(const std::vector<std::string>& args, std::ostream& out) {
+  const option_map o(args, {{"region", true}, {"width", true}, {"format", true}, {"range", true}, {"endpoints-only", false}, {"published", true}});
+  const std::string format = o.get("format").value_or("text");
+  if (format != "json" && format != "md" && format != "text") throw usage_error("--format must be json, md or text, got '" + format + "'");
+  certify_options c = parse_certify_options(o);
+  c.progress = terminal_progress();
+  const certify_result r = certify_region(c);
+  if (c.progress) std::cerr << "\r\033[K";
+  std::string rendered;
+  if (format == "json") rendered = certify_json(r).dump() + "\n";
+  else if (format == "md") rendered = certify_markdown(r);
+  else rendered = certify_text(r);
+  out << rendered;
+  return 0;
+}
+
+}  // namespace diskcert

@@ -1,0 +1,175 @@
+#include "report/certificate.hpp"
+
+#include <sstream>
+
+#include "interval/decimal.hpp"
+#include "report/enclosure.hpp"
+
+namespace diskcert {
+
+namespace {
+
+int root_digits(const certified_root& c) { return output_digits(std::max(c.lo.precision(), c.hi.precision())); }
+
+json::value opt_bool(const std::optional<bool>& b) { return b ? json::value(*b) : json::value(nullptr); }
+json::value opt_str(const std::optional<std::string>& s) { return s ? json::value(*s) : json::value(nullptr); }
+
+json::value root_json(const certify_result& r, size_t i, bool with_published) {
+  const auto& c = r.roots[i];
+  const int dg = root_digits(c);
+  json::object o;
+  if (c.side != "delta_zero") o.emplace_back("side", c.side);
+  o.emplace_back("function", c.function);
+  o.emplace_back("b", json::object{{"lo", decimal_down(c.lo, dg)}, {"hi", decimal_up(c.hi, dg)}});
+  o.emplace_back("b_exact", json::object{{"lo", exact_hex(c.lo)}, {"hi", exact_hex(c.hi)}});
+  o.emplace_back("exists", c.exists);
+  o.emplace_back("unique", c.unique);
+  if (with_published) {
+    const published_check* pc = nullptr;
+    for (const auto& p : r.published)
+      if (p.root && *p.root == i) pc = &p;
+    o.emplace_back("published", pc ? json::value(pc->pub.printed) : json::value(nullptr));
+    o.emplace_back("published_source", pc ? json::value(pc->pub.source) : json::value(nullptr));
+    o.emplace_back("published_inside_section", pc ? opt_bool(pc->inside_section) : json::value(nullptr));
+    o.emplace_back("published_correctly_rounded", pc ? opt_bool(pc->published_correctly_rounded) : json::value(nullptr));
+    o.emplace_back("correctly_rounded", pc ? opt_str(pc->correctly_rounded) : json::value(nullptr));
+    if (pc) o.emplace_back("published_minus_certified", json::object{{"lo", pc->distance_lo}, {"hi", pc->distance_hi}});
+  }
+  json::object proof{{"existence", "certified opposite signs of " + c.function + " at the two exactly representable ends b_exact.lo, b_exact.hi"},
+                     {"value_at_lo", json::object{{"lo", c.g_at_lo_lo}, {"hi", c.g_at_lo_hi}}},
+                     {"value_at_hi", json::object{{"lo", c.g_at_hi_lo}, {"hi", c.g_at_hi_hi}}},
+                     {"uniqueness", "the b-derivative of " + c.function + " over [b_exact.lo, b_exact.hi] excludes 0 (second-order centred form of forward-mode derivatives through a(b) and the integrals)"},
+                     {"derivative", json::object{{"lo", c.derivative_lo}, {"hi", c.derivative_hi}}},
+                     {"precision_bits", c.precision_bits},
+                     {"refinement_steps", c.steps},
+                     {"seconds", c.seconds}};
+  if (!c.note.empty()) proof.emplace_back("note", c.note);
+  o.emplace_back("proof", proof);
+  return o;
+}
+
+}  // namespace
+
+json::value certify_json(const certify_result& r) {
+  json::object o;
+  o.emplace_back("region", r.region);
+  o.emplace_back("n", r.n);
+  json::array endpoints, dzero, flagged;
+  for (size_t i = 0; i < r.roots.size(); ++i) {
+    if (r.roots[i].side == "delta_zero") dzero.push_back(root_json(r, i, false));
+    else endpoints.push_back(root_json(r, i, true));
+  }
+  o.emplace_back("endpoints", endpoints);
+  o.emplace_back("delta_zero", dzero);
+  json::array sections;
+  for (const auto& [li, ri] : r.sections) {
+    const int dl = root_digits(r.roots[li]), dr = root_digits(r.roots[ri]);
+    sections.push_back(json::object{{"left", json::object{{"lo", decimal_down(r.roots[li].lo, dl)}, {"hi", decimal_up(r.roots[li].hi, dl)}}},
+                                    {"right", json::object{{"lo", decimal_down(r.roots[ri].lo, dr)}, {"hi", decimal_up(r.roots[ri].hi, dr)}}}});
+  }
+  o.emplace_back("sections", sections);
+  for (const auto& c : r.roots) {
+    const int dg = root_digits(c);
+    flagged.push_back(json::object{
+        {"b", json::object{{"lo", decimal_down(c.lo, dg)}, {"hi", decimal_up(c.hi, dg)}}},
+        {"why", c.side == "delta_zero" ? "delta = 0 (a dashed curve of Fig. 3 crosses the resonance curve): the non-resonant fourth-order test (6.8) does not decide"
+                                       : "|delta| = rho (an end of an instability section): the resonant fourth-order test (6.9) does not decide"},
+        {"higher_order_terms_needed", true}});
+  }
+  o.emplace_back("flagged_points", flagged);
+  o.emplace_back("range", json::object{{"lo", r.range_lo}, {"hi", r.range_hi}});
+  o.emplace_back("whole_curve_checked", r.whole_curve);
+  o.emplace_back("whole_curve_certified", r.whole_curve_certified);
+  o.emplace_back("undecided_boxes", static_cast<int>(r.undecided.size()));
+  json::array und;
+  for (const auto& u : r.undecided) und.push_back(json::object{{"lo", u.lo}, {"hi", u.hi}, {"why", u.note}});
+  o.emplace_back("undecided", und);
+  o.emplace_back("boxes", json::object{{"decided", r.boxes}, {"evaluated", r.boxes_evaluated}, {"evaluated_in_mpfr", r.boxes_mpfr}});
+  if (!r.structure_note.empty()) o.emplace_back("structure_note", r.structure_note);
+  o.emplace_back("width", r.width);
+  json::array timings;
+  for (const auto& [step, s] : r.timings) timings.push_back(json::object{{"step", step}, {"seconds", s}});
+  o.emplace_back("timings", timings);
+  o.emplace_back("method", json::object{
+      {"curve", "resonance curve a b + cot 2a = 0 of region l, a(b) by interval Newton; lambda = (2l-1)/4, n = 2l-1"},
+      {"functions", "left ends: zeros of delta + rho; right ends: zeros of delta - rho; unstable exactly where |delta| < rho (6.9)"},
+      {"whole_curve", "branch and bound over b: on every box each of delta + rho, delta - rho, delta has a certified sign or exactly one simple zero; enclosures over boxes by first/second-order centred forms"},
+      {"arithmetic", "double intervals for the branch and bound (MPFR at 128/256 bits for boxes it cannot decide), MPFR intervals for the zeros"}});
+  o.emplace_back("software", software_json());
+  o.emplace_back("seconds", r.seconds);
+  return o;
+}
+
+std::string certify_text(const certify_result& r) {
+  std::ostringstream s;
+  s << "diskcert certify: resonance curve of region " << r.region << " (n = " << r.n << ")\n";
+  if (r.whole_curve)
+    s << "whole curve on b in [" << r.range_lo << ", " << r.range_hi << "]: " << (r.whole_curve_certified ? "certified" : "NOT certified") << " ("
+      << r.boxes << " boxes, " << r.undecided.size() << " undecided)\n";
+  else
+    s << "endpoints only (brackets around the published values); the rest of the curve is not checked\n";
+  for (size_t i = 0; i < r.roots.size(); ++i) {
+    const auto& c = r.roots[i];
+    const int dg = std::min(root_digits(c), 40);
+    s << "  " << (c.side == "delta_zero" ? "delta = 0  " : (c.side == "left" ? "left end   " : "right end  ")) << "b in [" << decimal_down(c.lo, dg)
+      << ", " << decimal_up(c.hi, dg) << "]  exists: " << (c.exists ? "yes" : "NO") << ", unique: " << (c.unique ? "yes" : "NO") << "\n";
+  }
+  for (const auto& p : r.published) {
+    s << "  published " << p.pub.side << " end " << p.pub.printed << ": ";
+    if (!p.root) { s << "no certified endpoint to compare with\n"; continue; }
+    s << "certified value rounds to " << (p.correctly_rounded ? *p.correctly_rounded : std::string("(undecided)"))
+      << (p.published_correctly_rounded ? (*p.published_correctly_rounded ? " = printed (correctly rounded)" : " != printed (the printed digit is refuted)") : "")
+      << "; inside the certified section: " << (p.inside_section ? (*p.inside_section ? "yes" : "no") : "undecided") << "; printed - certified in ["
+      << p.distance_lo << ", " << p.distance_hi << "]\n";
+  }
+  for (const auto& u : r.undecided) s << "  UNDECIDED box [" << u.lo << ", " << u.hi << "]: " << u.note << "\n";
+  if (!r.structure_note.empty()) s << "  structure: " << r.structure_note << "\n";
+  s << "time: " << r.seconds << " s\n";
+  return s.str();
+}
+
+std::string certify_markdown(const certify_result& r) {
+  std::ostringstream s;
+  s << "# Certificate: instability sections of the resonance curve of region " << r.region << "\n\n";
+  s << "Curve: `a b + cot 2a = 0`, branch `(" << 2 * r.region - 1 << ") pi/4 < a < " << r.region << " pi/2`; on it A = 0, lambda = "
+    << 2 * r.region - 1 << "/4, n = " << r.n << ". Unstable exactly where |delta| < rho (6.9).\n\n";
+  if (r.whole_curve)
+    s << "**Whole curve, b in [" << r.range_lo << ", " << r.range_hi << "]: " << (r.whole_curve_certified ? "certified" : "not certified")
+      << "** — " << r.boxes << " boxes on each of which delta + rho, delta - rho and delta have a certified sign or one simple zero; "
+      << r.undecided.size() << " undecided. Outside this range nothing is claimed.\n\n";
+  else
+    s << "**Endpoints only**: brackets around the published values; the rest of the curve is not checked by this run.\n\n";
+  s << "## Zeros (enclosures; existence by certified sign change at exact ends, uniqueness by a derivative enclosure)\n\n";
+  s << "| what | b lower | b upper | exists | unique | value at lower end | value at upper end | derivative over bracket | bits |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& c : r.roots) {
+    const int dg = std::min(root_digits(c), 40);
+    s << "| " << (c.side == "delta_zero" ? "delta = 0" : c.side + " end: " + c.function + " = 0") << " | " << decimal_down(c.lo, dg) << " | "
+      << decimal_up(c.hi, dg) << " | " << (c.exists ? "yes" : "**no**") << " | " << (c.unique ? "yes" : "**no**") << " | [" << c.g_at_lo_lo.substr(0, 12)
+      << ", " << c.g_at_lo_hi.substr(0, 12) << "] | [" << c.g_at_hi_lo.substr(0, 12) << ", " << c.g_at_hi_hi.substr(0, 12) << "] | ["
+      << c.derivative_lo.substr(0, 10) << ", " << c.derivative_hi.substr(0, 10) << "] | " << c.precision_bits << " |\n";
+  }
+  s << "\nExact bracket ends (hexadecimal, for rechecking): \n\n";
+  for (const auto& c : r.roots) s << "- " << c.side << ": `" << exact_hex(c.lo) << "` .. `" << exact_hex(c.hi) << "`\n";
+  s << "\n## Published values\n\n| printed | side | where | certified, rounded to the printed digits | correctly rounded? | inside the certified section? | printed - certified |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& p : r.published) {
+    s << "| " << p.pub.printed << " | " << p.pub.side << " | " << p.pub.source << " | " << (p.correctly_rounded ? *p.correctly_rounded : "undecided") << " | "
+      << (p.published_correctly_rounded ? (*p.published_correctly_rounded ? "yes" : "**no**") : "undecided") << " | "
+      << (p.inside_section ? (*p.inside_section ? "yes" : "no") : "undecided") << " | [" << p.distance_lo.substr(0, 12) << ", " << p.distance_hi.substr(0, 12) << "] |\n";
+  }
+  s << "\n## Flagged points: the fourth-order test cannot decide, higher-order terms are needed\n\n";
+  for (const auto& c : r.roots) {
+    const int dg = std::min(root_digits(c), 25);
+    s << "- b in [" << decimal_down(c.lo, dg) << ", " << decimal_up(c.hi, dg) << "]: "
+      << (c.side == "delta_zero" ? "delta = 0 (a dashed curve crosses the resonance curve)" : "|delta| = rho (end of an instability section)") << "\n";
+  }
+  if (!r.undecided.empty()) {
+    s << "\n## Undecided boxes\n\n";
+    for (const auto& u : r.undecided) s << "- [" << u.lo << ", " << u.hi << "]: " << u.note << "\n";
+  }
+  s << "\n## Timings\n\n";
+  for (const auto& [step, t] : r.timings) s << "- " << step << ": " << t << " s\n";
+  s << "- total: " << r.seconds << " s\n";
+  return s.str();
+}
+
+}  // namespace diskcert

@@ -1,0 +1,14 @@
+#pragma once
+// Rendering of a certify_result: JSON (keys fixed by issue #3), Markdown for people, text.
+#include <string>
+
+#include "certify/certify.hpp"
+#include "report/json.hpp"
+
+namespace diskcert {
+
+json::value certify_json(const certify_result& r);
+std::string certify_markdown(const certify_result& r);
+std::string certify_text(const certify_result& r);
+
+}  // namespace diskcert
