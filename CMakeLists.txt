@@ -19,6 +19,7 @@ add_compile_options(-frounding-math -ffp-contract=off -Wall -Wextra)
 
 find_package(Boost 1.70 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
 find_path(MPFR_INCLUDE_DIR mpfr.h REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
@@ -42,11 +43,13 @@ add_library(diskcert_core STATIC
   src/report/json.cpp
   src/report/certificate.cpp
   src/cli/certify.cpp
+  src/cli/prove.cpp
+  src/cli/table.cpp
   src/cli/cli.cpp
   src/cli/eval.cpp
   src/cli/bench.cpp)
 target_include_directories(diskcert_core PUBLIC src ${CMAKE_BINARY_DIR}/generated ${MPFR_INCLUDE_DIR})
-target_link_libraries(diskcert_core PUBLIC Boost::boost Eigen3::Eigen ${MPFR_LIBRARY} ${GMP_LIBRARY})
+target_link_libraries(diskcert_core PUBLIC Boost::boost Eigen3::Eigen ${MPFR_LIBRARY} ${GMP_LIBRARY} Threads::Threads)
 target_compile_definitions(diskcert_core PUBLIC EIGEN_MPL2_ONLY DISKCERT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(diskcert src/cli/main.cpp)

@@ -14,3 +14,8 @@ diskcert_test(test_quadrature)
 diskcert_test(test_model)
 diskcert_test(test_containment)
 diskcert_test(test_cli)
+diskcert_test(test_certify)
+
+# The published claims, rerun on every test run (the README's test command): exit 0 means every
+# claim was decided (certified or refuted); an undecided or failing proof fails the suite.
+add_test(NAME prove_published_claims COMMAND diskcert prove ${CMAKE_SOURCE_DIR}/proofs --out ${CMAKE_BINARY_DIR}/reports)

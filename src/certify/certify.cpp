@@ -1,6 +1,7 @@
 #include "certify/certify.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -9,6 +10,7 @@
 
 #include "certify/branch_and_bound.hpp"
 #include "certify/root_refine.hpp"
+#include "util/parallel.hpp"
 #include "interval/decimal.hpp"
 
 namespace diskcert {
@@ -168,11 +170,29 @@ certify_result certify_region(const certify_options& opts) {
     bnb_options bo;
     bnb_counters cnt;
     say("region " + std::to_string(l) + ": branch and bound on [" + opts.range_lo + ", " + opts.range_hi + "] in double intervals");
-    const auto bb = branch_and_bound<idouble>(l, range, bo, cnt, [&](int ev, int queued) {
-      if (ev % 50 == 0) say("  " + std::to_string(ev) + " boxes evaluated, " + std::to_string(queued) + " queued");
+    constexpr int chunks = 16;
+    std::vector<idouble> parts;
+    for (int j = 0; j < chunks; ++j) {
+      const idouble w = idouble(range.upper()) - idouble(range.lower());
+      // chunk ends: exactly representable, the first and last equal to the range's ends
+      const double a = j == 0 ? range.lower() : boost::numeric::median(idouble(range.lower()) + w * idouble(j) / idouble(chunks));
+      const double b = j == chunks - 1 ? range.upper() : boost::numeric::median(idouble(range.lower()) + w * idouble(j + 1) / idouble(chunks));
+      parts.push_back(idouble(a, b));
+    }
+    for (int j = 1; j < chunks; ++j) parts[j] = idouble(parts[j - 1].upper(), parts[j].upper());
+    std::vector<std::vector<bnb_box<idouble>>> chunk_boxes(chunks);
+    std::vector<bnb_counters> chunk_cnt(chunks);
+    std::atomic<int> chunks_done{0};
+    parallel_for(chunks, opts.threads, [&](size_t j) {
+      chunk_boxes[j] = branch_and_bound<idouble>(l, parts[j], bo, chunk_cnt[j]);
+      say("  chunk " + std::to_string(++chunks_done) + "/" + std::to_string(chunks) + " of the range done");
     });
     std::vector<std::pair<mp_real, mp_real>> retry;
-    collect(bb, boxes, res.undecided, &retry);
+    for (int j = 0; j < chunks; ++j) {
+      collect(chunk_boxes[j], boxes, res.undecided, &retry);
+      cnt.decided += chunk_cnt[j].decided;
+      cnt.evaluated += chunk_cnt[j].evaluated;
+    }
     res.boxes = cnt.decided;
     res.boxes_evaluated = cnt.evaluated;
     res.timings.push_back({"branch and bound (double intervals)", since(t0)});
@@ -202,6 +222,10 @@ certify_result certify_region(const certify_options& opts) {
     for (const auto& p : pubs) {
       const curve_fn k = p.side == "left" ? curve_fn::left : curve_fn::right;
       const idouble B = parse_interval<idouble>(p.printed + "+-" + opts.bracket);
+      if (!(B.lower() > 0)) {
+        res.undecided.push_back({format_lower(B, 20), format_upper(B, 20), "the bracket around " + p.printed + " leaves b > 0: no point of the curve there"});
+        continue;
+      }
       bnb_options bo;
       bnb_counters cnt;
       const auto bb = branch_and_bound<idouble>(l, B, bo, cnt);
@@ -218,7 +242,9 @@ certify_result certify_region(const certify_options& opts) {
   // refine every zero
   const double log2_w = std::log2(opts.width);
   const int base_bits = std::max(128, static_cast<int>(std::ceil(-log2_w)) + 40);
-  for (const auto& rb : boxes) {
+  res.roots.resize(boxes.size());
+  parallel_for(boxes.size(), opts.threads, [&](size_t bi) {
+    const root_box& rb = boxes[bi];
     const auto t0 = clock_type::now();
     certified_root cr;
     cr.side = curve_fn_name(rb.kind);
@@ -248,8 +274,8 @@ certify_result certify_region(const certify_options& opts) {
     cr.lo = lo;
     cr.hi = hi;
     cr.seconds = since(t0);
-    res.roots.push_back(cr);
-  }
+    res.roots[bi] = cr;
+  });
   std::sort(res.roots.begin(), res.roots.end(), [](const certified_root& x, const certified_root& y) { return x.lo < y.lo; });
   double t_refine = 0;
   for (const auto& r : res.roots) t_refine += r.seconds;

@@ -3,8 +3,9 @@
 //
 // certify_region(opts):
 //  1. whole curve (opts.whole_curve): branch and bound over opts.range in double intervals
-//     (branch_and_bound.hpp); boxes it cannot decide are retried in MPFR intervals at 128
-//     and then 256 bits; what is still undecided is reported, never hidden;
+//     (branch_and_bound.hpp), started from 16 equal chunks (so that the boxes, and hence the
+//     report, are the same for any number of threads); boxes it cannot decide are retried in
+//     MPFR intervals at 128 and then 256 bits; what is still undecided is reported, never hidden;
 //     endpoints only (whole_curve = false): brackets of +-opts.bracket around the published
 //     values are checked like branch-and-bound boxes (sign change + monotonicity);
 //  2. every zero of delta + rho (left ends), delta - rho (right ends) and delta is refined by
@@ -44,6 +45,7 @@ struct certify_options {
   std::string bracket = "2e-3";  // endpoints-only mode: half-width of the initial brackets
   std::vector<published_endpoint> published;  // those of this region are used
   std::function<void(const std::string&)> progress;  // may be empty
+  int threads = 1;  // the result does not depend on it
 };
 
 struct certified_root {

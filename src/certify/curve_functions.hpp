@@ -44,6 +44,10 @@ curve_values<I> make_values(const I& delta, const I& rho) {
 
 template <class I>
 curve_values<I> curve_point(int l, const I& b, int quad_bits = 0) {
+  if (quad_bits == 0) {  // plain evaluation: no derivative needed for a value at a point
+    const auto ev = evaluate_resonant<I>(l, b, q_delta | q_rho);
+    return make_values(*ev.delta, *ev.rho);
+  }
   const curve_jet<I> j = resonance_curve_jet(l, b, 1, quad_bits);
   return make_values(j.delta[0], rho_of(j.d[0], j.e[0]));
 }

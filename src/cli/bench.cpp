@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "certify/certify.hpp"
 #include "cli/cli.hpp"
 #include "interval/decimal.hpp"
 #include "model/evaluate.hpp"
@@ -37,7 +38,47 @@ bench_row bench_one(const std::string& name, int l, const std::string& b_text, i
 
 }  // namespace
 
+// diskcert bench certify: wall time to certify the six published endpoints of regions 1-3
+// (endpoints-only mode, width 1e-30, existence and uniqueness), one thread, median of runs.
+int bench_certify(const std::vector<std::string>& args, std::ostream& out) {
+  const option_map o(args, {{"repeat", true}});
+  const int repeat = static_cast<int>(parse_integer(o.get("repeat").value_or("3"), 1, 1000, "--repeat"));
+  const auto published = read_published(default_published_path());
+  std::ostringstream s;
+  s << "diskcert bench certify: the six published endpoints of regions 1-3, width <= 1e-30, existence and uniqueness, one thread, "
+    << repeat << " runs\n";
+  s << "region  median_s   min_s  endpoints_certified  refinement_steps\n";
+  double total = 0;
+  for (int l = 1; l <= 3; ++l) {
+    std::vector<double> t;
+    int certified = 0, steps = 0;
+    for (int r = 0; r < repeat; ++r) {
+      certify_options c;
+      c.region = l;
+      c.whole_curve = false;
+      c.published = published;
+      const auto t0 = std::chrono::steady_clock::now();
+      const certify_result res = certify_region(c);
+      t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      certified = 0;
+      steps = 0;
+      for (const auto& root : res.roots) { certified += root.exists && root.unique; steps += root.steps; }
+    }
+    std::sort(t.begin(), t.end());
+    total += t[t.size() / 2];
+    char line[160];
+    std::snprintf(line, sizeof line, "%-7d %8.3f %7.3f %20d %17d\n", l, t[t.size() / 2], t.front(), certified, steps);
+    s << line;
+  }
+  char line[120];
+  std::snprintf(line, sizeof line, "total (sum of medians): %.3f s (target of issue #3: 0.3 s)\n", total);
+  s << line;
+  out << s.str();
+  return 0;
+}
+
 int cmd_bench(const std::vector<std::string>& args, std::ostream& out) {
+  if (!args.empty() && args[0] == "certify") return bench_certify(std::vector<std::string>(args.begin() + 1, args.end()), out);
   const option_map o(args, {{"repeat", true}, {"arith", true}});
   const int repeat = static_cast<int>(parse_integer(o.get("repeat").value_or("21"), 1, 100000, "--repeat"));
   const std::string arith = o.get("arith").value_or("all");

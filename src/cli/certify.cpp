@@ -1,5 +1,6 @@
 // diskcert certify: the instability sections of one resonance curve, certified.
 #include <iostream>
+#include <thread>
 #include <unistd.h>
 
 #include "cli/cli.hpp"
@@ -48,11 +49,12 @@ certify_options parse_certify_options(const option_map& o) {
 }
 
 int cmd_certify(const std::vector<std::string>& args, std::ostream& out) {
-  const option_map o(args, {{"region", true}, {"width", true}, {"format", true}, {"range", true}, {"endpoints-only", false}, {"published", true}});
+  const option_map o(args, {{"region", true}, {"width", true}, {"format", true}, {"range", true}, {"endpoints-only", false}, {"published", true}, {"threads", true}});
   const std::string format = o.get("format").value_or("text");
   if (format != "json" && format != "md" && format != "text") throw usage_error("--format must be json, md or text, got '" + format + "'");
   certify_options c = parse_certify_options(o);
   c.progress = terminal_progress();
+  c.threads = static_cast<int>(parse_integer(o.get("threads").value_or(std::to_string(std::max(1u, std::thread::hardware_concurrency()))), 1, 256, "--threads"));
   const certify_result r = certify_region(c);
   if (c.progress) std::cerr << "\r\033[K";
   std::string rendered;

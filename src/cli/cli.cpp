@@ -51,6 +51,8 @@ const char* kUsage =
     "         rigorous enclosures of A, lambda, kappa, c20, c11, c02, delta, d, e, rho\n"
     "  certify --region L [--width W] [--range LO,HI] [--endpoints-only] [--format json|md|text]\n"
     "         certified instability sections of the resonance curve of region L\n"
+    "  prove  DIR [--out REPORTS] [--threads N]   rerun every claim file DIR/*.claim, write certificates\n"
+    "  table  --region L [--points N] [--range LO,HI] [--out FILE]   CSV of enclosures along the curve\n"
     "  bench  [--repeat N]   median time and radius of one (delta, rho) evaluation\n"
     "  version\n";
 }
@@ -75,6 +77,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     if (cmd == "eval") return cmd_eval(rest, out);
     if (cmd == "bench") return cmd_bench(rest, out);
     if (cmd == "certify") return cmd_certify(rest, out);
+    if (cmd == "prove") return cmd_prove(rest, out, err);
+    if (cmd == "table") return cmd_table(rest, out);
     throw usage_error("unknown command '" + cmd + "' (try diskcert --help)");
   } catch (const usage_error& e) {
     err << "diskcert " << cmd << ": " << e.what() << "\n";

@@ -1,0 +1,77 @@
+// diskcert table: rigorous enclosures of |A|, lambda, delta, rho at points along a resonance curve,
+// as CSV.  Points are decimals (6 significant digits) spaced geometrically over the range; each row
+// is computed in double intervals, or in MPFR intervals at 128 bits where double overflows.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "cli/cli.hpp"
+#include "interval/decimal.hpp"
+#include "model/evaluate.hpp"
+
+namespace diskcert {
+
+namespace {
+template <class I>
+std::string row(int l, const std::string& b, const std::string& arith) {
+  const auto ev = evaluate_resonant<I>(l, parse_interval<I>(b), q_all);
+  const int dg = 17;
+  std::ostringstream s;
+  const auto both = [&](const I& x) { s << "," << format_lower(x, dg) << "," << format_upper(x, dg); };
+  s << b;
+  both(*ev.a);
+  both(*ev.abs_A);
+  both(*ev.lambda);
+  both(*ev.delta);
+  both(*ev.rho);
+  both(*ev.stability_margin);
+  s << "," << ev.verdict << "," << arith << "\n";
+  return s.str();
+}
+}  // namespace
+
+int cmd_table(const std::vector<std::string>& args, std::ostream& out) {
+  const option_map o(args, {{"region", true}, {"points", true}, {"range", true}, {"out", true}});
+  if (!o.has("region")) throw usage_error("--region is required");
+  const int l = static_cast<int>(parse_integer(*o.get("region"), 1, 1000, "--region"));
+  const int n = static_cast<int>(parse_integer(o.get("points").value_or("60"), 2, 100000, "--points"));
+  std::string lo = "0.05", hi = "20";
+  if (o.has("range")) {
+    const std::string r = *o.get("range");
+    const auto c = r.find(',');
+    if (c == std::string::npos) throw usage_error("--range must be LO,HI");
+    lo = r.substr(0, c);
+    hi = r.substr(c + 1);
+    if (!is_decimal_literal(lo) || !is_decimal_literal(hi) || !(std::stod(lo) > 0) || !(std::stod(hi) > std::stod(lo)))
+      throw usage_error("--range must be two decimals 0 < LO < HI");
+  }
+  std::ostringstream s;
+  s << "# diskcert table: resonance curve of region " << l << " (n = " << 2 * l - 1 << "), lambda = " << 2 * l - 1
+    << "/4; every pair of columns is a rigorous enclosure [lo, hi] (decimals rounded outward)\n";
+  s << "b,a_lo,a_hi,abs_A_lo,abs_A_hi,lambda_lo,lambda_hi,delta_lo,delta_hi,rho_lo,rho_hi,abs_delta_minus_rho_lo,abs_delta_minus_rho_hi,verdict,arithmetic\n";
+  const double L = std::log(std::stod(lo)), H = std::log(std::stod(hi));
+  for (int i = 0; i < n; ++i) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", std::exp(L + (H - L) * i / (n - 1)));
+    try {
+      s << row<idouble>(l, b, "double");
+    } catch (const std::exception&) {
+      precision_guard g(128);
+      s << row<imp>(l, b, "mpfr-128");
+    }
+  }
+  if (o.has("out")) {
+    const std::string path = *o.get("out");
+    std::ofstream f(path + ".tmp");
+    f << s.str();
+    f.close();
+    if (!f || std::rename((path + ".tmp").c_str(), path.c_str()) != 0) throw std::runtime_error("cannot write " + path);
+    out << "wrote " << n << " rows to " << path << "\n";
+  } else {
+    out << s.str();
+  }
+  return 0;
+}
+
+}  // namespace diskcert

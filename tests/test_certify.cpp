@@ -1,0 +1,198 @@
+// Certification of the instability sections: the zeros it certifies are checked against the
+// independent reference model, the published values are compared correctly, and every
+// wrong claim is refused (never "certified").
+#define BOOST_TEST_MODULE certify
+#include <boost/test/unit_test.hpp>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "certify/certify.hpp"
+#include "cli/cli.hpp"
+#include "interval/decimal.hpp"
+#include "reference_model.hpp"
+#include "test_support.hpp"
+
+using namespace diskcert;
+namespace fs = std::filesystem;
+
+namespace {
+struct run_result {
+  int code;
+  std::string out, err;
+};
+run_result run(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int code = run_cli(args, out, err);
+  return {code, out.str(), err.str()};
+}
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("diskcert-test-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+void write(const fs::path& p, const std::string& s) { std::ofstream(p) << s; }
+
+// g-(b) = delta + rho by the independent reference at a decimal b
+reference::real reference_g(int l, const std::string& b, bool left) {
+  const auto r = reference::on_resonance(l, b);
+  return left ? r.delta + r.rho : r.delta - r.rho;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(rounding_to_printed_digits) {
+  precision_guard g(128);
+  const auto mk = [](const char* s) { return parse_interval<imp>(s); };
+  const imp x = mk("1.1818744040863");
+  BOOST_TEST(*round_decimals(x.lower(), x.upper(), 5) == "1.18187");
+  const imp y = mk("0.616195581627");
+  BOOST_TEST(*round_decimals(y.lower(), y.upper(), 5) == "0.61620");
+  const imp z = mk("[1.234544, 1.234556]");  // rounds to 1.23454 at one end, 1.23456 at the other
+  BOOST_TEST(!round_decimals(z.lower(), z.upper(), 5).has_value());
+  const imp w = mk("0.000004");
+  BOOST_TEST(*round_decimals(w.lower(), w.upper(), 5) == "0.00000");
+}
+
+BOOST_AUTO_TEST_CASE(endpoints_of_region_1_against_the_reference) {
+  certify_options o;
+  o.region = 1;
+  o.whole_curve = false;
+  o.published = read_published(default_published_path());
+  const certify_result r = certify_region(o);
+  BOOST_TEST_REQUIRE(r.roots.size() == 2u);
+  for (const auto& c : r.roots) {
+    BOOST_TEST((c.exists && c.unique));
+    testing_support::mp w(400);
+    mpfr_sub(w.v, c.hi.get(), c.lo.get(), MPFR_RNDU);
+    BOOST_TEST(mpfr_cmp_d(w.v, 1e-30) <= 0);
+    // the independent reference sees the same sign change at the bracket ends
+    const bool left = c.side == "left";
+    const auto glo = reference_g(1, decimal_down(c.lo, 60), left);
+    const auto ghi = reference_g(1, decimal_up(c.hi, 60), left);
+    BOOST_TEST(glo * ghi < 0, c.side << " end: reference signs " << glo.str(5) << " " << ghi.str(5));
+  }
+  // the paper's printed ends lie inside the certified section; only their last digit is off
+  BOOST_TEST_REQUIRE(r.published.size() == 2u);
+  for (const auto& p : r.published) {
+    BOOST_TEST((p.inside_section && *p.inside_section));
+    BOOST_TEST(p.correctly_rounded.has_value());
+  }
+}
+
+BOOST_AUTO_TEST_CASE(whole_curve_on_a_short_range) {
+  certify_options o;
+  o.region = 1;
+  o.range_lo = "1.0";
+  o.range_hi = "1.4";
+  o.width = 1e-20;
+  o.published = read_published(default_published_path());
+  const certify_result r = certify_region(o);
+  BOOST_TEST(r.whole_curve_certified);
+  BOOST_TEST(r.undecided.empty());
+  BOOST_TEST_REQUIRE(r.sections.size() == 1u);
+  int dz = 0;
+  for (const auto& c : r.roots)
+    if (c.side == "delta_zero") {
+      ++dz;
+      BOOST_TEST((r.roots[r.sections[0].first].hi < c.lo && c.hi < r.roots[r.sections[0].second].lo));  // inside
+    }
+  BOOST_TEST(dz == 1);
+  BOOST_TEST(r.boxes > 10);
+}
+
+BOOST_AUTO_TEST_CASE(threads_do_not_change_the_certificate) {
+  std::string outs[2];
+  for (int t : {1, 2}) {
+    auto r = run({"certify", "--region", "2", "--range", "0.6,0.65", "--width", "1e-20", "--format", "json", "--threads", std::to_string(t)});
+    BOOST_TEST_REQUIRE(r.code == 0);
+    std::istringstream in(r.out);
+    for (std::string line; std::getline(in, line);)
+      if (line.find("\"seconds\"") == std::string::npos && line.find("\"step\"") == std::string::npos) outs[t - 1] += line + "\n";
+  }
+  BOOST_TEST(outs[0] == outs[1]);
+}
+
+BOOST_AUTO_TEST_CASE(certify_json_contract) {
+  const auto res = run({"certify", "--region", "1", "--endpoints-only", "--width", "1e-20", "--format", "json"});
+  BOOST_TEST_REQUIRE(res.code == 0);
+  for (const char* k : {"region", "n", "endpoints", "side", "b", "exists", "unique", "published", "published_inside_section",
+                        "published_correctly_rounded", "correctly_rounded", "delta_zero", "range", "whole_curve_certified",
+                        "undecided_boxes", "seconds"})
+    BOOST_TEST(res.out.find(std::string("\"") + k + "\":") != std::string::npos, "missing key " << k);
+  BOOST_TEST(res.out.find("\"published_correctly_rounded\": false") != std::string::npos);  // 1.18188 is not 1.18187
+}
+
+BOOST_AUTO_TEST_CASE(claims_that_must_be_refused) {
+  const fs::path d = temp_dir("refuse");
+  const fs::path proofs = d / "proofs";
+  fs::create_directories(proofs);
+  // published values: the true ones, one with a digit changed, one shifted, one of another region, one off the branch
+  write(d / "pub.csv",
+        "region,side,printed,source\n"
+        "1,left,1.18188,paper\n1,right,1.26758,paper\n"
+        "1,left,1.18198,one digit changed\n"
+        "1,right,1.26958,shifted by 2e-3\n"
+        "2,left,1.18188,region 1 value claimed for region 2\n"
+        "3,right,0.00001,too close to b = 0\n");
+  write(proofs / "digit.claim", "claim: endpoint\nregion: 1\nside: left\npublished: 1.18198\nwidth: 1e-20\n");
+  write(proofs / "shifted.claim", "claim: endpoint\nregion: 1\nside: right\npublished: 1.26958\nwidth: 1e-20\n");
+  write(proofs / "region.claim", "claim: endpoint\nregion: 2\nside: left\npublished: 1.18188\nwidth: 1e-20\n");
+  write(proofs / "branch.claim", "claim: endpoint\nregion: 3\nside: right\npublished: 0.00001\nwidth: 1e-20\n");
+  write(proofs / "section.claim", "claim: section\nregion: 1\npublished: 1.18198 1.26758\nrange: 1.0 1.4\nwidth: 1e-20\n");
+  const auto r = run({"prove", proofs.string(), "--out", (d / "reports").string(), "--published", (d / "pub.csv").string(), "--threads", "1"});
+  BOOST_TEST(r.out.find(": certified") == std::string::npos, r.out);  // no claim certified
+  BOOST_TEST(r.out.find("digit: refuted") != std::string::npos, r.out);
+  BOOST_TEST(r.out.find("shifted: certified") == std::string::npos, r.out);
+  BOOST_TEST(r.out.find("region: undecided") != std::string::npos, r.out);
+  BOOST_TEST(r.out.find("branch: undecided") != std::string::npos, r.out);
+  BOOST_TEST(r.out.find("section: refuted") != std::string::npos, r.out);
+  BOOST_TEST(r.code == 5);  // undecided claims fail the run
+  BOOST_TEST(fs::exists(d / "reports" / "index.md"));
+  BOOST_TEST(fs::exists(d / "reports" / "digit.json"));
+  fs::remove_all(d);
+}
+
+BOOST_AUTO_TEST_CASE(malformed_claim_files_name_file_and_line) {
+  const fs::path d = temp_dir("malformed");
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"claim: endpoint\nregion: 1\nside: up\npublished: 1.18188\n", ":3:"},
+      {"claim: endpoint\nregion: one\n", ":2:"},
+      {"claim: theorem\n", ":1:"},
+      {"claim: endpoint\nregion: 1\nside: left\npublished: 1.18x\n", ":4:"},
+      {"claim: endpoint\nregion: 1\nregion: 2\n", ":3:"},
+      {"claim: section\nregion: 1\npublished: 1.18188 1.26758\nrange: 2 1\n", ":4:"},
+      {"this is not a claim\n", ":1:"},
+      {"claim: endpoint\nregion: 1\nside: left\npublished: 1.18188\ncolour: blue\n", ":5:"},
+  };
+  int i = 0;
+  for (const auto& [text, where] : bad) {
+    const fs::path p = d / ("case" + std::to_string(i++));
+    fs::create_directories(p);
+    write(p / "x.claim", text);
+    const auto r = run({"prove", p.string(), "--out", (p / "reports").string()});
+    BOOST_TEST(r.code == 2, text);
+    BOOST_TEST(r.err.find("x.claim" + where) != std::string::npos, r.err);
+    BOOST_TEST(!fs::exists(p / "reports"), "nothing may be written for a malformed claim");
+  }
+  BOOST_TEST(run({"prove", (d / "nonexistent").string()}).code == 2);
+  fs::remove_all(d);
+}
+
+BOOST_AUTO_TEST_CASE(certify_bad_input) {
+  for (const auto& args : std::vector<std::vector<std::string>>{{"certify"},
+                                                               {"certify", "--region", "0"},
+                                                               {"certify", "--region", "1", "--width", "0"},
+                                                               {"certify", "--region", "1", "--width", "abc"},
+                                                               {"certify", "--region", "1", "--range", "2,1"},
+                                                               {"certify", "--region", "1", "--range", "-1,1"},
+                                                               {"certify", "--region", "1", "--format", "pdf"},
+                                                               {"certify", "--region", "1", "--published", "/nonexistent.csv"}}) {
+    const auto r = run(args);
+    BOOST_TEST(r.code == 2);
+    BOOST_TEST(r.out.empty());
+  }
+}
