@@ -20,15 +20,7 @@ using namespace diskcert;
 namespace fs = std::filesystem;
 
 namespace {
-struct run_result {
-  int code;
-  std::string out, err;
-};
-run_result run(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = run_cli(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using testing_support::run;
 fs::path temp_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("diskcert-test-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(d);

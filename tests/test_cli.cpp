@@ -15,15 +15,7 @@
 using namespace diskcert;
 
 namespace {
-struct run_result {
-  int code;
-  std::string out, err;
-};
-run_result run(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = run_cli(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using testing_support::run;
 bool has_key(const std::string& json, const std::string& key) { return json.find("\"" + key + "\":") != std::string::npos; }
 std::string enclosure_lo(const std::string& json, const std::string& key) {
   const std::regex re("\"" + key + "\": \\{\\s*\"lo\": \"([^\"]+)\",\\s*\"hi\": \"([^\"]+)\"");

@@ -3,8 +3,11 @@
 #include <mpfr.h>
 
 #include <random>
+#include <sstream>
 #include <string>
+#include <vector>
 
+#include "cli/cli.hpp"
 #include "interval/interval.hpp"
 
 namespace testing_support {
@@ -55,6 +58,17 @@ inline std::string random_decimal(std::mt19937_64& rng, double lo, double hi, in
 inline unsigned long long test_seed() {
   if (const char* s = std::getenv("DISKCERT_TEST_SEED")) return std::strtoull(s, nullptr, 10);
   return 20261214ULL;
+}
+
+// Runs the command line in-process.
+struct run_result {
+  int code;
+  std::string out, err;
+};
+inline run_result run(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int code = diskcert::run_cli(args, out, err);
+  return {code, out.str(), err.str()};
 }
 
 }  // namespace testing_support

@@ -122,6 +122,16 @@ std::string format_mpfr(mpfr_srcptr x, int digits, mpfr_rnd_t rnd) {
   return out;
 }
 
+// Both ends of x as MPFR numbers (exact).
+template <class I>
+struct ends {
+  explicit ends(const I& x) : lo(interval_traits<I>::precision()), hi(interval_traits<I>::precision()) {
+    interval_traits<I>::to_mpfr(lo.v, x.lower());
+    interval_traits<I>::to_mpfr(hi.v, x.upper());
+  }
+  scratch lo, hi;
+};
+
 template <class I>
 std::string format_lower(const I& x, int digits) {
   scratch t(interval_traits<I>::precision());
@@ -138,23 +148,19 @@ std::string format_upper(const I& x, int digits) {
 
 template <class I>
 double radius_upper(const I& x) {
-  scratch lo(interval_traits<I>::precision()), hi(interval_traits<I>::precision());
-  interval_traits<I>::to_mpfr(lo.v, x.lower());
-  interval_traits<I>::to_mpfr(hi.v, x.upper());
-  scratch w(std::max(mpfr_get_prec(lo.v), mpfr_get_prec(hi.v)) + 2);
-  mpfr_sub(w.v, hi.v, lo.v, MPFR_RNDU);
+  ends<I> e(x);
+  scratch w(std::max(mpfr_get_prec(e.lo.v), mpfr_get_prec(e.hi.v)) + 2);
+  mpfr_sub(w.v, e.hi.v, e.lo.v, MPFR_RNDU);
   mpfr_div_2ui(w.v, w.v, 1, MPFR_RNDU);
   return mpfr_get_d(w.v, MPFR_RNDU);
 }
 
 template <class I>
 double magnitude_upper(const I& x) {
-  scratch lo(interval_traits<I>::precision()), hi(interval_traits<I>::precision());
-  interval_traits<I>::to_mpfr(lo.v, x.lower());
-  interval_traits<I>::to_mpfr(hi.v, x.upper());
-  mpfr_abs(lo.v, lo.v, MPFR_RNDN);
-  mpfr_abs(hi.v, hi.v, MPFR_RNDN);
-  return std::max(mpfr_get_d(lo.v, MPFR_RNDU), mpfr_get_d(hi.v, MPFR_RNDU));
+  ends<I> e(x);
+  mpfr_abs(e.lo.v, e.lo.v, MPFR_RNDN);
+  mpfr_abs(e.hi.v, e.hi.v, MPFR_RNDN);
+  return std::max(mpfr_get_d(e.lo.v, MPFR_RNDU), mpfr_get_d(e.hi.v, MPFR_RNDU));
 }
 
 namespace {
@@ -169,30 +175,24 @@ double log2_of(mpfr_srcptr x) {
 
 template <class I>
 double log2_radius(const I& x) {
-  scratch lo(interval_traits<I>::precision()), hi(interval_traits<I>::precision());
-  interval_traits<I>::to_mpfr(lo.v, x.lower());
-  interval_traits<I>::to_mpfr(hi.v, x.upper());
-  scratch w(std::max(mpfr_get_prec(lo.v), mpfr_get_prec(hi.v)) + 2);
-  mpfr_sub(w.v, hi.v, lo.v, MPFR_RNDU);
+  ends<I> e(x);
+  scratch w(std::max(mpfr_get_prec(e.lo.v), mpfr_get_prec(e.hi.v)) + 2);
+  mpfr_sub(w.v, e.hi.v, e.lo.v, MPFR_RNDU);
   return log2_of(w.v) - 1.0;
 }
 
 template <class I>
 double log2_magnitude(const I& x) {
-  scratch lo(interval_traits<I>::precision()), hi(interval_traits<I>::precision());
-  interval_traits<I>::to_mpfr(lo.v, x.lower());
-  interval_traits<I>::to_mpfr(hi.v, x.upper());
-  mpfr_abs(lo.v, lo.v, MPFR_RNDN);
-  mpfr_abs(hi.v, hi.v, MPFR_RNDN);
-  return log2_of(mpfr_cmp(lo.v, hi.v) > 0 ? lo.v : hi.v);
+  ends<I> e(x);
+  mpfr_abs(e.lo.v, e.lo.v, MPFR_RNDN);
+  mpfr_abs(e.hi.v, e.hi.v, MPFR_RNDN);
+  return log2_of(mpfr_cmp(e.lo.v, e.hi.v) > 0 ? e.lo.v : e.hi.v);
 }
 
 template <class I>
 double mid_estimate(const I& x) {
-  scratch lo(interval_traits<I>::precision()), hi(interval_traits<I>::precision());
-  interval_traits<I>::to_mpfr(lo.v, x.lower());
-  interval_traits<I>::to_mpfr(hi.v, x.upper());
-  return 0.5 * (mpfr_get_d(lo.v, MPFR_RNDN) + mpfr_get_d(hi.v, MPFR_RNDN));
+  ends<I> e(x);
+  return 0.5 * (mpfr_get_d(e.lo.v, MPFR_RNDN) + mpfr_get_d(e.hi.v, MPFR_RNDN));
 }
 
 #define DISKCERT_INSTANTIATE(I)                                  \

@@ -39,34 +39,14 @@ public:
   mp_real(long i) { init(std::max<mpfr_prec_t>(working_precision(), 64)); mpfr_set_si(v_, i, MPFR_RNDN); }
   mp_real(double d) { init(std::max<mpfr_prec_t>(working_precision(), 53)); mpfr_set_d(v_, d, MPFR_RNDN); }
   mp_real(const mp_real& o) { init(o.precision()); mpfr_set(v_, o.v_, MPFR_RNDN); }
-  mp_real(mp_real&& o) noexcept {
-    if (o.heap_) {  // steal the heap significand
-      v_[0] = o.v_[0];
-      heap_ = true;
-      o.heap_ = false;
-      o.reinit_inline(MPFR_PREC_MIN);
-    } else {
-      init(o.precision());
-      mpfr_set(v_, o.v_, MPFR_RNDN);
-    }
-  }
+  mp_real(mp_real&& o) noexcept { take(std::move(o)); }
   ~mp_real() { release(); }
   mp_real& operator=(const mp_real& o) {
     if (this != &o) { reshape(o.precision()); mpfr_set(v_, o.v_, MPFR_RNDN); }
     return *this;
   }
   mp_real& operator=(mp_real&& o) noexcept {
-    if (this == &o) return *this;
-    if (o.heap_) {
-      release();
-      v_[0] = o.v_[0];
-      heap_ = true;
-      o.heap_ = false;
-      o.reinit_inline(MPFR_PREC_MIN);
-    } else {
-      reshape(o.precision());
-      mpfr_set(v_, o.v_, MPFR_RNDN);
-    }
+    if (this != &o) { release(); take(std::move(o)); }
     return *this;
   }
 
@@ -103,6 +83,19 @@ private:
     else { heap_ = true; mpfr_init2(v_, bits); }
   }
   void release() { if (heap_) { mpfr_clear(v_); heap_ = false; } }
+  // Move from o into this (uninitialised or released): a heap significand is stolen, an
+  // inline one copied (it lives inside o).
+  void take(mp_real&& o) {
+    if (o.heap_) {
+      v_[0] = o.v_[0];
+      heap_ = true;
+      o.heap_ = false;
+      o.reinit_inline(MPFR_PREC_MIN);
+    } else {
+      init(o.precision());
+      mpfr_set(v_, o.v_, MPFR_RNDN);
+    }
+  }
   // Make the value hold `bits` of precision (content undefined afterwards).
   void reshape(mpfr_prec_t bits) {
     if (bits <= inline_bits) { release(); reinit_inline(bits); }
