@@ -221,7 +221,7 @@ certify_result certify_region(const certify_options& opts) {
     auto t0 = clock_type::now();
     for (const auto& p : pubs) {
       const curve_fn k = p.side == "left" ? curve_fn::left : curve_fn::right;
-      const idouble B = parse_interval<idouble>(p.printed + "+-" + opts.bracket);
+      const idouble B = parse_interval<idouble>(p.printed + "+-" + std::to_string(opts.bracket_units) + "e-" + std::to_string(decimals_of(p.printed)));
       if (!(B.lower() > 0)) {
         res.undecided.push_back({format_lower(B, 20), format_upper(B, 20), "the bracket around " + p.printed + " leaves b > 0: no point of the curve there"});
         continue;
@@ -241,7 +241,7 @@ certify_result certify_region(const certify_options& opts) {
 
   // refine every zero
   const double log2_w = std::log2(opts.width);
-  const int base_bits = std::max(128, static_cast<int>(std::ceil(-log2_w)) + 40);
+  const int base_bits = std::max(128, static_cast<int>(std::ceil(-log2_w)) + 28);
   res.roots.resize(boxes.size());
   parallel_for(boxes.size(), opts.threads, [&](size_t bi) {
     const root_box& rb = boxes[bi];
@@ -250,10 +250,18 @@ certify_result certify_region(const certify_options& opts) {
     cr.side = curve_fn_name(rb.kind);
     cr.function = curve_fn_formula(rb.kind);
     mp_real lo = rb.lo, hi = rb.hi;
+    {  // cheap first stage in double intervals, as far as they can decide the signs
+      const auto r = refine_root<idouble>(l, rb.kind, idouble(mpfr_get_d(lo.get(), MPFR_RNDD), mpfr_get_d(hi.get(), MPFR_RNDU)), -38.0);
+      cr.steps += r.steps;
+      if (r.bracket.lower() <= r.bracket.upper() && r.steps > 0 && r.note.find("initial") == std::string::npos) {
+        lo = mp_real(r.bracket.lower());
+        hi = mp_real(r.bracket.upper());
+      }
+    }
     for (int bits = base_bits; bits <= 4 * base_bits; bits *= 2) {
       precision_guard g(bits);
       say("region " + std::to_string(l) + ": refining the zero of " + cr.function + " near " + decimal_down(lo, 8) + " at " + std::to_string(bits) + " bits");
-      const auto r = refine_root<imp>(l, rb.kind, imp_box(lo, hi), log2_w);
+      const auto r = refine_root<imp>(l, rb.kind, imp_box(lo, hi), log2_w, false);
       cr.precision_bits = bits;
       cr.steps += r.steps;
       cr.note = r.note;
@@ -266,8 +274,13 @@ certify_result certify_region(const certify_options& opts) {
         cr.g_at_lo_hi = format_upper(r.g_lo, digits);
         cr.g_at_hi_lo = format_lower(r.g_hi, digits);
         cr.g_at_hi_hi = format_upper(r.g_hi, digits);
-        cr.derivative_lo = format_lower(r.derivative, digits);
-        cr.derivative_hi = format_upper(r.derivative, digits);
+        // uniqueness on the final bracket, in double intervals over its outward rounding
+        const idouble box(mpfr_get_d(r.bracket.lower().get(), MPFR_RNDD), mpfr_get_d(r.bracket.upper().get(), MPFR_RNDU));
+        const idouble der = curve_sample(l, box, 0, 1).derivative[static_cast<int>(rb.kind)];
+        cr.unique = !boost::numeric::zero_in(der);
+        if (!cr.unique) cr.note = "derivative over the final bracket encloses 0";
+        cr.derivative_lo = format_lower(der, 17);
+        cr.derivative_hi = format_upper(der, 17);
         break;
       }
     }

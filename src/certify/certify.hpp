@@ -6,8 +6,8 @@
 //     (branch_and_bound.hpp), started from 16 equal chunks (so that the boxes, and hence the
 //     report, are the same for any number of threads); boxes it cannot decide are retried in
 //     MPFR intervals at 128 and then 256 bits; what is still undecided is reported, never hidden;
-//     endpoints only (whole_curve = false): brackets of +-opts.bracket around the published
-//     values are checked like branch-and-bound boxes (sign change + monotonicity);
+//     endpoints only (whole_curve = false): branch and bound on a bracket of +-bracket_units
+//     units of the last printed digit around each published value;
 //  2. every zero of delta + rho (left ends), delta - rho (right ends) and delta is refined by
 //     root_refine.hpp to a bracket of width <= opts.width, in MPFR intervals at a precision
 //     chosen from the width and raised (twice at most) when a sign cannot be decided;
@@ -42,7 +42,9 @@ struct certify_options {
   std::string range_lo = "0.05", range_hi = "20";
   double width = 1e-30;
   bool whole_curve = true;
-  std::string bracket = "2e-3";  // endpoints-only mode: half-width of the initial brackets
+  // endpoints-only mode: half-width of the search bracket around a printed value, in units of its
+  // last printed digit (10: 1.18188 is searched in [1.18178, 1.18198])
+  int bracket_units = 10;
   std::vector<published_endpoint> published;  // those of this region are used
   std::function<void(const std::string&)> progress;  // may be empty
   int threads = 1;  // the result does not depend on it

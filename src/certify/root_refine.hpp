@@ -8,8 +8,10 @@
 //   existence  : g_k(p') and g_k(q') have certified opposite signs (point evaluations at
 //                the exactly representable p', q');
 //   uniqueness : g_k' over [p', q'] (second-order centred form, curve_sample) excludes 0.
-// Steps are interval Newton steps N = m - g(m)/g'(X) intersected with X and widened a little,
-// with bisection as the fallback; each accepted bracket is re-checked by signs.
+// Steps: a floating-point Newton estimate from a first-order jet at the midpoint, and a small
+// bracket around it that is accepted only if g has the same certified signs at its ends as at
+// the ends of the current bracket (so the zero is inside, and it is the same zero: brackets only
+// shrink inside the initial one, on which the zero is unique); bisection as the fallback.
 // If the arithmetic cannot decide a sign, ok = false and `note` says so (the caller raises
 // the precision and calls again from the last bracket).
 #include <cmath>
@@ -31,7 +33,7 @@ struct root_result {
 };
 
 template <class I>
-root_result<I> refine_root(int l, curve_fn k, const I& bracket, double log2_width) {
+root_result<I> refine_root(int l, curve_fn k, const I& bracket, double log2_width, bool final_derivative = true) {
   using boost::numeric::median;
   const int ki = static_cast<int>(k);
   root_result<I> r;
@@ -46,53 +48,73 @@ root_result<I> refine_root(int l, curve_fn k, const I& bracket, double log2_widt
     r.note = "no certified sign change at the ends of the initial bracket";
     return r;
   }
-  for (int it = 0; it < 200 && log2_radius(X) + 1 > log2_width; ++it) {
+  // g and g' at a point from a first-order jet (the derivative of g+- through rho = sqrt(d^2+e^2))
+  const auto value_and_slope = [&](const I& x, double& g, double& dg) {
+    const curve_jet<I> j = resonance_curve_jet(l, x, 1);
+    const I rho = rho_of(j.d[0], j.e[0]);
+    const I drho = (j.d[0] * j.d[1] + j.e[0] * j.e[1]) / rho;
+    const I gv = ki == 0 ? j.delta[0] + rho : (ki == 1 ? j.delta[0] - rho : j.delta[0]);
+    const I gd = ki == 0 ? j.delta[1] + drho : (ki == 1 ? j.delta[1] - drho : j.delta[1]);
+    g = mid_estimate(gv);
+    dg = mid_estimate(gd);
+  };
+  double step = mid_estimate(I(X.upper()) - I(X.lower()));
+  for (int it = 0; it < 300 && log2_radius(X) + 1 > log2_width; ++it) {
     ++r.steps;
     const I m(median(X));
-    I gm(0);
-    const int s_m = sign_at(m, gm);
-    I next = X;
     bool accepted = false;
-    // Newton proposal
-    try {
-      const I dX = curve_sample(l, X).derivative[ki];
-      if (!boost::numeric::zero_in(dX)) {
-        const I N = boost::numeric::intersect(m - gm / dX, X);
-        // widen by a quarter of its width plus 2^(24 - precision) |m|: far enough from the zero
-        // for the signs at the new ends to be decidable in this arithmetic
-        const I ulps = I(1) / boost::numeric::pow(I(2), static_cast<int>(interval_traits<I>::precision()) - 24) *
-                       I(std::max(1.0, std::fabs(mid_estimate(m))));
-        const I pad = (N - I(median(N))) * I(0.25) + I(-ulps.upper(), ulps.upper());
-        I cand = N + pad;
-        cand = I(std::max(cand.lower(), X.lower()), std::min(cand.upper(), X.upper()));
+    // Newton estimate from the midpoint (floating point: a guess, verified below by signs)
+    double g = 0, dg = 0;
+    try { value_and_slope(m, g, dg); } catch (const std::exception&) { dg = 0; }
+    if (dg != 0 && std::isfinite(g / dg)) {
+      const double newton = -g / dg;
+      const I x = m + I(newton);
+      // a small bracket around the estimate: quadratic convergence puts the zero within
+      // about step^2 * |g''/g'|; start from |newton| / 2^12 plus a few ulps and widen
+      const I ulps = I(1) / boost::numeric::pow(I(2), static_cast<int>(interval_traits<I>::precision()) - 24) *
+                     I(std::max(1.0, std::fabs(mid_estimate(m))));
+      double rad = std::max(std::fabs(newton) * std::ldexp(1.0, -12), 0.0);
+      for (int w = 0; w < 6 && !accepted; ++w, rad *= 64) {
+        const I pad = I(rad) + ulps;
+        const I cand(std::max((x - pad).lower(), X.lower()), std::min((x + pad).upper(), X.upper()));
+        if (!(cand.lower() < cand.upper()) || !(log2_radius(cand) < log2_radius(X) - 0.5)) break;
         I ga(0), gb(0);
         const int sa = sign_at(I(cand.lower()), ga), sb = sign_at(I(cand.upper()), gb);
-        if (sa == s_p && sb == s_q && cand.lower() < cand.upper() && log2_radius(cand) < log2_radius(X) - 0.5) {
-          next = cand;
+        if (sa == s_p && sb == s_q) {
+          X = cand;
           g_p = ga;
           g_q = gb;
           accepted = true;
+        } else if (sa == 0 || sb == 0) {
+          continue;  // too close to the zero for this precision: widen
         }
       }
-    } catch (const std::exception&) {
-      // fall through to bisection
+      step = std::fabs(newton);
     }
-    if (!accepted) {  // bisection at the midpoint, whose sign we know
+    if (!accepted) {  // bisection at the midpoint
+      I gm(0);
+      const int s_m = sign_at(m, gm);
       if (s_m == 0) {
         r.note = "sign undecided at a bisection point: precision too low";
         r.bracket = X;
         return r;
       }
-      if (s_m == s_p) { next = I(m.lower(), X.upper()); g_p = gm; }
-      else { next = I(X.lower(), m.upper()); g_q = gm; }
+      if (s_m == s_p) { X = I(m.lower(), X.upper()); g_p = gm; }
+      else { X = I(X.lower(), m.upper()); g_q = gm; }
     }
-    X = next;
   }
+  (void)step;
   r.bracket = X;
   r.g_lo = g_p;
   r.g_hi = g_q;
-  // final uniqueness check on the bracket itself
-  r.derivative = curve_sample(l, X).derivative[ki];
+  // uniqueness, stated on the final bracket itself (it holds already on the initial bracket);
+  // the caller may check it in a cheaper arithmetic on an outward rounding of the bracket
+  if (!final_derivative) {
+    r.ok = log2_radius(X) + 1 <= log2_width;
+    if (!r.ok) r.note = "width not reached";
+    return r;
+  }
+  r.derivative = curve_sample(l, X, 0, 1).derivative[ki];
   if (boost::numeric::zero_in(r.derivative)) {
     r.note = "derivative over the final bracket encloses 0";
     return r;
