@@ -46,10 +46,11 @@ struct bnb_counters {
 
 // Decide one box; nullopt means "split it".
 template <class I>
-std::optional<box_verdict> decide_box(int l, const I& B, std::string& note, int quad_bits, int order) {
+std::optional<box_verdict> decide_box(int l, const I& B, std::string& note, int quad_bits, int order,
+                                      const curve_jet<I>* mid_jet = nullptr) {
   curve_box_sample<I> s;
   try {
-    s = curve_sample(l, B, quad_bits, order);
+    s = curve_sample(l, B, quad_bits, order, mid_jet);
   } catch (const std::exception& e) {
     note = std::string("evaluation failed: ") + e.what();
     return std::nullopt;
@@ -90,8 +91,11 @@ std::vector<bnb_box<I>> branch_and_bound(int l, const I& range, const bnb_option
     ++cnt.evaluated;
     std::string note;
     // the cheaper first-order form first, the second-order one where it does not decide
-    auto v = decide_box(l, B, note, opts.quad_bits, 1);
-    if (!v) v = decide_box(l, B, note, opts.quad_bits, 2);
+    // (sharing the jet at the midpoint)
+    std::optional<curve_jet<I>> mid;
+    try { mid = resonance_curve_jet(l, midpoint_interval(B), 1, opts.quad_bits); } catch (const std::exception&) {}
+    auto v = decide_box(l, B, note, opts.quad_bits, 1, mid ? &*mid : nullptr);
+    if (!v) v = decide_box(l, B, note, opts.quad_bits, 2, mid ? &*mid : nullptr);
     if (v) {
       done.push_back({B, true, *v, ""});
       ++cnt.decided;

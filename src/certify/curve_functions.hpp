@@ -65,12 +65,13 @@ struct curve_box_sample {
 // with q(m), q'(m) from a first-order jet at the point m (tight) and q''(B) from a second-order
 // jet over the box (wide, but multiplied by t^2); each intersected with the naive enclosure.
 // rho and g+- follow; rho' = (d d' + e e') / rho only where rho > 0 is certain on the box;
-// elsewhere the derivatives of g+- are left entire (unknown).
+// elsewhere the derivatives of g+- are left entire (unknown).  mid_jet, if given, is the
+// first-order jet at the midpoint (callers trying both orders compute it once).
 template <class I>
-curve_box_sample<I> curve_sample(int l, const I& B, int quad_bits = 0, int order = 2) {
+curve_box_sample<I> curve_sample(int l, const I& B, int quad_bits = 0, int order = 2, const curve_jet<I>* mid_jet = nullptr) {
   const I m = midpoint_interval(B);
   const I t = B - m;
-  const curve_jet<I> at_mid = resonance_curve_jet(l, m, 1, quad_bits);
+  const curve_jet<I> at_mid = mid_jet ? *mid_jet : resonance_curve_jet(l, m, 1, quad_bits);
   const curve_jet<I> box = resonance_curve_jet(l, B, order, quad_bits);
   const I half_t2 = sq(t) / I(2);
   const auto value = [&](const std::array<I, 3>& pm, const std::array<I, 3>& pb) {

@@ -58,7 +58,6 @@ root_result<I> refine_root(int l, curve_fn k, const I& bracket, double log2_widt
     g = mid_estimate(gv);
     dg = mid_estimate(gd);
   };
-  double step = mid_estimate(I(X.upper()) - I(X.lower()));
   for (int it = 0; it < 300 && log2_radius(X) + 1 > log2_width; ++it) {
     ++r.steps;
     const I m(median(X));
@@ -89,7 +88,6 @@ root_result<I> refine_root(int l, curve_fn k, const I& bracket, double log2_widt
           continue;  // too close to the zero for this precision: widen
         }
       }
-      step = std::fabs(newton);
     }
     if (!accepted) {  // bisection at the midpoint
       I gm(0);
@@ -103,7 +101,6 @@ root_result<I> refine_root(int l, curve_fn k, const I& bracket, double log2_widt
       else { X = I(X.lower(), m.upper()); g_q = gm; }
     }
   }
-  (void)step;
   r.bracket = X;
   r.g_lo = g_p;
   r.g_hi = g_q;

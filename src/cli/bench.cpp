@@ -104,7 +104,6 @@ int cmd_bench(const std::vector<std::string>& args, std::ostream& out) {
                   points[static_cast<size_t>(r.region - 1)].second.c_str(), r.arithmetic.c_str(), r.median_ms, r.min_ms,
                   r.evaluations, r.radius_delta, r.radius_rho, base > 0 ? r.median_ms / base : 0.0);
     s << line;
-    (void)base;
   }
   out << s.str();
   return 0;

@@ -26,8 +26,6 @@
 // bound is used and the result is simply wider).
 #include <algorithm>
 #include <array>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
