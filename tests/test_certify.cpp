@@ -94,6 +94,23 @@ BOOST_AUTO_TEST_CASE(whole_curve_on_a_short_range) {
     }
   BOOST_TEST(dz == 1);
   BOOST_TEST(r.boxes > 10);
+  // the decided boxes tile the range with no gap, and each carries the enclosures behind its signs
+  BOOST_TEST_REQUIRE(static_cast<int>(r.decided.size()) == r.boxes);
+  BOOST_TEST(std::strtod(r.decided.front().lo.c_str(), nullptr) <= 1.0);
+  BOOST_TEST(std::strtod(r.decided.back().hi.c_str(), nullptr) >= 1.4);
+  for (size_t i = 1; i < r.decided.size(); ++i) BOOST_TEST(r.decided[i].lo == r.decided[i - 1].hi);
+  for (const auto& b : r.decided)
+    for (int k = 0; k < 3; ++k) {
+      const double lo = std::strtod(b.value_lo[k].c_str(), nullptr), hi = std::strtod(b.value_hi[k].c_str(), nullptr);
+      const bool monotone = !b.derivative_lo[k].empty();
+      if (b.sign[k] > 0) BOOST_TEST((lo > 0 || monotone));
+      if (b.sign[k] < 0) BOOST_TEST((hi < 0 || monotone));
+      if (b.sign[k] == 0) BOOST_TEST((lo <= 0 && hi >= 0 && monotone));
+      if (monotone) {
+        const double dlo = std::strtod(b.derivative_lo[k].c_str(), nullptr), dhi = std::strtod(b.derivative_hi[k].c_str(), nullptr);
+        BOOST_TEST((dlo > 0 || dhi < 0));
+      }
+    }
 }
 
 BOOST_AUTO_TEST_CASE(threads_do_not_change_the_certificate) {

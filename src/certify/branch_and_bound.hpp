@@ -23,7 +23,10 @@ namespace diskcert {
 // sign of f on a box: -1 / +1 certain; 0 exactly one simple zero.
 struct box_verdict {
   std::array<int, 3> sign{};
-  std::array<std::string, 3> derivative_lo, derivative_hi;  // for zero boxes: the derivative enclosure
+  std::array<std::string, 3> value_lo, value_hi;            // enclosure of each function over the box
+  // where the enclosure over the box contains 0: the derivative enclosure (excluding 0), and the
+  // sign is that of the certified values at both ends (equal: no zero; opposite: one zero)
+  std::array<std::string, 3> derivative_lo, derivative_hi;
 };
 
 template <class I>
@@ -57,7 +60,10 @@ std::optional<box_verdict> decide_box(int l, const I& B, std::string& note, int 
   }
   box_verdict v;
   std::optional<curve_values<I>> at_lo, at_hi;
+  const int digits = output_digits(interval_traits<I>::precision());
   for (int k = 0; k < 3; ++k) {
+    v.value_lo[k] = format_lower(s.value.g[k], digits);
+    v.value_hi[k] = format_upper(s.value.g[k], digits);
     const int sg = certain_sign(s.value.g[k]);
     if (sg != 0) { v.sign[k] = sg; continue; }
     if (boost::numeric::zero_in(s.derivative[k])) { note = std::string(curve_fn_name(static_cast<curve_fn>(k))) + ": derivative encloses 0"; return std::nullopt; }
@@ -70,9 +76,8 @@ std::optional<box_verdict> decide_box(int l, const I& B, std::string& note, int 
     }
     const int s_lo = certain_sign(at_lo->g[k]), s_hi = certain_sign(at_hi->g[k]);
     if (s_lo == 0 || s_hi == 0) { note = std::string(curve_fn_name(static_cast<curve_fn>(k))) + ": sign at an end undecided"; return std::nullopt; }
-    if (s_lo == s_hi) { v.sign[k] = s_lo; continue; }  // monotone, same sign at both ends: no zero
-    v.sign[k] = 0;
-    const int digits = output_digits(interval_traits<I>::precision());
+    // monotone on the box: the same certified sign at both ends means no zero, opposite signs one
+    v.sign[k] = (s_lo == s_hi) ? s_lo : 0;
     v.derivative_lo[k] = format_lower(s.derivative[k], digits);
     v.derivative_hi[k] = format_upper(s.derivative[k], digits);
   }

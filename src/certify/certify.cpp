@@ -70,8 +70,20 @@ struct root_box {
 
 template <class I>
 void collect(const std::vector<bnb_box<I>>& boxes, std::vector<root_box>& roots, std::vector<undecided_box>& undecided,
-             std::vector<std::pair<mp_real, mp_real>>* retry) {
+             std::vector<std::pair<mp_real, mp_real>>* retry, std::vector<decided_box>* decided = nullptr) {
   for (const auto& b : boxes) {
+    if (b.decided && decided) {
+      decided_box d;
+      d.lo = exact_hex(to_mp<I>(b.B.lower()));
+      d.hi = exact_hex(to_mp<I>(b.B.upper()));
+      d.arithmetic = std::to_string(interval_traits<I>::precision()) + " bits";
+      d.sign = b.verdict.sign;
+      d.value_lo = b.verdict.value_lo;
+      d.value_hi = b.verdict.value_hi;
+      d.derivative_lo = b.verdict.derivative_lo;
+      d.derivative_hi = b.verdict.derivative_hi;
+      decided->push_back(d);
+    }
     if (!b.decided) {
       if (retry) retry->push_back({to_mp<I>(b.B.lower()), to_mp<I>(b.B.upper())});
       else undecided.push_back({format_lower(b.B, 20), format_upper(b.B, 20), b.note});
@@ -189,7 +201,7 @@ certify_result certify_region(const certify_options& opts) {
     });
     std::vector<std::pair<mp_real, mp_real>> retry;
     for (int j = 0; j < chunks; ++j) {
-      collect(chunk_boxes[j], boxes, res.undecided, &retry);
+      collect(chunk_boxes[j], boxes, res.undecided, &retry, &res.decided);
       cnt.decided += chunk_cnt[j].decided;
       cnt.evaluated += chunk_cnt[j].evaluated;
     }
@@ -206,7 +218,7 @@ certify_result certify_region(const certify_options& opts) {
       for (const auto& [lo, hi] : retry) {
         bnb_counters c2;
         const auto sub = branch_and_bound<imp>(l, imp_box(lo, hi), bm, c2);
-        collect(sub, boxes, res.undecided, bits == 256 ? nullptr : &again);
+        collect(sub, boxes, res.undecided, bits == 256 ? nullptr : &again, &res.decided);
         res.boxes += c2.decided;
         res.boxes_evaluated += c2.evaluated;
         res.boxes_mpfr += c2.evaluated;
@@ -214,6 +226,9 @@ certify_result certify_region(const certify_options& opts) {
       retry.swap(again);
       res.timings.push_back({"branch and bound, undecided boxes again at " + std::to_string(bits) + " bits", since(t0)});
     }
+    std::stable_sort(res.decided.begin(), res.decided.end(), [](const decided_box& x, const decided_box& y) {
+      return std::strtod(x.lo.c_str(), nullptr) < std::strtod(y.lo.c_str(), nullptr);
+    });
     res.whole_curve_certified = res.undecided.empty();
   } else {
     // endpoints only: branch and bound on a bracket around each published value; only the

@@ -76,6 +76,15 @@ struct undecided_box {
   std::string lo, hi, note;
 };
 
+// One decided box of the branch and bound, as a rechecker needs it: the box (exact ends) and,
+// for each of delta + rho, delta - rho, delta, its sign (+1, -1; 0 = one simple zero) and the
+// enclosure over the box that proves it (and the derivative enclosure for a zero).
+struct decided_box {
+  std::string lo, hi, arithmetic;
+  std::array<int, 3> sign{};
+  std::array<std::string, 3> value_lo, value_hi, derivative_lo, derivative_hi;
+};
+
 struct certify_result {
   int region = 0, n = 0;
   std::string range_lo, range_hi;
@@ -83,6 +92,7 @@ struct certify_result {
   bool whole_curve_certified = false;
   int boxes = 0, boxes_evaluated = 0, boxes_mpfr = 0;
   std::vector<undecided_box> undecided;
+  std::vector<decided_box> decided;                 // in order of b
   std::vector<certified_root> roots;               // sorted by position
   std::vector<std::pair<size_t, size_t>> sections;  // (left root, right root)
   std::vector<published_check> published;

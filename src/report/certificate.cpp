@@ -84,7 +84,26 @@ json::value certify_json(const certify_result& r) {
   json::array und;
   for (const auto& u : r.undecided) und.push_back(json::object{{"lo", u.lo}, {"hi", u.hi}, {"why", u.note}});
   o.emplace_back("undecided", und);
-  o.emplace_back("boxes", json::object{{"decided", r.boxes}, {"evaluated", r.boxes_evaluated}, {"evaluated_in_mpfr", r.boxes_mpfr}});
+  json::array list;
+  for (const auto& d : r.decided) {
+    json::array fns;
+    for (int k = 0; k < 3; ++k) {
+      json::object f{{"function", curve_fn_formula(static_cast<curve_fn>(k))},
+                     {"sign", d.sign[k] == 0 ? json::value("one simple zero") : json::value(d.sign[k])},
+                     {"enclosure", json::object{{"lo", d.value_lo[k]}, {"hi", d.value_hi[k]}}}};
+      if (!d.derivative_lo[k].empty()) {
+        f.emplace_back("derivative", json::object{{"lo", d.derivative_lo[k]}, {"hi", d.derivative_hi[k]}});
+        f.emplace_back("by", "monotone on the box (derivative excludes 0); sign from certified point values at the box's ends");
+      } else {
+        f.emplace_back("by", "the enclosure over the box excludes 0");
+      }
+      fns.push_back(f);
+    }
+    list.push_back(json::object{{"b", json::object{{"lo", d.lo}, {"hi", d.hi}}}, {"arithmetic", d.arithmetic}, {"functions", fns}});
+  }
+  o.emplace_back("boxes", json::object{{"decided", r.boxes}, {"evaluated", r.boxes_evaluated}, {"evaluated_in_mpfr", r.boxes_mpfr},
+                                       {"note", "each decided box: exact ends (hexadecimal) and, per function, the enclosure over the box that fixes its sign, or for a box with one simple zero the derivative enclosure (signs at the ends are those of the neighbouring boxes' enclosures and of point evaluations)"},
+                                       {"list", list}});
   if (!r.structure_note.empty()) o.emplace_back("structure_note", r.structure_note);
   o.emplace_back("width", r.width);
   json::array timings;
@@ -136,7 +155,8 @@ std::string certify_markdown(const certify_result& r) {
   if (r.whole_curve)
     s << "**Whole curve, b in [" << r.range_lo << ", " << r.range_hi << "]: " << (r.whole_curve_certified ? "certified" : "not certified")
       << "** — " << r.boxes << " boxes on each of which delta + rho, delta - rho and delta have a certified sign or one simple zero; "
-      << r.undecided.size() << " undecided. Outside this range nothing is claimed.\n\n";
+      << r.undecided.size() << " undecided. Outside this range nothing is claimed. Every decided box, with the enclosures that decide it, "
+      << "is listed in the JSON certificate (`certificate.boxes.list`).\n\n";
   else
     s << "**Endpoints only**: brackets around the published values; the rest of the curve is not checked by this run.\n\n";
   s << "## Zeros (enclosures; existence by certified sign change at exact ends, uniqueness by a derivative enclosure)\n\n";
