@@ -9,6 +9,21 @@ namespace diskcert {
 
 namespace {
 
+// A decimal end re-rounded outward to fewer digits (down for a lower end, up for an upper one):
+// shortened for a table, still an enclosure.
+std::string shorter(const std::string& dec, int digits, bool down) {
+  if (dec.empty()) return dec;
+  mpfr_t x;
+  mpfr_init2(x, 400);
+  mpfr_set_str(x, dec.c_str(), 10, down ? MPFR_RNDD : MPFR_RNDU);
+  const std::string out = format_mpfr(x, digits, down ? MPFR_RNDD : MPFR_RNDU);
+  mpfr_clear(x);
+  return out;
+}
+std::string pair_text(const std::string& lo, const std::string& hi, int digits) {
+  return "[" + shorter(lo, digits, true) + ", " + shorter(hi, digits, false) + "]";
+}
+
 int root_digits(const certified_root& c) { return output_digits(std::max(c.lo.precision(), c.hi.precision())); }
 
 json::value opt_bool(const std::optional<bool>& b) { return b ? json::value(*b) : json::value(nullptr); }
@@ -164,9 +179,9 @@ std::string certify_markdown(const certify_result& r) {
   for (const auto& c : r.roots) {
     const int dg = std::min(root_digits(c), 40);
     s << "| " << (c.side == "delta_zero" ? "delta = 0" : c.side + " end: " + c.function + " = 0") << " | " << decimal_down(c.lo, dg) << " | "
-      << decimal_up(c.hi, dg) << " | " << (c.exists ? "yes" : "**no**") << " | " << (c.unique ? "yes" : "**no**") << " | [" << c.g_at_lo_lo.substr(0, 12)
-      << ", " << c.g_at_lo_hi.substr(0, 12) << "] | [" << c.g_at_hi_lo.substr(0, 12) << ", " << c.g_at_hi_hi.substr(0, 12) << "] | ["
-      << c.derivative_lo.substr(0, 10) << ", " << c.derivative_hi.substr(0, 10) << "] | " << c.precision_bits << " |\n";
+      << decimal_up(c.hi, dg) << " | " << (c.exists ? "yes" : "**no**") << " | " << (c.unique ? "yes" : "**no**") << " | "
+      << pair_text(c.g_at_lo_lo, c.g_at_lo_hi, 6) << " | " << pair_text(c.g_at_hi_lo, c.g_at_hi_hi, 6) << " | "
+      << pair_text(c.derivative_lo, c.derivative_hi, 6) << " | " << c.precision_bits << " |\n";
   }
   s << "\nExact bracket ends (hexadecimal, for rechecking): \n\n";
   for (const auto& c : r.roots) s << "- " << c.side << ": `" << exact_hex(c.lo) << "` .. `" << exact_hex(c.hi) << "`\n";
@@ -174,7 +189,7 @@ std::string certify_markdown(const certify_result& r) {
   for (const auto& p : r.published) {
     s << "| " << p.pub.printed << " | " << p.pub.side << " | " << p.pub.source << " | " << (p.correctly_rounded ? *p.correctly_rounded : "undecided") << " | "
       << (p.published_correctly_rounded ? (*p.published_correctly_rounded ? "yes" : "**no**") : "undecided") << " | "
-      << (p.inside_section ? (*p.inside_section ? "yes" : "no") : "undecided") << " | [" << p.distance_lo.substr(0, 12) << ", " << p.distance_hi.substr(0, 12) << "] |\n";
+      << (p.inside_section ? (*p.inside_section ? "yes" : "no") : "undecided") << " | " << pair_text(p.distance_lo, p.distance_hi, 8) << " |\n";
   }
   s << "\n## Flagged points: the fourth-order test cannot decide, higher-order terms are needed\n\n";
   for (const auto& c : r.roots) {
