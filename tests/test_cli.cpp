@@ -48,6 +48,8 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected_with_exit_code_2) {
       {"frobnicate"},
       {},
       {"eval", "--a", "3.14159265358979323846264338327950288", "--b", "1"},  // a on a line k pi/2 to double precision
+      {"eval", "--region", "1", "--b", "1", "--tol", "0"},
+      {"eval", "--region", "1", "--b", "1", "--tol", "abc"},
   };
   for (const auto& args : bad) {
     const auto r = run(args);
@@ -120,6 +122,24 @@ BOOST_AUTO_TEST_CASE(non_resonant_point_has_no_d_e_rho) {
   BOOST_TEST(r.out.find("\"n\": null") != std::string::npos);
   BOOST_TEST((has_key(r.out, "delta") && !has_key(r.out, "rho") && !has_key(r.out, "d")));
   BOOST_TEST(r.out.find("\"verdict\": \"stable\"") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(tolerance_escalates_the_precision) {
+  // region 2 in double intervals reaches about 1e-11; --tol 1e-12 must climb to MPFR and meet it
+  const auto r = run({"eval", "--region", "2", "--b", "0.62", "--only", "delta,rho", "--tol", "1e-12", "--format", "json"});
+  BOOST_TEST_REQUIRE(r.code == 0);
+  BOOST_TEST(r.out.find("\"met\": true") != std::string::npos);
+  BOOST_TEST(r.out.find("\"precision_bits\": 53,") == std::string::npos);  // the answer is not the double one
+  const idouble b = parse_interval<idouble>("0.62");
+  (void)b;
+  const std::regex re("\"delta\": \\{\\s*\"lo\": \"([^\"]+)\",\\s*\"hi\": \"([^\"]+)\"");
+  std::smatch m;
+  BOOST_TEST_REQUIRE(std::regex_search(r.out, m, re));
+  testing_support::mp lo(300), hi(300), w(300);
+  mpfr_set_str(lo.v, m[1].str().c_str(), 10, MPFR_RNDN);
+  mpfr_set_str(hi.v, m[2].str().c_str(), 10, MPFR_RNDN);
+  mpfr_sub(w.v, hi.v, lo.v, MPFR_RNDU);
+  BOOST_TEST(mpfr_cmp_d(w.v, 2e-12) <= 0);
 }
 
 BOOST_AUTO_TEST_CASE(text_output_and_version) {

@@ -1,5 +1,8 @@
 // diskcert eval: enclosures at one parameter point.
 #include <chrono>
+#include <cmath>
+#include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "cli/cli.hpp"
@@ -59,7 +62,7 @@ const std::optional<I>* field(const evaluation<I>& ev, quantity q) {
 
 template <class I>
 json::value evaluation_json(const evaluation<I>& ev, unsigned want, const std::string& b_text,
-                            const std::optional<std::string>& a_text, double seconds) {
+                            const std::optional<std::string>& a_text, double seconds, const json::object& tolerance = {}) {
   json::object o;
   o.emplace_back("mode", ev.on_resonance_curve ? "resonance_curve" : "point");
   json::object inputs{{"b", b_text}};
@@ -100,6 +103,7 @@ json::value evaluation_json(const evaluation<I>& ev, unsigned want, const std::s
   json::array timings;
   for (const auto& t : ev.timings) timings.push_back(json::object{{"step", t.step}, {"seconds", t.seconds}});
   o.emplace_back("timings", timings);
+  if (!tolerance.empty()) o.emplace_back("tolerance", tolerance);
   o.emplace_back("software", software_json());
   o.emplace_back("seconds", seconds);
   return o;
@@ -131,50 +135,107 @@ std::string evaluation_text(const evaluation<I>& ev, unsigned want, double secon
 }
 
 template <class I>
-std::string run_eval(const option_map& o, unsigned want, const std::string& format) {
+struct eval_run {
+  evaluation<I> ev;
+  std::optional<std::string> a_text;
+  double seconds = 0;
+};
+
+template <class I>
+eval_run<I> compute_eval(const option_map& o, unsigned want) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string b_text = *o.get("b");
   const I b = parse_input<I>(b_text, "--b");
   if (!(b.lower() > 0)) throw usage_error("--b must be > 0, got '" + b_text + "'");
-  evaluation<I> ev;
-  std::optional<std::string> a_text;
+  eval_run<I> r;
   if (o.has("region")) {
     const int l = static_cast<int>(parse_integer(*o.get("region"), 1, 100000, "--region"));
-    ev = evaluate_resonant<I>(l, b, want);
+    r.ev = evaluate_resonant<I>(l, b, want);
   } else {
-    a_text = *o.get("a");
-    const I a = parse_input<I>(*a_text, "--a");
-    if (!(a.lower() > 0)) throw usage_error("--a must be > 0, got '" + *a_text + "'");
+    r.a_text = *o.get("a");
+    const I a = parse_input<I>(*r.a_text, "--a");
+    if (!(a.lower() > 0)) throw usage_error("--a must be > 0, got '" + *r.a_text + "'");
     try {
-      ev = evaluate_point<I>(a, b, want);
+      r.ev = evaluate_point<I>(a, b, want);
     } catch (const std::invalid_argument& e) {
       throw usage_error(e.what());
     }
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const unsigned shown = want;
-  if (format == "json") return evaluation_json(ev, shown, b_text, a_text, seconds).dump() + "\n";
-  return evaluation_text(ev, shown, seconds);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+// log2 of the largest radius among the quantities asked for (that were computed).
+template <class I>
+double worst_log2_radius(const evaluation<I>& ev, unsigned want) {
+  double worst = -std::numeric_limits<double>::infinity();
+  for (const auto& [name, q] : quantity_names()) {
+    const auto* f = field(ev, q);
+    if (f && f->has_value() && (want & q) && q != q_a) worst = std::max(worst, log2_radius(**f));
+  }
+  return worst;
+}
+
+template <class I>
+std::string render_eval(const eval_run<I>& r, const option_map& o, unsigned want, const std::string& format, const json::object& tol_info) {
+  if (format == "json") return evaluation_json(r.ev, want, *o.get("b"), r.a_text, r.seconds, tol_info).dump() + "\n";
+  std::string t = evaluation_text(r.ev, want, r.seconds);
+  if (!tol_info.empty()) t += "tolerance: " + json::value(tol_info).dump(-1) + "\n";
+  return t;
+}
+
+template <class I>
+bool one_rung(const option_map& o, unsigned want, const std::string& format, double log2_tol, json::array& ladder, std::string& rendered,
+              const json::object& tol_info_proto) {
+  const eval_run<I> r = compute_eval<I>(o, want);
+  const double w = worst_log2_radius(r.ev, want);
+  ladder.push_back(json::object{{"precision_bits", static_cast<long>(interval_traits<I>::precision())},
+                                {"log2_worst_radius", w},
+                                {"seconds", r.seconds}});
+  const bool met = w <= log2_tol;
+  json::object info = tol_info_proto;
+  info.emplace_back("met", met);
+  info.emplace_back("ladder", ladder);
+  rendered = render_eval(r, o, want, format, info);
+  return met;
 }
 
 }  // namespace
 
 int cmd_eval(const std::vector<std::string>& args, std::ostream& out) {
-  const option_map o(args, {{"region", true}, {"a", true}, {"b", true}, {"prec", true}, {"format", true}, {"only", true}});
+  const option_map o(args, {{"region", true}, {"a", true}, {"b", true}, {"prec", true}, {"format", true}, {"only", true}, {"tol", true}});
   if (!o.has("b")) throw usage_error("--b is required");
   if (o.has("region") == o.has("a")) throw usage_error("give exactly one of --region L (a point of the resonance curve) or --a A");
   const std::string format = o.get("format").value_or("text");
   if (format != "json" && format != "text") throw usage_error("--format must be json or text, got '" + format + "'");
   const unsigned want = o.has("only") ? parse_only(*o.get("only")) : static_cast<unsigned>(q_all);
+  const long start_bits = o.has("prec") ? parse_integer(*o.get("prec"), 64, 4096, "--prec") : 53;
   std::string rendered;
-  if (o.has("prec")) {
-    const long bits = parse_integer(*o.get("prec"), 64, 4096, "--prec");
+  if (!o.has("tol")) {
+    if (start_bits > 53) {
+      precision_guard g(start_bits);
+      rendered = render_eval(compute_eval<imp>(o, want), o, want, format, {});
+    } else {
+      rendered = render_eval(compute_eval<idouble>(o, want), o, want, format, {});
+    }
+    out << rendered;
+    return 0;
+  }
+  // --tol: escalate the precision until the largest radius asked for is <= T, or 4096 bits
+  const std::string tol_text = *o.get("tol");
+  if (!is_decimal_literal(tol_text) || !(std::stod(tol_text) > 0)) throw usage_error("--tol must be a positive decimal, got '" + tol_text + "'");
+  const double log2_tol = std::log2(std::stod(tol_text));
+  json::array ladder;
+  const json::object proto{{"requested", tol_text}, {"cap_bits", 4096}};
+  bool met = false;
+  if (start_bits == 53) met = one_rung<idouble>(o, want, format, log2_tol, ladder, rendered, proto);
+  for (long bits : {64L, 128L, 256L, 512L, 1024L, 2048L, 4096L}) {
+    if (met || bits < start_bits) continue;
     precision_guard g(bits);
-    rendered = run_eval<imp>(o, want, format);
-  } else {
-    rendered = run_eval<idouble>(o, want, format);
+    met = one_rung<imp>(o, want, format, log2_tol, ladder, rendered, proto);
   }
   out << rendered;
+  if (!met) std::cerr << "diskcert eval: --tol " << tol_text << " not reached at the cap of 4096 bits\n";
   return 0;
 }
 
