@@ -129,9 +129,7 @@ BOOST_AUTO_TEST_CASE(tolerance_escalates_the_precision) {
   const auto r = run({"eval", "--region", "2", "--b", "0.62", "--only", "delta,rho", "--tol", "1e-12", "--format", "json"});
   BOOST_TEST_REQUIRE(r.code == 0);
   BOOST_TEST(r.out.find("\"met\": true") != std::string::npos);
-  BOOST_TEST(r.out.find("\"precision_bits\": 53,") == std::string::npos);  // the answer is not the double one
-  const idouble b = parse_interval<idouble>("0.62");
-  (void)b;
+  BOOST_TEST(r.out.find("\"arithmetic\": \"MPFR") != std::string::npos);  // the answer is not the double one
   const std::regex re("\"delta\": \\{\\s*\"lo\": \"([^\"]+)\",\\s*\"hi\": \"([^\"]+)\"");
   std::smatch m;
   BOOST_TEST_REQUIRE(std::regex_search(r.out, m, re));
