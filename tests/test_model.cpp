@@ -122,7 +122,9 @@ BOOST_AUTO_TEST_CASE(invariant_integrands_equal_printed_ones) {
     auto p = random_params<idouble>(rng, l, resonant);
     const idouble v(uv(rng));
     const auto inv = normal_form_integrands(p, v, want_c11 | want_c02 | want_de);
+    const auto rot = rotated_form_integrands(p, v, want_c11 | want_c02 | want_de);
     const auto pr = printed_integrands(p, v, want_c11 | want_c02 | want_de);
+    for (int k = 0; k < 4; ++k) BOOST_TEST(overlap(inv[k], rot[k]), "closed vs rotated form, component " << k << ", region " << l);
     BOOST_TEST(overlap(inv[0], pr[0]));
     BOOST_TEST(overlap(inv[1], pr[1]));
     if (resonant) {

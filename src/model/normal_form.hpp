@@ -204,8 +204,72 @@ std::array<V, 4> printed_integrands(const model_params<I>& p, const V& v, unsign
 // integrands [2], [3] are -G_z and F_z.  Off it (p.detuned) the phase psi = (4 lambda - n) v
 // is kept.  No cos(lambda v), sin(lambda v), sin nv or cos nv remain: fewer enclosures to
 // widen, no growth on the Bernstein ellipse, and no oscillation in high regions.
+// The same integrands again, in closed form.  With x1 = u . z, x2 = w . z (u, w the rows of N0),
+// A = x1^2, B = x2^2 and z = (cos t, sin t), K2 and K4 are polynomials in A, B (|z| = 1):
+//   S = lambda/2 - P A - Q B,  K2 = 2 c20 S + h20 A + h02 B,
+//   K4 = c20 S^2 + (h20 A + h02 B) S + h22 A B + h40 A^2,
+// and the integrands are averages over t and the e^{4it} Fourier coefficient:
+//   k20 + k02 = 2 <K2>,   3k40 + k22 + 3k04 = 8 <K4>,   F + iG = alpha W^4 + beta V^4 + gamma W^2 V^2,
+// where W = u1 - i u2, V = w1 - i w2, <A> = |u|^2/2, <A^2> = 3|u|^4/8, <AB> = (|u|^2|w|^2)/4 + Re(W^2 conj V^2)/8,
+//   alpha = c20 P^2 - h20 P + h40,  beta = c20 Q^2 - h02 Q,  gamma = 2 c20 P Q - h20 Q - h02 P + h22.
+// Far fewer operations than expanding the forms, hence tighter enclosures and faster; the tests
+// check it pointwise against the printed form.
 template <class I, class V>
 std::array<V, 4> normal_form_integrands(const model_params<I>& p, const V& v, unsigned mask) {
+  const flight_functions<V> ff = flight(p, v);
+  const mat2<V> X = fundamental_matrix(p, ff);
+  const hamiltonian_coefficients<V> h = hamiltonian(p, ff);
+  const V u1 = X(0, 1) * p.kappa, u2 = -(X(0, 0) * p.inv_kappa);
+  const V w1 = X(1, 1) * p.kappa, w2 = -(X(1, 0) * p.inv_kappa);
+  const V P = ff.f3 * ff.f4 * p.a_over_2pi;  // h2 = P x1^2 + Q x2^2   (5.1)
+  const V Q = ff.inv_f3 * p.a_over_2pi;
+  const V uu = u1 * u1 + u2 * u2, ww = w1 * w1 + w2 * w2;
+  const V mA = uu * I(0.5), mB = ww * I(0.5);  // <A>, <B>
+  std::array<V, 4> out;
+  out.fill(V(I(0)));
+  const I two(2);
+  if (mask & want_c11) out[0] = ((p.half_lambda - (P * mA + Q * mB)) * (two * p.c20) + h.h20 * mA + h.h02 * mB) * two;
+  if (mask & (want_c02 | want_de)) {
+    const V alpha = (p.c20 * P - h.h20) * P + h.h40;
+    const V beta = (p.c20 * Q - h.h02) * Q;
+    const V gamma = P * Q * (two * p.c20) - h.h20 * Q - h.h02 * P + h.h22;
+    // W^2 = (u1^2 - u2^2) - 2 i u1 u2,  V^2 likewise
+    const V W2r = u1 * u1 - u2 * u2, W2i = -(two * u1 * u2);
+    const V V2r = w1 * w1 - w2 * w2, V2i = -(two * w1 * w2);
+    if (mask & want_c02) {
+      const V mA2 = uu * uu * I(0.375), mB2 = ww * ww * I(0.375);
+      const V mAB = uu * ww * I(0.25) + (W2r * V2r + W2i * V2i) * I(0.125);
+      // c20 <S^2> + <Q1 S> + h22 <AB> + h40 <A^2>, collected by <A^2>, <B^2>, <AB>:
+      //   c20 (l/2)(l/2 - 2M) + (l/2)(h20 <A> + h02 <B>) + alpha <A^2> + beta <B^2> + gamma <AB>,  M = P<A> + Q<B>
+      const V M = P * mA + Q * mB;
+      const V K4avg = (p.half_lambda - M * two) * (p.c20 * p.half_lambda) + (h.h20 * mA + h.h02 * mB) * p.half_lambda +
+                      alpha * mA2 + beta * mB2 + gamma * mAB;
+      out[1] = K4avg * I(8);
+    }
+    if (mask & want_de) {
+      const V W4r = W2r * W2r - W2i * W2i, W4i = two * W2r * W2i;
+      const V V4r = V2r * V2r - V2i * V2i, V4i = two * V2r * V2i;
+      const V WVr = W2r * V2r - W2i * V2i, WVi = W2r * V2i + W2i * V2r;
+      const V F = alpha * W4r + beta * V4r + gamma * WVr;
+      const V G = alpha * W4i + beta * V4i + gamma * WVi;
+      if (p.detuned) {
+        const V psi = v * (I(4) * p.lambda - I(p.n));
+        const V cp = cos(psi), sp = sin(psi);
+        out[2] = -(F * sp + G * cp);
+        out[3] = F * cp - G * sp;
+      } else {
+        out[2] = -G;
+        out[3] = F;
+      }
+    }
+  }
+  return out;
+}
+
+// The rotated-form route (expanding the quadratic and quartic forms in z), kept as a second
+// reference for the tests.
+template <class I, class V>
+std::array<V, 4> rotated_form_integrands(const model_params<I>& p, const V& v, unsigned mask) {
   const flight_functions<V> ff = flight(p, v);
   const mat2<V> X = fundamental_matrix(p, ff);
   const hamiltonian_coefficients<V> h = hamiltonian(p, ff);
