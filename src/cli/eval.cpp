@@ -97,7 +97,7 @@ json::value evaluation_json(const evaluation<I>& ev, unsigned want, const std::s
                                     {"panels", ev.quad.panels},
                                     {"node_evaluations", ev.quad.evaluations},
                                     {"bound_evaluations", ev.quad.bound_evaluations},
-                                    {"log2_truncation_bound", ev.quad.log2_error_bound}});
+                                    {"log2_truncation_bound_estimate", ev.quad.log2_error_bound}});
   }
   o.emplace_back("proof", proof);
   json::array timings;
@@ -190,7 +190,7 @@ bool one_rung(const option_map& o, unsigned want, const std::string& format, dou
   const eval_run<I> r = compute_eval<I>(o, want);
   const double w = worst_log2_radius(r.ev, want);
   ladder.push_back(json::object{{"precision_bits", static_cast<long>(interval_traits<I>::precision())},
-                                {"log2_worst_radius", w},
+                                {"log2_worst_radius_estimate", w},
                                 {"seconds", r.seconds}});
   const bool met = w <= log2_tol;
   json::object info = tol_info_proto;
