@@ -10,7 +10,6 @@
 // no gaps; a box whose evaluation fails (overflow, a vanishing rho) is bisected too.
 #include <array>
 #include <deque>
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -86,8 +85,7 @@ std::optional<box_verdict> decide_box(int l, const I& B, std::string& note, int 
 
 // Cover [lo, hi] (a box whose ends are exactly representable) by decided boxes.
 template <class I>
-std::vector<bnb_box<I>> branch_and_bound(int l, const I& range, const bnb_options& opts, bnb_counters& cnt,
-                                         const std::function<void(int, int)>& progress = {}) {
+std::vector<bnb_box<I>> branch_and_bound(int l, const I& range, const bnb_options& opts, bnb_counters& cnt) {
   std::vector<bnb_box<I>> done;
   std::deque<I> todo = {range};
   while (!todo.empty()) {
@@ -114,7 +112,6 @@ std::vector<bnb_box<I>> branch_and_bound(int l, const I& range, const bnb_option
       done.push_back({B, false, {}, note});
       ++cnt.undecided;
     }
-    if (progress) progress(cnt.evaluated, static_cast<int>(todo.size()));
   }
   return done;
 }

@@ -48,11 +48,6 @@ int compare_decimal(const std::string& dec, const mp_real& x) {
   return 0;  // undecided at this precision (the decimal equals x to ~precision bits)
 }
 
-int decimals_of(const std::string& printed) {
-  const auto dot = printed.find('.');
-  return dot == std::string::npos ? 0 : static_cast<int>(printed.size() - dot - 1);
-}
-
 template <class I>
 mp_real to_mp(const typename interval_traits<I>::endpoint& e) {
   scratch t(interval_traits<I>::precision());
@@ -99,6 +94,11 @@ imp imp_box(const mp_real& lo, const mp_real& hi) {
 }
 
 }  // namespace
+
+int decimals_of(const std::string& printed) {
+  const auto dot = printed.find('.');
+  return dot == std::string::npos ? 0 : static_cast<int>(printed.size() - dot - 1);
+}
 
 std::string decimal_down(const mp_real& x, int digits) { return format_mpfr(x.get(), digits, MPFR_RNDD); }
 std::string decimal_up(const mp_real& x, int digits) { return format_mpfr(x.get(), digits, MPFR_RNDU); }

@@ -108,6 +108,9 @@ certify_result certify_region(const certify_options& opts);
 // nullopt when a rounding boundary lies inside (the rounding is not decided).
 std::optional<std::string> round_decimals(const mp_real& lo, const mp_real& hi, int decimals);
 
+// Digits after the decimal point of a printed decimal ("1.18188" -> 5).
+int decimals_of(const std::string& printed);
+
 // Outward decimal and exact hexadecimal strings of an MPFR number.
 std::string decimal_down(const mp_real& x, int digits);
 std::string decimal_up(const mp_real& x, int digits);

@@ -166,9 +166,7 @@ verdict judge(const claim& c, const certify_result& r) {
     }
     const auto& L = r.roots[r.sections[0].first];
     const auto& R = r.roots[r.sections[0].second];
-    const int dl = static_cast<int>(c.published[0].size() - c.published[0].find('.') - 1);
-    const int dr = static_cast<int>(c.published[1].size() - c.published[1].find('.') - 1);
-    const auto rl = round_decimals(L.lo, L.hi, dl), rr = round_decimals(R.lo, R.hi, dr);
+    const auto rl = round_decimals(L.lo, L.hi, decimals_of(c.published[0])), rr = round_decimals(R.lo, R.hi, decimals_of(c.published[1]));
     if (!rl || !rr) {
       v.word = "undecided";
       v.reasons.push_back("rounding of the certified section to the printed digits not decided");

@@ -42,8 +42,6 @@ struct interval_traits<imp> {
 };
 
 // Small helpers, each exact or outward.
-template <class I>
-I make_interval(int lo, int hi) { return I(typename interval_traits<I>::endpoint(lo), typename interval_traits<I>::endpoint(hi)); }
 // pi as an enclosure of type I (specialised for dual numbers in autodiff/dual.hpp).
 template <class I>
 struct constants {
@@ -62,13 +60,6 @@ T sq(const T& x) {
 // The lower end of an interval, or of the value part of a dual number (autodiff/dual.hpp).
 template <class I>
 auto lower_of(const I& x) { return x.lower(); }
-
-template <class I>
-bool certainly_positive(const I& x) { return x.lower() > 0; }
-template <class I>
-bool certainly_negative(const I& x) { return x.upper() < 0; }
-template <class I>
-bool contains_zero(const I& x) { return boost::numeric::zero_in(x); }
 
 // Point interval at the (rounded-to-nearest) midpoint: a place to evaluate, not a bound.
 template <class I>

@@ -12,9 +12,7 @@
 //   delta (6.8).  lambda = (2l-1)/4 is constant on the curve.  rho = sqrt(d^2 + e^2) is
 // left to the caller: it is not differentiable where d = e = 0, which does happen (region 1,
 // b near 1.37).
-//
-// mean_value_enclosure(f_mid, df_box, B, mid) = f(mid) + f'(B) (B - mid), the standard
-// centred form: contains f(B) whenever f_mid contains f(mid) and df_box contains f' on B.
+
 #include <array>
 
 #include "autodiff/dual.hpp"
@@ -83,9 +81,5 @@ curve_jet<I> resonance_curve_jet(int l, const I& B, int order = 1, int quad_bits
   return out;
 }
 
-template <class I>
-I mean_value_enclosure(const I& f_mid, const I& df_box, const I& box, const I& mid) {
-  return f_mid + df_box * (box - mid);
-}
 
 }  // namespace diskcert

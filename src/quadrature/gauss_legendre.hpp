@@ -76,14 +76,11 @@ struct legendre_recurrence {
     return (*this)(c).second + second_derivative(X) * (X - c);
   }
 };
-template <class I>
-std::pair<I, I> legendre_with_derivative(int m, const I& x) { return legendre_recurrence<I>(m)(x); }
 }  // namespace detail
 
-// Computes the rule in I itself; the first box has radius 2^(guard_bits - precision), so
-// guard_bits must cover the widening of the recurrence (about 1.3 m bits).
+// Computes the rule in I itself (the caller supplies the guard bits through the precision).
 template <class I>
-gl_rule<I> compute_gauss_legendre_direct(int m, int guard_bits) {
+gl_rule<I> compute_gauss_legendre_direct(int m) {
   using boost::numeric::median;
   if (m < 1) throw std::invalid_argument("Gauss-Legendre rule needs at least one node");
   const mpfr_prec_t prec = interval_traits<I>::precision();
@@ -161,7 +158,7 @@ gl_rule<I> compute_gauss_legendre(int m) {
   {
     const int guard_bits = 2 * m + 40;
     precision_guard guard(interval_traits<I>::precision() + guard_bits);
-    wide = compute_gauss_legendre_direct<imp>(m, guard_bits);
+    wide = compute_gauss_legendre_direct<imp>(m);
   }
   gl_rule<I> rule;
   rule.m = m;
