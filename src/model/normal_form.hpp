@@ -204,35 +204,72 @@ std::array<V, 4> printed_integrands(const model_params<I>& p, const V& v, unsign
 // integrands [2], [3] are -G_z and F_z.  Off it (p.detuned) the phase psi = (4 lambda - n) v
 // is kept.  No cos(lambda v), sin(lambda v), sin nv or cos nv remain: fewer enclosures to
 // widen, no growth on the Bernstein ellipse, and no oscillation in high regions.
-// The same integrands again, in closed form.  With x1 = u . z, x2 = w . z (u, w the rows of N0),
-// A = x1^2, B = x2^2 and z = (cos t, sin t), K2 and K4 are polynomials in A, B (|z| = 1):
+// The scaled flight quantities: everything the closed form needs, with the growing factor
+// f3 = exp(a^2 b f2) divided out.  Only inv_f3 = exp(-a^2 b f2) <= 1 is evaluated, so nothing
+// overflows for any b (a^2 b f2 reaches 1e5 at b = 1e4), and products f3 * inv_f3 are never
+// formed, which on the complex boxes of the error bound would widen by dependency.
+template <class V>
+struct scaled_flight_functions {
+  V f1, f2, inv_f3, f4, cos_s, sin_s;
+};
+
+template <class I, class V>
+scaled_flight_functions<V> scaled_flight(const model_params<I>& p, const V& v) {
+  scaled_flight_functions<V> r;
+  const V t = v * p.inv_pi;
+  r.f1 = I(1) - t;
+  r.f2 = t * (I(2) - t);
+  r.inv_f3 = exp(-(r.f2 * (p.half_a2b * I(2))));
+  r.f4 = r.f1 * r.f1 * p.a2b2 + (I(1) - p.b);
+  const V s = t * p.a;
+  r.cos_s = cos(s);
+  r.sin_s = sin(s);
+  return r;
+}
+
+// The same integrands (the same functions of v) in closed form.  With x1 = u . z, x2 = w . z
+// (u, w the rows of N0), A = x1^2, B = x2^2 and z = (cos t, sin t), K2 and K4 are polynomials
+// in A, B (|z| = 1):
 //   S = lambda/2 - P A - Q B,  K2 = 2 c20 S + h20 A + h02 B,
 //   K4 = c20 S^2 + (h20 A + h02 B) S + h22 A B + h40 A^2,
 // and the integrands are averages over t and the e^{4it} Fourier coefficient:
 //   k20 + k02 = 2 <K2>,   3k40 + k22 + 3k04 = 8 <K4>,   F + iG = alpha W^4 + beta V^4 + gamma W^2 V^2,
 // where W = u1 - i u2, V = w1 - i w2, <A> = |u|^2/2, <A^2> = 3|u|^4/8, <AB> = (|u|^2|w|^2)/4 + Re(W^2 conj V^2)/8,
 //   alpha = c20 P^2 - h20 P + h40,  beta = c20 Q^2 - h02 Q,  gamma = 2 c20 P Q - h20 Q - h02 P + h22.
+// Every term is homogeneous of degree 0 in f3: u, W ~ f3^(-1/2), w, V ~ f3^(1/2), P, h20 ~ f3,
+// Q, h02 ~ 1/f3, h40 ~ f3^2, so alpha ~ f3^2, beta ~ f3^(-2), gamma ~ 1.  Each factor is
+// therefore evaluated with its power of f3 divided out (hats below), which is exact algebra:
+//   u^ = f3^(1/2) u,  w^ = f3^(-1/2) w  (the rows of X (5.2) without their prefactors),
+//   P^ = f4 a/2pi,  Q^ = a/2pi,  h20^ = (4 pi/ab)(f1^2 b + f2 f4),  h02^ = -(4 pi/ab) f2,
+//   h40^ = h40/f3^2 = ((50/f3 - 42) + f1^2 a^2b^2 (50/f3 - 54) - (50/f3 - 51) b)/24  (4.7).
 // Far fewer operations than expanding the forms, hence tighter enclosures and faster; the tests
-// check it pointwise against the printed form.
+// check it pointwise against the printed form, which keeps every f3.
 template <class I, class V>
 std::array<V, 4> normal_form_integrands(const model_params<I>& p, const V& v, unsigned mask) {
-  const flight_functions<V> ff = flight(p, v);
-  const mat2<V> X = fundamental_matrix(p, ff);
-  const hamiltonian_coefficients<V> h = hamiltonian(p, ff);
-  const V u1 = X(0, 1) * p.kappa, u2 = -(X(0, 0) * p.inv_kappa);
-  const V w1 = X(1, 1) * p.kappa, w2 = -(X(1, 0) * p.inv_kappa);
-  const V P = ff.f3 * ff.f4 * p.a_over_2pi;  // h2 = P x1^2 + Q x2^2   (5.1)
-  const V Q = ff.inv_f3 * p.a_over_2pi;
+  const scaled_flight_functions<V> ff = scaled_flight(p, v);
+  // rows of X (5.2) without the factors f3^(-1/2) (row 1) and f3^(1/2) (row 2)
+  const V x11 = ff.cos_s + ff.sin_s * p.ab, x12 = ff.sin_s;
+  const V x21 = (I(1) - ff.f1) * ff.cos_s * p.ab - (I(1) + ff.f1 * p.a2b2) * ff.sin_s;
+  const V x22 = ff.cos_s - ff.f1 * ff.sin_s * p.ab;
+  const V u1 = x12 * p.kappa, u2 = -(x11 * p.inv_kappa);
+  const V w1 = x22 * p.kappa, w2 = -(x21 * p.inv_kappa);
+  const V f1sq = ff.f1 * ff.f1;
+  const V h20 = (f1sq * p.b + ff.f2 * ff.f4) * p.h20c;
+  const V h02 = ff.f2 * p.h02c;
+  const V h22 = p.c17_4 - ff.inv_f3 * p.c25_4;
+  const V P = ff.f4 * p.a_over_2pi;
+  const I& Q = p.a_over_2pi;
   const V uu = u1 * u1 + u2 * u2, ww = w1 * w1 + w2 * w2;
-  const V mA = uu * I(0.5), mB = ww * I(0.5);  // <A>, <B>
+  const V mA = uu * I(0.5), mB = ww * I(0.5);  // <A>, <B> (scaled)
   std::array<V, 4> out;
   out.fill(V(I(0)));
   const I two(2);
-  if (mask & want_c11) out[0] = ((p.half_lambda - (P * mA + Q * mB)) * (two * p.c20) + h.h20 * mA + h.h02 * mB) * two;
+  if (mask & want_c11) out[0] = ((p.half_lambda - (P * mA + mB * Q)) * (two * p.c20) + h20 * mA + h02 * mB) * two;
   if (mask & (want_c02 | want_de)) {
-    const V alpha = (p.c20 * P - h.h20) * P + h.h40;
-    const V beta = (p.c20 * Q - h.h02) * Q;
-    const V gamma = P * Q * (two * p.c20) - h.h20 * Q - h.h02 * P + h.h22;
+    const V h40 = ((I(50) * ff.inv_f3 - I(42)) + f1sq * p.a2b2 * (I(50) * ff.inv_f3 - I(54)) - (I(50) * ff.inv_f3 - I(51)) * p.b) * p.inv24;
+    const V alpha = (p.c20 * P - h20) * P + h40;
+    const V beta = (V(p.c20 * Q) - h02) * Q;
+    const V gamma = P * (two * p.c20 * Q) - h20 * Q - h02 * P + h22;
     // W^2 = (u1^2 - u2^2) - 2 i u1 u2,  V^2 likewise
     const V W2r = u1 * u1 - u2 * u2, W2i = -(two * u1 * u2);
     const V V2r = w1 * w1 - w2 * w2, V2i = -(two * w1 * w2);
@@ -241,8 +278,8 @@ std::array<V, 4> normal_form_integrands(const model_params<I>& p, const V& v, un
       const V mAB = uu * ww * I(0.25) + (W2r * V2r + W2i * V2i) * I(0.125);
       // c20 <S^2> + <Q1 S> + h22 <AB> + h40 <A^2>, collected by <A^2>, <B^2>, <AB>:
       //   c20 (l/2)(l/2 - 2M) + (l/2)(h20 <A> + h02 <B>) + alpha <A^2> + beta <B^2> + gamma <AB>,  M = P<A> + Q<B>
-      const V M = P * mA + Q * mB;
-      const V K4avg = (p.half_lambda - M * two) * (p.c20 * p.half_lambda) + (h.h20 * mA + h.h02 * mB) * p.half_lambda +
+      const V M = P * mA + mB * Q;
+      const V K4avg = (p.half_lambda - M * two) * (p.c20 * p.half_lambda) + (h20 * mA + h02 * mB) * p.half_lambda +
                       alpha * mA2 + beta * mB2 + gamma * mAB;
       out[1] = K4avg * I(8);
     }

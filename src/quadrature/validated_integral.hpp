@@ -22,8 +22,8 @@
 // The choice of rho, m and the panel subdivision only affects cost and width, never
 // validity: several rho are tried, m is the smallest size in a fixed ladder whose bound
 // meets the panel's share of the tolerance, and a panel whose best m exceeds
-// opts.max_nodes is bisected (up to opts.max_depth times; past that the best available
-// bound is used and the result is simply wider).
+// opts.max_nodes is bisected (up to opts.max_depth times, and within a total of
+// opts.max_bound_evaluations box evaluations; past either an exception is thrown).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -39,7 +39,11 @@ namespace diskcert {
 
 struct quadrature_options {
   int max_nodes = 48;
-  int max_depth = 10;
+  // Bisection depth: a boundary layer of width w needs about log2(2 pi / w) levels (at
+  // b = 1e4 the factor exp(-a^2 b f2) has w ~ 1e-5).  Bisection is local, so a deep limit
+  // costs only where it is used; max_bound_evaluations caps the total work instead.
+  int max_depth = 40;
+  int max_bound_evaluations = 200000;
   int initial_panels = 1;
   int arcs = 2;  // boxes covering the upper half of each Bernstein ellipse
 };
@@ -113,12 +117,15 @@ void integrate_panel(const F& f, const I& c, const I& h, double hd, const std::a
       for (int j = 0; j < arcs; ++j) {
         const I t = boost::numeric::hull(pi * I(j) / I(arcs), pi * I(j + 1) / I(arcs));
         const cinterval<I> box(c + h * (A * cos(t)), h * (B * sin(t)));
-        ++st.bound_evaluations;
+        if (++st.bound_evaluations > opts.max_bound_evaluations)
+          throw std::length_error("quadrature: work limit reached (the integrand needs more panels than allowed at this precision)");
         const auto vals = f(box);
         for (size_t k = 0; k < K; ++k) M[k] = boost::numeric::max(M[k], abs_bound(vals[k]));
       }
       for (size_t k = 0; k < K; ++k)
         m_needed = std::max(m_needed, nodes_needed(hd, log2_magnitude(M[k]), rhos[i], tol[k], opts.max_nodes));
+    } catch (const std::length_error&) {
+      throw;
     } catch (const std::exception&) {
       m_needed = none;  // overflow or NaN on a box: no bound here
     }
