@@ -65,33 +65,38 @@ std::array<P, 4> flight_integrals(const model_params<P>& p, unsigned mask, quadr
   using I = typename scalar_base<P>::type;
   constexpr size_t W = scalar_base<P>::width;
   constexpr size_t K = 4 * W;
-  // f(v) for v in I (nodes) or cinterval<I> (ellipse boxes), flattened to K components
-  const auto f = [&](const auto& v) {
-    using VV = std::decay_t<decltype(v)>;
+  // f(t), t = v / pi, for t in I (nodes) or cinterval<I> (ellipse boxes), flattened to K
+  // components.  Int_0^{2 pi} g(v) dv = pi Int_0^2 g(pi t) dt: the rule runs on [0, 2], where
+  // every panel end is a dyadic number.
+  const auto f = [&](const auto& t) {
+    using VV = std::decay_t<decltype(t)>;
     using V = typename rebase<P, VV>::type;
-    const auto vals = normal_form_integrands(p, V(v), mask);
+    const auto vals = normal_form_integrands_t(p, V(t), mask);
     std::array<VV, K> out;
     for (size_t k = 0; k < 4; ++k) detail::flatten_into(vals[k], out.data() + k * W);
     return out;
   };
-  const I two_pi = I(2) * constant_pi<I>();
+  const I pi = constant_pi<I>();
   // Tolerance from the integrand's size: truncation error below the rounding level.
   std::array<double, K> log2_scale;
   log2_scale.fill(-std::numeric_limits<double>::infinity());
   for (int j = 0; j < 5; ++j) {
-    const auto vals = f(two_pi * I(2 * j + 1) / I(10));
+    const auto vals = f(I(2 * j + 1) / I(5));
     for (size_t k = 0; k < K; ++k) log2_scale[k] = std::max(log2_scale[k], log2_magnitude(vals[k]));
   }
   const double prec = static_cast<double>(interval_traits<I>::precision());
   const double bits = quad_bits > 0 ? std::min<double>(quad_bits, prec - 4.0) : prec - 4.0;
   std::array<double, K> tol;
-  for (size_t k = 0; k < K; ++k) tol[k] = std::isfinite(log2_scale[k]) ? log2_scale[k] - bits : 0.0;
+  // (the scale is of g; the t-integral is 1/pi of the v-integral)
+  for (size_t k = 0; k < K; ++k) tol[k] = std::isfinite(log2_scale[k]) ? log2_scale[k] - bits - std::log2(M_PI) : 0.0;
   quadrature_options opts;
   opts.max_nodes = prec <= 53 ? 48 : (prec <= 512 ? 128 : 256);
-  const auto res = integrate<I, K>(f, I(0), two_pi, tol, opts);
+  const auto res = integrate<I, K>(f, I(0), I(2), tol, opts);
   stats = res.stats;
+  std::array<I, K> scaled;
+  for (size_t k = 0; k < K; ++k) scaled[k] = res.value[k] * pi;
   std::array<P, 4> out;
-  for (size_t k = 0; k < 4; ++k) out[k] = detail::unflatten_from<P>(res.value.data() + k * W);
+  for (size_t k = 0; k < 4; ++k) out[k] = detail::unflatten_from<P>(scaled.data() + k * W);
   return out;
 }
 

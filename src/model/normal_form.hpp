@@ -213,10 +213,12 @@ struct scaled_flight_functions {
   V f1, f2, inv_f3, f4, cos_s, sin_s;
 };
 
+// t = v / pi in [0, 2] is the argument: the quadrature runs in t, where panel centres and
+// half-widths are dyadic and the nodes carry only their own rounding (in v they would carry
+// pi's as well, times the integrand's slope).
 template <class I, class V>
-scaled_flight_functions<V> scaled_flight(const model_params<I>& p, const V& v) {
+scaled_flight_functions<V> scaled_flight(const model_params<I>& p, const V& t) {
   scaled_flight_functions<V> r;
-  const V t = v * p.inv_pi;
   r.f1 = I(1) - t;
   r.f2 = t * (I(2) - t);
   r.inv_f3 = exp(-(r.f2 * (p.half_a2b * I(2))));
@@ -244,9 +246,10 @@ scaled_flight_functions<V> scaled_flight(const model_params<I>& p, const V& v) {
 //   h40^ = h40/f3^2 = ((50/f3 - 42) + f1^2 a^2b^2 (50/f3 - 54) - (50/f3 - 51) b)/24  (4.7).
 // Far fewer operations than expanding the forms, hence tighter enclosures and faster; the tests
 // check it pointwise against the printed form, which keeps every f3.
+// normal_form_integrands_t takes t = v / pi (see scaled_flight); normal_form_integrands takes v.
 template <class I, class V>
-std::array<V, 4> normal_form_integrands(const model_params<I>& p, const V& v, unsigned mask) {
-  const scaled_flight_functions<V> ff = scaled_flight(p, v);
+std::array<V, 4> normal_form_integrands_t(const model_params<I>& p, const V& t, unsigned mask) {
+  const scaled_flight_functions<V> ff = scaled_flight(p, t);
   // rows of X (5.2) without the factors f3^(-1/2) (row 1) and f3^(1/2) (row 2)
   const V x11 = ff.cos_s + ff.sin_s * p.ab, x12 = ff.sin_s;
   const V x21 = (I(1) - ff.f1) * ff.cos_s * p.ab - (I(1) + ff.f1 * p.a2b2) * ff.sin_s;
@@ -290,7 +293,7 @@ std::array<V, 4> normal_form_integrands(const model_params<I>& p, const V& v, un
       const V F = alpha * W4r + beta * V4r + gamma * WVr;
       const V G = alpha * W4i + beta * V4i + gamma * WVi;
       if (p.detuned) {
-        const V psi = v * (I(4) * p.lambda - I(p.n));
+        const V psi = t * ((I(4) * p.lambda - I(p.n)) * constant_pi<I>());
         const V cp = cos(psi), sp = sin(psi);
         out[2] = -(F * sp + G * cp);
         out[3] = F * cp - G * sp;
@@ -301,6 +304,11 @@ std::array<V, 4> normal_form_integrands(const model_params<I>& p, const V& v, un
     }
   }
   return out;
+}
+
+template <class I, class V>
+std::array<V, 4> normal_form_integrands(const model_params<I>& p, const V& v, unsigned mask) {
+  return normal_form_integrands_t(p, v * p.inv_pi, mask);
 }
 
 // The rotated-form route (expanding the quadratic and quartic forms in z), kept as a second
