@@ -47,7 +47,9 @@ add_library(diskcert_core STATIC
   src/cli/table.cpp
   src/cli/cli.cpp
   src/cli/eval.cpp
-  src/cli/bench.cpp)
+  src/cli/bench.cpp
+  src/cli/bench_error.cpp
+  src/report/svg_plot.cpp)
 target_include_directories(diskcert_core PUBLIC src ${CMAKE_BINARY_DIR}/generated ${MPFR_INCLUDE_DIR})
 target_link_libraries(diskcert_core PUBLIC Boost::boost Eigen3::Eigen ${MPFR_LIBRARY} ${GMP_LIBRARY} Threads::Threads)
 target_compile_definitions(diskcert_core PUBLIC EIGEN_MPL2_ONLY DISKCERT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -266,7 +266,7 @@ certify_result certify_region(const certify_options& opts) {
     cr.function = curve_fn_formula(rb.kind);
     mp_real lo = rb.lo, hi = rb.hi;
     {  // cheap first stage in double intervals, as far as they can decide the signs
-      const auto r = refine_root<idouble>(l, rb.kind, idouble(mpfr_get_d(lo.get(), MPFR_RNDD), mpfr_get_d(hi.get(), MPFR_RNDU)), -38.0);
+      const auto r = refine_root<idouble>(l, rb.kind, idouble(mpfr_get_d(lo.get(), MPFR_RNDD), mpfr_get_d(hi.get(), MPFR_RNDU)), -28.0);
       cr.steps += r.steps;
       if (r.bracket.lower() <= r.bracket.upper() && r.steps > 0 && r.note.find("initial") == std::string::npos) {
         lo = mp_real(r.bracket.lower());

@@ -93,9 +93,28 @@ root_result<I> refine_root(int l, curve_fn k, const I& bracket, double log2_widt
       I gm(0);
       const int s_m = sign_at(m, gm);
       if (s_m == 0) {
-        r.note = "sign undecided at a bisection point: precision too low";
-        r.bracket = X;
-        return r;
+        // The zero is within the enclosure's resolution of m (after Newton steps the bracket is
+        // centred on it).  Shrink symmetrically around m while both ends keep their signs.
+        bool shrunk = false;
+        I d = (X - m) * I(0.5);
+        d = I(std::max(std::fabs(mid_estimate(I(d.lower()))), std::fabs(mid_estimate(I(d.upper())))));
+        for (int w = 0; w < 64; ++w, d = d / I(8)) {
+          const I cand(std::max((m - d).lower(), X.lower()), std::min((m + d).upper(), X.upper()));
+          if (!(cand.lower() < cand.upper()) || !(log2_radius(cand) < log2_radius(X) - 0.5)) break;
+          I ga(0), gb(0);
+          if (sign_at(I(cand.lower()), ga) != s_p || sign_at(I(cand.upper()), gb) != s_q) break;
+          X = cand;
+          g_p = ga;
+          g_q = gb;
+          shrunk = true;
+          if (log2_radius(X) + 1 <= log2_width) break;
+        }
+        if (!shrunk) {
+          r.note = "sign undecided near the zero: precision too low";
+          r.bracket = X;
+          return r;
+        }
+        continue;
       }
       if (s_m == s_p) { X = I(m.lower(), X.upper()); g_p = gm; }
       else { X = I(X.lower(), m.upper()); g_q = gm; }

@@ -1,6 +1,8 @@
 // diskcert table: rigorous enclosures of |A|, lambda, delta, rho at points along a resonance curve,
 // as CSV.  Points are decimals (6 significant digits) spaced geometrically over the range; each row
-// is computed in double intervals, or in MPFR intervals at 128 bits where double overflows.
+// is computed in double intervals, or in MPFR intervals at 128 bits where double cannot decide
+// the verdict.  Rows are computed on --threads threads (default: every core) and written in
+// order, so the file does not depend on the thread count.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -9,6 +11,7 @@
 #include "cli/cli.hpp"
 #include "interval/decimal.hpp"
 #include "model/evaluate.hpp"
+#include "util/parallel.hpp"
 
 namespace diskcert {
 
@@ -32,7 +35,7 @@ std::string row(int l, const std::string& b, const std::string& arith) {
 }  // namespace
 
 int cmd_table(const std::vector<std::string>& args, std::ostream& out) {
-  const option_map o(args, {{"region", true}, {"points", true}, {"range", true}, {"out", true}});
+  const option_map o(args, {{"region", true}, {"points", true}, {"range", true}, {"out", true}, {"threads", true}});
   if (!o.has("region")) throw usage_error("--region is required");
   const int l = static_cast<int>(parse_integer(*o.get("region"), 1, 1000, "--region"));
   const int n = static_cast<int>(parse_integer(o.get("points").value_or("60"), 2, 100000, "--points"));
@@ -50,17 +53,25 @@ int cmd_table(const std::vector<std::string>& args, std::ostream& out) {
   s << "# diskcert table: resonance curve of region " << l << " (n = " << 2 * l - 1 << "), lambda = " << 2 * l - 1
     << "/4; every pair of columns is a rigorous enclosure [lo, hi] (decimals rounded outward)\n";
   s << "b,a_lo,a_hi,abs_A_lo,abs_A_hi,lambda_lo,lambda_hi,delta_lo,delta_hi,rho_lo,rho_hi,abs_delta_minus_rho_lo,abs_delta_minus_rho_hi,verdict,arithmetic\n";
+  const int threads = static_cast<int>(parse_integer(o.get("threads").value_or(std::to_string(default_threads())), 1, 256, "--threads"));
   const double L = std::log(std::stod(lo)), H = std::log(std::stod(hi));
-  for (int i = 0; i < n; ++i) {
+  std::vector<std::string> rows(static_cast<size_t>(n));
+  parallel_for(rows.size(), threads, [&](size_t i) {
     char b[32];
-    std::snprintf(b, sizeof b, "%.6g", std::exp(L + (H - L) * i / (n - 1)));
+    std::snprintf(b, sizeof b, "%.6g", std::exp(L + (H - L) * static_cast<double>(i) / (n - 1)));
+    std::string r;
     try {
-      s << row<idouble>(l, b, "double");
+      r = row<idouble>(l, b, "double");
     } catch (const std::exception&) {
-      precision_guard g(128);
-      s << row<imp>(l, b, "mpfr-128");
+      r.clear();
     }
-  }
+    if (r.empty() || r.find(",undecided,") != std::string::npos) {
+      precision_guard g(128);
+      r = row<imp>(l, b, "mpfr-128");
+    }
+    rows[i] = r;
+  });
+  for (const auto& r : rows) s << r;
   if (o.has("out")) {
     const std::string path = *o.get("out");
     std::ofstream f(path + ".tmp");

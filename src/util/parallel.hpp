@@ -17,6 +17,9 @@
 
 namespace diskcert {
 
+// The default thread count of the commands: every core.
+inline int default_threads() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+
 inline int usable_threads(int requested) {
   if (requested <= 1 || !mpfr_buildopt_tls_p()) return 1;
   return requested;

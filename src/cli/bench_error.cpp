@@ -1,0 +1,192 @@
+// diskcert bench error: error against run time along a precision ladder (issue #4 item 1).
+//
+// For one point inside each published section of regions 1-3 (the same points as `bench`) and for
+// each arithmetic of the ladder (double intervals, MPFR at 64 ... 1024 bits, the quadrature
+// tolerance following the precision: 2^-(p-4) relative to the integrand):
+//   * the radius of delta and rho at the point, and the median wall time of one evaluation;
+//   * for each endpoint of the section, the narrowest certified bracket this arithmetic reaches
+//     (refinement from a common starting bracket until a sign can no longer be decided), and the
+//     median wall time of that refinement.
+// Radii and widths are rigorous upper bounds (they are the widths of certified enclosures);
+// times are wall-clock medians, measured with --threads jobs running at once.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "certify/certify.hpp"
+#include "certify/root_refine.hpp"
+#include "cli/cli.hpp"
+#include "interval/decimal.hpp"
+#include "model/evaluate.hpp"
+#include "report/svg_plot.hpp"
+#include "util/parallel.hpp"
+
+namespace diskcert {
+
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+
+struct ladder_job {
+  int region = 0;
+  int bits = 53;  // 53: double intervals
+  std::string quantity;  // delta, rho (point radius) or left_end, right_end (bracket width)
+};
+
+struct ladder_result {
+  double median_s = 0;
+  int runs = 0;
+  double log2_size = 0;  // log2 of the radius (point) or width (endpoint), rounded up
+  std::string note;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+template <class I>
+std::pair<ladder_result, ladder_result> point_job(int l, const std::string& b_text, int runs) {
+  const I b = parse_interval<I>(b_text);
+  std::vector<double> t;
+  evaluation<I> ev = evaluate_resonant<I>(l, b, q_delta | q_rho);  // warm-up: Gauss-Legendre rules are computed once per thread
+  for (int r = 0; r < runs; ++r) {
+    const auto t0 = clock_type::now();
+    ev = evaluate_resonant<I>(l, b, q_delta | q_rho);
+    t.push_back(std::chrono::duration<double>(clock_type::now() - t0).count());
+  }
+  ladder_result d, rh;
+  d.median_s = rh.median_s = median(t);
+  d.runs = rh.runs = runs;
+  d.log2_size = log2_radius(*ev.delta);
+  rh.log2_size = log2_radius(*ev.rho);
+  return {d, rh};
+}
+
+template <class I>
+ladder_result endpoint_job(int l, curve_fn kind, const mp_real& lo, const mp_real& hi, int runs) {
+  const I start(interval_traits<I>::from_mpfr(lo.get(), MPFR_RNDD), interval_traits<I>::from_mpfr(hi.get(), MPFR_RNDU));
+  std::vector<double> t;
+  root_result<I> r;
+  const double unreachable = -static_cast<double>(interval_traits<I>::precision()) - 64;
+  r = refine_root<I>(l, kind, start, unreachable, false);  // warm-up (rules, caches)
+  for (int k = 0; k < runs; ++k) {
+    const auto t0 = clock_type::now();
+    r = refine_root<I>(l, kind, start, unreachable, false);
+    t.push_back(std::chrono::duration<double>(clock_type::now() - t0).count());
+  }
+  ladder_result out;
+  out.median_s = median(t);
+  out.runs = runs;
+  out.log2_size = std::log2(radius_upper(r.bracket)) + 1;  // width = 2 * radius
+  out.note = r.note;
+  return out;
+}
+
+}  // namespace
+
+int bench_error(const std::vector<std::string>& args, std::ostream& out) {
+  const option_map o(args, {{"out", true}, {"repeat", true}, {"threads", true}, {"max-bits", true}});
+  const std::string dir = o.get("out").value_or("reports/bench");
+  const int repeat = static_cast<int>(parse_integer(o.get("repeat").value_or("5"), 1, 1000, "--repeat"));
+  const int threads = static_cast<int>(parse_integer(o.get("threads").value_or(std::to_string(default_threads())), 1, 256, "--threads"));
+  const long max_bits = parse_integer(o.get("max-bits").value_or("1024"), 53, 4096, "--max-bits");
+  std::vector<int> ladder = {53};
+  for (int b : {64, 128, 256, 512, 1024, 2048, 4096})
+    if (b <= max_bits) ladder.push_back(b);
+  const std::vector<std::pair<int, std::string>> points = {{1, "1.22"}, {2, "0.626"}, {3, "0.42"}};
+  const auto t_all = clock_type::now();
+
+  // common starting brackets: the endpoints certified (existence, uniqueness) to width 1e-6
+  const auto published = read_published(default_published_path());
+  std::vector<std::array<std::pair<mp_real, mp_real>, 2>> brackets(points.size());
+  parallel_for(points.size(), threads, [&](size_t i) {
+    certify_options c;
+    c.region = points[i].first;
+    c.whole_curve = false;
+    c.published = published;
+    c.width = 1e-6;
+    const certify_result res = certify_region(c);
+    int found = 0;
+    for (const auto& r : res.roots) {
+      if (!(r.exists && r.unique)) continue;
+      if (r.side == "left") { brackets[i][0] = {r.lo, r.hi}; found |= 1; }
+      if (r.side == "right") { brackets[i][1] = {r.lo, r.hi}; found |= 2; }
+    }
+    if (found != 3) throw std::runtime_error("bench error: the endpoints of region " + std::to_string(points[i].first) + " were not certified");
+  });
+
+  std::vector<ladder_job> jobs;
+  for (const auto& [l, b] : points)
+    for (int bits : ladder)
+      for (const char* q : {"point", "left_end", "right_end"}) jobs.push_back({l, bits, q});
+  std::vector<std::vector<std::pair<std::string, ladder_result>>> results(jobs.size());
+  parallel_for(jobs.size(), threads, [&](size_t j) {
+    const ladder_job& job = jobs[j];
+    const size_t pi = static_cast<size_t>(job.region - 1);
+    const int runs = job.bits >= 512 ? std::max(1, repeat / 2) : repeat;
+    if (job.quantity == "point") {
+      std::pair<ladder_result, ladder_result> r;
+      if (job.bits == 53) r = point_job<idouble>(job.region, points[pi].second, runs);
+      else { precision_guard g(job.bits); r = point_job<imp>(job.region, points[pi].second, runs); }
+      results[j] = {{"delta", r.first}, {"rho", r.second}};
+    } else {
+      const int side = job.quantity == "left_end" ? 0 : 1;
+      const curve_fn kind = side == 0 ? curve_fn::left : curve_fn::right;
+      const auto& [lo, hi] = brackets[pi][static_cast<size_t>(side)];
+      const int eruns = std::max(1, runs / 2);
+      ladder_result r;
+      if (job.bits == 53) r = endpoint_job<idouble>(job.region, kind, lo, hi, eruns);
+      else { precision_guard g(job.bits); r = endpoint_job<imp>(job.region, kind, lo, hi, eruns); }
+      results[j] = {{job.quantity, r}};
+    }
+  });
+
+  std::ostringstream csv, txt;
+  csv << "# diskcert bench error: size = radius (delta, rho at the point b) or certified bracket width (endpoints), "
+         "a rigorous upper bound, as log10; median wall time in seconds\n";
+  csv << "region,b,quantity,arithmetic,precision_bits,median_seconds,runs,log10_size\n";
+  txt << "diskcert bench error: precision ladder, " << threads << " concurrent jobs, medians of up to " << repeat << " runs\n";
+  txt << "region  b      quantity    arithmetic  median_ms   size (radius or width)\n";
+  std::vector<svg_series> series;
+  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c"};
+  const std::vector<std::pair<std::string, std::string>> styles = {{"delta", ""}, {"rho", "6,3"}, {"left_end", "2,3"}, {"right_end", "8,3,2,3"}};
+  for (size_t pi = 0; pi < points.size(); ++pi)
+    for (const auto& [q, dash] : styles)
+      series.push_back({"region " + std::to_string(points[pi].first) + " " + q, colours[pi], dash, true, {}});
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    const ladder_job& job = jobs[j];
+    const size_t pi = static_cast<size_t>(job.region - 1);
+    const std::string arith = job.bits == 53 ? "double" : "mpfr-" + std::to_string(job.bits);
+    for (const auto& [q, r] : results[j]) {
+      const double l10 = r.log2_size * std::log10(2.0);
+      char line[256];
+      std::snprintf(line, sizeof line, "%d,%s,%s,%s,%d,%.6g,%d,%.2f\n", job.region, points[pi].second.c_str(), q.c_str(), arith.c_str(),
+                    job.bits, r.median_s, r.runs, l10);
+      csv << line;
+      std::snprintf(line, sizeof line, "%-7d %-6s %-11s %-11s %9.3f   1e%.1f  %s\n", job.region, points[pi].second.c_str(), q.c_str(), arith.c_str(),
+                    r.median_s * 1e3, l10, r.note.c_str());
+      txt << line;
+      for (size_t s = 0; s < styles.size(); ++s)
+        if (styles[s].first == q) series[pi * styles.size() + s].points.push_back({std::log10(r.median_s), l10});
+    }
+  }
+  svg_axes ax;
+  ax.title = "diskcert: certified size against wall time (double, MPFR 64 ... " + std::to_string(ladder.back()) + " bits)";
+  ax.x_label = "median wall time per evaluation or endpoint refinement [s]";
+  ax.y_label = "radius of delta, rho / width of the endpoint bracket";
+  ax.x_log10 = ax.y_log10 = true;
+  fit_axes(ax, series);
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir + "/error_vs_time.csv", csv.str());
+  write_file_atomically(dir + "/error_vs_time.svg", render_line_plot(ax, series));
+  const double total = std::chrono::duration<double>(clock_type::now() - t_all).count();
+  txt << "wrote " << dir << "/error_vs_time.csv and " << dir << "/error_vs_time.svg (" << total << " s)\n";
+  out << txt.str();
+  return 0;
+}
+
+}  // namespace diskcert

@@ -1,0 +1,134 @@
+#include "report/svg_plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace diskcert {
+
+std::string xml_escape(const std::string& s) {
+  std::string r;
+  for (char c : s) {
+    switch (c) {
+      case '<': r += "&lt;"; break;
+      case '>': r += "&gt;"; break;
+      case '&': r += "&amp;"; break;
+      case '"': r += "&quot;"; break;
+      default: r += c;
+    }
+  }
+  return r;
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    f << text;
+    f.close();
+    if (!f) {
+      std::remove(tmp.c_str());
+      throw std::runtime_error("cannot write " + path);
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path);
+  }
+}
+
+void fit_axes(svg_axes& ax, const std::vector<svg_series>& series) {
+  double xl = std::numeric_limits<double>::infinity(), xh = -xl, yl = xl, yh = -xl;
+  for (const auto& s : series)
+    for (const auto& [x, y] : s.points) {
+      if (!std::isfinite(x) || !std::isfinite(y)) continue;
+      xl = std::min(xl, x); xh = std::max(xh, x); yl = std::min(yl, y); yh = std::max(yh, y);
+    }
+  if (!(xl <= xh)) { xl = 0; xh = 1; }
+  if (!(yl <= yh)) { yl = 0; yh = 1; }
+  const auto pad = [](double& lo, double& hi, bool decades) {
+    if (decades) { lo = std::floor(lo); hi = std::ceil(hi); if (lo == hi) hi = lo + 1; return; }
+    const double m = (hi - lo) * 0.05 + (hi == lo ? 0.5 : 0.0);
+    lo -= m; hi += m;
+  };
+  pad(xl, xh, ax.x_log10);
+  pad(yl, yh, ax.y_log10);
+  ax.x_lo = xl; ax.x_hi = xh; ax.y_lo = yl; ax.y_hi = yh;
+}
+
+namespace {
+std::string num(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", x);
+  return b;
+}
+std::string tick_label(double v, bool log10) {
+  char b[32];
+  if (log10) std::snprintf(b, sizeof b, "1e%d", static_cast<int>(std::lround(v)));
+  else std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+std::vector<double> ticks(double lo, double hi, bool log10) {
+  std::vector<double> t;
+  if (log10) {
+    const int step = std::max(1, static_cast<int>(std::ceil((hi - lo) / 12)));
+    for (double v = std::ceil(lo); v <= hi + 1e-9; v += step) t.push_back(v);
+    return t;
+  }
+  const double raw = (hi - lo) / 8;
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  const double step = raw / p < 2 ? 2 * p : (raw / p < 5 ? 5 * p : 10 * p);
+  for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9 * step; v += step) t.push_back(std::fabs(v) < 1e-12 * step ? 0.0 : v);
+  return t;
+}
+}  // namespace
+
+std::string render_line_plot(const svg_axes& ax, const std::vector<svg_series>& series) {
+  const double L = 80, R = 230, T = 40, B = 60;
+  const double W = ax.width - L - R, H = ax.height - T - B;
+  const auto X = [&](double x) { return L + (x - ax.x_lo) / (ax.x_hi - ax.x_lo) * W; };
+  const auto Y = [&](double y) { return T + H - (y - ax.y_lo) / (ax.y_hi - ax.y_lo) * H; };
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << ax.width << "\" height=\"" << ax.height
+    << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  s << "<text x=\"" << num(L + W / 2) << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" << xml_escape(ax.title) << "</text>\n";
+  s << "<rect x=\"" << num(L) << "\" y=\"" << num(T) << "\" width=\"" << num(W) << "\" height=\"" << num(H)
+    << "\" fill=\"none\" stroke=\"black\"/>\n";
+  for (double v : ticks(ax.x_lo, ax.x_hi, ax.x_log10)) {
+    s << "<line x1=\"" << num(X(v)) << "\" y1=\"" << num(T) << "\" x2=\"" << num(X(v)) << "\" y2=\"" << num(T + H)
+      << "\" stroke=\"#dddddd\"/>\n";
+    s << "<text x=\"" << num(X(v)) << "\" y=\"" << num(T + H + 16) << "\" text-anchor=\"middle\">" << tick_label(v, ax.x_log10) << "</text>\n";
+  }
+  for (double v : ticks(ax.y_lo, ax.y_hi, ax.y_log10)) {
+    s << "<line x1=\"" << num(L) << "\" y1=\"" << num(Y(v)) << "\" x2=\"" << num(L + W) << "\" y2=\"" << num(Y(v))
+      << "\" stroke=\"#dddddd\"/>\n";
+    s << "<text x=\"" << num(L - 6) << "\" y=\"" << num(Y(v) + 4) << "\" text-anchor=\"end\">" << tick_label(v, ax.y_log10) << "</text>\n";
+  }
+  s << "<text x=\"" << num(L + W / 2) << "\" y=\"" << num(ax.height - 18) << "\" text-anchor=\"middle\">" << xml_escape(ax.x_label) << "</text>\n";
+  s << "<text transform=\"translate(20," << num(T + H / 2) << ") rotate(-90)\" text-anchor=\"middle\">" << xml_escape(ax.y_label) << "</text>\n";
+  double ly = T + 10;
+  for (const auto& se : series) {
+    std::string pts;
+    for (const auto& [x, y] : se.points)
+      if (std::isfinite(x) && std::isfinite(y)) pts += num(X(x)) + "," + num(Y(y)) + " ";
+    const std::string dash = se.dash.empty() ? "" : " stroke-dasharray=\"" + se.dash + "\"";
+    s << "<polyline fill=\"none\" stroke=\"" << se.colour << "\" stroke-width=\"1.6\"" << dash << " points=\"" << pts << "\"/>\n";
+    if (se.markers)
+      for (const auto& [x, y] : se.points)
+        if (std::isfinite(x) && std::isfinite(y))
+          s << "<circle cx=\"" << num(X(x)) << "\" cy=\"" << num(Y(y)) << "\" r=\"2.5\" fill=\"" << se.colour << "\"/>\n";
+    s << "<line x1=\"" << num(L + W + 12) << "\" y1=\"" << num(ly) << "\" x2=\"" << num(L + W + 42) << "\" y2=\"" << num(ly)
+      << "\" stroke=\"" << se.colour << "\" stroke-width=\"1.6\"" << dash << "/>\n";
+    s << "<text x=\"" << num(L + W + 48) << "\" y=\"" << num(ly + 4) << "\">" << xml_escape(se.label) << "</text>\n";
+    ly += 18;
+  }
+  s << "</svg>\n";
+  return s.str();
+}
+
+}  // namespace diskcert
