@@ -258,6 +258,9 @@ certify_result certify_region(const certify_options& opts) {
   const double log2_w = std::log2(opts.width);
   const int base_bits = std::max(128, static_cast<int>(std::ceil(-log2_w)) + 28);
   res.roots.resize(boxes.size());
+  res.start_bits = base_bits;
+  res.cap_bits = 4 * base_bits;
+  res.tolerance = opts.tolerance;
   parallel_for(boxes.size(), opts.threads, [&](size_t bi) {
     const root_box& rb = boxes[bi];
     const auto t0 = clock_type::now();
@@ -281,6 +284,9 @@ certify_result certify_region(const certify_options& opts) {
       cr.steps += r.steps;
       cr.note = r.note;
       if (r.bracket.lower() <= r.bracket.upper()) { lo = r.bracket.lower(); hi = r.bracket.upper(); }
+      cr.stopped_because = r.ok ? "width reached at " + std::to_string(bits) + " bits"
+                                : (bits * 2 > 4 * base_bits ? "precision cap of " + std::to_string(4 * base_bits) + " bits reached: " + r.note
+                                                            : r.note);
       if (r.ok) {
         const int digits = output_digits(bits);
         cr.exists = true;

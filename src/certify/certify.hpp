@@ -41,6 +41,7 @@ struct certify_options {
   int region = 1;
   std::string range_lo = "0.05", range_hi = "20";
   double width = 1e-30;
+  std::string tolerance;  // --tol as given (then width = 2 tol), empty otherwise
   bool whole_curve = true;
   // endpoints-only mode: half-width of the search bracket around a printed value, in units of its
   // last printed digit (10: 1.18188 is searched in [1.18178, 1.18198])
@@ -61,6 +62,7 @@ struct certified_root {
   // certificate strings (outward decimals)
   std::string g_at_lo_lo, g_at_lo_hi, g_at_hi_lo, g_at_hi_hi, derivative_lo, derivative_hi;
   std::string note;
+  std::string stopped_because;  // why the refinement of this zero ended
 };
 
 struct published_check {
@@ -100,6 +102,8 @@ struct certify_result {
   std::string structure_note;  // when the zeros do not pair into sections
   double seconds = 0;
   double width = 0;
+  std::string tolerance;  // as requested, or empty
+  int start_bits = 0, cap_bits = 0;  // precision ladder of the refinement
 };
 
 certify_result certify_region(const certify_options& opts);

@@ -78,6 +78,7 @@ int bench_certify(const std::vector<std::string>& args, std::ostream& out) {
 }
 
 int cmd_bench(const std::vector<std::string>& args, std::ostream& out) {
+  if (!args.empty() && args[0] == "extremes") return bench_extremes(std::vector<std::string>(args.begin() + 1, args.end()), out);
   if (!args.empty() && args[0] == "error") return bench_error(std::vector<std::string>(args.begin() + 1, args.end()), out);
   if (!args.empty() && args[0] == "certify") return bench_certify(std::vector<std::string>(args.begin() + 1, args.end()), out);
   const option_map o(args, {{"repeat", true}, {"arith", true}});

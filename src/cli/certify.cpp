@@ -29,6 +29,14 @@ certify_options parse_certify_options(const option_map& o) {
     if (!(c.width > 0 && c.width < 1)) throw usage_error("--width must be in (0, 1), got '" + w + "'");
     if (c.width < 1e-300) throw usage_error("--width below 1e-300 is not supported");
   }
+  if (o.has("tol")) {
+    if (o.has("width")) throw usage_error("give --width W or --tol T (the radius, width = 2 T), not both");
+    const std::string t = *o.get("tol");
+    if (!is_decimal_literal(t) || !(std::stod(t) > 0 && std::stod(t) < 0.5)) throw usage_error("--tol must be a decimal in (0, 0.5), got '" + t + "'");
+    if (std::stod(t) < 1e-300) throw usage_error("--tol below 1e-300 is not supported");
+    c.tolerance = t;
+    c.width = 2 * std::stod(t);
+  }
   if (o.has("range")) {
     const std::string r = *o.get("range");
     const auto comma = r.find(',');
@@ -50,7 +58,7 @@ certify_options parse_certify_options(const option_map& o) {
 }
 
 int cmd_certify(const std::vector<std::string>& args, std::ostream& out) {
-  const option_map o(args, {{"region", true}, {"width", true}, {"format", true}, {"range", true}, {"endpoints-only", false}, {"published", true}, {"threads", true}});
+  const option_map o(args, {{"region", true}, {"width", true}, {"format", true}, {"range", true}, {"endpoints-only", false}, {"published", true}, {"threads", true}, {"tol", true}});
   const std::string format = o.get("format").value_or("text");
   if (format != "json" && format != "md" && format != "text") throw usage_error("--format must be json, md or text, got '" + format + "'");
   certify_options c = parse_certify_options(o);

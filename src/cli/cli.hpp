@@ -34,6 +34,7 @@ long parse_integer(const std::string& text, long lo, long hi, const std::string&
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int cmd_eval(const std::vector<std::string>& args, std::ostream& out);
 int cmd_bench(const std::vector<std::string>& args, std::ostream& out);
+int bench_extremes(const std::vector<std::string>& args, std::ostream& out);
 int bench_error(const std::vector<std::string>& args, std::ostream& out);
 int cmd_certify(const std::vector<std::string>& args, std::ostream& out);
 int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);

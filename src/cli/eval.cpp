@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "certify/curve_functions.hpp"
 #include "cli/cli.hpp"
 #include "interval/decimal.hpp"
 #include "model/evaluate.hpp"
@@ -134,6 +135,26 @@ std::string evaluation_text(const evaluation<I>& ev, unsigned want, double secon
   return s.str();
 }
 
+// A thick b (an interval, not a decimal's enclosure): the naive interval evaluation of delta and
+// rho over the box suffers from dependency.  The second-order form in b of the certification
+// (curve_functions.hpp: value and derivative at the midpoint, second derivative over the box) is
+// valid for the whole box too; both are intersected, and the verdict is re-read from them.
+template <class I>
+void tighten_on_box(evaluation<I>& ev, int l, const I& b) {
+  if (!ev.delta || !ev.rho) return;
+  const curve_box_sample<I> s = curve_sample(l, b, 0, 2);
+  ev.delta = boost::numeric::intersect(*ev.delta, s.value.delta);
+  ev.rho = boost::numeric::intersect(*ev.rho, s.value.rho);
+  // |delta| - rho from g- = delta + rho and g+ = delta - rho where the sign of delta is certain
+  I margin = abs(*ev.delta) - *ev.rho;
+  if (ev.delta->upper() < 0) margin = boost::numeric::intersect(margin, -(s.value.g[0]));
+  if (ev.delta->lower() > 0) margin = boost::numeric::intersect(margin, s.value.g[1]);
+  ev.stability_margin = margin;
+  if (margin.lower() > 0) { ev.verdict = "stable"; ev.verdict_reason = "|delta| - rho > 0 certified on the whole b-box (6.9), second-order form in b"; }
+  else if (margin.upper() < 0) { ev.verdict = "unstable"; ev.verdict_reason = "|delta| - rho < 0 certified on the whole b-box (6.9), second-order form in b"; }
+  else { ev.verdict = "undecided"; ev.verdict_reason = "the enclosure of |delta| - rho over the b-box contains 0"; }
+}
+
 template <class I>
 struct eval_run {
   evaluation<I> ev;
@@ -151,6 +172,7 @@ eval_run<I> compute_eval(const option_map& o, unsigned want) {
   if (o.has("region")) {
     const int l = static_cast<int>(parse_integer(*o.get("region"), 1, 100000, "--region"));
     r.ev = evaluate_resonant<I>(l, b, want);
+    if ((want & (q_delta | q_rho)) && log2_radius(b) > log2_magnitude(b) - 40) tighten_on_box(r.ev, l, b);
   } else {
     r.a_text = *o.get("a");
     const I a = parse_input<I>(*r.a_text, "--a");
@@ -228,11 +250,33 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out) {
   json::array ladder;
   const json::object proto{{"requested", tol_text}, {"cap_bits", 4096}};
   bool met = false;
-  if (start_bits == 53) met = one_rung<idouble>(o, want, format, log2_tol, ladder, rendered, proto);
+  std::string stopped = "precision cap of 4096 bits reached";
+  // One rung; a rung whose arithmetic cannot finish (overflow in double, the quadrature's work
+  // limit) is recorded and the next precision is tried.
+  const auto rung = [&](auto tag, long bits) {
+    using I = decltype(tag);
+    try {
+      met = one_rung<I>(o, want, format, log2_tol, ladder, rendered, proto);
+      if (met) stopped = "radius <= " + tol_text + " reached at " + std::to_string(bits) + " bits";
+    } catch (const usage_error&) {
+      throw;
+    } catch (const std::exception& e) {
+      ladder.push_back(json::object{{"precision_bits", bits}, {"failed", std::string(e.what())}});
+    }
+  };
+  if (start_bits == 53) rung(idouble(), 53);
   for (long bits : {64L, 128L, 256L, 512L, 1024L, 2048L, 4096L}) {
     if (met || bits < start_bits) continue;
     precision_guard g(bits);
-    met = one_rung<imp>(o, want, format, log2_tol, ladder, rendered, proto);
+    rung(imp(), bits);
+  }
+  if (rendered.empty()) throw std::runtime_error("no precision up to 4096 bits could evaluate this point");
+  // the last rendering carries the ladder up to its own rung; append why the ladder stopped
+  if (format == "json") {
+    const auto pos = rendered.rfind('}');
+    rendered = rendered.substr(0, pos) + ",\"tolerance_stopped_because\":" + json::value(stopped).dump(-1) + "}\n";
+  } else {
+    rendered += "stopped because: " + stopped + "\n";
   }
   out << rendered;
   if (!met) std::cerr << "diskcert eval: --tol " << tol_text << " not reached at the cap of 4096 bits\n";

@@ -56,6 +56,7 @@ json::value root_json(const certify_result& r, size_t i, bool with_published) {
                      {"uniqueness", "the b-derivative of " + c.function + " over [b_exact.lo, b_exact.hi] excludes 0 (second-order centred form of forward-mode derivatives through a(b) and the integrals)"},
                      {"derivative", json::object{{"lo", c.derivative_lo}, {"hi", c.derivative_hi}}},
                      {"precision_bits", c.precision_bits},
+                     {"stopped_because", c.stopped_because},
                      {"refinement_steps", c.steps},
                      {"seconds", c.seconds}};
   if (!c.note.empty()) proof.emplace_back("note", c.note);
@@ -121,6 +122,17 @@ json::value certify_json(const certify_result& r) {
                                        {"list", list}});
   if (!r.structure_note.empty()) o.emplace_back("structure_note", r.structure_note);
   o.emplace_back("width", r.width);
+  {
+    bool met = true;
+    for (const auto& c : r.roots) met = met && c.exists && c.unique;
+    json::object tol{{"requested", r.tolerance.empty() ? json::value(nullptr) : json::value(r.tolerance)},
+                     {"width", r.width},
+                     {"start_bits", r.start_bits},
+                     {"cap_bits", r.cap_bits},
+                     {"met", met},
+                     {"note", "each zero is refined in MPFR from start_bits, doubling up to cap_bits, until its bracket is <= width; roots[].stopped_because says what ended it"}};
+    o.emplace_back("tolerance", tol);
+  }
   json::array timings;
   for (const auto& [step, s] : r.timings) timings.push_back(json::object{{"step", step}, {"seconds", s}});
   o.emplace_back("timings", timings);
@@ -158,6 +170,12 @@ std::string certify_text(const certify_result& r) {
   }
   for (const auto& u : r.undecided) s << "  UNDECIDED box [" << u.lo << ", " << u.hi << "]: " << u.note << "\n";
   if (!r.structure_note.empty()) s << "  structure: " << r.structure_note << "\n";
+  if (!r.roots.empty()) {
+    s << "precision: zeros refined in MPFR from " << r.start_bits << " bits (cap " << r.cap_bits << ") to width <= " << r.width;
+    if (!r.tolerance.empty()) s << " (--tol " << r.tolerance << ")";
+    s << "\n";
+    for (const auto& c : r.roots) s << "  " << c.side << " near " << decimal_down(c.lo, 10) << ": " << c.stopped_because << "\n";
+  }
   s << "time: " << r.seconds << " s\n";
   return s.str();
 }

@@ -1,0 +1,110 @@
+// diskcert bench extremes: the extreme and stiff cases of issue #4 item 3 as a table (Markdown and
+// CSV): b -> 0, b -> infinity, high regions, the borders of the stability regions.  Each point is
+// evaluated in double intervals and, while the relative radius of delta or rho exceeds 1e-10 and
+// the cap (512 bits) is not reached, again in MPFR intervals at 128, 256, 512 bits.  Enclosures
+// are printed rounded outward; the arithmetic that met the target is named.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "cli/cli.hpp"
+#include "interval/decimal.hpp"
+#include "model/evaluate.hpp"
+#include "report/svg_plot.hpp"
+#include "util/parallel.hpp"
+
+namespace diskcert {
+
+namespace {
+
+struct extreme_case {
+  std::string family, region, a, b;  // region empty for a point given by (a, b)
+};
+
+struct extreme_row {
+  std::string arithmetic, delta, rho, rel_delta, rel_rho, verdict, extra;
+  double seconds = 0;
+};
+
+template <class I>
+bool fill_row(const extreme_case& c, extreme_row& row) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const I b = parse_interval<I>(c.b);
+  const evaluation<I> ev = c.region.empty() ? evaluate_point<I>(parse_interval<I>(c.a), b, q_all)
+                                            : evaluate_resonant<I>(std::stoi(c.region), b, q_all);
+  row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  row.verdict = ev.verdict;
+  row.arithmetic = interval_traits<I>::precision() == 53 ? "double" : "mpfr-" + std::to_string(interval_traits<I>::precision());
+  bool tight = true;
+  const auto rel = [&](const std::optional<I>& x, std::string& text, std::string& r) {
+    if (!x) { text = "-"; r = "-"; return; }
+    text = "[" + format_lower(*x, 8) + ", " + format_upper(*x, 8) + "]";
+    const double l2 = log2_radius(*x) - log2_magnitude(*x);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "1e%.1f", l2 * std::log10(2.0));
+    r = buf;
+    tight = tight && l2 * std::log10(2.0) <= -10;
+  };
+  rel(ev.delta, row.delta, row.rel_delta);
+  rel(ev.rho, row.rho, row.rel_rho);
+  if (c.family == "b -> 0" && ev.delta && ev.a) {
+    const I x = *ev.delta * sq(*ev.a * b);
+    row.extra = "delta (ab)^2 in [" + format_lower(x, 10) + ", " + format_upper(x, 10) + "]";
+  }
+  if (!ev.delta) tight = true;  // nothing to refine (|A| >= 1 decided)
+  return tight && ev.verdict != "undecided";
+}
+
+}  // namespace
+
+int bench_extremes(const std::vector<std::string>& args, std::ostream& out) {
+  const option_map o(args, {{"out", true}, {"threads", true}});
+  const std::string dir = o.get("out").value_or("reports/bench");
+  const int threads = static_cast<int>(parse_integer(o.get("threads").value_or(std::to_string(default_threads())), 1, 256, "--threads"));
+  std::vector<extreme_case> cases;
+  for (const char* b : {"1e-2", "1e-4", "1e-6", "1e-8"})
+    for (const char* l : {"1", "2", "3"}) cases.push_back({"b -> 0", l, "", b});
+  for (const char* b : {"10", "100", "1000", "1e4"})
+    for (const char* l : {"1", "2", "3"}) cases.push_back({"b -> infinity", l, "", b});
+  for (const char* l : {"10", "20", "50"})
+    for (const char* b : {"0.1", "1"}) cases.push_back({"high region", l, "", b});
+  for (const auto& [a, b] : std::vector<std::pair<const char*, const char*>>{
+           {"1", "1.5574077"}, {"1", "1.56"}, {"2", "0.22837"}, {"1.5707953", "1"}, {"1.5707953", "0.01"}, {"3.1415916", "0.5"}})
+    cases.push_back({"border (off the curve)", "", a, b});
+  std::vector<extreme_row> rows(cases.size());
+  parallel_for(cases.size(), threads, [&](size_t i) {
+    extreme_row r;
+    bool done = false;
+    try { done = fill_row<idouble>(cases[i], r); } catch (const std::exception& e) { r.verdict = std::string("failed: ") + e.what(); }
+    for (int bits : {128, 256, 512}) {
+      if (done) break;
+      precision_guard g(bits);
+      try { done = fill_row<imp>(cases[i], r); } catch (const std::exception& e) { r.verdict = std::string("failed: ") + e.what(); }
+    }
+    rows[i] = r;
+  });
+  std::ostringstream md, csv;
+  md << "| case | region | a | b | arithmetic | delta | rel. radius | rho | rel. radius | verdict | s | note |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  csv << "case,region,a,b,arithmetic,delta_lo_hi,delta_relative_radius,rho_lo_hi,rho_relative_radius,verdict,seconds,note\n";
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const auto& c = cases[i];
+    const auto& r = rows[i];
+    char s[32];
+    std::snprintf(s, sizeof s, "%.3f", r.seconds);
+    md << "| " << c.family << " | " << (c.region.empty() ? "-" : c.region) << " | " << (c.a.empty() ? "on the curve" : c.a) << " | " << c.b
+       << " | " << r.arithmetic << " | " << r.delta << " | " << r.rel_delta << " | " << r.rho << " | " << r.rel_rho << " | " << r.verdict
+       << " | " << s << " | " << r.extra << " |\n";
+    csv << "\"" << c.family << "\"," << c.region << "," << c.a << "," << c.b << "," << r.arithmetic << ",\"" << r.delta << "\"," << r.rel_delta
+        << ",\"" << r.rho << "\"," << r.rel_rho << "," << r.verdict << "," << s << ",\"" << r.extra << "\"\n";
+  }
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir + "/extremes.md", md.str());
+  write_file_atomically(dir + "/extremes.csv", csv.str());
+  out << md.str() << "wrote " << dir << "/extremes.md and " << dir << "/extremes.csv\n";
+  return 0;
+}
+
+}  // namespace diskcert

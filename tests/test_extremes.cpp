@@ -1,0 +1,132 @@
+// Extreme and stiff cases (issue #4 item 3): b -> 0, b -> infinity, high regions, the borders of
+// the stability regions, thick inputs.  Every case must give a finite enclosure that agrees with
+// an evaluation in another arithmetic (or an honest "undecided"), never NaN or a wrong verdict.
+#define BOOST_TEST_MODULE extremes
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "interval/decimal.hpp"
+#include "interval/rounding.hpp"
+#include "model/evaluate.hpp"
+#include <regex>
+#include "test_support.hpp"
+
+using namespace diskcert;
+using testing_support::overlap;
+
+namespace {
+// lo and hi of the enclosure `key` in eval's JSON
+std::pair<std::string, std::string> enclosure(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\": \\{\\s*\"lo\": \"([^\"]+)\",\\s*\"hi\": \"([^\"]+)\"");
+  std::smatch m;
+  if (!std::regex_search(json, m, re)) return {"", ""};
+  return {m[1].str(), m[2].str()};
+}
+template <class I>
+bool finite(const I& x) { return std::isfinite(mid_estimate(I(x.lower()))) && std::isfinite(mid_estimate(I(x.upper()))); }
+}  // namespace
+
+// The paper: delta (ab)^2 -> -2 as b -> 0.  The enclosures show more: delta (ab)^2 + 2 = c b with
+// c in [1, 3] at every sample down to b = 1e-8 (regions 1-3), so the limit is approached linearly.
+BOOST_AUTO_TEST_CASE(small_b_asymptotics_down_to_1e_8) {
+  for (int l = 1; l <= 3; ++l)
+    for (const char* bt : {"1e-2", "1e-4", "1e-6", "1e-8"}) {
+      const idouble b = parse_interval<idouble>(bt);
+      const auto ev = evaluate_resonant<idouble>(l, b, q_delta | q_rho);
+      BOOST_REQUIRE(finite(*ev.delta) && finite(*ev.rho));
+      const idouble x = *ev.delta * sq(*ev.a * b);
+      const idouble c = (x + idouble(2)) / b;
+      BOOST_TEST_MESSAGE("region " << l << " b=" << bt << ": delta (ab)^2 in [" << x.lower() << ", " << x.upper() << "]");
+      BOOST_TEST(c.lower() > 1.0);
+      BOOST_TEST(c.upper() < 3.0);
+      BOOST_TEST(ev.verdict == "stable");  // |delta| ~ 2/(ab)^2 dominates rho
+    }
+}
+
+// b -> infinity: double intervals must not overflow or produce NaN (they may be wide); MPFR
+// intervals must be tight; both must agree.
+BOOST_AUTO_TEST_CASE(large_b_up_to_1e4) {
+  for (int l = 1; l <= 3; ++l)
+    for (const char* bt : {"10", "100", "1000", "1e4"}) {
+      precision_guard g(160);
+      const imp bm = parse_interval<imp>(bt);
+      const auto em = evaluate_resonant<imp>(l, bm, q_delta | q_rho);
+      BOOST_REQUIRE(finite(*em.delta) && finite(*em.rho));
+      BOOST_TEST(log2_radius(*em.delta) - log2_magnitude(*em.delta) < -60.0, "region " << l << " b=" << bt);
+      BOOST_TEST(em.verdict == "stable");
+      // delta / rho -> 3 as b grows (observed; checked loosely as a sanity bound on both)
+      BOOST_TEST(mid_estimate(*em.delta / *em.rho) > 2.5);
+      const auto ed = evaluate_resonant<idouble>(l, parse_interval<idouble>(bt), q_delta | q_rho);
+      BOOST_REQUIRE(!std::isnan(ed.delta->lower()) && !std::isnan(ed.delta->upper()));
+      BOOST_TEST(overlap(*ed.delta, *em.delta));
+      BOOST_TEST(overlap(*ed.rho, *em.rho));
+      BOOST_TEST((ed.verdict == "stable" || ed.verdict == "undecided"));
+    }
+}
+
+// High regions: l = 10, 20, 50 (strongly oscillating flights, a near l pi/2 for large b).
+BOOST_AUTO_TEST_CASE(high_regions) {
+  for (int l : {10, 20, 50})
+    for (const char* bt : {"0.1", "1"}) {
+      const auto ed = evaluate_resonant<idouble>(l, parse_interval<idouble>(bt), q_delta | q_rho);
+      precision_guard g(128);
+      const auto em = evaluate_resonant<imp>(l, parse_interval<imp>(bt), q_delta | q_rho);
+      BOOST_REQUIRE(finite(*ed.delta) && finite(*em.delta));
+      BOOST_TEST(overlap(*ed.delta, *em.delta));
+      BOOST_TEST(overlap(*ed.rho, *em.rho));
+      BOOST_TEST(log2_radius(*ed.delta) - log2_magnitude(*ed.delta) < -10.0, "region " << l << " b=" << bt);
+      BOOST_TEST(log2_radius(*em.delta) - log2_magnitude(*em.delta) < -80.0);
+      BOOST_TEST(ed.verdict == em.verdict);
+    }
+}
+
+// Off the curves, near the borders: |A| -> 1 (kappa -> 0) and a -> l pi/2 (sin 2a -> 0, kappa -> oo).
+// The verdicts of the two arithmetics must agree unless one is undecided.
+BOOST_AUTO_TEST_CASE(near_the_borders) {
+  struct pt { const char* a; const char* b; };
+  // a = 1: A = cos 2 + b sin 2 = 1 at b = 1.5574077246549...; a = 2: A = -1 at b = 0.22837...
+  // a = pi/2 - 1e-6 (region 1) and a = pi - 1e-6 (region 2).
+  const pt pts[] = {{"1", "1.5574"}, {"1", "1.557407"}, {"1", "1.5574077"}, {"2", "0.2283"}, {"2", "0.22837"},
+                    {"1.5707953", "1"}, {"1.5707953", "0.01"}, {"3.1415916", "0.5"}, {"1", "1.56"}, {"2", "0.22"}};
+  for (const auto& p : pts) {
+    evaluation<idouble> ed;
+    evaluation<imp> em;
+    ed = evaluate_point<idouble>(parse_interval<idouble>(p.a), parse_interval<idouble>(p.b), q_all);
+    {
+      precision_guard g(256);
+      em = evaluate_point<imp>(parse_interval<imp>(p.a), parse_interval<imp>(p.b), q_all);
+    }
+    BOOST_TEST_MESSAGE("a=" << p.a << " b=" << p.b << ": double " << ed.verdict << ", mpfr-256 " << em.verdict);
+    BOOST_TEST(!ed.verdict.empty());
+    BOOST_TEST(!em.verdict.empty());
+    if (ed.verdict != "undecided" && em.verdict != "undecided") BOOST_TEST(ed.verdict == em.verdict, "a=" << p.a << " b=" << p.b);
+    BOOST_TEST(overlap(*ed.A, *em.A));
+    if (ed.delta && em.delta) BOOST_TEST(overlap(*ed.delta, *em.delta));
+    if (em.kappa) BOOST_TEST(finite(*em.kappa));
+  }
+}
+
+// Thick b: the enclosure printed by eval is valid for every b in the box (checked at random points
+// in MPFR) and tight (second-order form in b): its width is within a small factor of the spread
+// of the point values.
+BOOST_AUTO_TEST_CASE(thick_b_box) {
+  std::mt19937_64 rng(testing_support::test_seed());
+  const auto r = testing_support::run({"eval", "--region", "1", "--b", "1.2+-1e-3", "--format", "json"});
+  BOOST_REQUIRE_EQUAL(r.code, 0);
+  const auto [lo_text, hi_text] = enclosure(r.out, "delta");
+  BOOST_REQUIRE(!lo_text.empty());
+  precision_guard g(128);
+  const imp dlo = parse_interval<imp>(lo_text), dhi = parse_interval<imp>(hi_text);
+  const imp box(dlo.lower(), dhi.upper());
+  double spread_lo = 1e300, spread_hi = -1e300;
+  for (int k = 0; k < 12; ++k) {
+    const std::string bt = k == 0 ? "1.199" : (k == 1 ? "1.201" : testing_support::random_decimal(rng, 1.199, 1.201));
+    const auto em = evaluate_resonant<imp>(1, parse_interval<imp>(bt), q_delta);
+    BOOST_TEST(boost::numeric::subset(*em.delta, box), "b = " << bt);
+    spread_lo = std::min(spread_lo, mid_estimate(*em.delta));
+    spread_hi = std::max(spread_hi, mid_estimate(*em.delta));
+  }
+  BOOST_TEST(mid_estimate(imp(box.upper()) - imp(box.lower())) < 4 * (spread_hi - spread_lo));
+}
