@@ -146,11 +146,11 @@ int bench_error(const std::vector<std::string>& args, std::ostream& out) {
   });
 
   std::ostringstream csv, txt;
-  csv << "# diskcert bench error: size = radius (delta, rho at the point b) or certified bracket width (endpoints), "
-         "a rigorous upper bound, as log10; median wall time in seconds\n";
+  csv << "# diskcert bench error: size = radius (delta, rho at the point b) or certified bracket width (endpoints); "
+         "log10_size is its log10 rounded to 2 decimals (an estimate of that rigorous size, for plotting); median wall time in seconds\n";
   csv << "region,b,quantity,arithmetic,precision_bits,median_seconds,runs,log10_size\n";
   txt << "diskcert bench error: precision ladder, " << threads << " concurrent jobs, medians of up to " << repeat << " runs\n";
-  txt << "region  b      quantity    arithmetic  median_ms   size (radius or width)\n";
+  txt << "region  b      quantity    arithmetic  median_ms   size (radius or width; estimate of log10, 1 decimal)\n";
   std::vector<svg_series> series;
   const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c"};
   const std::vector<std::pair<std::string, std::string>> styles = {{"delta", ""}, {"rho", "6,3"}, {"left_end", "2,3"}, {"right_end", "8,3,2,3"}};

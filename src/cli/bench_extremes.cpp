@@ -86,7 +86,8 @@ int bench_extremes(const std::vector<std::string>& args, std::ostream& out) {
     rows[i] = r;
   });
   std::ostringstream md, csv;
-  md << "| case | region | a | b | arithmetic | delta | rel. radius | rho | rel. radius | verdict | s | note |\n";
+  md << "Enclosures rounded outward (rigorous); relative radii are estimates (log10 to 1 decimal).\n\n";
+  md << "| case | region | a | b | arithmetic | delta | rel. radius (est.) | rho | rel. radius (est.) | verdict | s | note |\n";
   md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   csv << "case,region,a,b,arithmetic,delta_lo_hi,delta_relative_radius,rho_lo_hi,rho_relative_radius,verdict,seconds,note\n";
   for (size_t i = 0; i < cases.size(); ++i) {

@@ -25,6 +25,7 @@
 #include <thread>
 
 #include "cli/cli.hpp"
+#include "report/svg_plot.hpp"
 #include "interval/decimal.hpp"
 #include "report/certificate.hpp"
 #include "report/enclosure.hpp"
@@ -197,16 +198,7 @@ verdict judge(const claim& c, const certify_result& r) {
   return v;
 }
 
-void write_atomically(const fs::path& path, const std::string& content) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-    f << content;
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
-}
+void write_atomically(const fs::path& path, const std::string& content) { write_file_atomically(path.string(), content); }
 
 }  // namespace
 

@@ -11,6 +11,7 @@
 #include "cli/cli.hpp"
 #include "interval/decimal.hpp"
 #include "model/evaluate.hpp"
+#include "report/svg_plot.hpp"
 #include "util/parallel.hpp"
 
 namespace diskcert {
@@ -74,10 +75,7 @@ int cmd_table(const std::vector<std::string>& args, std::ostream& out) {
   for (const auto& r : rows) s << r;
   if (o.has("out")) {
     const std::string path = *o.get("out");
-    std::ofstream f(path + ".tmp");
-    f << s.str();
-    f.close();
-    if (!f || std::rename((path + ".tmp").c_str(), path.c_str()) != 0) throw std::runtime_error("cannot write " + path);
+    write_file_atomically(path, s.str());
     out << "wrote " << n << " rows to " << path << "\n";
   } else {
     out << s.str();
