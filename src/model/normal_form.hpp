@@ -6,11 +6,13 @@
 // and V, the type of the flight variable v (I itself at quadrature nodes, cinterval<I>
 // on the Bernstein-ellipse boxes of the error bound).  Every function returns an
 // enclosure of the exact expression for all parameters in the parameter boxes and all
-// v in the V box.  One formula, one place:
-//   flight_functions : f1, f2, f3, f4 (4.2), (4.7) and cos s, sin s, s = a v/pi
-//   fundamental_matrix : X(v) (5.2), misprints corrected (MODEL.md section 6)
+// v in the V box.  One formula, one place (the unscaled forms are built on the scaled ones,
+// except h40, kept as printed for the tests):
+//   scaled_flight / flight : f1, f2, 1/f3, f4 (4.2), (4.7), cos s, sin s (s = a v/pi); flight adds f3, f3^(+-1/2)
+//   scaled_fundamental_matrix / fundamental_matrix : X(v) (5.2) without / with its row factors f3^(-+1/2),
+//       misprints corrected (MODEL.md section 6)
 //   normalising_matrix : N(v) (6.3)
-//   hamiltonian_coefficients : h20, h02, h22, h40 (4.7)
+//   scaled_hamiltonian / hamiltonian : h20, h02, h22, h40 (4.7) without / with their powers of f3
 //   normal_form_integrands / printed_integrands : the k_ij of K2 and K4 (6.6) combined into
 //       [0] k20 + k02                         (integrand of 2 pi c11)
 //       [1] 3 k40 + k22 + 3 k04               (integrand of 4 pi c02)
@@ -39,13 +41,14 @@ struct model_params {
   bool detuned = false;  // true unless 4 lambda = n holds exactly (the point is on a resonance curve)
   I a, b, lambda, kappa;
   // derived, computed once by finish()
-  I ab, a2b2, half_a2b, inv_kappa, inv_pi, a_over_2pi, c20, h20c, h02c, half_lambda, inv24, c17_4, c25_4;
+  I ab, a2b2, a2b, half_a2b, inv_kappa, inv_pi, a_over_2pi, c20, h20c, h02c, half_lambda, inv24, c17_4, c25_4;
 
   void finish() {
     const I pi = constant_pi<I>();
     ab = a * b;
     a2b2 = sq(ab);
-    half_a2b = a * a * b / I(2);
+    a2b = a * a * b;
+    half_a2b = a2b / I(2);
     inv_kappa = I(1) / kappa;
     inv_pi = I(1) / pi;
     a_over_2pi = a / (I(2) * pi);
@@ -66,22 +69,24 @@ T delta_of(const T& c20, const T& c11, const T& c02, const T& lambda) { return c
 template <class T>
 T rho_of(const T& d, const T& e) { return sqrt(sq(d) + sq(e)); }
 
+// The scaled flight quantities: everything the closed form needs, with the growing factor
+// f3 = exp(a^2 b f2) divided out.  Only inv_f3 = exp(-a^2 b f2) <= 1 is evaluated, so nothing
+// overflows for any b (a^2 b f2 reaches 1e5 at b = 1e4), and products f3 * inv_f3 are never
+// formed, which on the complex boxes of the error bound would widen by dependency.
 template <class V>
-struct flight_functions {
-  V f1, f2, f3, inv_f3, sqrt_f3, inv_sqrt_f3, f4, cos_s, sin_s;
+struct scaled_flight_functions {
+  V f1, f2, inv_f3, f4, cos_s, sin_s;
 };
 
+// t = v / pi in [0, 2] is the argument: the quadrature runs in t, where panel centres and
+// half-widths are dyadic and the nodes carry only their own rounding (in v they would carry
+// pi's as well, times the integrand's slope).
 template <class I, class V>
-flight_functions<V> flight(const model_params<I>& p, const V& v) {
-  flight_functions<V> r;
-  const V t = v * p.inv_pi;
+scaled_flight_functions<V> scaled_flight(const model_params<I>& p, const V& t) {
+  scaled_flight_functions<V> r;
   r.f1 = I(1) - t;
   r.f2 = t * (I(2) - t);
-  const V e = r.f2 * p.half_a2b;  // f3 = exp(2e), computed from exp(+-e) to get f3^(+-1/2) too
-  r.sqrt_f3 = exp(e);
-  r.inv_sqrt_f3 = exp(-e);
-  r.f3 = r.sqrt_f3 * r.sqrt_f3;
-  r.inv_f3 = r.inv_sqrt_f3 * r.inv_sqrt_f3;
+  r.inv_f3 = exp(-(r.f2 * p.a2b));
   r.f4 = r.f1 * r.f1 * p.a2b2 + (I(1) - p.b);
   const V s = t * p.a;
   r.cos_s = cos(s);
@@ -89,16 +94,46 @@ flight_functions<V> flight(const model_params<I>& p, const V& v) {
   return r;
 }
 
+// The flight quantities with the growing factors as well (for the printed forms and the linear
+// theory, where f3 itself appears): the scaled ones plus f3 and f3^(+-1/2).
+template <class V>
+struct flight_functions : scaled_flight_functions<V> {
+  V f3, sqrt_f3, inv_sqrt_f3;
+};
+
+template <class I, class V>
+flight_functions<V> flight(const model_params<I>& p, const V& v) {
+  flight_functions<V> r;
+  static_cast<scaled_flight_functions<V>&>(r) = scaled_flight(p, v * p.inv_pi);
+  const V e = r.f2 * p.half_a2b;  // f3 = exp(2e)
+  r.sqrt_f3 = exp(e);
+  r.inv_sqrt_f3 = exp(-e);
+  r.f3 = r.sqrt_f3 * r.sqrt_f3;
+  return r;
+}
+
 template <class V>
 using mat2 = Eigen::Matrix<V, 2, 2>;
 
+// X (5.2) without its row factors: row 1 times f3^(1/2), row 2 times f3^(-1/2).
+template <class I, class V>
+mat2<V> scaled_fundamental_matrix(const model_params<I>& p, const scaled_flight_functions<V>& ff) {
+  mat2<V> X;
+  X(0, 0) = ff.cos_s + ff.sin_s * p.ab;
+  X(0, 1) = ff.sin_s;
+  X(1, 0) = (I(1) - ff.f1) * ff.cos_s * p.ab - (I(1) + ff.f1 * p.a2b2) * ff.sin_s;
+  X(1, 1) = ff.cos_s - ff.f1 * ff.sin_s * p.ab;
+  return X;
+}
+
+// X (5.2), misprints corrected (MODEL.md section 6).
 template <class I, class V>
 mat2<V> fundamental_matrix(const model_params<I>& p, const flight_functions<V>& ff) {
-  mat2<V> X;
-  X(0, 0) = ff.inv_sqrt_f3 * (ff.cos_s + ff.sin_s * p.ab);
-  X(0, 1) = ff.inv_sqrt_f3 * ff.sin_s;
-  X(1, 0) = ff.sqrt_f3 * ((I(1) - ff.f1) * ff.cos_s * p.ab - (I(1) + ff.f1 * p.a2b2) * ff.sin_s);
-  X(1, 1) = ff.sqrt_f3 * (ff.cos_s - ff.f1 * ff.sin_s * p.ab);
+  mat2<V> X = scaled_fundamental_matrix(p, ff);
+  X(0, 0) = ff.inv_sqrt_f3 * X(0, 0);
+  X(0, 1) = ff.inv_sqrt_f3 * X(0, 1);
+  X(1, 0) = ff.sqrt_f3 * X(1, 0);
+  X(1, 1) = ff.sqrt_f3 * X(1, 1);
   return X;
 }
 
@@ -119,13 +154,31 @@ struct hamiltonian_coefficients {
   V h20, h02, h22, h40;
 };
 
+// h20, h02, h22 and h40 with their powers of f3 divided out: h20 / f3, h02 f3, h22, h40 / f3^2.
 template <class I, class V>
-hamiltonian_coefficients<V> hamiltonian(const model_params<I>& p, const flight_functions<V>& ff) {
+hamiltonian_coefficients<V> scaled_hamiltonian(const model_params<I>& p, const scaled_flight_functions<V>& ff, bool with_h40) {
   hamiltonian_coefficients<V> h;
   const V f1sq = ff.f1 * ff.f1;
-  h.h20 = ff.f3 * (f1sq * p.b + ff.f2 * ff.f4) * p.h20c;
-  h.h02 = ff.f2 * ff.inv_f3 * p.h02c;
+  h.h20 = (f1sq * p.b + ff.f2 * ff.f4) * p.h20c;
+  h.h02 = ff.f2 * p.h02c;
   h.h22 = p.c17_4 - ff.inv_f3 * p.c25_4;
+  if (with_h40) {
+    const V g = I(50) * ff.inv_f3;
+    h.h40 = ((g - I(42)) + f1sq * p.a2b2 * (g - I(54)) - (g - I(51)) * p.b) * p.inv24;
+  } else {
+    h.h40 = V(I(0));
+  }
+  return h;
+}
+
+// h20, h02, h22, h40 of (4.7).  h40 is kept in the form the paper prints, with every f3, so that
+// the tests compare the rescaled h40 / f3^2 of the closed form against it.
+template <class I, class V>
+hamiltonian_coefficients<V> hamiltonian(const model_params<I>& p, const flight_functions<V>& ff) {
+  hamiltonian_coefficients<V> h = scaled_hamiltonian(p, ff, false);
+  h.h20 = ff.f3 * h.h20;
+  h.h02 = ff.inv_f3 * h.h02;
+  const V f1sq = ff.f1 * ff.f1;
   h.h40 = ff.f3 * ((I(50) - ff.f3 * I(42)) + f1sq * p.a2b2 * (I(50) - ff.f3 * I(54)) - (I(50) - ff.f3 * I(51)) * p.b) * p.inv24;
   return h;
 }
@@ -204,31 +257,6 @@ std::array<V, 4> printed_integrands(const model_params<I>& p, const V& v, unsign
 // integrands [2], [3] are -G_z and F_z.  Off it (p.detuned) the phase psi = (4 lambda - n) v
 // is kept.  No cos(lambda v), sin(lambda v), sin nv or cos nv remain: fewer enclosures to
 // widen, no growth on the Bernstein ellipse, and no oscillation in high regions.
-// The scaled flight quantities: everything the closed form needs, with the growing factor
-// f3 = exp(a^2 b f2) divided out.  Only inv_f3 = exp(-a^2 b f2) <= 1 is evaluated, so nothing
-// overflows for any b (a^2 b f2 reaches 1e5 at b = 1e4), and products f3 * inv_f3 are never
-// formed, which on the complex boxes of the error bound would widen by dependency.
-template <class V>
-struct scaled_flight_functions {
-  V f1, f2, inv_f3, f4, cos_s, sin_s;
-};
-
-// t = v / pi in [0, 2] is the argument: the quadrature runs in t, where panel centres and
-// half-widths are dyadic and the nodes carry only their own rounding (in v they would carry
-// pi's as well, times the integrand's slope).
-template <class I, class V>
-scaled_flight_functions<V> scaled_flight(const model_params<I>& p, const V& t) {
-  scaled_flight_functions<V> r;
-  r.f1 = I(1) - t;
-  r.f2 = t * (I(2) - t);
-  r.inv_f3 = exp(-(r.f2 * (p.half_a2b * I(2))));
-  r.f4 = r.f1 * r.f1 * p.a2b2 + (I(1) - p.b);
-  const V s = t * p.a;
-  r.cos_s = cos(s);
-  r.sin_s = sin(s);
-  return r;
-}
-
 // The same integrands (the same functions of v) in closed form.  With x1 = u . z, x2 = w . z
 // (u, w the rows of N0), A = x1^2, B = x2^2 and z = (cos t, sin t), K2 and K4 are polynomials
 // in A, B (|z| = 1):
@@ -250,17 +278,12 @@ scaled_flight_functions<V> scaled_flight(const model_params<I>& p, const V& t) {
 template <class I, class V>
 std::array<V, 4> normal_form_integrands_t(const model_params<I>& p, const V& t, unsigned mask) {
   const scaled_flight_functions<V> ff = scaled_flight(p, t);
-  // rows of X (5.2) without the factors f3^(-1/2) (row 1) and f3^(1/2) (row 2)
-  const V x11 = ff.cos_s + ff.sin_s * p.ab, x12 = ff.sin_s;
-  const V x21 = (I(1) - ff.f1) * ff.cos_s * p.ab - (I(1) + ff.f1 * p.a2b2) * ff.sin_s;
-  const V x22 = ff.cos_s - ff.f1 * ff.sin_s * p.ab;
-  const V u1 = x12 * p.kappa, u2 = -(x11 * p.inv_kappa);
-  const V w1 = x22 * p.kappa, w2 = -(x21 * p.inv_kappa);
-  const V f1sq = ff.f1 * ff.f1;
-  const V h20 = (f1sq * p.b + ff.f2 * ff.f4) * p.h20c;
-  const V h02 = ff.f2 * p.h02c;
-  const V h22 = p.c17_4 - ff.inv_f3 * p.c25_4;
-  const V P = ff.f4 * p.a_over_2pi;
+  const mat2<V> X = scaled_fundamental_matrix(p, ff);
+  const hamiltonian_coefficients<V> h = scaled_hamiltonian(p, ff, (mask & (want_c02 | want_de)) != 0);
+  const V u1 = X(0, 1) * p.kappa, u2 = -(X(0, 0) * p.inv_kappa);
+  const V w1 = X(1, 1) * p.kappa, w2 = -(X(1, 0) * p.inv_kappa);
+  const V &h20 = h.h20, &h02 = h.h02, &h22 = h.h22, &h40 = h.h40;
+  const V P = ff.f4 * p.a_over_2pi;  // h2 = P x1^2 + Q x2^2 (5.1), scaled
   const I& Q = p.a_over_2pi;
   const V uu = u1 * u1 + u2 * u2, ww = w1 * w1 + w2 * w2;
   const V mA = uu * I(0.5), mB = ww * I(0.5);  // <A>, <B> (scaled)
@@ -269,7 +292,6 @@ std::array<V, 4> normal_form_integrands_t(const model_params<I>& p, const V& t, 
   const I two(2);
   if (mask & want_c11) out[0] = ((p.half_lambda - (P * mA + mB * Q)) * (two * p.c20) + h20 * mA + h02 * mB) * two;
   if (mask & (want_c02 | want_de)) {
-    const V h40 = ((I(50) * ff.inv_f3 - I(42)) + f1sq * p.a2b2 * (I(50) * ff.inv_f3 - I(54)) - (I(50) * ff.inv_f3 - I(51)) * p.b) * p.inv24;
     const V alpha = (p.c20 * P - h20) * P + h40;
     const V beta = (V(p.c20 * Q) - h02) * Q;
     const V gamma = P * (two * p.c20 * Q) - h20 * Q - h02 * P + h22;
