@@ -89,6 +89,17 @@ void collect(const std::vector<bnb_box<I>>& boxes, std::vector<root_box>& roots,
   }
 }
 
+// Is hi - lo <= W, for the decimal W the user gave (enclosed by the double w within half an ulp)?
+// Decided exactly: the width rounded up against the double below w, which is certainly <= W.
+bool width_at_most(const mp_real& lo, const mp_real& hi, double w) {
+  mpfr_t d;
+  mpfr_init2(d, 64);
+  mpfr_sub(d, hi.get(), lo.get(), MPFR_RNDU);
+  const bool ok = mpfr_cmp_d(d, std::nextafter(w, 0.0)) <= 0;
+  mpfr_clear(d);
+  return ok;
+}
+
 imp imp_box(const mp_real& lo, const mp_real& hi) {
   return imp(interval_traits<imp>::from_mpfr(lo.get(), MPFR_RNDD), interval_traits<imp>::from_mpfr(hi.get(), MPFR_RNDU));
 }
@@ -254,8 +265,9 @@ certify_result certify_region(const certify_options& opts) {
     res.timings.push_back({"brackets around the published endpoints", since(t0)});
   }
 
-  // refine every zero
-  const double log2_w = std::log2(opts.width);
+  // refine every zero (aiming a little below the width: the floating-point log2 steers, the
+  // exact comparison width_at_most decides)
+  const double log2_w = std::log2(opts.width) - 0x1p-20;
   const int base_bits = std::max(128, static_cast<int>(std::ceil(-log2_w)) + 28);
   res.roots.resize(boxes.size());
   res.start_bits = base_bits;
@@ -276,17 +288,21 @@ certify_result certify_region(const certify_options& opts) {
         hi = mp_real(r.bracket.upper());
       }
     }
-    for (int bits = base_bits; bits <= 4 * base_bits; bits *= 2) {
+    for (int bits = base_bits; bits <= res.cap_bits; bits *= 2) {
       precision_guard g(bits);
       say("region " + std::to_string(l) + ": refining the zero of " + cr.function + " near " + decimal_down(lo, 8) + " at " + std::to_string(bits) + " bits");
-      const auto r = refine_root<imp>(l, rb.kind, imp_box(lo, hi), log2_w, false);
+      auto r = refine_root<imp>(l, rb.kind, imp_box(lo, hi), log2_w, false);
+      if (r.ok && !width_at_most(r.bracket.lower(), r.bracket.upper(), opts.width)) {
+        r.ok = false;
+        r.note = "width not reached (exact check)";
+      }
       cr.precision_bits = bits;
       cr.steps += r.steps;
       cr.note = r.note;
       if (r.bracket.lower() <= r.bracket.upper()) { lo = r.bracket.lower(); hi = r.bracket.upper(); }
-      cr.stopped_because = r.ok ? "width reached at " + std::to_string(bits) + " bits"
-                                : (bits * 2 > 4 * base_bits ? "precision cap of " + std::to_string(4 * base_bits) + " bits reached: " + r.note
-                                                            : r.note);
+      cr.stopped_because = r.ok ? "width reached at " + std::to_string(bits) + " bits (checked exactly)"
+                                : (bits * 2 > res.cap_bits ? "precision cap of " + std::to_string(res.cap_bits) + " bits reached: " + r.note
+                                                           : r.note);
       if (r.ok) {
         const int digits = output_digits(bits);
         cr.exists = true;

@@ -58,6 +58,22 @@ root_result<I> refine_root(int l, curve_fn k, const I& bracket, double log2_widt
     g = mid_estimate(gv);
     dg = mid_estimate(gd);
   };
+  // [c - pad, c + pad], clipped to X, replaces X if it is narrower and g has at its ends the
+  // certified signs of X's ends (so it holds the same zero).
+  enum { accepted_bracket = 1, undecided_end = 0, wrong_side = -1, not_narrower = -2 };
+  const auto try_bracket = [&](const I& c, const I& pad) -> int {
+    const I cand(std::max((c - pad).lower(), X.lower()), std::min((c + pad).upper(), X.upper()));
+    if (!(cand.lower() < cand.upper()) || !(log2_radius(cand) < log2_radius(X) - 0.5)) return not_narrower;
+    I ga(0), gb(0);
+    const int sa = sign_at(I(cand.lower()), ga), sb = sign_at(I(cand.upper()), gb);
+    if (sa == s_p && sb == s_q) {
+      X = cand;
+      g_p = ga;
+      g_q = gb;
+      return accepted_bracket;
+    }
+    return (sa == 0 || sb == 0) ? undecided_end : wrong_side;
+  };
   for (int it = 0; it < 300 && log2_radius(X) + 1 > log2_width; ++it) {
     ++r.steps;
     const I m(median(X));
@@ -74,19 +90,9 @@ root_result<I> refine_root(int l, curve_fn k, const I& bracket, double log2_widt
                      I(std::max(1.0, std::fabs(mid_estimate(m))));
       double rad = std::max(std::fabs(newton) * std::ldexp(1.0, -12), 0.0);
       for (int w = 0; w < 6 && !accepted; ++w, rad *= 64) {
-        const I pad = I(rad) + ulps;
-        const I cand(std::max((x - pad).lower(), X.lower()), std::min((x + pad).upper(), X.upper()));
-        if (!(cand.lower() < cand.upper()) || !(log2_radius(cand) < log2_radius(X) - 0.5)) break;
-        I ga(0), gb(0);
-        const int sa = sign_at(I(cand.lower()), ga), sb = sign_at(I(cand.upper()), gb);
-        if (sa == s_p && sb == s_q) {
-          X = cand;
-          g_p = ga;
-          g_q = gb;
-          accepted = true;
-        } else if (sa == 0 || sb == 0) {
-          continue;  // too close to the zero for this precision: widen
-        }
+        const int t = try_bracket(x, I(rad) + ulps);
+        if (t == not_narrower) break;
+        accepted = t == accepted_bracket;  // otherwise (an end too close to the zero, or on the wrong side): widen
       }
     }
     if (!accepted) {  // bisection at the midpoint
@@ -96,18 +102,9 @@ root_result<I> refine_root(int l, curve_fn k, const I& bracket, double log2_widt
         // The zero is within the enclosure's resolution of m (after Newton steps the bracket is
         // centred on it).  Shrink symmetrically around m while both ends keep their signs.
         bool shrunk = false;
-        I d = (X - m) * I(0.5);
-        d = I(std::max(std::fabs(mid_estimate(I(d.lower()))), std::fabs(mid_estimate(I(d.upper())))));
-        for (int w = 0; w < 64; ++w, d = d / I(8)) {
-          const I cand(std::max((m - d).lower(), X.lower()), std::min((m + d).upper(), X.upper()));
-          if (!(cand.lower() < cand.upper()) || !(log2_radius(cand) < log2_radius(X) - 0.5)) break;
-          I ga(0), gb(0);
-          if (sign_at(I(cand.lower()), ga) != s_p || sign_at(I(cand.upper()), gb) != s_q) break;
-          X = cand;
-          g_p = ga;
-          g_q = gb;
+        for (I d = I(radius_upper(X)) / I(2); log2_radius(X) + 1 > log2_width; d = d / I(8)) {
+          if (try_bracket(m, d) != accepted_bracket) break;
           shrunk = true;
-          if (log2_radius(X) + 1 <= log2_width) break;
         }
         if (!shrunk) {
           r.note = "sign undecided near the zero: precision too low";
