@@ -7,7 +7,7 @@
 //   * for each endpoint of the section, the narrowest certified bracket this arithmetic reaches
 //     (refinement from a common starting bracket until a sign can no longer be decided), and the
 //     median wall time of that refinement.
-// Radii and widths are rigorous upper bounds (they are the widths of certified enclosures);
+// The sizes are those of certified enclosures (rigorous); they are reported as log10 estimates;
 // times are wall-clock medians, measured with --threads jobs running at once.
 #include <algorithm>
 #include <chrono>
@@ -39,7 +39,7 @@ struct ladder_job {
 struct ladder_result {
   double median_s = 0;
   int runs = 0;
-  double log2_size = 0;  // log2 of the radius (point) or width (endpoint), rounded up
+  double log2_size = 0;  // log2 of the radius (point) or width (endpoint): an estimate of a rigorous size
   std::string note;
 };
 
@@ -92,7 +92,7 @@ int bench_error(const std::vector<std::string>& args, std::ostream& out) {
   const option_map o(args, {{"out", true}, {"repeat", true}, {"threads", true}, {"max-bits", true}});
   const std::string dir = o.get("out").value_or("reports/bench");
   const int repeat = static_cast<int>(parse_integer(o.get("repeat").value_or("5"), 1, 1000, "--repeat"));
-  const int threads = static_cast<int>(parse_integer(o.get("threads").value_or(std::to_string(default_threads())), 1, 256, "--threads"));
+  const int threads = parse_threads(o);
   const long max_bits = parse_integer(o.get("max-bits").value_or("1024"), 53, 4096, "--max-bits");
   std::vector<int> ladder = {53};
   for (int b : {64, 128, 256, 512, 1024, 2048, 4096})

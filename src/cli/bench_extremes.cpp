@@ -62,7 +62,7 @@ bool fill_row(const extreme_case& c, extreme_row& row) {
 int bench_extremes(const std::vector<std::string>& args, std::ostream& out) {
   const option_map o(args, {{"out", true}, {"threads", true}});
   const std::string dir = o.get("out").value_or("reports/bench");
-  const int threads = static_cast<int>(parse_integer(o.get("threads").value_or(std::to_string(default_threads())), 1, 256, "--threads"));
+  const int threads = parse_threads(o);
   std::vector<extreme_case> cases;
   for (const char* b : {"1e-2", "1e-4", "1e-6", "1e-8"})
     for (const char* l : {"1", "2", "3"}) cases.push_back({"b -> 0", l, "", b});
@@ -86,8 +86,8 @@ int bench_extremes(const std::vector<std::string>& args, std::ostream& out) {
     rows[i] = r;
   });
   std::ostringstream md, csv;
-  md << "Enclosures rounded outward (rigorous); relative radii are estimates (log10 to 1 decimal).\n\n";
-  md << "| case | region | a | b | arithmetic | delta | rel. radius (est.) | rho | rel. radius (est.) | verdict | s | note |\n";
+  md << "Enclosures rounded outward (rigorous); relative radii are estimates (log10 to 1 decimal); s is the time of the arithmetic shown.\n\n";
+  md << "| case | region | a | b | arithmetic | delta | rel. radius (est.) | rho | rel. radius (est.) | verdict | s (this arithmetic) | note |\n";
   md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   csv << "case,region,a,b,arithmetic,delta_lo_hi,delta_relative_radius,rho_lo_hi,rho_relative_radius,verdict,seconds,note\n";
   for (size_t i = 0; i < cases.size(); ++i) {

@@ -1,10 +1,8 @@
 // diskcert certify: the instability sections of one resonance curve, certified.
 #include <iostream>
-#include <thread>
 #include <unistd.h>
 
 #include "cli/cli.hpp"
-#include "util/parallel.hpp"
 #include "interval/decimal.hpp"
 #include "report/certificate.hpp"
 
@@ -63,7 +61,7 @@ int cmd_certify(const std::vector<std::string>& args, std::ostream& out) {
   if (format != "json" && format != "md" && format != "text") throw usage_error("--format must be json, md or text, got '" + format + "'");
   certify_options c = parse_certify_options(o);
   c.progress = terminal_progress();
-  c.threads = static_cast<int>(parse_integer(o.get("threads").value_or(std::to_string(default_threads())), 1, 256, "--threads"));
+  c.threads = parse_threads(o);
   const certify_result r = certify_region(c);
   if (c.progress) std::cerr << "\r\033[K";
   std::string rendered;

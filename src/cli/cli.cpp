@@ -1,4 +1,5 @@
 #include "cli/cli.hpp"
+#include "util/parallel.hpp"
 
 #include <cerrno>
 #include <cstdlib>
@@ -41,6 +42,10 @@ long parse_integer(const std::string& text, long lo, long hi, const std::string&
   if (errno != 0 || *end != '\0') throw usage_error(what + " must be an integer, got '" + text + "'");
   if (v < lo || v > hi) throw usage_error(what + " must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " + text);
   return v;
+}
+
+int parse_threads(const option_map& o) {
+  return static_cast<int>(parse_integer(o.get("threads").value_or(std::to_string(default_threads())), 1, 256, "--threads"));
 }
 
 namespace {

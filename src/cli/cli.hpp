@@ -31,6 +31,9 @@ private:
 // Strict integer parse in [lo, hi]; `what` names the option in the message.
 long parse_integer(const std::string& text, long lo, long hi, const std::string& what);
 
+// --threads N (1..256; default: every core).  Results never depend on it.
+int parse_threads(const option_map& o);
+
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int cmd_eval(const std::vector<std::string>& args, std::ostream& out);
 int cmd_bench(const std::vector<std::string>& args, std::ostream& out);

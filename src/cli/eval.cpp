@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -149,10 +150,7 @@ void tighten_on_box(evaluation<I>& ev, int l, const I& b) {
   I margin = abs(*ev.delta) - *ev.rho;
   if (ev.delta->upper() < 0) margin = boost::numeric::intersect(margin, -(s.value.g[0]));
   if (ev.delta->lower() > 0) margin = boost::numeric::intersect(margin, s.value.g[1]);
-  ev.stability_margin = margin;
-  if (margin.lower() > 0) { ev.verdict = "stable"; ev.verdict_reason = "|delta| - rho > 0 certified on the whole b-box (6.9), second-order form in b"; }
-  else if (margin.upper() < 0) { ev.verdict = "unstable"; ev.verdict_reason = "|delta| - rho < 0 certified on the whole b-box (6.9), second-order form in b"; }
-  else { ev.verdict = "undecided"; ev.verdict_reason = "the enclosure of |delta| - rho over the b-box contains 0"; }
+  set_resonant_verdict(ev, margin, "on the whole b-box (second-order form in b)");
 }
 
 template <class I>
@@ -187,15 +185,20 @@ eval_run<I> compute_eval(const option_map& o, unsigned want) {
   return r;
 }
 
-// log2 of the largest radius among the quantities asked for (that were computed).
+// log2 of the largest radius among the quantities asked for (that were computed): an estimate,
+// for the report; and whether every such radius is certainly <= t (radius_upper is rounded up).
 template <class I>
-double worst_log2_radius(const evaluation<I>& ev, unsigned want) {
+std::pair<double, bool> worst_radius(const evaluation<I>& ev, unsigned want, double t) {
   double worst = -std::numeric_limits<double>::infinity();
+  bool within = true;
   for (const auto& [name, q] : quantity_names()) {
     const auto* f = field(ev, q);
-    if (f && f->has_value() && (want & q) && q != q_a) worst = std::max(worst, log2_radius(**f));
+    if (f && f->has_value() && (want & q) && q != q_a) {
+      worst = std::max(worst, log2_radius(**f));
+      within = within && radius_upper(**f) <= t;
+    }
   }
-  return worst;
+  return {worst, within};
 }
 
 template <class I>
@@ -204,22 +207,6 @@ std::string render_eval(const eval_run<I>& r, const option_map& o, unsigned want
   std::string t = evaluation_text(r.ev, want, r.seconds);
   if (!tol_info.empty()) t += "tolerance: " + json::value(tol_info).dump(-1) + "\n";
   return t;
-}
-
-template <class I>
-bool one_rung(const option_map& o, unsigned want, const std::string& format, double log2_tol, json::array& ladder, std::string& rendered,
-              const json::object& tol_info_proto) {
-  const eval_run<I> r = compute_eval<I>(o, want);
-  const double w = worst_log2_radius(r.ev, want);
-  ladder.push_back(json::object{{"precision_bits", static_cast<long>(interval_traits<I>::precision())},
-                                {"log2_worst_radius_estimate", w},
-                                {"seconds", r.seconds}});
-  const bool met = w <= log2_tol;
-  json::object info = tol_info_proto;
-  info.emplace_back("met", met);
-  info.emplace_back("ladder", ladder);
-  rendered = render_eval(r, o, want, format, info);
-  return met;
 }
 
 }  // namespace
@@ -246,18 +233,26 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out) {
   // --tol: escalate the precision until the largest radius asked for is <= T, or 4096 bits
   const std::string tol_text = *o.get("tol");
   if (!is_decimal_literal(tol_text) || !(std::stod(tol_text) > 0)) throw usage_error("--tol must be a positive decimal, got '" + tol_text + "'");
-  const double log2_tol = std::log2(std::stod(tol_text));
+  // the double just below the nearest double to T is certainly <= T: radii are compared with it
+  const double tol_below = std::nextafter(std::stod(tol_text), 0.0);
   json::array ladder;
-  const json::object proto{{"requested", tol_text}, {"cap_bits", 4096}};
   bool met = false;
   std::string stopped = "precision cap of 4096 bits reached";
+  std::function<std::string(const json::object&)> render_last;  // the last rung that finished
   // One rung; a rung whose arithmetic cannot finish (overflow in double, the quadrature's work
   // limit) is recorded and the next precision is tried.
   const auto rung = [&](auto tag, long bits) {
     using I = decltype(tag);
     try {
-      met = one_rung<I>(o, want, format, log2_tol, ladder, rendered, proto);
+      const eval_run<I> r = compute_eval<I>(o, want);
+      const auto [w, within] = worst_radius(r.ev, want, tol_below);
+      ladder.push_back(json::object{{"precision_bits", bits}, {"log2_worst_radius_estimate", w}, {"seconds", r.seconds}});
+      met = within;
       if (met) stopped = "radius <= " + tol_text + " reached at " + std::to_string(bits) + " bits";
+      render_last = [&o, want, &format, r, bits](const json::object& info) {
+        precision_guard g(bits);
+        return render_eval(r, o, want, format, info);
+      };
     } catch (const usage_error&) {
       throw;
     } catch (const std::exception& e) {
@@ -270,14 +265,8 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out) {
     precision_guard g(bits);
     rung(imp(), bits);
   }
-  if (rendered.empty()) throw std::runtime_error("no precision up to 4096 bits could evaluate this point");
-  // the last rendering carries the ladder up to its own rung; append why the ladder stopped
-  if (format == "json") {
-    const auto pos = rendered.rfind('}');
-    rendered = rendered.substr(0, pos) + ",\"tolerance_stopped_because\":" + json::value(stopped).dump(-1) + "}\n";
-  } else {
-    rendered += "stopped because: " + stopped + "\n";
-  }
+  if (!render_last) throw std::runtime_error("no precision up to 4096 bits could evaluate this point");
+  rendered = render_last(json::object{{"requested", tol_text}, {"cap_bits", 4096}, {"met", met}, {"stopped_because", stopped}, {"ladder", ladder}});
   out << rendered;
   if (!met) std::cerr << "diskcert eval: --tol " << tol_text << " not reached at the cap of 4096 bits\n";
   return 0;

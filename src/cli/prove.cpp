@@ -207,7 +207,7 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
   const fs::path dir = args[0];
   const option_map o(std::vector<std::string>(args.begin() + 1, args.end()), {{"out", true}, {"threads", true}, {"published", true}});
   const fs::path outdir = o.get("out").value_or("reports");
-  const int threads = static_cast<int>(parse_integer(o.get("threads").value_or("2"), 1, 64, "--threads"));
+  const int threads = parse_threads(o);
   if (!fs::is_directory(dir)) throw usage_error(dir.string() + " is not a directory");
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir))

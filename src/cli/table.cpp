@@ -5,7 +5,6 @@
 // order, so the file does not depend on the thread count.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 #include "cli/cli.hpp"
@@ -54,7 +53,7 @@ int cmd_table(const std::vector<std::string>& args, std::ostream& out) {
   s << "# diskcert table: resonance curve of region " << l << " (n = " << 2 * l - 1 << "), lambda = " << 2 * l - 1
     << "/4; every pair of columns is a rigorous enclosure [lo, hi] (decimals rounded outward)\n";
   s << "b,a_lo,a_hi,abs_A_lo,abs_A_hi,lambda_lo,lambda_hi,delta_lo,delta_hi,rho_lo,rho_hi,abs_delta_minus_rho_lo,abs_delta_minus_rho_hi,verdict,arithmetic\n";
-  const int threads = static_cast<int>(parse_integer(o.get("threads").value_or(std::to_string(default_threads())), 1, 256, "--threads"));
+  const int threads = parse_threads(o);
   const double L = std::log(std::stod(lo)), H = std::log(std::stod(hi));
   std::vector<std::string> rows(static_cast<size_t>(n));
   parallel_for(rows.size(), threads, [&](size_t i) {

@@ -100,19 +100,7 @@ evaluation<I> evaluate_resonant(int l, const I& b, unsigned want) {
   }
   sw.lap("A, lambda, kappa");
   finish_nonlinear(ev, p, want, sw);
-  if (ev.delta && ev.rho) {
-    ev.stability_margin = abs(*ev.delta) - *ev.rho;
-    if (ev.stability_margin->lower() > 0) {
-      ev.verdict = "stable";
-      ev.verdict_reason = "|delta| - rho > 0 certified on the resonance curve (6.9)";
-    } else if (ev.stability_margin->upper() < 0) {
-      ev.verdict = "unstable";
-      ev.verdict_reason = "|delta| - rho < 0 certified on the resonance curve (6.9)";
-    } else {
-      ev.verdict = "undecided";
-      ev.verdict_reason = "the enclosure of |delta| - rho contains 0: fourth-order terms do not decide";
-    }
-  }
+  if (ev.delta && ev.rho) set_resonant_verdict(ev, I(abs(*ev.delta) - *ev.rho), "on the resonance curve");
   return ev;
 }
 

@@ -62,6 +62,23 @@ struct evaluation {
   std::vector<step_time> timings;
 };
 
+// The verdict on a resonance curve (6.9) from an enclosure of |delta| - rho, stored with it in ev;
+// `where` says on what the enclosure holds ("on the resonance curve", "on the whole b-box ...").
+template <class I>
+void set_resonant_verdict(evaluation<I>& ev, const I& margin, const std::string& where) {
+  ev.stability_margin = margin;
+  if (margin.lower() > 0) {
+    ev.verdict = "stable";
+    ev.verdict_reason = "|delta| - rho > 0 certified " + where + " (6.9)";
+  } else if (margin.upper() < 0) {
+    ev.verdict = "unstable";
+    ev.verdict_reason = "|delta| - rho < 0 certified " + where + " (6.9)";
+  } else {
+    ev.verdict = "undecided";
+    ev.verdict_reason = "the enclosure of |delta| - rho " + where + " contains 0: fourth-order terms do not decide";
+  }
+}
+
 template <class I>
 evaluation<I> evaluate_resonant(int l, const I& b, unsigned want);
 template <class I>
