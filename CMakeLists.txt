@@ -50,7 +50,8 @@ add_library(diskcert_core STATIC
   src/cli/bench.cpp
   src/cli/bench_error.cpp
   src/cli/bench_extremes.cpp
-  src/report/svg_plot.cpp)
+  src/report/svg_plot.cpp
+  src/derivation/check_derivation.cpp)
 target_include_directories(diskcert_core PUBLIC src ${CMAKE_BINARY_DIR}/generated ${MPFR_INCLUDE_DIR})
 target_link_libraries(diskcert_core PUBLIC Boost::boost Eigen3::Eigen ${MPFR_LIBRARY} ${GMP_LIBRARY} Threads::Threads)
 target_compile_definitions(diskcert_core PUBLIC EIGEN_MPL2_ONLY DISKCERT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

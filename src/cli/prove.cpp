@@ -1,13 +1,19 @@
 // diskcert prove DIR: rerun every claim file in DIR (*.claim) and write a certificate per claim.
 //
 // Claim files (one claim each, "key: value" lines, '#' comments):
-//   claim: endpoint | section | delta_zero_inside_section
-//   region: L
+//   claim: endpoint | section | delta_zero_inside_section | perturbed_hamiltonian | series_3_4
+//   region: L                          (endpoint, section, delta_zero_inside_section)
 //   side: left | right                 (endpoint)
 //   published: 1.18188 [1.26758]       (endpoint: one value; section: left and right, as printed)
 //   range: LO HI                       (section, delta_zero_inside_section: the b-range checked)
 //   width: 1e-30                       (optional)
 //   source: where the paper prints it  (optional, free text)
+// and for the derivation claims (perturbed_hamiltonian: (4.4)-(4.7), (4.1), (3.1) and the linear theory
+// follow from (1.6); series_3_4: the series (3.4) as printed), see derivation/check_derivation.hpp:
+//   points: A B; A B; ...              (sample parameter points, decimals)
+//   v_samples: N                       (v = pi 2k/N, k < N; default 16)
+//   precision: BITS                    (53: double intervals; default 128)
+//   tolerance: T                       (on every scaled discrepancy; default 1e-25)
 // Verdicts: certified (the printed statement holds, to its printed digits), refuted (it does
 // not; the certified truth is reported beside it), undecided (the certificate could not decide).
 // Exit codes: 0 every claim decided (certified or refuted: a refuted printed digit is a finding,
@@ -25,6 +31,7 @@
 #include <thread>
 
 #include "cli/cli.hpp"
+#include "derivation/check_derivation.hpp"
 #include "report/svg_plot.hpp"
 #include "interval/decimal.hpp"
 #include "report/certificate.hpp"
@@ -42,6 +49,8 @@ struct claim {
   std::vector<std::string> published;
   std::string range_lo, range_hi;
   double width = 1e-30;
+  derivation_options derivation;  // the derivation claims
+  bool is_derivation() const { return kind == "perturbed_hamiltonian" || kind == "series_3_4"; }
 };
 
 claim parse_claim(const fs::path& path) {
@@ -74,7 +83,8 @@ claim parse_claim(const fs::path& path) {
     std::vector<std::string> words;
     for (std::string w; vs >> w;) words.push_back(w);
     if (key == "claim") {
-      if (val != "endpoint" && val != "section" && val != "delta_zero_inside_section") throw bad("claim must be endpoint, section or delta_zero_inside_section");
+      if (val != "endpoint" && val != "section" && val != "delta_zero_inside_section" && val != "perturbed_hamiltonian" && val != "series_3_4")
+        throw bad("claim must be endpoint, section, delta_zero_inside_section, perturbed_hamiltonian or series_3_4");
       c.kind = val;
     } else if (key == "region") {
       try { c.region = static_cast<int>(parse_integer(val, 1, 1000, "region")); } catch (const usage_error& e) { throw bad(e.what()); }
@@ -95,12 +105,37 @@ claim parse_claim(const fs::path& path) {
       c.width = std::stod(val);
     } else if (key == "source") {
       c.source = val;
+    } else if (key == "points") {
+      std::istringstream ps(val);
+      for (std::string item; std::getline(ps, item, ';');) {
+        std::istringstream is(item);
+        std::vector<std::string> ab;
+        for (std::string w; is >> w;) ab.push_back(w);
+        if (ab.size() != 2 || !is_decimal_literal(ab[0]) || !is_decimal_literal(ab[1]) || !(std::stod(ab[0]) > 0 && std::stod(ab[1]) > 0))
+          throw bad("points must be 'A B; A B; ...' with decimals A, B > 0");
+        c.derivation.points.emplace_back(ab[0], ab[1]);
+      }
+      if (c.derivation.points.empty()) throw bad("points must list at least one 'A B'");
+    } else if (key == "v_samples") {
+      try { c.derivation.v_samples = static_cast<int>(parse_integer(val, 1, 4096, "v_samples")); } catch (const usage_error& e) { throw bad(e.what()); }
+    } else if (key == "precision") {
+      try { c.derivation.precision_bits = static_cast<int>(parse_integer(val, 53, 4096, "precision")); } catch (const usage_error& e) { throw bad(e.what()); }
+    } else if (key == "tolerance") {
+      if (!is_decimal_literal(val) || !(std::stod(val) > 0 && std::stod(val) < 1)) throw bad("tolerance must be a decimal in (0, 1)");
+      c.derivation.tolerance = std::stod(val);
     } else {
       throw bad("unknown key '" + key + "'");
     }
   }
   no = 0;
   if (c.kind.empty()) throw bad("missing 'claim:'");
+  if (c.is_derivation()) {
+    if (c.derivation.points.empty()) throw bad("a " + c.kind + " claim needs 'points:'");
+    if (c.region != 0 || !c.range_lo.empty() || !c.published.empty() || !c.side.empty()) throw bad("a " + c.kind + " claim takes no region, range, published or side");
+    return c;
+  }
+  for (const char* k : {"points", "v_samples", "precision", "tolerance"})
+    if (seen.count(k)) throw bad(std::string("'") + k + ":' belongs to the derivation claims only");
   if (c.region == 0) throw bad("missing 'region:'");
   if (c.kind == "endpoint" && (c.side.empty() || c.published.size() != 1)) throw bad("an endpoint claim needs 'side:' and one 'published:' value");
   if (c.kind == "section" && (c.published.size() != 2 || c.range_lo.empty())) throw bad("a section claim needs two 'published:' values and 'range:'");
@@ -198,6 +233,39 @@ verdict judge(const claim& c, const certify_result& r) {
   return v;
 }
 
+std::string derivation_key(const claim& c) {
+  std::ostringstream k;
+  for (const auto& [a, b] : c.derivation.points) k << a << " " << b << ";";
+  k << "|" << c.derivation.v_samples << "|" << c.derivation.precision_bits << "|" << c.derivation.tolerance;
+  return k.str();
+}
+
+// perturbed_hamiltonian: every check the chain itself rests on agrees; series_3_4: the printed (3.4) agrees.
+verdict judge_derivation(const claim& c, const derivation_result& r) {
+  verdict v;
+  int agree = 0;
+  std::vector<std::string> bad, open;
+  for (const auto& ch : r.checks) {
+    if ((ch.group == "series_3_4") != (c.kind == "series_3_4")) continue;
+    v.checks.push_back(json::object{{"check", ch.name + " = " + ch.printed + " (" + std::to_string(ch.samples) + " samples)"}, {"result", ch.verdict}});
+    if (ch.verdict == "agrees") ++agree;
+    else (ch.verdict == "disagrees" ? bad : open).push_back(ch.name);
+  }
+  const auto join = [](const std::vector<std::string>& xs) { std::string s; for (const auto& x : xs) s += (s.empty() ? "" : "; ") + x; return s; };
+  if (!bad.empty()) {
+    v.word = "refuted";
+    v.reasons.push_back(std::to_string(bad.size()) + " printed formula(s) disagree with the derivation: " + join(bad));
+  } else if (!open.empty()) {
+    v.word = "undecided";
+    v.reasons.push_back(std::to_string(open.size()) + " check(s) not decided at this precision and tolerance: " + join(open));
+  } else {
+    v.word = "certified";
+    v.reasons.push_back("all " + std::to_string(agree) + " checks agree within " + [&] { std::ostringstream t; t << r.options.tolerance; return t.str(); }() +
+                        " at every sample point");
+  }
+  return v;
+}
+
 void write_atomically(const fs::path& path, const std::string& content) { write_file_atomically(path.string(), content); }
 
 }  // namespace
@@ -231,6 +299,7 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
   // distinct certify jobs, run on `threads` threads (MPFR must be thread-safe for that)
   std::map<std::string, certify_options> jobs;
   for (const auto& c : claims) {
+    if (c.is_derivation()) continue;
     certify_options co;
     co.region = c.region;
     co.width = c.width;
@@ -245,6 +314,9 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
     co.threads = threads;
     results.emplace(key, certify_region(co));
   }
+  std::map<std::string, derivation_result> derivations;  // one run per distinct options
+  for (const auto& c : claims)
+    if (c.is_derivation() && !derivations.count(derivation_key(c))) derivations.emplace(derivation_key(c), check_derivation(c.derivation));
 
   fs::create_directories(outdir);
   json::array index_json;
@@ -254,11 +326,14 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
            << "| claim | statement as printed | verdict | why |\n|---|---|---|---|\n";
   int undecided = 0;
   for (const auto& c : claims) {
-    const certify_result& r = results.at(job_key(c));
-    const verdict v = judge(c, r);
+    const verdict v = c.is_derivation() ? judge_derivation(c, derivations.at(derivation_key(c))) : judge(c, results.at(job_key(c)));
     if (v.word == "undecided") ++undecided;
     std::string statement;
-    if (c.kind == "endpoint") statement = "the " + c.side + " end of the instability section of region " + std::to_string(c.region) + " is " + c.published[0];
+    if (c.kind == "perturbed_hamiltonian")
+      statement = "the Hamiltonian (1.6), through (3.2)-(3.3), (4.1) and (4.3), gives (4.4)-(4.7); (4.1) is canonical and the impact law becomes (3.1); "
+                  "X(v) (5.2) solves (5.1) with det X(2 pi) = 1 and tr X(2 pi) = 2A; N(v) (6.3) reduces (5.1) to (6.1)";
+    else if (c.kind == "series_3_4") statement = "the series (3.4) for f, p and p_zeta, as printed";
+    else if (c.kind == "endpoint") statement = "the " + c.side + " end of the instability section of region " + std::to_string(c.region) + " is " + c.published[0];
     else if (c.kind == "section") statement = "on the resonance curve of region " + std::to_string(c.region) + ", b in [" + c.range_lo + ", " + c.range_hi + "], the motion is unstable exactly on " + c.published[0] + " < b < " + c.published[1];
     else statement = "the delta = 0 curves cross the resonance curve of region " + std::to_string(c.region) + " (b in [" + c.range_lo + ", " + c.range_hi + "]) inside the instability section";
     std::ifstream cf(c.file);
@@ -272,14 +347,15 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
                       {"verdict", v.word},
                       {"reasons", [&] { json::array a; for (const auto& s : v.reasons) a.push_back(s); return a; }()},
                       {"checks", v.checks},
-                      {"certificate", certify_json(r)}};
+                      {"certificate", c.is_derivation() ? derivation_json(derivations.at(derivation_key(c))) : certify_json(results.at(job_key(c)))}};
     write_atomically(outdir / (c.name + ".json"), json::value(cert).dump() + "\n");
     std::ostringstream md;
     md << "# Claim `" << c.name << "`: " << v.word << "\n\n**Statement (as printed):** " << statement << ".\n\n";
     if (!c.source.empty()) md << "**Source:** " << c.source << "\n\n";
     md << "**Verdict:** " << v.word << " — ";
     for (const auto& s : v.reasons) md << s << ". ";
-    md << "\n\nClaim file `" << c.file << "`:\n\n```\n" << claim_text.str() << "```\n\n" << certify_markdown(r);
+    md << "\n\nClaim file `" << c.file << "`:\n\n```\n" << claim_text.str() << "```\n\n"
+       << (c.is_derivation() ? derivation_markdown(derivations.at(derivation_key(c))) : certify_markdown(results.at(job_key(c))));
     md << "\nSoftware: diskcert " << DISKCERT_VERSION << " (" << DISKCERT_GIT_COMMIT << "), g++ " << __VERSION__ << ", MPFR " << mpfr_get_version()
        << ", flags -frounding-math -ffp-contract=off.\n";
     write_atomically(outdir / (c.name + ".md"), md.str());
