@@ -45,6 +45,7 @@ add_library(diskcert_core STATIC
   src/cli/certify.cpp
   src/cli/prove.cpp
   src/cli/table.cpp
+  src/cli/derive.cpp
   src/cli/cli.cpp
   src/cli/eval.cpp
   src/cli/bench.cpp

@@ -16,6 +16,7 @@ diskcert_test(test_containment)
 diskcert_test(test_cli)
 diskcert_test(test_certify)
 diskcert_test(test_extremes)
+diskcert_test(test_derivation)
 
 # The published claims, rerun on every test run (the README's test command): exit 0 means every
 # claim was decided (certified or refuted); an undecided or failing proof fails the suite.

@@ -152,6 +152,9 @@ BOOST_AUTO_TEST_CASE(claims_that_must_be_refused) {
   write(proofs / "region.claim", "claim: endpoint\nregion: 2\nside: left\npublished: 1.18188\nwidth: 1e-20\n");
   write(proofs / "branch.claim", "claim: endpoint\nregion: 3\nside: right\npublished: 0.00001\nwidth: 1e-20\n");
   write(proofs / "section.claim", "claim: section\nregion: 1\npublished: 1.18198 1.26758\nrange: 1.0 1.4\nwidth: 1e-20\n");
+  // (3.4) as printed has two wrong coefficients; a tolerance below what 64 bits resolve cannot certify
+  write(proofs / "series.claim", "claim: series_3_4\npoints: 1.2 1.2\nv_samples: 4\nprecision: 64\ntolerance: 1e-12\n");
+  write(proofs / "tight.claim", "claim: perturbed_hamiltonian\npoints: 1.2 1.2\nv_samples: 4\nprecision: 64\ntolerance: 1e-30\n");
   const auto r = run({"prove", proofs.string(), "--out", (d / "reports").string(), "--published", (d / "pub.csv").string(), "--threads", "1"});
   BOOST_TEST(r.out.find(": certified") == std::string::npos, r.out);  // no claim certified
   BOOST_TEST(r.out.find("digit: refuted") != std::string::npos, r.out);
@@ -159,6 +162,8 @@ BOOST_AUTO_TEST_CASE(claims_that_must_be_refused) {
   BOOST_TEST(r.out.find("region: undecided") != std::string::npos, r.out);
   BOOST_TEST(r.out.find("branch: undecided") != std::string::npos, r.out);
   BOOST_TEST(r.out.find("section: refuted") != std::string::npos, r.out);
+  BOOST_TEST(r.out.find("series: refuted") != std::string::npos, r.out);
+  BOOST_TEST(r.out.find("tight: undecided") != std::string::npos, r.out);
   BOOST_TEST(r.code == 5);  // undecided claims fail the run
   BOOST_TEST(fs::exists(d / "reports" / "index.md"));
   BOOST_TEST(fs::exists(d / "reports" / "digit.json"));
@@ -176,6 +181,13 @@ BOOST_AUTO_TEST_CASE(malformed_claim_files_name_file_and_line) {
       {"claim: section\nregion: 1\npublished: 1.18188 1.26758\nrange: 2 1\n", ":4:"},
       {"this is not a claim\n", ":1:"},
       {"claim: endpoint\nregion: 1\nside: left\npublished: 1.18188\ncolour: blue\n", ":5:"},
+      {"claim: perturbed_hamiltonian\npoints: 1.2 x\n", ":2:"},
+      {"claim: perturbed_hamiltonian\npoints: 1.2 1.2; -1 2\n", ":2:"},
+      {"claim: perturbed_hamiltonian\npoints: 1.2 1.2\nprecision: 20\n", ":3:"},
+      {"claim: series_3_4\npoints: 1.2 1.2\ntolerance: 2\n", ":3:"},
+      {"claim: perturbed_hamiltonian\n", ":"},
+      {"claim: series_3_4\npoints: 1 1\nregion: 1\n", ":"},
+      {"claim: endpoint\nregion: 1\nside: left\npublished: 1.18188\nv_samples: 4\n", ":"},
   };
   int i = 0;
   for (const auto& [text, where] : bad) {

@@ -50,6 +50,10 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected_with_exit_code_2) {
       {"eval", "--a", "3.14159265358979323846264338327950288", "--b", "1"},  // a on a line k pi/2 to double precision
       {"eval", "--region", "1", "--b", "1", "--tol", "0"},
       {"eval", "--region", "1", "--b", "1", "--tol", "abc"},
+      {"derive", "--points", "1 x"},               {"derive", "--points", "0 1"},
+      {"derive", "--points", ""},                  {"derive", "--prec", "20"},
+      {"derive", "--tol", "nan"},                  {"derive", "--tol", "1e-9x"},
+      {"derive", "--samples", "0"},                {"derive", "--format", "pdf"},
   };
   for (const auto& args : bad) {
     const auto r = run(args);
@@ -146,4 +150,15 @@ BOOST_AUTO_TEST_CASE(text_output_and_version) {
   BOOST_TEST(r.out.find("verdict: unstable") != std::string::npos);
   BOOST_TEST(run({"version"}).out.find("diskcert") == 0u);
   BOOST_TEST(run({"--help"}).code == 0);
+}
+
+BOOST_AUTO_TEST_CASE(derive_reports_the_derivation_checks) {
+  const auto r = run({"derive", "--points", "1.2 1.2; 2.9 0.62", "--samples", "3", "--prec", "53", "--format", "json"});
+  BOOST_TEST(r.code == 0, r.err);
+  BOOST_TEST(r.out.find("\"disagrees\": 2") != std::string::npos, r.out);  // the two wrong coefficients of (3.4)
+  BOOST_TEST(r.out.find("\"undecided\": 0") != std::string::npos, r.out);
+  BOOST_TEST(r.out.find("\"quantity\": \"x1^4\"") != std::string::npos);
+  // a tolerance double intervals cannot meet: undecided, exit 5, never "agrees" for all
+  const auto u = run({"derive", "--points", "1.2 1.2", "--samples", "2", "--prec", "53", "--tol", "1e-30"});
+  BOOST_TEST(u.code == 5);
 }

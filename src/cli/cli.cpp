@@ -58,6 +58,8 @@ const char* kUsage =
     "         certified instability sections of the resonance curve of region L\n"
     "  prove  DIR [--out REPORTS] [--threads N]   rerun every claim file DIR/*.claim, write certificates\n"
     "  table  --region L [--points N] [--range LO,HI] [--out FILE]   CSV of enclosures along the curve\n"
+    "  derive [--points 'A B; A B'] [--samples N] [--prec BITS] [--tol T] [--format md|json]\n"
+    "         check (4.4)-(4.7), (3.4), (4.1) and the linear theory from the Hamiltonian (1.6)\n"
     "  bench  [--repeat N]   median time and radius of one (delta, rho) evaluation\n"
     "  version\n";
 }
@@ -84,6 +86,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     if (cmd == "certify") return cmd_certify(rest, out);
     if (cmd == "prove") return cmd_prove(rest, out, err);
     if (cmd == "table") return cmd_table(rest, out);
+    if (cmd == "derive") return cmd_derive(rest, out);
     throw usage_error("unknown command '" + cmd + "' (try diskcert --help)");
   } catch (const usage_error& e) {
     err << "diskcert " << cmd << ": " << e.what() << "\n";

@@ -106,16 +106,7 @@ claim parse_claim(const fs::path& path) {
     } else if (key == "source") {
       c.source = val;
     } else if (key == "points") {
-      std::istringstream ps(val);
-      for (std::string item; std::getline(ps, item, ';');) {
-        std::istringstream is(item);
-        std::vector<std::string> ab;
-        for (std::string w; is >> w;) ab.push_back(w);
-        if (ab.size() != 2 || !is_decimal_literal(ab[0]) || !is_decimal_literal(ab[1]) || !(std::stod(ab[0]) > 0 && std::stod(ab[1]) > 0))
-          throw bad("points must be 'A B; A B; ...' with decimals A, B > 0");
-        c.derivation.points.emplace_back(ab[0], ab[1]);
-      }
-      if (c.derivation.points.empty()) throw bad("points must list at least one 'A B'");
+      try { c.derivation.points = parse_derivation_points(val); } catch (const std::invalid_argument& e) { throw bad(e.what()); }
     } else if (key == "v_samples") {
       try { c.derivation.v_samples = static_cast<int>(parse_integer(val, 1, 4096, "v_samples")); } catch (const usage_error& e) { throw bad(e.what()); }
     } else if (key == "precision") {

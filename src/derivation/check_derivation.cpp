@@ -349,6 +349,21 @@ derivation_result run(const derivation_options& o) {
 
 }  // namespace
 
+std::vector<std::pair<std::string, std::string>> parse_derivation_points(const std::string& text) {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::istringstream ps(text);
+  for (std::string item; std::getline(ps, item, ';');) {
+    std::istringstream is(item);
+    std::vector<std::string> ab;
+    for (std::string w; is >> w;) ab.push_back(w);
+    if (ab.size() != 2 || !is_decimal_literal(ab[0]) || !is_decimal_literal(ab[1]) || !(std::stod(ab[0]) > 0 && std::stod(ab[1]) > 0))
+      throw std::invalid_argument("points must be 'A B; A B; ...' with decimals A, B > 0, got '" + item + "'");
+    out.emplace_back(ab[0], ab[1]);
+  }
+  if (out.empty()) throw std::invalid_argument("points must list at least one 'A B'");
+  return out;
+}
+
 derivation_result check_derivation(const derivation_options& o) {
   if (o.points.empty()) throw std::invalid_argument("derivation: no sample points");
   for (const auto& [a, b] : o.points)

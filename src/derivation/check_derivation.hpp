@@ -58,6 +58,9 @@ struct derivation_result {
   std::vector<std::pair<std::string, double>> step_seconds;
 };
 
+// "A B; A B; ..." -> the (a, b) pairs; throws std::invalid_argument unless each is two decimals > 0.
+std::vector<std::pair<std::string, std::string>> parse_derivation_points(const std::string& text);
+
 // Throws std::invalid_argument for malformed points (not decimals, a <= 0 or b <= 0), a
 // precision outside 53..4096 or a v_samples outside 1..4096.
 derivation_result check_derivation(const derivation_options& options);
