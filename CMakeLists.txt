@@ -46,13 +46,18 @@ add_library(diskcert_core STATIC
   src/cli/prove.cpp
   src/cli/table.cpp
   src/cli/derive.cpp
+  src/cli/diagram.cpp
+  src/cli/physical.cpp
+  src/report/report_index.cpp
   src/cli/cli.cpp
   src/cli/eval.cpp
   src/cli/bench.cpp
   src/cli/bench_error.cpp
   src/cli/bench_extremes.cpp
   src/report/svg_plot.cpp
-  src/derivation/check_derivation.cpp)
+  src/derivation/check_derivation.cpp
+  src/diagram/trace.cpp
+  src/diagram/diagram.cpp)
 target_include_directories(diskcert_core PUBLIC src ${CMAKE_BINARY_DIR}/generated ${MPFR_INCLUDE_DIR})
 target_link_libraries(diskcert_core PUBLIC Boost::boost Eigen3::Eigen ${MPFR_LIBRARY} ${GMP_LIBRARY} Threads::Threads)
 target_compile_definitions(diskcert_core PUBLIC EIGEN_MPL2_ONLY DISKCERT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

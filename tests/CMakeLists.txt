@@ -17,7 +17,14 @@ diskcert_test(test_cli)
 diskcert_test(test_certify)
 diskcert_test(test_extremes)
 diskcert_test(test_derivation)
+diskcert_test(test_diagram)
 
 # The published claims, rerun on every test run (the README's test command): exit 0 means every
 # claim was decided (certified or refuted); an undecided or failing proof fails the suite.
 add_test(NAME prove_published_claims COMMAND diskcert prove ${CMAKE_SOURCE_DIR}/proofs --out ${CMAKE_BINARY_DIR}/reports)
+set_tests_properties(prove_published_claims PROPERTIES FIXTURES_SETUP fresh_reports)
+# The committed snapshot data/report (readable without running anything) must not be stale.
+add_test(NAME report_snapshot_current
+         COMMAND ${CMAKE_COMMAND} -DFRESH=${CMAKE_BINARY_DIR}/reports/claims.tsv -DSNAPSHOT=${CMAKE_SOURCE_DIR}/data/report/claims.tsv
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_claims.cmake)
+set_tests_properties(report_snapshot_current PROPERTIES FIXTURES_REQUIRED fresh_reports)

@@ -1,20 +1,11 @@
 // diskcert certify: the instability sections of one resonance curve, certified.
-#include <iostream>
-#include <unistd.h>
 
 #include "cli/cli.hpp"
 #include "interval/decimal.hpp"
 #include "report/certificate.hpp"
+#include "util/progress.hpp"
 
 namespace diskcert {
-
-namespace {
-// Progress on a terminal only: CI and pipes stay quiet.
-std::function<void(const std::string&)> terminal_progress() {
-  if (!isatty(STDERR_FILENO) || std::getenv("CI")) return {};
-  return [](const std::string& s) { std::cerr << "\r\033[K" << s.substr(0, 100) << std::flush; };
-}
-}  // namespace
 
 certify_options parse_certify_options(const option_map& o) {
   certify_options c;
@@ -60,10 +51,10 @@ int cmd_certify(const std::vector<std::string>& args, std::ostream& out) {
   const std::string format = o.get("format").value_or("text");
   if (format != "json" && format != "md" && format != "text") throw usage_error("--format must be json, md or text, got '" + format + "'");
   certify_options c = parse_certify_options(o);
-  c.progress = terminal_progress();
+  progress_line progress("diskcert certify");
+  if (progress.enabled()) c.progress = [&](const std::string& m) { progress(m); };
   c.threads = parse_threads(o);
   const certify_result r = certify_region(c);
-  if (c.progress) std::cerr << "\r\033[K";
   std::string rendered;
   if (format == "json") rendered = certify_json(r).dump() + "\n";
   else if (format == "md") rendered = certify_markdown(r);

@@ -60,6 +60,10 @@ const char* kUsage =
     "  table  --region L [--points N] [--range LO,HI] [--out FILE]   CSV of enclosures along the curve\n"
     "  derive [--points 'A B; A B'] [--samples N] [--prec BITS] [--tol T] [--format md|json]\n"
     "         check (4.4)-(4.7), (3.4), (4.1) and the linear theory from the Hamiltonian (1.6)\n"
+    "  diagram [--regions L] [--b-max B] [--cells N] [--out DIR] [--threads N]\n"
+    "         Fig. 3 from certified box chains: SVG (+PNG), CSV of boxes, report index\n"
+    "  physical --radius R --spin W --axis vertical|horizontal --height H [--g G] [--prec BITS] [--format text|json]\n"
+    "         verdict for a physical disk (SI units), with its certificate\n"
     "  bench  [--repeat N]   median time and radius of one (delta, rho) evaluation\n"
     "  version\n";
 }
@@ -87,6 +91,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     if (cmd == "prove") return cmd_prove(rest, out, err);
     if (cmd == "table") return cmd_table(rest, out);
     if (cmd == "derive") return cmd_derive(rest, out);
+    if (cmd == "diagram") return cmd_diagram(rest, out);
+    if (cmd == "physical") return cmd_physical(rest, out);
     throw usage_error("unknown command '" + cmd + "' (try diskcert --help)");
   } catch (const usage_error& e) {
     err << "diskcert " << cmd << ": " << e.what() << "\n";

@@ -36,6 +36,8 @@
 #include "interval/decimal.hpp"
 #include "report/certificate.hpp"
 #include "report/enclosure.hpp"
+#include "report/report_index.hpp"
+#include "util/progress.hpp"
 
 namespace fs = std::filesystem;
 
@@ -301,16 +303,22 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
   }
   // jobs one after the other, each using the threads (the reports do not depend on their number)
   std::map<std::string, certify_result> results;
+  progress_line progress("diskcert prove");
   for (auto& [key, co] : jobs) {
     co.threads = threads;
+    if (progress.enabled()) co.progress = [&, region = co.region](const std::string& m) { progress("region " + std::to_string(region) + ": " + m); };
     results.emplace(key, certify_region(co));
   }
   std::map<std::string, derivation_result> derivations;  // one run per distinct options
   for (const auto& c : claims)
-    if (c.is_derivation() && !derivations.count(derivation_key(c))) derivations.emplace(derivation_key(c), check_derivation(c.derivation));
+    if (c.is_derivation() && !derivations.count(derivation_key(c))) {
+      progress(c.name + ": deriving (4.4)-(4.7) from (1.6)");
+      derivations.emplace(derivation_key(c), check_derivation(c.derivation));
+    }
 
   fs::create_directories(outdir);
   json::array index_json;
+  std::vector<claim_row> rows;
   std::ostringstream index_md;
   index_md << "# diskcert certificates\n\nClaims of `" << dir.string() << "`, rerun by `diskcert prove`. Software: diskcert " << DISKCERT_VERSION << " ("
            << DISKCERT_GIT_COMMIT << "), g++ " << __VERSION__ << ", MPFR " << mpfr_get_version() << ".\n\n"
@@ -350,12 +358,15 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
     md << "\nSoftware: diskcert " << DISKCERT_VERSION << " (" << DISKCERT_GIT_COMMIT << "), g++ " << __VERSION__ << ", MPFR " << mpfr_get_version()
        << ", flags -frounding-math -ffp-contract=off.\n";
     write_atomically(outdir / (c.name + ".md"), md.str());
-    index_md << "| [" << c.name << "](" << c.name << ".md) | " << statement << " | **" << v.word << "** | " << (v.reasons.empty() ? "" : v.reasons[0]) << " |\n";
+    index_md << "| [" << c.name << "](" << c.name << ".md) | " << md_cell(statement) << " | **" << v.word << "** | " << md_cell(v.reasons.empty() ? "" : v.reasons[0]) << " |\n";
+    rows.push_back({c.name, v.word, statement, v.reasons.empty() ? "" : v.reasons[0]});
     index_json.push_back(json::object{{"claim", c.name}, {"verdict", v.word}, {"report", c.name + ".md"}, {"certificate", c.name + ".json"}});
     out << c.name << ": " << v.word << (v.reasons.empty() ? "" : " (" + v.reasons[0] + ")") << "\n";
   }
-  write_atomically(outdir / "index.md", index_md.str());
+  write_atomically(outdir / "claims.md", index_md.str());
+  write_atomically(outdir / "claims.tsv", claims_tsv(rows));
   write_atomically(outdir / "index.json", json::value(json::object{{"claims", index_json}, {"software", software_json()}}).dump() + "\n");
+  write_report_index(outdir.string());
   out << claims.size() << " claims, " << undecided << " undecided; reports in " << outdir.string() << "\n";
   if (undecided > 0) {
     err << "diskcert prove: " << undecided << " claim(s) undecided\n";

@@ -14,6 +14,7 @@
 #include "model/first_approximation.hpp"
 #include "model/normal_form.hpp"
 #include "report/enclosure.hpp"
+#include "report/report_index.hpp"
 
 namespace diskcert {
 
@@ -422,7 +423,8 @@ std::string derivation_markdown(const derivation_result& r) {
     std::ostringstream d;
     d.precision(3);
     d << c.max_discrepancy;
-    md << "| " << c.group << " | " << c.name << " | " << c.printed << " | **" << c.verdict << "** | " << c.samples << " | " << d.str() << " | " << c.note << " |\n";
+    md << "| " << c.group << " | " << md_cell(c.name) << " | " << md_cell(c.printed) << " | **" << c.verdict << "** | " << c.samples << " | " << d.str() << " | "
+       << md_cell(c.note) << " |\n";
   }
   bool any = false;
   for (const auto& c : r.checks)

@@ -87,18 +87,25 @@ std::vector<double> ticks(double lo, double hi, bool log10) {
 }
 }  // namespace
 
-std::string render_line_plot(const svg_axes& ax, const std::vector<svg_series>& series) {
-  const double L = 80, R = 230, T = 40, B = 60;
+std::string render_line_plot(const svg_axes& ax, const std::vector<svg_series>& series) { return render_plot(ax, {}, {}, series, {}); }
+
+std::string render_plot(const svg_axes& ax, const std::vector<svg_polygon>& polygons, const std::vector<svg_boxes>& boxes,
+                        const std::vector<svg_series>& series, const std::vector<svg_text>& labels) {
+  const double L = 80, R = ax.legend_width, T = 40, B = 60;
   const double W = ax.width - L - R, H = ax.height - T - B;
   const auto X = [&](double x) { return L + (x - ax.x_lo) / (ax.x_hi - ax.x_lo) * W; };
   const auto Y = [&](double y) { return T + H - (y - ax.y_lo) / (ax.y_hi - ax.y_lo) * H; };
   std::ostringstream s;
   s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << ax.width << "\" height=\"" << ax.height
     << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  s << "<defs><clipPath id=\"frame\"><rect x=\"" << num(L) << "\" y=\"" << num(T) << "\" width=\"" << num(W) << "\" height=\"" << num(H) << "\"/></clipPath>\n";
+  for (size_t i = 0; i < polygons.size(); ++i)
+    if (polygons[i].hatched)
+      s << "<pattern id=\"hatch" << i << "\" width=\"8\" height=\"8\" patternUnits=\"userSpaceOnUse\" patternTransform=\"rotate(45)\">"
+        << "<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"8\" stroke=\"" << polygons[i].fill << "\" stroke-width=\"1.5\"/></pattern>\n";
+  s << "</defs>\n";
   s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   s << "<text x=\"" << num(L + W / 2) << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" << xml_escape(ax.title) << "</text>\n";
-  s << "<rect x=\"" << num(L) << "\" y=\"" << num(T) << "\" width=\"" << num(W) << "\" height=\"" << num(H)
-    << "\" fill=\"none\" stroke=\"black\"/>\n";
   for (double v : ticks(ax.x_lo, ax.x_hi, ax.x_log10)) {
     s << "<line x1=\"" << num(X(v)) << "\" y1=\"" << num(T) << "\" x2=\"" << num(X(v)) << "\" y2=\"" << num(T + H)
       << "\" stroke=\"#dddddd\"/>\n";
@@ -111,21 +118,54 @@ std::string render_line_plot(const svg_axes& ax, const std::vector<svg_series>& 
   }
   s << "<text x=\"" << num(L + W / 2) << "\" y=\"" << num(ax.height - 18) << "\" text-anchor=\"middle\">" << xml_escape(ax.x_label) << "</text>\n";
   s << "<text transform=\"translate(20," << num(T + H / 2) << ") rotate(-90)\" text-anchor=\"middle\">" << xml_escape(ax.y_label) << "</text>\n";
-  double ly = T + 10;
+  s << "<g clip-path=\"url(#frame)\">\n";
+  for (size_t i = 0; i < polygons.size(); ++i) {
+    std::string pts;
+    for (const auto& [x, y] : polygons[i].points) pts += num(X(x)) + "," + num(Y(y)) + " ";
+    const std::string fill = polygons[i].hatched ? "url(#hatch" + std::to_string(i) + ")" : polygons[i].fill;
+    s << "<polygon fill=\"" << fill << "\" stroke=\"none\" points=\"" << pts << "\"/>\n";
+  }
+  for (const auto& bx : boxes)
+    for (const auto& b : bx.boxes) {
+      const double x0 = X(b[0]), x1 = X(b[1]), y0 = Y(b[3]), y1 = Y(b[2]);
+      const double w = std::max(1.0, x1 - x0), h = std::max(1.0, y1 - y0);
+      s << "<rect x=\"" << num(x0) << "\" y=\"" << num(y0) << "\" width=\"" << num(w) << "\" height=\"" << num(h) << "\" fill=\"" << bx.colour
+        << "\" fill-opacity=\"0.35\" stroke=\"none\"/>\n";
+    }
   for (const auto& se : series) {
     std::string pts;
     for (const auto& [x, y] : se.points)
       if (std::isfinite(x) && std::isfinite(y)) pts += num(X(x)) + "," + num(Y(y)) + " ";
     const std::string dash = se.dash.empty() ? "" : " stroke-dasharray=\"" + se.dash + "\"";
-    s << "<polyline fill=\"none\" stroke=\"" << se.colour << "\" stroke-width=\"1.6\"" << dash << " points=\"" << pts << "\"/>\n";
+    s << "<polyline fill=\"none\" stroke=\"" << se.colour << "\" stroke-width=\"" << num(se.width) << "\"" << dash << " points=\"" << pts << "\"/>\n";
     if (se.markers)
       for (const auto& [x, y] : se.points)
         if (std::isfinite(x) && std::isfinite(y))
           s << "<circle cx=\"" << num(X(x)) << "\" cy=\"" << num(Y(y)) << "\" r=\"2.5\" fill=\"" << se.colour << "\"/>\n";
-    s << "<line x1=\"" << num(L + W + 12) << "\" y1=\"" << num(ly) << "\" x2=\"" << num(L + W + 42) << "\" y2=\"" << num(ly)
-      << "\" stroke=\"" << se.colour << "\" stroke-width=\"1.6\"" << dash << "/>\n";
-    s << "<text x=\"" << num(L + W + 48) << "\" y=\"" << num(ly + 4) << "\">" << xml_escape(se.label) << "</text>\n";
+  }
+  for (const auto& t : labels)
+    s << "<text x=\"" << num(X(t.x)) << "\" y=\"" << num(Y(t.y)) << "\" text-anchor=\"middle\" font-size=\"16\">" << xml_escape(t.text) << "</text>\n";
+  s << "</g>\n";
+  s << "<rect x=\"" << num(L) << "\" y=\"" << num(T) << "\" width=\"" << num(W) << "\" height=\"" << num(H)
+    << "\" fill=\"none\" stroke=\"black\"/>\n";
+  double ly = T + 10;
+  const auto legend = [&](const std::string& label, const std::string& swatch) {
+    if (label.empty()) return;
+    s << swatch;
+    s << "<text x=\"" << num(L + W + 48) << "\" y=\"" << num(ly + 4) << "\">" << xml_escape(label) << "</text>\n";
     ly += 18;
+  };
+  for (size_t i = 0; i < polygons.size(); ++i) {
+    const std::string fill = polygons[i].hatched ? "url(#hatch" + std::to_string(i) + ")" : polygons[i].fill;
+    legend(polygons[i].label, "<rect x=\"" + num(L + W + 12) + "\" y=\"" + num(ly - 6) + "\" width=\"30\" height=\"12\" fill=\"" + fill + "\" stroke=\"#888888\"/>\n");
+  }
+  for (const auto& bx : boxes)
+    legend(bx.label, "<rect x=\"" + num(L + W + 12) + "\" y=\"" + num(ly - 4) + "\" width=\"30\" height=\"8\" fill=\"" + bx.colour + "\" fill-opacity=\"0.35\"/>\n");
+  for (const auto& se : series) {
+    const std::string dash = se.dash.empty() ? "" : " stroke-dasharray=\"" + se.dash + "\"";
+    const std::string marker = se.markers ? "<circle cx=\"" + num(L + W + 27) + "\" cy=\"" + num(ly) + "\" r=\"2.5\" fill=\"" + se.colour + "\"/>\n" : "";
+    legend(se.label, "<line x1=\"" + num(L + W + 12) + "\" y1=\"" + num(ly) + "\" x2=\"" + num(L + W + 42) + "\" y2=\"" + num(ly) + "\" stroke=\"" + se.colour +
+                         "\" stroke-width=\"" + num(se.width) + "\"" + dash + "/>\n" + marker);
   }
   s << "</svg>\n";
   return s.str();

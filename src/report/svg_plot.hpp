@@ -2,6 +2,7 @@
 // A small SVG line-plot writer for the figures diskcert emits (error against time, diagrams).
 // Coordinates are plain doubles: the figures illustrate certified numbers (the CSV beside each
 // figure carries the rigorous values), they are not themselves certificates.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@ struct svg_series {
   std::string dash;   // stroke-dasharray, empty for solid
   bool markers = true;
   std::vector<std::pair<double, double>> points;  // in data coordinates (after any log)
+  double width = 1.6;  // stroke width in pixels
 };
 
 struct svg_axes {
@@ -20,12 +22,34 @@ struct svg_axes {
   double x_lo = 0, x_hi = 1, y_lo = 0, y_hi = 1;
   bool x_log10 = false, y_log10 = false;  // tick labels as 10^k (the data are already log10)
   int width = 820, height = 560;
+  int legend_width = 230;  // right margin, where the legend goes
+};
+
+// Filled areas and boxes drawn under the line series (a diagram's hatched regions, box chains).
+struct svg_polygon {
+  std::string label;   // legend entry (empty: none)
+  std::string fill = "#cccccc";
+  bool hatched = false;  // diagonal hatching in `fill` instead of a solid fill
+  std::vector<std::pair<double, double>> points;
+};
+struct svg_boxes {
+  std::string label;
+  std::string colour = "#000000";
+  std::vector<std::array<double, 4>> boxes;  // x_lo, x_hi, y_lo, y_hi in data coordinates
+};
+struct svg_text {
+  double x, y;
+  std::string text;
 };
 
 // Fits the ranges to the data (with a margin), whole decades on log axes.
 void fit_axes(svg_axes& ax, const std::vector<svg_series>& series);
 
 std::string render_line_plot(const svg_axes& ax, const std::vector<svg_series>& series);
+// The same frame with polygons, then boxes, then line series, then labels; everything clipped to
+// the frame.  Boxes are drawn at least 1 pixel wide and high so thin ones stay visible.
+std::string render_plot(const svg_axes& ax, const std::vector<svg_polygon>& polygons, const std::vector<svg_boxes>& boxes,
+                        const std::vector<svg_series>& series, const std::vector<svg_text>& labels);
 
 // Writes text to path via a temporary file and a rename: never half a file.
 void write_file_atomically(const std::string& path, const std::string& text);

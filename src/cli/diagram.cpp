@@ -1,0 +1,62 @@
+// diskcert diagram: Fig. 3 from certified box chains (diagram/diagram.hpp), written to DIR:
+// diagram.svg (and diagram.png where rsvg-convert is installed), diagram_boxes.csv, diagram.md,
+// then the report index of DIR.
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "cli/cli.hpp"
+#include "diagram/diagram.hpp"
+#include "interval/decimal.hpp"
+#include "report/report_index.hpp"
+#include "report/svg_plot.hpp"
+#include "util/progress.hpp"
+
+namespace fs = std::filesystem;
+
+namespace diskcert {
+
+int cmd_diagram(const std::vector<std::string>& args, std::ostream& out) {
+  const option_map o(args, {{"regions", true}, {"b-max", true}, {"out", true}, {"threads", true}, {"cells", true}});
+  diagram_options d;
+  d.regions = static_cast<int>(parse_integer(o.get("regions").value_or("3"), 1, 12, "--regions"));
+  const std::string bmax = o.get("b-max").value_or("2.5");
+  if (!is_decimal_literal(bmax) || !(std::stod(bmax) > 0.1 && std::stod(bmax) <= 20)) throw usage_error("--b-max must be a decimal in (0.1, 20], got '" + bmax + "'");
+  d.b_max = std::stod(bmax);  // the drawing range only: every box is certified whatever its value
+  d.threads = parse_threads(o);
+  d.cells = static_cast<int>(parse_integer(o.get("cells").value_or("160"), 4, 4096, "--cells"));
+  const fs::path dir = o.get("out").value_or("reports");
+  progress_line progress("diskcert diagram");
+  if (progress.enabled()) d.progress = [&](const std::string& m) { progress(m); };
+  const diagram_result r = make_diagram(d);
+  fs::create_directories(dir);
+  write_file_atomically((dir / "diagram.svg").string(), diagram_svg(r));
+  write_file_atomically((dir / "diagram_boxes.csv").string(), diagram_csv(r));
+  write_file_atomically((dir / "diagram.md").string(), diagram_markdown(r));
+  // PNG where a converter is installed (optional: the SVG is the figure)
+  bool png = false;
+  if (std::system("command -v rsvg-convert >/dev/null 2>&1") == 0) {
+    const std::string tmp = (dir / "diagram.png.tmp").string(), cmd = "rsvg-convert -o '" + tmp + "' '" + (dir / "diagram.svg").string() + "' 2>/dev/null";
+    if (std::system(cmd.c_str()) == 0 && fs::exists(tmp)) {
+      fs::rename(tmp, dir / "diagram.png");
+      png = true;
+    } else {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+    }
+  }
+  write_report_index(dir.string());
+  std::ostringstream s;
+  for (const auto& g : r.regions) {
+    s << "region " << g.region << ": border " << g.border.boxes.size() << " boxes, resonance " << g.resonance.boxes.size() << ", delta = 0 "
+      << g.delta_zero.boxes.size() << " (" << g.delta_zero.start_note.substr(0, g.delta_zero.start_note.find(';')) << ", " << g.delta_zero.end_note << "); "
+      << g.sections.size() << " section(s), " << g.crossings.size() << " crossing(s)" << (g.whole_curve_certified ? "" : " [resonance curve NOT fully decided]") << "\n";
+  }
+  s << "wrote " << (dir / "diagram.svg").string() << (png ? " (+ .png)" : "") << ", diagram_boxes.csv, diagram.md, index.md, index.html in " << r.seconds << " s\n";
+  out << s.str();
+  for (const auto& g : r.regions)
+    if (!g.whole_curve_certified) return 5;
+  return 0;
+}
+
+}  // namespace diskcert

@@ -1,0 +1,106 @@
+#pragma once
+// The JSON and text renderings of one evaluation (model/evaluate.hpp), shared by `eval` and
+// `physical`.  Keys of the JSON are fixed by issue #2 (see README "JSON of eval").
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "model/evaluate.hpp"
+#include "report/enclosure.hpp"
+
+namespace diskcert {
+
+template <class I>
+inline const std::optional<I>* field(const evaluation<I>& ev, quantity q) {
+  switch (q) {
+    case q_a: return &ev.a;
+    case q_A: return &ev.A;
+    case q_abs_A: return &ev.abs_A;
+    case q_lambda: return &ev.lambda;
+    case q_kappa: return &ev.kappa;
+    case q_c20: return &ev.c20;
+    case q_c11: return &ev.c11;
+    case q_c02: return &ev.c02;
+    case q_delta: return &ev.delta;
+    case q_d: return &ev.d;
+    case q_e: return &ev.e;
+    case q_rho: return &ev.rho;
+    default: return nullptr;
+  }
+}
+
+template <class I>
+inline json::value evaluation_json(const evaluation<I>& ev, unsigned want, const std::string& b_text,
+                            const std::optional<std::string>& a_text, double seconds, const json::object& tolerance = {}) {
+  json::object o;
+  o.emplace_back("mode", ev.on_resonance_curve ? "resonance_curve" : "point");
+  json::object inputs{{"b", b_text}};
+  if (a_text) inputs.emplace_back("a", *a_text);
+  if (ev.on_resonance_curve) inputs.emplace_back("region", ev.region);
+  o.emplace_back("inputs", inputs);
+  o.emplace_back("region", ev.region);
+  o.emplace_back("n", ev.n ? json::value(*ev.n) : json::value(nullptr));
+  o.emplace_back("b", enclosure_json(*ev.b));
+  for (const auto& [name, q] : quantity_names()) {
+    const auto* f = field(ev, q);
+    if (f && f->has_value() && ((want & q) || q == q_a || (q == q_A && !ev.lambda)))
+      o.emplace_back(name, enclosure_json(**f));
+  }
+  if (ev.stability_margin && (want & (q_delta | q_rho))) o.emplace_back("abs_delta_minus_rho", enclosure_json(*ev.stability_margin));
+  o.emplace_back("precision_bits", static_cast<long>(interval_traits<I>::precision()));
+  o.emplace_back("arithmetic", interval_traits<I>::name);
+  o.emplace_back("verdict", ev.verdict.empty() ? json::value(nullptr) : json::value(ev.verdict));
+  o.emplace_back("verdict_reason", ev.verdict.empty() ? "the quantities asked for do not decide the verdict" : ev.verdict_reason);
+  json::object proof;
+  if (ev.resonance_box) {
+    proof.emplace_back("resonance_root",
+                       json::object{{"equation", "a b + cot 2a = 0 on ((2l-1) pi/4, l pi/2)"},
+                                    {"interval_newton_box", enclosure_json(*ev.resonance_box)},
+                                    {"check", "N(X0) inside interior(X0): exactly one root in X0"},
+                                    {"branch_uniqueness", "phi(a) = ab + cot 2a is concave on the branch, positive at its left end, -> -inf at its right end"},
+                                    {"newton_refinements", ev.newton_steps}});
+  }
+  if (ev.integrals_done) {
+    proof.emplace_back("quadrature",
+                       json::object{{"method", "Gauss-Legendre with rigorous nodes; truncation bound h*64/15*M*rho^(2-2m)/(rho^2-1) (Trefethen ATAP Thm 19.3), M from complex interval evaluation on a box containing the Bernstein ellipse"},
+                                    {"panels", ev.quad.panels},
+                                    {"node_evaluations", ev.quad.evaluations},
+                                    {"bound_evaluations", ev.quad.bound_evaluations},
+                                    {"log2_truncation_bound_estimate", ev.quad.log2_error_bound}});
+  }
+  o.emplace_back("proof", proof);
+  json::array timings;
+  for (const auto& t : ev.timings) timings.push_back(json::object{{"step", t.step}, {"seconds", t.seconds}});
+  o.emplace_back("timings", timings);
+  if (!tolerance.empty()) o.emplace_back("tolerance", tolerance);
+  o.emplace_back("software", software_json());
+  o.emplace_back("seconds", seconds);
+  return o;
+}
+
+template <class I>
+inline std::string evaluation_text(const evaluation<I>& ev, unsigned want, double seconds) {
+  std::ostringstream s;
+  s << "diskcert eval: " << (ev.on_resonance_curve ? "resonance curve of region " : "point in region ") << ev.region;
+  if (ev.n) s << ", n = " << *ev.n;
+  s << "\narithmetic: " << interval_traits<I>::name << ", " << interval_traits<I>::precision() << " bits\n";
+  s << "all values are rigorous enclosures [lower, upper]\n";
+  s << "  b       " << enclosure_text(*ev.b) << "\n";
+  for (const auto& [name, q] : quantity_names()) {
+    const auto* f = field(ev, q);
+    if (f && f->has_value() && ((want & q) || q == q_a || (q == q_A && !ev.lambda))) {
+      std::string pad = name;
+      pad.resize(8, ' ');
+      s << "  " << pad << enclosure_text(**f) << "\n";
+    }
+  }
+  if (ev.stability_margin && (want & (q_delta | q_rho))) s << "  |delta|-rho " << enclosure_text(*ev.stability_margin) << "\n";
+  s << "verdict: " << (ev.verdict.empty() ? "not determined by the quantities asked for" : ev.verdict);
+  if (!ev.verdict.empty()) s << " (" << ev.verdict_reason << ")";
+  s << "\n";
+  if (ev.integrals_done) s << "quadrature: " << ev.quad.panels << " panels, " << ev.quad.evaluations << " node evaluations\n";
+  s << "time: " << seconds << " s\n";
+  return s.str();
+}
+
+}  // namespace diskcert

@@ -1,0 +1,172 @@
+// diskcert physical: a physical disk (SI units) -> (a, b) by (4.8) -> the verdict with its certificate.
+//
+// Vertical spin axis (angular velocity omega2 = W):  a = omega2 (2h/g)^(1/2),  b = 4g / (omega2^2 R)   (4.8).
+// Horizontal axis (omega1 = W): by the paper's closing note the Hamiltonian is the vertical one with
+// omega2 replaced by 2 omega1, so omega2 = 2W in the same formulas.
+// Every input is a decimal string enclosed from its text; a and b are enclosed in MPFR intervals.
+// The flagged points nearby (where the fourth-order test cannot decide): the zero of delta on the
+// vertical line a = a0 nearest to b0 (a certified sign change of delta on a bracket), and the resonance
+// curve at a0, with the verdict there.
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "cli/cli.hpp"
+#include "cli/eval_render.hpp"
+#include "interval/decimal.hpp"
+#include "model/evaluate.hpp"
+#include "model/first_approximation.hpp"
+
+namespace diskcert {
+
+namespace {
+
+imp positive_input(const option_map& o, const std::string& name) {
+  const auto v = o.get(name);
+  if (!v) throw usage_error("--" + name + " is required");
+  imp x;
+  try {
+    x = parse_interval<imp>(*v);
+  } catch (const std::invalid_argument& e) {
+    throw usage_error("--" + name + ": " + e.what());
+  }
+  if (!(x.lower() > 0)) throw usage_error("--" + name + " must be > 0, got '" + *v + "'");
+  return x;
+}
+
+idouble to_idouble(const imp& x) {
+  return idouble(interval_traits<idouble>::from_mpfr(x.lower().get(), MPFR_RNDD), interval_traits<idouble>::from_mpfr(x.upper().get(), MPFR_RNDU));
+}
+
+std::string range_text(const imp& x) { return enclosure_text(x); }
+
+}  // namespace
+
+int cmd_physical(const std::vector<std::string>& args, std::ostream& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const option_map o(args, {{"radius", true}, {"spin", true}, {"axis", true}, {"height", true}, {"g", true}, {"prec", true}, {"format", true}});
+  const std::string axis = o.get("axis").value_or("");
+  if (axis != "vertical" && axis != "horizontal") throw usage_error("--axis must be vertical or horizontal");
+  const std::string format = o.get("format").value_or("text");
+  if (format != "text" && format != "json") throw usage_error("--format must be text or json");
+  const int bits = static_cast<int>(parse_integer(o.get("prec").value_or("128"), 64, 4096, "--prec"));
+  precision_guard guard(bits);
+  const imp R = positive_input(o, "radius"), W = positive_input(o, "spin"), H = positive_input(o, "height");
+  const std::string g_text = o.get("g").value_or("9.80665");
+  imp g;
+  try { g = parse_interval<imp>(g_text); } catch (const std::invalid_argument& e) { throw usage_error(std::string("--g: ") + e.what()); }
+  if (!(g.lower() > 0)) throw usage_error("--g must be > 0");
+  const imp omega2 = axis == "vertical" ? W : imp(2) * W;
+  const imp a = omega2 * sqrt(imp(2) * H / g);
+  const imp b = imp(4) * g / (omega2 * omega2 * R);
+
+  std::string verdict, reason;
+  std::optional<evaluation<imp>> ev;
+  try {
+    ev = evaluate_point<imp>(a, b, q_all);
+    verdict = ev->verdict;
+    reason = ev->verdict_reason;
+  } catch (const std::invalid_argument& e) {
+    verdict = "undecided";
+    reason = e.what();
+  }
+  std::string plain;
+  if (verdict == "unstable_first_approximation") plain = "UNSTABLE already in the first approximation (|A| > 1): the periodic bounce is unstable";
+  else if (verdict == "stable") plain = "ORBITALLY STABLE: stable in the first approximation, and the fourth-order normal form decides (delta != 0, no resonance 4 lambda = n)";
+  else if (verdict == "unstable") plain = "UNSTABLE: on a resonance curve inside an instability section";
+  else plain = "UNDECIDED: " + reason;
+
+  // flagged points nearby
+  json::object flagged;
+  std::ostringstream ftext;
+  if (ev && ev->lambda) {
+    const int l = ev->region;
+    const idouble ad = to_idouble(a);
+    const double b0 = mid_estimate(b);
+    const double border = l % 2 ? mid_estimate(tan(ad) / ad) : mid_estimate(-(cos(ad) / (sin(ad) * ad)));
+    const auto sign = [&](double bb) {
+      try {
+        const auto e = evaluate_point<idouble>(ad, idouble(bb), q_delta);
+        return e.delta ? (e.delta->lower() > 0 ? 1 : e.delta->upper() < 0 ? -1 : 0) : 0;
+      } catch (const std::exception&) {
+        return 0;
+      }
+    };
+    std::optional<std::pair<double, double>> best;
+    const int n = 60;
+    double prev_b = 0;
+    int prev_s = 0;
+    for (int k = 1; k <= n; ++k) {
+      const double bb = border * (0.995 * k / n);
+      const int s = sign(bb);
+      if (s != 0 && prev_s != 0 && s != prev_s) {
+        double lo = prev_b, hi = bb;
+        for (int it = 0; it < 40; ++it) {
+          const double m = lo + (hi - lo) / 2;
+          const int sm = sign(m);
+          if (sm == 0) break;
+          (sm == prev_s ? lo : hi) = m;
+        }
+        if (!best || std::fabs((lo + hi) / 2 - b0) < std::fabs((best->first + best->second) / 2 - b0)) best = std::make_pair(lo, hi);
+      }
+      if (s != 0) { prev_b = bb; prev_s = s; }
+    }
+    if (best) {
+      const std::string lo = format_lower(idouble(best->first), 17), hi = format_upper(idouble(best->second), 17);
+      flagged.emplace_back("delta_zero_on_vertical_line",
+                           json::object{{"b", json::object{{"lo", lo}, {"hi", hi}}},
+                                        {"proof", "delta has opposite certified signs at the two ends (double intervals, a enclosed)"},
+                                        {"distance_in_b_estimate", std::fabs((best->first + best->second) / 2 - b0)},
+                                        {"relative_distance_estimate", std::fabs((best->first + best->second) / 2 - b0) / b0}});
+      ftext << "nearest delta = 0 point at this a: b in [" << lo << ", " << hi << "], |b - b0| ~ " << std::fabs((best->first + best->second) / 2 - b0)
+            << " (" << 100 * std::fabs((best->first + best->second) / 2 - b0) / b0 << " % of b, estimate)\n";
+    } else {
+      flagged.emplace_back("delta_zero_on_vertical_line", json::object{{"b", nullptr}, {"note", "no certified sign change of delta below the border at this a"}});
+      ftext << "no zero of delta found on the line a = a0 below the region border (delta keeps one certified sign on the samples)\n";
+    }
+    const idouble res_b = -(cos(idouble(2) * ad) / (sin(idouble(2) * ad) * ad));
+    if (ad.lower() > (idouble(2 * l - 1) * constant_pi<idouble>() / idouble(4)).upper() && res_b.lower() > 0) {
+      std::string rv = "not evaluated";
+      try {
+        rv = evaluate_resonant<idouble>(l, idouble(mid_estimate(res_b)), q_delta | q_rho).verdict;
+      } catch (const std::exception& e) {
+        rv = std::string("not evaluated: ") + e.what();
+      }
+      flagged.emplace_back("resonance_curve_at_same_a",
+                           json::object{{"b", json::object{{"lo", format_lower(res_b, 17)}, {"hi", format_upper(res_b, 17)}}},
+                                        {"distance_in_b_estimate", std::fabs(mid_estimate(res_b) - b0)},
+                                        {"verdict_there", rv}});
+      ftext << "resonance curve 4 lambda = " << 2 * l - 1 << " at this a: b in " << enclosure_text(res_b) << ", |b - b0| ~ " << std::fabs(mid_estimate(res_b) - b0)
+            << " (estimate); verdict there: " << rv << "\n";
+    } else {
+      ftext << "the resonance curve of region " << l << " does not pass through this a (a < (2l-1) pi/4)\n";
+    }
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::ostringstream s;
+  if (format == "json") {
+    json::object j{{"inputs", json::object{{"radius_m", *o.get("radius")}, {"spin_rad_per_s", *o.get("spin")}, {"axis", axis}, {"height_m", *o.get("height")}, {"g_m_per_s2", g_text}}},
+                   {"mapping", axis == "vertical" ? "a = omega2 (2h/g)^(1/2), b = 4g/(omega2^2 R) (4.8), omega2 = spin"
+                                                  : "a = omega2 (2h/g)^(1/2), b = 4g/(omega2^2 R) (4.8) with omega2 = 2 omega1 (closing note), omega1 = spin"},
+                   {"a", enclosure_json(a)},
+                   {"b", enclosure_json(b)},
+                   {"verdict", verdict},
+                   {"verdict_reason", reason},
+                   {"plain", plain},
+                   {"evaluation", ev ? evaluation_json(*ev, q_all, format_lower(b, 20) + ".." + format_upper(b, 20), format_lower(a, 20) + ".." + format_upper(a, 20), seconds)
+                                     : json::value(nullptr)},
+                   {"nearest_flagged", flagged},
+                   {"seconds", seconds}};
+    s << json::value(j).dump() << "\n";
+  } else {
+    s << "diskcert physical: " << axis << " spin axis, R = " << *o.get("radius") << " m, spin = " << *o.get("spin") << " rad/s, h = " << *o.get("height")
+      << " m, g = " << g_text << " m/s^2\n"
+      << "  a = " << range_text(a) << "\n  b = " << range_text(b) << "\n";
+    if (ev) s << evaluation_text(*ev, q_all, seconds);
+    s << "=> " << plain << "\n" << ftext.str();
+  }
+  out << s.str();
+  return 0;
+}
+
+}  // namespace diskcert

@@ -1,0 +1,197 @@
+// Fig. 3 from certified box chains (see diagram.hpp).
+#include "diagram/diagram.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "interval/decimal.hpp"
+#include "model/resonance.hpp"
+#include "report/report_index.hpp"
+#include "report/svg_plot.hpp"
+#include "util/parallel.hpp"
+
+namespace diskcert {
+
+namespace {
+
+diagram_point point_of(const imp& a, const mp_real& b_lo, const mp_real& b_hi) {
+  diagram_point p;
+  p.a_lo = format_lower(a, 20);
+  p.a_hi = format_upper(a, 20);
+  p.b_lo = decimal_down(b_lo, 20);
+  p.b_hi = decimal_up(b_hi, 20);
+  p.a = mid_estimate(a);
+  p.b = mid_estimate(imp(b_lo, b_hi));
+  return p;
+}
+
+region_diagram one_region(int l, const diagram_options& o) {
+  region_diagram r;
+  r.region = l;
+  r.border = trace_border(l, o.b_max);
+  r.resonance = trace_resonance(l, o.b_max);
+  r.delta_zero = trace_delta_zero(l, o.b_max, o.progress, o.cells);
+  if (o.progress) o.progress("region " + std::to_string(l) + ": instability sections on the resonance curve");
+  certify_options co;
+  co.region = l;
+  co.range_lo = "0.05";
+  std::ostringstream hi;
+  hi.precision(17);
+  hi << o.b_max;
+  co.range_hi = hi.str();
+  co.width = 1e-12;
+  co.threads = 1;
+  const certify_result c = certify_region(co);
+  r.whole_curve_certified = c.whole_curve_certified;
+  r.undecided_boxes = static_cast<int>(c.undecided.size());
+  r.certify_seconds = c.seconds;
+  precision_guard guard(128);
+  const auto at = [&](const certified_root& root) { return point_of(resonance_abscissa<imp>(l, imp(root.lo, root.hi)).a, root.lo, root.hi); };
+  for (const auto& root : c.roots)
+    if (root.side == "delta_zero" && root.exists) r.crossings.push_back(at(root));
+  for (const auto& [li, ri] : c.sections) {
+    const auto &L = c.roots[li], &R = c.roots[ri];
+    r.sections.emplace_back(at(L), at(R));
+    std::vector<diagram_point> pts;
+    const double b0 = mid_estimate(imp(L.hi)), b1 = mid_estimate(imp(R.lo));
+    for (int k = 0; k <= 16; ++k) {
+      const double b = b0 + (b1 - b0) * k / 16;
+      const imp bb(b);
+      pts.push_back(point_of(resonance_abscissa<imp>(l, bb).a, bb.lower(), bb.upper()));
+    }
+    r.section_points.push_back(pts);
+  }
+  return r;
+}
+
+std::vector<std::array<double, 4>> as_rects(const traced_curve& c) {
+  std::vector<std::array<double, 4>> v;
+  for (const auto& b : c.boxes) v.push_back({b.a_lo, b.a_hi, b.b_lo, b.b_hi});
+  return v;
+}
+
+std::vector<std::pair<double, double>> centres(const traced_curve& c) {
+  std::vector<std::pair<double, double>> v;
+  for (const auto& b : c.boxes) v.emplace_back((b.a_lo + b.a_hi) / 2, (b.b_lo + b.b_hi) / 2);
+  return v;
+}
+
+std::string outward(double x, bool up) { return up ? format_upper(idouble(x), 17) : format_lower(idouble(x), 17); }
+
+}  // namespace
+
+diagram_result make_diagram(const diagram_options& o) {
+  if (o.regions < 1 || o.regions > 12) throw std::invalid_argument("diagram: regions must be 1..12");
+  if (!(o.b_max > 0.1 && o.b_max <= 20)) throw std::invalid_argument("diagram: b_max must be in (0.1, 20]");
+  if (o.cells < 4 || o.cells > 4096) throw std::invalid_argument("diagram: cells must be in 4..4096");
+  const auto t0 = std::chrono::steady_clock::now();
+  diagram_result d;
+  d.options = o;
+  d.regions.resize(o.regions);
+  parallel_for(o.regions, o.threads, [&](size_t i) { d.regions[i] = one_region(static_cast<int>(i) + 1, o); });
+  d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return d;
+}
+
+std::string diagram_svg(const diagram_result& d) {
+  svg_axes ax;
+  ax.title = "Stability regions 1-" + std::to_string(d.options.regions) + " of the bouncing disk (Fig. 3), from certified box chains";
+  ax.x_label = "a = omega2 (2h/g)^(1/2)";
+  ax.y_label = "b = 4g / (omega2^2 R)";
+  ax.x_lo = 0;
+  ax.x_hi = d.options.regions * M_PI / 2;
+  ax.y_lo = 0;
+  ax.y_hi = d.options.b_max;
+  ax.width = 1250;
+  ax.legend_width = 380;
+  ax.height = 620;
+  std::vector<svg_polygon> polys;
+  std::vector<svg_boxes> boxes;
+  std::vector<svg_series> lines;
+  std::vector<svg_text> labels;
+  const double top = d.options.b_max * 1.1;
+  for (const auto& r : d.regions) {
+    const double left = (r.region - 1) * M_PI / 2;
+    svg_polygon hatch;
+    hatch.label = r.region == 1 ? "|A| > 1 certified: unstable (first approximation)" : "";
+    hatch.fill = "#888888";
+    hatch.hatched = true;
+    const auto& bx = r.border.boxes;
+    if (!bx.empty()) {
+      hatch.points.emplace_back(left, r.region == 1 ? bx.front().b_hi : 0.0);
+      for (const auto& b : bx) {
+        hatch.points.emplace_back(b.a_lo, b.b_hi);
+        hatch.points.emplace_back(b.a_hi, b.b_hi);
+      }
+      hatch.points.emplace_back(bx.back().a_hi, top);
+      hatch.points.emplace_back(left, top);
+      polys.push_back(hatch);
+    }
+    boxes.push_back({r.region == 1 ? "boxes of the border |A| = 1" : "", "#000000", as_rects(r.border)});
+    boxes.push_back({r.region == 1 ? "boxes of the resonance curve A = 0" : "", "#1f5fbf", as_rects(r.resonance)});
+    boxes.push_back({r.region == 1 ? "boxes of a branch of delta = 0" : "", "#7fcf8f", as_rects(r.delta_zero)});
+    svg_series border{r.region == 1 ? "|A| = 1 (region border)" : "", "#000000", "", false, centres(r.border), 1.4};
+    svg_series res{r.region == 1 ? "resonance curve A = 0 (4 lambda = 2l - 1)" : "", "#1f5fbf", "", false, centres(r.resonance), 1.4};
+    svg_series dz{r.region == 1 ? "delta = 0, joining box centres (dashed)" : "", "#0b5d1e", "6,4", false, centres(r.delta_zero), 1.4};
+    svg_series line{"", "#000000", "", false, {{r.region * M_PI / 2, 0.0}, {r.region * M_PI / 2, top}}, 1.0};
+    lines.push_back(border);
+    lines.push_back(res);
+    lines.push_back(dz);
+    lines.push_back(line);
+    for (const auto& pts : r.section_points) {
+      svg_series sec{r.region == 1 ? "instability section (certified)" : "", "#d62728", "", false, {}, 4.0};
+      for (const auto& p : pts) sec.points.emplace_back(p.a, p.b);
+      lines.push_back(sec);
+    }
+    svg_series cross{r.region == 1 ? "delta = 0 on the resonance curve (certified)" : "", "#000000", "", true, {}, 0.0};
+    for (const auto& p : r.crossings) cross.points.emplace_back(p.a, p.b);
+    lines.push_back(cross);
+    labels.push_back({left + M_PI / 4, d.options.b_max * 0.06, std::to_string(r.region)});
+  }
+  return render_plot(ax, polys, boxes, lines, labels);
+}
+
+std::string diagram_csv(const diagram_result& d) {
+  std::ostringstream s;
+  s << "# diskcert diagram: certified boxes (ends rounded outward). kind: border (|A| = 1), resonance (A = 0), delta_zero (a branch of delta = 0),\n"
+    << "# section_end / crossing (certified points on the resonance curve, MPFR)\n"
+    << "kind,region,a_lo,a_hi,b_lo,b_hi\n";
+  for (const auto& r : d.regions) {
+    for (const traced_curve* c : {&r.border, &r.resonance, &r.delta_zero})
+      for (const auto& b : c->boxes)
+        s << c->kind << "," << r.region << "," << outward(b.a_lo, false) << "," << outward(b.a_hi, true) << "," << outward(b.b_lo, false) << ","
+          << outward(b.b_hi, true) << "\n";
+    for (const auto& [L, R] : r.sections)
+      for (const diagram_point* p : {&L, &R}) s << "section_end," << r.region << "," << p->a_lo << "," << p->a_hi << "," << p->b_lo << "," << p->b_hi << "\n";
+    for (const auto& p : r.crossings) s << "crossing," << r.region << "," << p.a_lo << "," << p.a_hi << "," << p.b_lo << "," << p.b_hi << "\n";
+  }
+  return s.str();
+}
+
+std::string diagram_markdown(const diagram_result& d) {
+  std::ostringstream s;
+  s << "# Fig. 3 from certified box chains\n\n![diagram](diagram.svg)\n\n"
+    << "Regions 1-" << d.options.regions << ", b in (0, " << d.options.b_max << "]. Boxes in `diagram_boxes.csv` (ends rounded outward). "
+    << "Box chains in double intervals; sections and crossings certified in MPFR (brackets of width <= 1e-12). Total " << d.seconds << " s.\n\n";
+  for (const auto& r : d.regions) {
+    s << "## Region " << r.region << "\n\n| curve | boxes | guarantee | from | to |\n|---|---|---|---|---|\n";
+    for (const traced_curve* c : {&r.border, &r.resonance, &r.delta_zero})
+      s << "| " << c->kind << " | " << c->boxes.size() << " | " << md_cell(c->guarantee) << " | " << md_cell(c->start_note) << " | " << md_cell(c->end_note) << " |\n";
+    s << "\nResonance curve on b in [0.05, " << d.options.b_max << "]: "
+      << (r.whole_curve_certified ? "decided box by box" : std::to_string(r.undecided_boxes) + " undecided boxes (not certified)") << ", " << r.sections.size()
+      << " instability section(s):\n\n";
+    for (const auto& [L, R] : r.sections)
+      s << "- from b in [" << L.b_lo << ", " << L.b_hi << "] (a in [" << L.a_lo << ", " << L.a_hi << "]) to b in [" << R.b_lo << ", " << R.b_hi << "] (a in ["
+        << R.a_lo << ", " << R.a_hi << "])\n";
+    s << "\ndelta = 0 crosses the resonance curve at:\n\n";
+    for (const auto& p : r.crossings) s << "- b in [" << p.b_lo << ", " << p.b_hi << "], a in [" << p.a_lo << ", " << p.a_hi << "]\n";
+    s << "\n";
+  }
+  s << "What the picture does not claim: a delta = 0 chain proves that a branch of delta = 0 runs through each of its boxes (delta changes sign "
+       "across every box, on thick edges); it does not exclude other zeros of delta in the region, and the pieces between a chain's ends and the "
+       "region border are not certified (the notes say where the chains stop).\n";
+  return s.str();
+}
+
+}  // namespace diskcert

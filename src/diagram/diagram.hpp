@@ -1,0 +1,58 @@
+#pragma once
+// The paper's Fig. 3 redrawn from certified box chains (issue 6).
+//
+// make_diagram(options) computes, for regions 1..options.regions, the chains of trace.hpp (the
+// border |A| = 1, the resonance curve A = 0, a branch of delta = 0), the certified instability
+// sections and delta = 0 crossings on the resonance curve over b in [0.05, b_max] (certify.hpp,
+// brackets of width <= 1e-12), and the a of each crossing (resonance.hpp, MPFR at 128 bits).
+// Regions run in parallel; the result does not depend on the number of threads.
+//
+// diagram_svg draws them: hatched = instability in the first approximation, certified (above the
+// upper ends of the border boxes); solid black = border boxes; blue = resonance boxes; dashed
+// green = delta = 0 boxes (the polyline joins box centres); red = the certified instability
+// sections (through certified points a(b) of the resonance curve); circles = the crossings.
+// diagram_csv: every box, one per line, ends printed outward (lower ends rounded down, upper up).
+#include <string>
+#include <vector>
+
+#include "certify/certify.hpp"
+#include "diagram/trace.hpp"
+
+namespace diskcert {
+
+struct diagram_options {
+  int regions = 3;
+  double b_max = 2.5;
+  int threads = 1;
+  int cells = 160;  // a-cells per strip for delta = 0 (trace.hpp)
+  progress_fn progress;  // may be empty
+};
+
+struct diagram_point {
+  std::string a_lo, a_hi, b_lo, b_hi;  // outward decimals
+  double a = 0, b = 0;                 // midpoints, for drawing only
+};
+
+struct region_diagram {
+  int region = 0;
+  traced_curve border, resonance, delta_zero;
+  std::vector<std::pair<diagram_point, diagram_point>> sections;  // certified ends (left, right)
+  std::vector<std::vector<diagram_point>> section_points;         // certified points of each section, for drawing
+  std::vector<diagram_point> crossings;                            // delta = 0 on the resonance curve
+  bool whole_curve_certified = false;
+  int undecided_boxes = 0;
+  double certify_seconds = 0;
+};
+
+struct diagram_result {
+  diagram_options options;
+  std::vector<region_diagram> regions;
+  double seconds = 0;
+};
+
+diagram_result make_diagram(const diagram_options& options);
+std::string diagram_svg(const diagram_result& d);
+std::string diagram_csv(const diagram_result& d);
+std::string diagram_markdown(const diagram_result& d);
+
+}  // namespace diskcert

@@ -1,0 +1,50 @@
+#pragma once
+// Certified box chains of the curves of the paper's Fig. 3, for one stability region l.
+//
+// Every box [a_lo, a_hi] x [b_lo, b_hi] (doubles, exact ends) of a chain carries a guarantee,
+// proved in double intervals:
+//   border    (|A| = 1: b = tan a / a for l odd, -cot a / a for l even; (5.4)): the graph of the
+//             border over [a_lo, a_hi] lies in the box (interval evaluation of the border function
+//             on the a-cell);
+//   resonance (A = 0 on the branch of region l, b = -cot 2a / a): likewise;
+//   delta_zero (delta = 0 of (6.8)): delta < 0 on the whole bottom edge and delta > 0 on the whole
+//             top edge (interval evaluation of the normal form on the thick edges), so for every a in
+//             [a_lo, a_hi] the box holds a point of delta = 0 (intermediate values along the vertical).
+//             This proves a branch of delta = 0 runs through the whole chain; it does not prove that
+//             delta = 0 has no other points in the region.
+// The cells of a chain are consecutive in a (a_hi of one box is a_lo of the next), so the chain
+// covers its whole a-range without gaps, except where a gap is reported.
+// Chains stop where the curve leaves b <= b_max or where the cells come too close to the region
+// border for the normal form to be enclosed (kappa -> 0 at |A| = 1); where they stop, and why, is
+// stated in start_note / end_note.
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace diskcert {
+
+struct curve_box {
+  double a_lo, a_hi, b_lo, b_hi;
+};
+
+struct traced_curve {
+  std::string kind;   // border | resonance | delta_zero
+  int region = 0;
+  std::vector<curve_box> boxes;
+  int gaps = 0;       // consecutive cells that could not be certified (delta_zero only)
+  std::string guarantee, start_note, end_note;
+  int evaluations = 0;
+  double seconds = 0;
+};
+
+using progress_fn = std::function<void(const std::string&)>;
+
+traced_curve trace_border(int l, double b_max);
+traced_curve trace_resonance(int l, double b_max);
+// cells: the number of equal a-cells of the strip (each may be bisected 6 times); the resolution.
+traced_curve trace_delta_zero(int l, double b_max, const progress_fn& progress = {}, int cells = 160);
+
+// The left and right ends (as doubles, rounded inward) of the open strip (l-1) pi/2 < a < l pi/2.
+std::pair<double, double> strip_inner(int l);
+
+}  // namespace diskcert

@@ -1,0 +1,178 @@
+// Issue 6: the box chains of Fig. 3, the centred form of delta in a, the diagram files, the
+// report index and `diskcert physical`.
+#define BOOST_TEST_MODULE diagram
+#include <boost/test/unit_test.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <regex>
+
+#include "diagram/diagram.hpp"
+#include "diagram/trace.hpp"
+#include "interval/decimal.hpp"
+#include "model/delta_slope.hpp"
+#include "model/evaluate.hpp"
+#include "reference_model.hpp"
+#include "test_support.hpp"
+
+using namespace diskcert;
+namespace fs = std::filesystem;
+using testing_support::run;
+
+namespace {
+std::string dec(double x) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.17g", x);
+  return b;
+}
+// A point inside [lo, hi] as a decimal string that lies inside (rounded to 17 digits, then clamped by the test).
+double inside(std::mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+// Border and resonance boxes contain the curve at random a of their cells (60-digit reference).
+BOOST_AUTO_TEST_CASE(explicit_chains_contain_their_curves) {
+  std::mt19937_64 rng(testing_support::test_seed() + 10);
+  for (int l = 1; l <= 4; ++l) {
+    for (const traced_curve& c : {trace_border(l, 2.5), trace_resonance(l, 2.5)}) {
+      BOOST_TEST_REQUIRE(c.boxes.size() > 50u);
+      for (size_t i = 1; i < c.boxes.size(); ++i) BOOST_TEST(c.boxes[i].a_lo == c.boxes[i - 1].a_hi);  // contiguous
+      for (int k = 0; k < 40; ++k) {
+        const auto& b = c.boxes[std::uniform_int_distribution<size_t>(0, c.boxes.size() - 1)(rng)];
+        const reference::real a(dec(inside(rng, b.a_lo, b.a_hi)));
+        if (!(a >= b.a_lo && a <= b.a_hi)) continue;  // the decimal fell outside the cell
+        using std::tan; using std::cos; using std::sin;
+        const reference::real f = c.kind == "resonance" ? -cos(2 * a) / (sin(2 * a) * a) : (l % 2 ? tan(a) / a : -cos(a) / (sin(a) * a));
+        BOOST_TEST((f >= b.b_lo && f <= b.b_hi), c.kind << " region " << l << " a = " << a.str(20) << " f = " << f.str(20) << " box [" << b.b_lo << ", " << b.b_hi << "]");
+      }
+    }
+  }
+}
+
+// The centred form contains delta at random points of the a-box (independent reference) and is tighter than the naive form.
+BOOST_AUTO_TEST_CASE(centred_form_of_delta_contains_reference) {
+  std::mt19937_64 rng(testing_support::test_seed() + 11);
+  int tighter = 0;
+  for (int k = 0; k < 12; ++k) {
+    const int l = 1 + k % 3;
+    const double lo = (l - 1) * M_PI / 2 + 0.3 + 0.5 * std::uniform_real_distribution<double>(0, 1)(rng), w = 0.004;
+    const double bmax = l % 2 ? std::tan(lo + w) / (lo + w) : -1 / (std::tan(lo + w) * (lo + w));
+    const double b = std::uniform_real_distribution<double>(0.2, 0.8)(rng) * std::min(bmax, 2.0);
+    const idouble box(lo, lo + w), bb(b);
+    const idouble centred = delta_on_a_box(box, bb);
+    const idouble naive = delta_and_a_derivative(box, bb).delta;
+    if (centred.upper() - centred.lower() < 0.5 * (naive.upper() - naive.lower())) ++tighter;
+    for (int j = 0; j < 3; ++j) {
+      const std::string as = dec(inside(rng, lo, lo + w));
+      const reference::values r = reference::at_point(as, dec(b), l);
+      testing_support::mp ref(256);
+      mpfr_set_str(ref.v, r.delta.str(50).c_str(), 10, MPFR_RNDN);
+      BOOST_TEST(testing_support::contains(centred, ref.v, 1e-25), "a = " << as << " b = " << b);
+    }
+  }
+  BOOST_TEST(tighter >= 10);
+}
+
+// The delta = 0 chain: delta changes sign across random boxes (MPFR, at random edge points), no gaps.
+BOOST_AUTO_TEST_CASE(delta_zero_chain_changes_sign_across_each_box) {
+  std::mt19937_64 rng(testing_support::test_seed() + 12);
+  const traced_curve c = trace_delta_zero(2, 2.5, {}, 24);
+  BOOST_TEST_REQUIRE(c.boxes.size() > 10u);
+  BOOST_TEST(c.gaps == 0);
+  for (size_t i = 1; i < c.boxes.size(); ++i) BOOST_TEST(c.boxes[i].a_lo == c.boxes[i - 1].a_hi);
+  precision_guard g(128);
+  for (int k = 0; k < 8; ++k) {
+    const auto& b = c.boxes[std::uniform_int_distribution<size_t>(0, c.boxes.size() - 1)(rng)];
+    const imp a(inside(rng, b.a_lo, b.a_hi));
+    const auto lo = evaluate_point<imp>(a, imp(b.b_lo), q_delta), hi = evaluate_point<imp>(a, imp(b.b_hi), q_delta);
+    BOOST_TEST((lo.delta->upper() < 0));
+    BOOST_TEST((hi.delta->lower() > 0));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(diagram_files_and_report_index) {
+  const fs::path d = fs::temp_directory_path() / ("diskcert-diagram-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  const auto r = run({"diagram", "--regions", "2", "--cells", "16", "--out", d.string(), "--threads", "2"});
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  for (const char* f : {"diagram.svg", "diagram_boxes.csv", "diagram.md", "index.md", "index.html"}) BOOST_TEST(fs::exists(d / f), f);
+  const std::string svg = slurp(d / "diagram.svg"), csv = slurp(d / "diagram_boxes.csv"), md = slurp(d / "index.md"), html = slurp(d / "index.html");
+  BOOST_TEST(svg.find("<svg") == 0u);
+  BOOST_TEST(svg.find("hatch0") != std::string::npos);
+  for (const char* kind : {"\nborder,1,", "\nresonance,2,", "\ndelta_zero,1,", "\ndelta_zero,2,", "\nsection_end,1,", "\ncrossing,2,"})
+    BOOST_TEST(csv.find(kind) != std::string::npos, kind);
+  // every CSV line has 6 fields and lo <= hi
+  std::istringstream lines(csv);
+  int rows = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line[0] == '#' || line.rfind("kind", 0) == 0) continue;
+    std::vector<std::string> f;
+    std::istringstream ls(line);
+    for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
+    BOOST_TEST_REQUIRE(f.size() == 6u, line);
+    BOOST_TEST(std::stod(f[2]) <= std::stod(f[3]), line);
+    BOOST_TEST(std::stod(f[4]) <= std::stod(f[5]), line);
+    ++rows;
+  }
+  BOOST_TEST(rows > 100);
+  // every relative link of the index resolves
+  const std::regex link("\\]\\(([^)]+)\\)");
+  int links = 0;
+  for (auto it = std::sregex_iterator(md.begin(), md.end(), link); it != std::sregex_iterator(); ++it) {
+    const std::string target = (*it)[1].str();
+    BOOST_TEST(fs::exists(d / target), "index.md links " << target);
+    ++links;
+  }
+  BOOST_TEST(links >= 5);
+  BOOST_TEST(html.find("diagram.svg") != std::string::npos);
+  // bad input: nothing written
+  const fs::path e = d / "bad";
+  for (const auto& args : std::vector<std::vector<std::string>>{{"diagram", "--regions", "0", "--out", e.string()},
+                                                               {"diagram", "--b-max", "nan", "--out", e.string()},
+                                                               {"diagram", "--b-max", "0.01", "--out", e.string()},
+                                                               {"diagram", "--cells", "2", "--out", e.string()}}) {
+    const auto b = run(args);
+    BOOST_TEST(b.code == 2);
+    BOOST_TEST(!fs::exists(e));
+  }
+  fs::remove_all(d);
+}
+
+BOOST_AUTO_TEST_CASE(physical_parameters_map_by_4_8) {
+  // vertical: a = W (2h/g)^(1/2), b = 4g/(W^2 R); horizontal: W -> 2W.  R = 0.08, W = 30, h = 0.04, g = 9.81.
+  const auto v = run({"physical", "--radius", "0.08", "--spin", "30", "--axis", "vertical", "--height", "0.04", "--g", "9.81", "--format", "json"});
+  BOOST_TEST_REQUIRE(v.code == 0, v.err);
+  const auto h = run({"physical", "--radius", "0.08", "--spin", "15", "--axis", "horizontal", "--height", "0.04", "--g", "9.81", "--format", "json"});
+  BOOST_TEST_REQUIRE(h.code == 0, h.err);
+  const std::regex re("\"b\": \\{\\s*\"lo\": \"([^\"]+)\",\\s*\"hi\": \"([^\"]+)\"");
+  for (const std::string* out : {&v.out, &h.out}) {
+    std::smatch m;
+    BOOST_TEST_REQUIRE(std::regex_search(*out, m, re));
+    const reference::real b = reference::real(4) * reference::real("9.81") / (reference::real(900) * reference::real("0.08"));
+    BOOST_TEST((reference::real(m[1].str()) <= b && b <= reference::real(m[2].str())), m[1].str() << " " << m[2].str());
+  }
+  // the same (a, b) for both axes (2 * 15 = 30), so the same verdict
+  const std::regex verdict("\"verdict\": \"([a-z_]+)\"");
+  std::smatch mv, mh;
+  BOOST_TEST_REQUIRE(std::regex_search(v.out, mv, verdict));
+  BOOST_TEST_REQUIRE(std::regex_search(h.out, mh, verdict));
+  BOOST_TEST(mv[1].str() == mh[1].str());
+  BOOST_TEST(v.out.find("nearest_flagged") != std::string::npos);
+  for (const auto& args : std::vector<std::vector<std::string>>{{"physical", "--radius", "0.1", "--spin", "10", "--height", "0.05"},
+                                                               {"physical", "--radius", "-0.1", "--spin", "10", "--axis", "vertical", "--height", "0.05"},
+                                                               {"physical", "--radius", "0.1", "--spin", "nan", "--axis", "vertical", "--height", "0.05"},
+                                                               {"physical", "--radius", "0.1", "--spin", "10", "--axis", "diagonal", "--height", "0.05"},
+                                                               {"physical", "--radius", "0.1", "--spin", "10", "--axis", "vertical", "--height", "0"},
+                                                               {"physical", "--radius", "0.1", "--spin", "10", "--axis", "vertical", "--height", "0.05", "--g", "0"}}) {
+    const auto b = run(args);
+    BOOST_TEST(b.code == 2);
+    BOOST_TEST(b.out.empty());
+    BOOST_TEST(!b.err.empty());
+  }
+}
