@@ -9,6 +9,7 @@
 //     median wall time of that refinement.
 // The sizes are those of certified enclosures (rigorous); they are reported as log10 estimates;
 // times are wall-clock medians, measured with --threads jobs running at once.
+#include <atomic>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -19,6 +20,7 @@
 #include "certify/certify.hpp"
 #include "certify/root_refine.hpp"
 #include "cli/cli.hpp"
+#include "util/progress.hpp"
 #include "interval/decimal.hpp"
 #include "model/evaluate.hpp"
 #include "report/svg_plot.hpp"
@@ -124,8 +126,11 @@ int bench_error(const std::vector<std::string>& args, std::ostream& out) {
     for (int bits : ladder)
       for (const char* q : {"point", "left_end", "right_end"}) jobs.push_back({l, bits, q});
   std::vector<std::vector<std::pair<std::string, ladder_result>>> results(jobs.size());
+  progress_line progress("diskcert bench error");
+  std::atomic<int> done{0};
   parallel_for(jobs.size(), threads, [&](size_t j) {
     const ladder_job& job = jobs[j];
+    progress(std::to_string(done++) + "/" + std::to_string(jobs.size()) + " jobs done");
     const size_t pi = static_cast<size_t>(job.region - 1);
     const int runs = job.bits >= 512 ? std::max(1, repeat / 2) : repeat;
     if (job.quantity == "point") {

@@ -9,6 +9,7 @@
 #include "certify/curve_functions.hpp"
 #include "cli/cli.hpp"
 #include "cli/eval_render.hpp"
+#include "util/progress.hpp"
 #include "interval/decimal.hpp"
 #include "model/evaluate.hpp"
 #include "report/enclosure.hpp"
@@ -149,8 +150,10 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out) {
   std::function<std::string(const json::object&)> render_last;  // the last rung that finished
   // One rung; a rung whose arithmetic cannot finish (overflow in double, the quadrature's work
   // limit) is recorded and the next precision is tried.
+  progress_line progress("diskcert eval --tol");
   const auto rung = [&](auto tag, long bits) {
     using I = decltype(tag);
+    progress("evaluating at " + std::to_string(bits) + " bits");
     try {
       const eval_run<I> r = compute_eval<I>(o, want);
       const auto [w, within] = worst_radius(r.ev, want, tol_below);
