@@ -130,7 +130,7 @@ std::string diagram_svg(const diagram_result& d) {
     }
     boxes.push_back({r.region == 1 ? "boxes of the border |A| = 1" : "", "#000000", as_rects(r.border)});
     boxes.push_back({r.region == 1 ? "boxes of the resonance curve A = 0" : "", "#1f5fbf", as_rects(r.resonance)});
-    boxes.push_back({r.region == 1 ? "boxes of a branch of delta = 0" : "", "#7fcf8f", as_rects(r.delta_zero)});
+    boxes.push_back({r.region == 1 ? "boxes meeting delta = 0 on every vertical" : "", "#7fcf8f", as_rects(r.delta_zero)});
     svg_series border{r.region == 1 ? "|A| = 1 (region border)" : "", "#000000", "", false, centres(r.border), 1.4};
     svg_series res{r.region == 1 ? "resonance curve A = 0 (4 lambda = 2l - 1)" : "", "#1f5fbf", "", false, centres(r.resonance), 1.4};
     svg_series dz{r.region == 1 ? "delta = 0, joining box centres (dashed)" : "", "#0b5d1e", "6,4", false, centres(r.delta_zero), 1.4};
@@ -154,7 +154,7 @@ std::string diagram_svg(const diagram_result& d) {
 
 std::string diagram_csv(const diagram_result& d) {
   std::ostringstream s;
-  s << "# diskcert diagram: certified boxes (ends rounded outward). kind: border (|A| = 1), resonance (A = 0), delta_zero (a branch of delta = 0),\n"
+  s << "# diskcert diagram: certified boxes (ends rounded outward). kind: border (|A| = 1), resonance (A = 0), delta_zero (delta changes sign on every vertical of the box),\n"
     << "# section_end / crossing (certified points on the resonance curve, MPFR)\n"
     << "kind,region,a_lo,a_hi,b_lo,b_hi\n";
   for (const auto& r : d.regions) {
@@ -188,8 +188,8 @@ std::string diagram_markdown(const diagram_result& d) {
     for (const auto& p : r.crossings) s << "- b in [" << p.b_lo << ", " << p.b_hi << "], a in [" << p.a_lo << ", " << p.a_hi << "]\n";
     s << "\n";
   }
-  s << "What the picture does not claim: a delta = 0 chain proves that a branch of delta = 0 runs through each of its boxes (delta changes sign "
-       "across every box, on thick edges); it does not exclude other zeros of delta in the region, and the pieces between a chain's ends and the "
+  s << "What the picture does not claim: a delta = 0 chain proves that delta = 0 meets every vertical line of each box (delta changes sign "
+       "across every box, on thick edges), not that these zeros form one curve; it does not exclude other zeros of delta in the region, and the pieces between a chain's ends and the "
        "region border are not certified (the notes say where the chains stop).\n";
   return s.str();
 }

@@ -2,7 +2,7 @@
 // The paper's Fig. 3 redrawn from certified box chains (issue 6).
 //
 // make_diagram(options) computes, for regions 1..options.regions, the chains of trace.hpp (the
-// border |A| = 1, the resonance curve A = 0, a branch of delta = 0), the certified instability
+// border |A| = 1, the resonance curve A = 0, the zeros of delta = 0 on each vertical), the certified instability
 // sections and delta = 0 crossings on the resonance curve over b in [0.05, b_max] (certify.hpp,
 // brackets of width <= 1e-12), and the a of each crossing (resonance.hpp, MPFR at 128 bits).
 // Regions run in parallel; the result does not depend on the number of threads.

@@ -38,8 +38,9 @@ I resonance_b(const I& a) {
 // Chain of an increasing explicit curve b = f(a) on [a0, a1]: on a cell [lo, hi] the graph lies in
 // [lower f([lo]), upper f([hi])] (f increasing); cells split until the b-extent is at most
 // b_max / 400, stopped once the curve is certainly above b_max.  The three curves are increasing
-// for a > 1/4: (tan a / a)' = (a - sin a cos a)/(a cos a)^2, (-cot a / a)' = (a + sin a cos a)/(a sin a)^2,
-// (-cot 2a / a)' = (2a + sin 2a cos 2a)/(a sin 2a)^2, and |sin x cos x| <= 1/2 < a (all > 0).
+// for every a > 0 inside their strips: (tan a / a)' = (a - sin a cos a)/(a cos a)^2,
+// (-cot a / a)' = (a + sin a cos a)/(a sin a)^2, (-cot 2a / a)' = (2a + sin 2a cos 2a)/(a sin 2a)^2,
+// and the numerators are positive because |sin x cos x| = |sin 2x|/2 < x for x > 0.
 traced_curve trace_explicit(const std::function<I(const I&)>& f, double a0, double a1, double b_max) {
   traced_curve c;
   const auto t0 = std::chrono::steady_clock::now();

@@ -9,9 +9,13 @@
 //   resonance (A = 0 on the branch of region l, b = -cot 2a / a): likewise;
 //   delta_zero (delta = 0 of (6.8)): delta < 0 on the whole bottom edge and delta > 0 on the whole
 //             top edge (interval evaluation of the normal form on the thick edges), so for every a in
-//             [a_lo, a_hi] the box holds a point of delta = 0 (intermediate values along the vertical).
-//             This proves a branch of delta = 0 runs through the whole chain; it does not prove that
-//             delta = 0 has no other points in the region.
+//             [a_lo, a_hi] the box holds a point of delta = 0 (intermediate values along the vertical;
+//             the vertical segment lies in the stability region, where delta is analytic, because
+//             |A| < 1 is certified on the top edge and, at fixed a in the strip, the stable b form the
+//             interval (0, border(a)) by (5.4)).
+//             So delta = 0 meets every vertical line of the chain's a-range inside the chain; it is not
+//             proved that these zeros form one graph (d delta/db != 0 is not checked), nor that delta = 0
+//             has no other points in the region.
 // The cells of a chain are consecutive in a (a_hi of one box is a_lo of the next), so the chain
 // covers its whole a-range without gaps, except where a gap is reported.
 // Chains stop where the curve leaves b <= b_max or where the cells come too close to the region
