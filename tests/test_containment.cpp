@@ -74,6 +74,14 @@ BOOST_AUTO_TEST_CASE(on_the_resonance_curves) {
     expect_all(em, ref, true, where + " (" + std::to_string(bits) + " bits)");
     expect_overlap(ed, em, where);
     BOOST_TEST(log2_radius(*em.delta) < log2_radius(*ed.delta));  // more bits, tighter
+    // the double-interval path with double-double node sums (what `eval` uses in double)
+    const auto ea = evaluate_resonant_accurate(l, b, q_all);
+    expect_all(ea, ref, true, where + " (double, double-double nodes)");
+    expect_overlap(ea, em, where);
+    BOOST_TEST(ea.node_arithmetic.find("double-double") != std::string::npos);
+    BOOST_TEST(radius_upper(*ea.delta) <= radius_upper(*ed.delta));
+    BOOST_TEST(radius_upper(*ea.delta) <= 1e-13 * std::max(1.0, magnitude_upper(*ea.delta)), where << ": radius " << radius_upper(*ea.delta));
+    BOOST_TEST(radius_upper(*ea.rho) <= 1e-13 * std::max(1.0, magnitude_upper(*ea.rho)), where);
     ++n;
   }
   BOOST_TEST(n >= 100);
@@ -112,4 +120,9 @@ BOOST_AUTO_TEST_CASE(mutated_inputs_are_told_apart) {
   const auto shifted = evaluate_resonant<idouble>(1, parse_interval<idouble>("1.200000001"), q_delta | q_rho);
   BOOST_TEST(!testing_support::contains(*shifted.delta, ref.delta.backend().data(), kRefTol));
   BOOST_TEST(!testing_support::contains(*shifted.rho, ref.rho.backend().data(), kRefTol));
+  // with double-double node sums b and b + 1e-14 are told apart
+  const auto close = evaluate_resonant_accurate(1, "1.20000000000001", q_delta | q_rho);
+  BOOST_TEST(!testing_support::contains(*close.delta, ref.delta.backend().data(), kRefTol));
+  const auto same = evaluate_resonant_accurate(1, "1.2", q_delta | q_rho);
+  BOOST_TEST(testing_support::contains(*same.delta, ref.delta.backend().data(), kRefTol));
 }

@@ -8,6 +8,7 @@
 #include <functional>
 #include <random>
 
+#include "interval/ddball.hpp"
 #include "interval/decimal.hpp"
 #include "interval/selftest.hpp"
 #include "test_support.hpp"
@@ -203,4 +204,99 @@ BOOST_AUTO_TEST_CASE(decimal_output_is_outward) {
   BOOST_TEST(format_lower(idouble(1.0), 5) == "1.0000e0");
   BOOST_TEST(output_digits(53) >= 17);
   BOOST_TEST(output_digits(256) >= 78);
+}
+
+// ddball (double-double midpoint, double radius): every operation contains the exact result at
+// the midpoints and at the corners of its argument balls (MPFR at 400 bits), on random balls.
+namespace {
+struct exact {
+  mpfr_t v;
+  exact() { mpfr_init2(v, 400); }
+  ~exact() { mpfr_clear(v); }
+};
+// is the 400-bit number inside the ball?
+bool in_ball(const ddball& b, mpfr_srcptr x) {
+  exact m, d;
+  ddball_mid_to_mpfr(m.v, b);
+  mpfr_prec_round(m.v, 400, MPFR_RNDN);  // exact: the midpoint has fewer bits
+  mpfr_sub(d.v, x, m.v, MPFR_RNDN);
+  mpfr_abs(d.v, d.v, MPFR_RNDU);
+  return mpfr_cmp_d(d.v, b.rad()) <= 0;
+}
+ddball random_ball(std::mt19937_64& rng, double lo, double hi, bool thick) {
+  const double h = std::uniform_real_distribution<double>(lo, hi)(rng);
+  const double l = h * std::uniform_real_distribution<double>(-1, 1)(rng) * 0x1p-54;
+  const double r = thick ? std::fabs(h) * std::uniform_real_distribution<double>(0, 1)(rng) * 0x1p-70 : 0.0;
+  return ddball(h, l, r);
+}
+void corner(mpfr_ptr out, const ddball& b, int side) {  // midpoint, or midpoint -+ radius
+  ddball_mid_to_mpfr(out, b);
+  mpfr_prec_round(out, 400, MPFR_RNDN);
+  if (side < 0) mpfr_sub_d(out, out, b.rad(), MPFR_RNDN);
+  if (side > 0) mpfr_add_d(out, out, b.rad(), MPFR_RNDN);
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(ddball_operations_contain_exact_results) {
+  BOOST_TEST_REQUIRE(ddw::rounding_is_nearest());
+  std::mt19937_64 rng(testing_support::test_seed() + 21);
+  int checked = 0;
+  for (int n = 0; n < 3000; ++n) {
+    const bool thick = n % 2;
+    const ddball x = random_ball(rng, -8, 8, thick), y = random_ball(rng, -8, 8, thick);
+    const ddball sum = x + y, diff = x - y, prod = x * y, e = exp(x), s = sin(x), c = cos(x);
+    for (int sx : {-1, 0, 1})
+      for (int sy : {-1, 0, 1}) {
+        exact X, Y, r;
+        corner(X.v, x, sx);
+        corner(Y.v, y, sy);
+        mpfr_add(r.v, X.v, Y.v, MPFR_RNDN);
+        BOOST_TEST(in_ball(sum, r.v));
+        mpfr_sub(r.v, X.v, Y.v, MPFR_RNDN);
+        BOOST_TEST(in_ball(diff, r.v));
+        mpfr_mul(r.v, X.v, Y.v, MPFR_RNDN);
+        BOOST_TEST(in_ball(prod, r.v));
+        if (sy == 0) {
+          mpfr_exp(r.v, X.v, MPFR_RNDN);
+          BOOST_TEST(in_ball(e, r.v));
+          mpfr_sin(r.v, X.v, MPFR_RNDN);
+          BOOST_TEST(in_ball(s, r.v));
+          mpfr_cos(r.v, X.v, MPFR_RNDN);
+          BOOST_TEST(in_ball(c, r.v));
+        }
+        ++checked;
+      }
+    // the balls are tight: a point ball's product is within 2^-100 of the exact product
+    if (!thick) BOOST_TEST(prod.rad() <= std::fabs(prod.hi()) * 0x1p-100 + 0x1p-1000);
+  }
+  // a ball that is too small is caught: the product with its radius removed misses some corner
+  int missed = 0;
+  for (int n = 0; n < 200; ++n) {
+    const ddball x = random_ball(rng, 1, 8, true), y = random_ball(rng, 1, 8, true);
+    const ddball p = x * y, shrunk(p.hi(), p.lo(), 0.0);
+    exact X, Y, r;
+    corner(X.v, x, 1);
+    corner(Y.v, y, 1);
+    mpfr_mul(r.v, X.v, Y.v, MPFR_RNDN);
+    if (!in_ball(shrunk, r.v)) ++missed;
+  }
+  BOOST_TEST(missed > 150);
+  BOOST_TEST(checked == 27000);
+}
+
+BOOST_AUTO_TEST_CASE(ddball_conversions_are_outward) {
+  std::mt19937_64 rng(testing_support::test_seed() + 22);
+  precision_guard g(200);
+  for (int n = 0; n < 500; ++n) {
+    const std::string text = testing_support::random_decimal(rng, -100, 100, 30);
+    const imp x = parse_interval<imp>(text);
+    const ddball b = ddball_from(x);
+    BOOST_TEST(in_ball(b, x.lower().get()));
+    BOOST_TEST(in_ball(b, x.upper().get()));
+    BOOST_TEST(b.rad() <= std::fabs(b.hi()) * 0x1p-100);
+    const idouble d = to_idouble(b);
+    BOOST_TEST(testing_support::contains(d, x.lower().get()));
+    BOOST_TEST(testing_support::contains(d, x.upper().get()));
+    BOOST_TEST(std::nextafter(d.lower(), INFINITY) >= std::nextafter(d.upper(), -INFINITY));  // at most 2 ulps wide
+  }
 }

@@ -24,12 +24,11 @@ struct bench_row {
 
 template <class I>
 bench_row bench_one(const std::string& name, int l, const std::string& b_text, int repeat) {
-  const I b = parse_interval<I>(b_text);
   std::vector<double> ms;
   evaluation<I> ev;
   for (int r = 0; r < repeat; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
-    ev = evaluate_resonant<I>(l, b, q_delta | q_rho);
+    ev = evaluate_resonant_text<I>(l, b_text, q_delta | q_rho);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(ms.begin(), ms.end());

@@ -52,12 +52,11 @@ double median(std::vector<double> v) {
 
 template <class I>
 std::pair<ladder_result, ladder_result> point_job(int l, const std::string& b_text, int runs) {
-  const I b = parse_interval<I>(b_text);
   std::vector<double> t;
-  evaluation<I> ev = evaluate_resonant<I>(l, b, q_delta | q_rho);  // warm-up: Gauss-Legendre rules are computed once per thread
+  evaluation<I> ev = evaluate_resonant_text<I>(l, b_text, q_delta | q_rho);  // warm-up: Gauss-Legendre rules are computed once per thread
   for (int r = 0; r < runs; ++r) {
     const auto t0 = clock_type::now();
-    ev = evaluate_resonant<I>(l, b, q_delta | q_rho);
+    ev = evaluate_resonant_text<I>(l, b_text, q_delta | q_rho);
     t.push_back(std::chrono::duration<double>(clock_type::now() - t0).count());
   }
   ladder_result d, rh;

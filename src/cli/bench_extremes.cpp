@@ -33,7 +33,7 @@ bool fill_row(const extreme_case& c, extreme_row& row) {
   const auto t0 = std::chrono::steady_clock::now();
   const I b = parse_interval<I>(c.b);
   const evaluation<I> ev = c.region.empty() ? evaluate_point<I>(parse_interval<I>(c.a), b, q_all)
-                                            : evaluate_resonant<I>(std::stoi(c.region), b, q_all);
+                                            : evaluate_resonant_text<I>(std::stoi(c.region), c.b, q_all);
   row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   row.verdict = ev.verdict;
   row.arithmetic = interval_traits<I>::precision() == 53 ? "double" : "mpfr-" + std::to_string(interval_traits<I>::precision());

@@ -78,7 +78,7 @@ eval_run<I> compute_eval(const option_map& o, unsigned want) {
   eval_run<I> r;
   if (o.has("region")) {
     const int l = static_cast<int>(parse_integer(*o.get("region"), 1, 100000, "--region"));
-    r.ev = evaluate_resonant<I>(l, b, want);
+    r.ev = evaluate_resonant_text<I>(l, b_text, want);
     if ((want & (q_delta | q_rho)) && log2_radius(b) > log2_magnitude(b) - 40) tighten_on_box(r.ev, l, b);
   } else {
     r.a_text = *o.get("a");

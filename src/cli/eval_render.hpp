@@ -66,6 +66,7 @@ inline json::value evaluation_json(const evaluation<I>& ev, unsigned want, const
                                     {"panels", ev.quad.panels},
                                     {"node_evaluations", ev.quad.evaluations},
                                     {"bound_evaluations", ev.quad.bound_evaluations},
+                                    {"node_arithmetic", ev.node_arithmetic.empty() ? std::string(interval_traits<I>::name) : ev.node_arithmetic},
                                     {"log2_truncation_bound_estimate", ev.quad.log2_error_bound}});
   }
   o.emplace_back("proof", proof);
@@ -98,7 +99,11 @@ inline std::string evaluation_text(const evaluation<I>& ev, unsigned want, doubl
   s << "verdict: " << (ev.verdict.empty() ? "not determined by the quantities asked for" : ev.verdict);
   if (!ev.verdict.empty()) s << " (" << ev.verdict_reason << ")";
   s << "\n";
-  if (ev.integrals_done) s << "quadrature: " << ev.quad.panels << " panels, " << ev.quad.evaluations << " node evaluations\n";
+  if (ev.integrals_done) {
+    s << "quadrature: " << ev.quad.panels << " panels, " << ev.quad.evaluations << " node evaluations";
+    if (!ev.node_arithmetic.empty()) s << ", node sums in " << ev.node_arithmetic;
+    s << "\n";
+  }
   s << "time: " << seconds << " s\n";
   return s.str();
 }

@@ -34,10 +34,6 @@ imp positive_input(const option_map& o, const std::string& name) {
   return x;
 }
 
-idouble to_idouble(const imp& x) {
-  return idouble(interval_traits<idouble>::from_mpfr(x.lower().get(), MPFR_RNDD), interval_traits<idouble>::from_mpfr(x.upper().get(), MPFR_RNDU));
-}
-
 std::string range_text(const imp& x) { return enclosure_text(x); }
 
 }  // namespace
@@ -81,7 +77,7 @@ int cmd_physical(const std::vector<std::string>& args, std::ostream& out) {
   std::ostringstream ftext;
   if (ev && ev->lambda) {
     const int l = ev->region;
-    const idouble ad = to_idouble(a);
+    const idouble ad = outward<idouble>(a);
     const double b0 = mid_estimate(b);
     const double border = l % 2 ? mid_estimate(tan(ad) / ad) : mid_estimate(-(cos(ad) / (sin(ad) * ad)));
     const auto sign = [&](double bb) {

@@ -18,7 +18,7 @@ namespace diskcert {
 namespace {
 template <class I>
 std::string row(int l, const std::string& b, const std::string& arith) {
-  const auto ev = evaluate_resonant<I>(l, parse_interval<I>(b), q_all);
+  const auto ev = evaluate_resonant_text<I>(l, b, q_all);
   const int dg = 17;
   std::ostringstream s;
   const auto both = [&](const I& x) { s << "," << format_lower(x, dg) << "," << format_upper(x, dg); };

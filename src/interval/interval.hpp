@@ -41,6 +41,12 @@ struct interval_traits<imp> {
   }
 };
 
+// An MPFR interval rounded outward to an interval of type I (an enclosure of it).
+template <class I>
+I outward(const imp& x) {
+  return I(interval_traits<I>::from_mpfr(x.lower().get(), MPFR_RNDD), interval_traits<I>::from_mpfr(x.upper().get(), MPFR_RNDU));
+}
+
 // Small helpers, each exact or outward.
 // pi as an enclosure of type I (specialised for dual numbers in autodiff/dual.hpp).
 template <class I>

@@ -9,6 +9,8 @@
 #include "model/flight_integrals.hpp"
 #include "model/normal_form.hpp"
 #include "model/resonance.hpp"
+#include "interval/ddball.hpp"
+#include "interval/decimal.hpp"
 
 namespace diskcert {
 
@@ -47,10 +49,10 @@ private:
 
 // c11, c02, d, e by validated quadrature over one flight [0, 2 pi].
 template <class I>
-void compute_integrals(evaluation<I>& ev, const model_params<I>& p, unsigned want) {
+void compute_integrals(evaluation<I>& ev, const model_params<I>& p, unsigned want, const model_params<ddball>* accurate = nullptr) {
   const unsigned mask = ((want & q_c11) ? want_c11 : 0u) | ((want & q_c02) ? want_c02 : 0u) | ((want & (q_d | q_e)) ? want_de : 0u);
   if (mask == 0) return;
-  const auto c = coefficients_from_integrals(flight_integrals(p, mask, ev.quad));
+  const auto c = coefficients_from_integrals(flight_integrals(p, mask, ev.quad, 0, accurate));
   ev.integrals_done = true;
   if (want & q_c11) ev.c11 = c.c11;
   if (want & q_c02) ev.c02 = c.c02;
@@ -59,11 +61,11 @@ void compute_integrals(evaluation<I>& ev, const model_params<I>& p, unsigned wan
 }
 
 template <class I>
-void finish_nonlinear(evaluation<I>& ev, model_params<I>& p, unsigned want, stopwatch& sw) {
-  if (want & q_c20) ev.c20 = c20_of(p.a, p.b);
+void finish_nonlinear(evaluation<I>& ev, model_params<I>& p, unsigned want, stopwatch& sw, const model_params<ddball>* accurate = nullptr) {
+  if (want & q_c20 && !ev.c20) ev.c20 = c20_of(p.a, p.b);
   if (!(want & (q_c11 | q_c02 | q_d | q_e))) return;
   p.finish();
-  compute_integrals(ev, p, want);
+  compute_integrals(ev, p, want, accurate);
   sw.lap("quadrature of c11, c02, d, e");
   if (want & q_delta) ev.delta = delta_of(*ev.c20, *ev.c11, *ev.c02, *ev.lambda);
   if (want & q_rho) ev.rho = rho_of(*ev.d, *ev.e);
@@ -172,6 +174,89 @@ evaluation<I> evaluate_point(const I& a, const I& b, unsigned want) {
     ev.verdict_reason = candidates.size() > 1 ? "the enclosure of 4 lambda contains several integers" : "resonance possible; rho not computed";
   }
   return ev;
+}
+
+namespace {
+// The fields of MPFR parameters converted by `conv` (finish() done in MPFR, where it is tightest).
+template <class J, class F>
+model_params<J> convert_params(const model_params<imp>& m, const F& conv) {
+  model_params<J> p;
+  p.region = m.region;
+  p.n = m.n;
+  p.detuned = m.detuned;
+  for (auto [to, from] : {std::pair{&p.a, &m.a}, {&p.b, &m.b}, {&p.lambda, &m.lambda}, {&p.kappa, &m.kappa}, {&p.ab, &m.ab}, {&p.a2b2, &m.a2b2},
+                          {&p.a2b, &m.a2b}, {&p.half_a2b, &m.half_a2b}, {&p.inv_kappa, &m.inv_kappa}, {&p.inv_pi, &m.inv_pi},
+                          {&p.a_over_2pi, &m.a_over_2pi}, {&p.c20, &m.c20}, {&p.h20c, &m.h20c}, {&p.h02c, &m.h02c},
+                          {&p.half_lambda, &m.half_lambda}, {&p.inv24, &m.inv24}, {&p.c17_4, &m.c17_4}, {&p.c25_4, &m.c25_4}})
+    *to = conv(*from);
+  return p;
+}
+
+}  // namespace
+
+evaluation<idouble> evaluate_resonant_accurate(int l, const std::string& b_text, unsigned want) {
+  want = quantity_closure(want);
+  evaluation<idouble> ev;
+  stopwatch sw(ev.timings);
+  ev.region = l;
+  ev.on_resonance_curve = true;
+  ev.n = 2 * l - 1;
+  ev.b = parse_interval<idouble>(b_text);
+  if (!(ev.b->lower() > 0)) throw std::invalid_argument("b must be > 0");
+  precision_guard guard(160);
+  const imp b = parse_interval<imp>(b_text);
+  const resonance_root<imp> root = resonance_abscissa<imp>(l, b);
+  ev.a = outward<idouble>(root.a);
+  ev.resonance_box = outward<idouble>(root.X0);
+  ev.newton_steps = root.newton_steps;
+  sw.lap("resonance abscissa a(b) by interval Newton (MPFR, 160 bits)");
+  ev.A = outward<idouble>(monodromy_half_trace(root.a, b));
+  if (want & q_abs_A) ev.abs_A = abs(*ev.A);
+  model_params<imp> m;
+  m.region = l;
+  m.n = 2 * l - 1;
+  m.a = root.a;
+  m.b = b;
+  m.lambda = imp(2 * l - 1) / imp(4);
+  m.kappa = resonant_kappa(root.a, l);
+  m.finish();
+  ev.lambda = outward<idouble>(m.lambda);
+  if (want & q_kappa) ev.kappa = outward<idouble>(m.kappa);
+  if (want & q_c20) ev.c20 = outward<idouble>(m.c20);
+  const model_params<ddball> pdd = convert_params<ddball>(m, [](const imp& x) { return ddball_from(x); });
+  // (finish_nonlinear recomputes the derived fields of p from a, b, kappa, lambda: valid, slightly
+  // wider; they serve the truncation bound only, the node sums use pdd)
+  model_params<idouble> p = convert_params<idouble>(m, [](const imp& x) { return outward<idouble>(x); });
+  sw.lap("A, lambda, kappa and the parameters (MPFR, to double and double-double)");
+  finish_nonlinear(ev, p, want, sw, &pdd);
+  if (ev.integrals_done)
+    ev.node_arithmetic = ev.quad.accurate_panels == ev.quad.panels ? "double-double balls (interval/ddball.hpp), parameters from MPFR at 160 bits"
+                                                                   : "double-double balls on " + std::to_string(ev.quad.accurate_panels) + " of " +
+                                                                         std::to_string(ev.quad.panels) + " panels, double intervals on the others";
+  if (ev.delta && ev.rho) set_resonant_verdict(ev, idouble(abs(*ev.delta) - *ev.rho), "on the resonance curve");
+  return ev;
+}
+
+template <>
+evaluation<idouble> evaluate_resonant_text<idouble>(int l, const std::string& b_text, unsigned want) {
+  const unsigned w = quantity_closure(want);
+  if (is_decimal_literal(b_text) && (w & (q_c11 | q_c02 | q_d | q_e))) {
+    try {
+      return evaluate_resonant_accurate(l, b_text, want);
+    } catch (const std::invalid_argument&) {
+      throw;
+    } catch (const std::exception& e) {
+      evaluation<idouble> ev = evaluate_resonant<idouble>(l, parse_interval<idouble>(b_text), want);
+      ev.node_arithmetic = std::string("double intervals (the double-double node sums failed: ") + e.what() + ")";
+      return ev;
+    }
+  }
+  return evaluate_resonant<idouble>(l, parse_interval<idouble>(b_text), want);
+}
+
+template <>
+evaluation<imp> evaluate_resonant_text<imp>(int l, const std::string& b_text, unsigned want) {
+  return evaluate_resonant<imp>(l, parse_interval<imp>(b_text), want);
 }
 
 template evaluation<idouble> evaluate_resonant<idouble>(int, const idouble&, unsigned);

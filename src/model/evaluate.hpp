@@ -59,6 +59,7 @@ struct evaluation {
   std::optional<I> stability_margin;  // |delta| - rho (on the curve)
   quadrature_stats quad;
   bool integrals_done = false;
+  std::string node_arithmetic;  // how the quadrature's node sums were evaluated (empty: in the arithmetic itself)
   std::vector<step_time> timings;
 };
 
@@ -83,5 +84,21 @@ template <class I>
 evaluation<I> evaluate_resonant(int l, const I& b, unsigned want);
 template <class I>
 evaluation<I> evaluate_point(const I& a, const I& b, unsigned want);
+
+// The point of the resonance curve of region l at the decimal b_text, in double intervals, with
+// the accuracy of the node sums raised: b is enclosed from its text and a(b), kappa and the
+// parameters computed in MPFR at 160 bits, the quadrature's node sums in double-double balls
+// (interval/ddball.hpp, flight_integrals.hpp), the truncation bounds in double intervals.  Every
+// returned quantity is a double interval enclosing the exact one, typically within a few ulps
+// (evaluate_resonant<idouble>: a few hundred).  b_text must be a decimal; thick boxes go to
+// evaluate_resonant.
+evaluation<idouble> evaluate_resonant_accurate(int l, const std::string& b_text, unsigned want);
+
+// The point of the resonance curve of region l at a decimal or box b_text, as `eval` computes it:
+// in double intervals by evaluate_resonant_accurate when b_text is a decimal and an integral is
+// wanted (and by evaluate_resonant, with the reason in node_arithmetic, if that fails); otherwise,
+// and in MPFR intervals, by evaluate_resonant on the enclosure of b_text.
+template <class I>
+evaluation<I> evaluate_resonant_text(int l, const std::string& b_text, unsigned want);
 
 }  // namespace diskcert

@@ -11,14 +11,24 @@
 // quad_bits > 0 asks for a truncation error of about 2^-quad_bits relative to the integrand's
 // size instead of the working precision: cheaper, still rigorous (the bound is added).
 //
+// accurate (double intervals only): the same parameters as double-double balls of tiny radius
+// (computed in MPFR, interval/ddball.hpp).  The node sums are then evaluated in ddball
+// arithmetic with double-double Gauss-Legendre nodes and weights, and only the truncation bound
+// (complex boxes) in double intervals; the truncation tolerance is set 2^-56 below the
+// integrand's size.  The result is still an enclosure in double intervals, now within a few
+// ulps instead of ~1000 (issue #2 item 7).
+//
 // Returned: {Int(k20+k02), Int(3k40+k22+3k04), 4 pi d, 4 pi e} of normal_form.hpp; the
 // entries not in `mask` are 0.
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <type_traits>
+#include <vector>
 
 #include "autodiff/dual.hpp"
+#include "interval/ddball.hpp"
 #include "model/normal_form.hpp"
 #include "quadrature/validated_integral.hpp"
 
@@ -60,8 +70,30 @@ P unflatten_from(const I* in) {
 }
 }  // namespace detail
 
+// Gauss-Legendre nodes and weights as double-double balls (from the MPFR rule at 200 bits),
+// per thread and per size.
+struct dd_rule {
+  std::vector<ddball> nodes, weights;
+};
+inline const dd_rule& dd_gauss_legendre(int m) {
+  thread_local std::map<int, dd_rule> cache;
+  auto it = cache.find(m);
+  if (it == cache.end()) {
+    precision_guard guard(200);
+    const gl_rule<imp>& r = gauss_legendre<imp>(m);
+    dd_rule d;
+    for (int i = 0; i < m; ++i) {
+      d.nodes.push_back(ddball_from(r.nodes[static_cast<size_t>(i)]));
+      d.weights.push_back(ddball_from(r.weights[static_cast<size_t>(i)]));
+    }
+    it = cache.emplace(m, std::move(d)).first;
+  }
+  return it->second;
+}
+
 template <class P>
-std::array<P, 4> flight_integrals(const model_params<P>& p, unsigned mask, quadrature_stats& stats, int quad_bits = 0) {
+std::array<P, 4> flight_integrals(const model_params<P>& p, unsigned mask, quadrature_stats& stats, int quad_bits = 0,
+                                  const model_params<ddball>* accurate = nullptr) {
   using I = typename scalar_base<P>::type;
   constexpr size_t W = scalar_base<P>::width;
   constexpr size_t K = 4 * W;
@@ -85,13 +117,32 @@ std::array<P, 4> flight_integrals(const model_params<P>& p, unsigned mask, quadr
     for (size_t k = 0; k < K; ++k) log2_scale[k] = std::max(log2_scale[k], log2_magnitude(vals[k]));
   }
   const double prec = static_cast<double>(interval_traits<I>::precision());
-  const double bits = quad_bits > 0 ? std::min<double>(quad_bits, prec - 4.0) : prec - 4.0;
+  double bits = quad_bits > 0 ? std::min<double>(quad_bits, prec - 4.0) : prec - 4.0;
+  node_sum_fn<I, K> node_sum;
+  if constexpr (std::is_same_v<P, idouble>) {
+    if (accurate) {
+      bits = 56;
+      node_sum = [accurate, mask](const I& c, const I& h, int m, std::array<I, K>& out) {
+        // panel centres and half-widths are dyadic (exact) and the EFTs need round-to-nearest
+        if (c.lower() != c.upper() || h.lower() != h.upper() || !ddw::rounding_is_nearest()) return false;
+        const dd_rule& rule = dd_gauss_legendre(m);
+        const ddball cc(c.lower()), hh(h.lower());
+        std::array<ddball, 4> sum{};
+        for (int i = 0; i < m; ++i) {
+          const auto vals = normal_form_integrands_t(*accurate, cc + hh * rule.nodes[static_cast<size_t>(i)], mask);
+          for (size_t k = 0; k < 4; ++k) sum[k] += rule.weights[static_cast<size_t>(i)] * vals[k];
+        }
+        for (size_t k = 0; k < 4; ++k) out[k] = to_idouble(sum[k]);
+        return true;
+      };
+    }
+  }
   std::array<double, K> tol;
   // (the scale is of g; the t-integral is 1/pi of the v-integral)
   for (size_t k = 0; k < K; ++k) tol[k] = std::isfinite(log2_scale[k]) ? log2_scale[k] - bits - std::log2(M_PI) : 0.0;
   quadrature_options opts;
-  opts.max_nodes = prec <= 53 ? 48 : (prec <= 512 ? 128 : 256);
-  const auto res = integrate<I, K>(f, I(0), I(2), tol, opts);
+  opts.max_nodes = prec <= 53 ? (node_sum ? 64 : 48) : (prec <= 512 ? 128 : 256);
+  const auto res = integrate<I, K>(f, I(0), I(2), tol, opts, node_sum ? &node_sum : nullptr);
   stats = res.stats;
   std::array<I, K> scaled;
   for (size_t k = 0; k < K; ++k) scaled[k] = res.value[k] * pi;

@@ -145,13 +145,6 @@ gl_rule<I> compute_gauss_legendre_direct(int m) {
   return rule;
 }
 
-namespace detail {
-template <class I>
-I round_outward(const imp& x) {
-  return I(interval_traits<I>::from_mpfr(x.lower().get(), MPFR_RNDD), interval_traits<I>::from_mpfr(x.upper().get(), MPFR_RNDU));
-}
-}  // namespace detail
-
 template <class I>
 gl_rule<I> compute_gauss_legendre(int m) {
   gl_rule<imp> wide;
@@ -163,8 +156,8 @@ gl_rule<I> compute_gauss_legendre(int m) {
   gl_rule<I> rule;
   rule.m = m;
   for (int i = 0; i < m; ++i) {
-    rule.nodes.push_back(detail::round_outward<I>(wide.nodes[static_cast<size_t>(i)]));
-    rule.weights.push_back(detail::round_outward<I>(wide.weights[static_cast<size_t>(i)]));
+    rule.nodes.push_back(outward<I>(wide.nodes[static_cast<size_t>(i)]));
+    rule.weights.push_back(outward<I>(wide.weights[static_cast<size_t>(i)]));
   }
   return rule;
 }

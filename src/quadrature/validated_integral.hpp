@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -55,7 +56,16 @@ struct quadrature_stats {
   double log2_error_bound = 0;  // log2 of the largest truncation bound over components (estimate of the rigorous bound's size)
   double log2_tolerance = 0;    // log2 of the tolerance used
   int rho_hint = 4;             // index of the last ellipse chosen (search start for the next panel)
+  int accurate_panels = 0;      // panels whose node sum came from node_sum (a more accurate arithmetic)
 };
+
+// An optional replacement for the node sum of a panel: node_sum(c, h, m, out) may set out to an
+// enclosure of sum_i w_i f(c + h x_i) over the m-point Gauss-Legendre rule (the exact rule, not
+// its enclosure) and return true, or return false to let the default interval loop run.  It
+// lets the fast arithmetic evaluate the nodes in a more accurate one (interval/ddball.hpp)
+// while the truncation bound, which needs the complex boxes, stays in I.
+template <class I, size_t K>
+using node_sum_fn = std::function<bool(const I& c, const I& h, int m, std::array<I, K>& out)>;
 
 template <class I, size_t K>
 struct quadrature_result {
@@ -92,7 +102,7 @@ inline int nodes_needed(double h, double log2_M, double rho, double log2_tol, in
 template <class I, size_t K, class F>
 void integrate_panel(const F& f, const I& c, const I& h, double hd, const std::array<double, K>& tol, int depth,
                      const quadrature_options& opts, std::array<I, K>& acc, quadrature_stats& st,
-                     std::array<double, K>& err) {
+                     std::array<double, K>& err, const node_sum_fn<I, K>* node_sum) {
   static const double rhos[] = {1.5, 2.0, 2.5, 3.2, 4.0, 5.0, 6.5, 8.0, 10.0, 13.0, 16.0, 20.0, 26.0};
   constexpr int n_rhos = sizeof(rhos) / sizeof(rhos[0]);
   constexpr int none = std::numeric_limits<int>::max();
@@ -153,18 +163,23 @@ void integrate_panel(const F& f, const I& c, const I& h, double hd, const std::a
     const I h2 = h / I(2);
     std::array<double, K> tol2;
     for (size_t k = 0; k < K; ++k) tol2[k] = tol[k] - 1.0;
-    integrate_panel<I, K>(f, c - h2, h2, hd / 2, tol2, depth + 1, opts, acc, st, err);
-    integrate_panel<I, K>(f, c + h2, h2, hd / 2, tol2, depth + 1, opts, acc, st, err);
+    integrate_panel<I, K>(f, c - h2, h2, hd / 2, tol2, depth + 1, opts, acc, st, err, node_sum);
+    integrate_panel<I, K>(f, c + h2, h2, hd / 2, tol2, depth + 1, opts, acc, st, err, node_sum);
     return;
   }
   if (best_m == std::numeric_limits<int>::max()) throw std::runtime_error("quadrature: integrand unbounded on every ellipse at maximal depth");
-  const gl_rule<I>& rule = gauss_legendre<I>(best_m);
   std::array<I, K> sum;
-  sum.fill(I(0));
-  for (int i = 0; i < rule.m; ++i) {
-    const auto vals = f(c + h * rule.nodes[i]);
-    ++st.evaluations;
-    for (size_t k = 0; k < K; ++k) sum[k] += rule.weights[i] * vals[k];
+  if (node_sum && (*node_sum)(c, h, best_m, sum)) {
+    st.evaluations += best_m;
+    ++st.accurate_panels;
+  } else {
+    const gl_rule<I>& rule = gauss_legendre<I>(best_m);
+    sum.fill(I(0));
+    for (int i = 0; i < rule.m; ++i) {
+      const auto vals = f(c + h * rule.nodes[i]);
+      ++st.evaluations;
+      for (size_t k = 0; k < K; ++k) sum[k] += rule.weights[i] * vals[k];
+    }
   }
   const I rI(best_rho);
   const I factor = h * I(64) / I(15) / (boost::numeric::square(rI) - I(1)) * boost::numeric::pow(I(1) / rI, 2 * best_m - 2);
@@ -184,7 +199,7 @@ void integrate_panel(const F& f, const I& c, const I& h, double hd, const std::a
 // over panels); it steers the cost only.
 template <class I, size_t K, class F>
 quadrature_result<I, K> integrate(const F& f, const I& lo, const I& hi, const std::array<double, K>& tolerance /* log2 */,
-                                  const quadrature_options& opts = {}) {
+                                  const quadrature_options& opts = {}, const node_sum_fn<I, K>* node_sum = nullptr) {
   quadrature_result<I, K> res;
   res.value.fill(I(0));
   std::array<double, K> err;
@@ -197,7 +212,7 @@ quadrature_result<I, K> integrate(const F& f, const I& lo, const I& hi, const st
   for (int j = 0; j < P; ++j) {
     const I a = lo + width * I(j) / I(P), b = lo + width * I(j + 1) / I(P);
     const I c = (a + b) / I(2), h = (b - a) / I(2);
-    detail::integrate_panel<I, K>(f, c, h, wd / (2 * P), tol, 0, opts, res.value, res.stats, err);
+    detail::integrate_panel<I, K>(f, c, h, wd / (2 * P), tol, 0, opts, res.value, res.stats, err, node_sum);
   }
   res.stats.log2_error_bound = *std::max_element(err.begin(), err.end());
   res.stats.log2_tolerance = *std::max_element(tolerance.begin(), tolerance.end());
