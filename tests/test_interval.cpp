@@ -239,6 +239,14 @@ void corner(mpfr_ptr out, const ddball& b, int side) {  // midpoint, or midpoint
 
 BOOST_AUTO_TEST_CASE(ddball_operations_contain_exact_results) {
   BOOST_TEST_REQUIRE(ddw::rounding_is_nearest());
+  {  // the check sees the mode the double arithmetic uses
+    fenv_rounding_control::rounding_mode saved;
+    fenv_rounding_control::get_rounding_mode(saved);
+    fenv_rounding_control::upward();
+    const bool seen = ddw::rounding_is_nearest();
+    fenv_rounding_control::set_rounding_mode(saved);
+    BOOST_TEST(!seen);
+  }
   std::mt19937_64 rng(testing_support::test_seed() + 21);
   int checked = 0;
   for (int n = 0; n < 3000; ++n) {

@@ -60,7 +60,15 @@ inline void two_prod(double a, double b, double& p, double& e) {
   split(b, bh, bl);
   e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
 }
-inline bool rounding_is_nearest() { return std::fegetround() == FE_TONEAREST; }
+// The mode the double arithmetic actually uses: on x86-64 the SSE2 control register (which is the
+// one idouble's policy sets, rounding.hpp), elsewhere fegetround.
+inline bool rounding_is_nearest() {
+#if defined(__SSE2__)
+  return (_mm_getcsr() & 0x6000u) == 0;
+#else
+  return std::fegetround() == FE_TONEAREST;
+#endif
+}
 }  // namespace ddw
 
 class ddball {
