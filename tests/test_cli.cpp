@@ -77,8 +77,7 @@ BOOST_AUTO_TEST_CASE(eval_json_contract_on_the_resonance_curve) {
   BOOST_TEST(r.out.find("\"n\": 1") != std::string::npos);
   BOOST_TEST(r.out.find("\"precision_bits\": 53") != std::string::npos);
   // the printed decimal ends are themselves an enclosure of the engine's interval
-  const idouble b = parse_interval<idouble>("1.22");
-  const auto ev = evaluate_resonant<idouble>(1, b, q_delta);
+  const auto ev = evaluate_resonant_text<idouble>(1, "1.22", q_delta);  // what eval computes in double
   const std::string lo = enclosure_lo(r.out, "delta");
   BOOST_TEST_REQUIRE(!lo.empty());
   testing_support::mp x(200);
@@ -130,8 +129,8 @@ BOOST_AUTO_TEST_CASE(non_resonant_point_has_no_d_e_rho) {
 }
 
 BOOST_AUTO_TEST_CASE(tolerance_escalates_the_precision) {
-  // region 2 in double intervals reaches about 1e-11; --tol 1e-12 must climb to MPFR and meet it
-  const auto r = run({"eval", "--region", "2", "--b", "0.62", "--only", "delta,rho", "--tol", "1e-12", "--format", "json"});
+  // region 2 in double intervals reaches about 1e-15; --tol 1e-20 must climb to MPFR and meet it
+  const auto r = run({"eval", "--region", "2", "--b", "0.62", "--only", "delta,rho", "--tol", "1e-20", "--format", "json"});
   BOOST_TEST_REQUIRE(r.code == 0);
   BOOST_TEST(r.out.find("\"met\": true") != std::string::npos);
   BOOST_TEST(r.out.find("\"arithmetic\": \"MPFR") != std::string::npos);  // the answer is not the double one
@@ -142,7 +141,12 @@ BOOST_AUTO_TEST_CASE(tolerance_escalates_the_precision) {
   mpfr_set_str(lo.v, m[1].str().c_str(), 10, MPFR_RNDN);
   mpfr_set_str(hi.v, m[2].str().c_str(), 10, MPFR_RNDN);
   mpfr_sub(w.v, hi.v, lo.v, MPFR_RNDU);
-  BOOST_TEST(mpfr_cmp_d(w.v, 2e-12) <= 0);
+  BOOST_TEST(mpfr_cmp_d(w.v, 2e-20) <= 0);
+  // and 1e-12 is met in double intervals already (issue #2 item 7)
+  const auto d = run({"eval", "--region", "2", "--b", "0.62", "--only", "delta,rho", "--tol", "1e-12", "--format", "json"});
+  BOOST_TEST_REQUIRE(d.code == 0);
+  BOOST_TEST(d.out.find("\"met\": true") != std::string::npos);
+  BOOST_TEST(d.out.find("\"precision_bits\": 53") != std::string::npos, d.out);
 }
 
 BOOST_AUTO_TEST_CASE(text_output_and_version) {
