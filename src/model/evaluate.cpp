@@ -71,13 +71,10 @@ void finish_nonlinear(evaluation<I>& ev, model_params<I>& p, unsigned want, stop
   if (want & q_rho) ev.rho = rho_of(*ev.d, *ev.e);
 }
 
-}  // namespace
-
+// The parameter-level part of a point of the resonance curve of region l at the box b: a(b) by
+// interval Newton, A, lambda, kappa, stored in ev; returns the (unfinished) parameters.
 template <class I>
-evaluation<I> evaluate_resonant(int l, const I& b, unsigned want) {
-  want = quantity_closure(want);
-  evaluation<I> ev;
-  stopwatch sw(ev.timings);
+model_params<I> resonant_setup(int l, const I& b, unsigned want, evaluation<I>& ev, stopwatch& sw) {
   ev.region = l;
   ev.on_resonance_curve = true;
   ev.n = 2 * l - 1;
@@ -101,6 +98,17 @@ evaluation<I> evaluate_resonant(int l, const I& b, unsigned want) {
     ev.kappa = p.kappa;
   }
   sw.lap("A, lambda, kappa");
+  return p;
+}
+
+}  // namespace
+
+template <class I>
+evaluation<I> evaluate_resonant(int l, const I& b, unsigned want) {
+  want = quantity_closure(want);
+  evaluation<I> ev;
+  stopwatch sw(ev.timings);
+  model_params<I> p = resonant_setup(l, b, want, ev, sw);
   finish_nonlinear(ev, p, want, sw);
   if (ev.delta && ev.rho) set_resonant_verdict(ev, I(abs(*ev.delta) - *ev.rho), "on the resonance curve");
   return ev;
@@ -195,39 +203,30 @@ model_params<J> convert_params(const model_params<imp>& m, const F& conv) {
 }  // namespace
 
 evaluation<idouble> evaluate_resonant_accurate(int l, const std::string& b_text, unsigned want) {
-  want = quantity_closure(want);
+  want = quantity_closure(want) | q_kappa;
   evaluation<idouble> ev;
   stopwatch sw(ev.timings);
-  ev.region = l;
-  ev.on_resonance_curve = true;
-  ev.n = 2 * l - 1;
-  ev.b = parse_interval<idouble>(b_text);
-  if (!(ev.b->lower() > 0)) throw std::invalid_argument("b must be > 0");
+  const idouble bd = parse_interval<idouble>(b_text);
+  if (!(bd.lower() > 0)) throw std::invalid_argument("b must be > 0");
   precision_guard guard(160);
-  const imp b = parse_interval<imp>(b_text);
-  const resonance_root<imp> root = resonance_abscissa<imp>(l, b);
-  ev.a = outward<idouble>(root.a);
-  ev.resonance_box = outward<idouble>(root.X0);
-  ev.newton_steps = root.newton_steps;
-  sw.lap("resonance abscissa a(b) by interval Newton (MPFR, 160 bits)");
-  ev.A = outward<idouble>(monodromy_half_trace(root.a, b));
-  if (want & q_abs_A) ev.abs_A = abs(*ev.A);
-  model_params<imp> m;
-  m.region = l;
-  m.n = 2 * l - 1;
-  m.a = root.a;
-  m.b = b;
-  m.lambda = imp(2 * l - 1) / imp(4);
-  m.kappa = resonant_kappa(root.a, l);
+  // the parameters in MPFR at 160 bits, b enclosed from its text
+  evaluation<imp> em;
+  model_params<imp> m = resonant_setup(l, parse_interval<imp>(b_text), want, em, sw);
   m.finish();
-  ev.lambda = outward<idouble>(m.lambda);
-  if (want & q_kappa) ev.kappa = outward<idouble>(m.kappa);
+  ev.region = em.region;
+  ev.on_resonance_curve = true;
+  ev.n = em.n;
+  ev.b = bd;
+  ev.newton_steps = em.newton_steps;
+  for (auto [to, from] : {std::pair{&ev.a, &em.a}, {&ev.resonance_box, &em.resonance_box}, {&ev.A, &em.A}, {&ev.abs_A, &em.abs_A}, {&ev.lambda, &em.lambda},
+                          {&ev.kappa, &em.kappa}})
+    if (from->has_value()) *to = outward<idouble>(**from);
   if (want & q_c20) ev.c20 = outward<idouble>(m.c20);
   const model_params<ddball> pdd = convert_params<ddball>(m, [](const imp& x) { return ddball_from(x); });
   // (finish_nonlinear recomputes the derived fields of p from a, b, kappa, lambda: valid, slightly
   // wider; they serve the truncation bound only, the node sums use pdd)
   model_params<idouble> p = convert_params<idouble>(m, [](const imp& x) { return outward<idouble>(x); });
-  sw.lap("A, lambda, kappa and the parameters (MPFR, to double and double-double)");
+  sw.lap("the parameters to double and double-double");
   finish_nonlinear(ev, p, want, sw, &pdd);
   if (ev.integrals_done)
     ev.node_arithmetic = ev.quad.accurate_panels == ev.quad.panels ? "double-double balls (interval/ddball.hpp), parameters from MPFR at 160 bits"
