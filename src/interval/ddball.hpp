@@ -132,7 +132,7 @@ inline scratch& tls() {
 }
 }  // namespace ddw
 
-// A double-word nearest to an MPFR number of at most 192 bits (relative error <= 2^-104 away
+// A double-word nearest to an MPFR number (relative error <= 2^-104 away
 // from under/overflow), with `extra` added to the radius for the caller's own error.
 inline ddball ddball_from_mpfr(mpfr_srcptr v, double extra) {
   mpfr_ptr r = ddw::tls().r;
