@@ -26,7 +26,7 @@ std::string dec(double x) {
   std::snprintf(b, sizeof b, "%.17g", x);
   return b;
 }
-// A point inside [lo, hi] as a decimal string that lies inside (rounded to 17 digits, then clamped by the test).
+// A random double in [lo, hi] (callers print it with 17 digits and check the decimal is still inside).
 double inside(std::mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
 std::string slurp(const fs::path& p) {
   std::ifstream f(p);

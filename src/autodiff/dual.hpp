@@ -63,6 +63,8 @@ template <class T> dual<T> exp(const dual<T>& x) { const T e = exp(x.v); return 
 template <class T> dual<T> sin(const dual<T>& x) { return {sin(x.v), cos(x.v) * x.d}; }
 template <class T> dual<T> cos(const dual<T>& x) { return {cos(x.v), -(sin(x.v) * x.d)}; }
 template <class T> dual<T> sqrt(const dual<T>& x) { const T r = sqrt(x.v); return {r, x.d / (T(2) * r)}; }
+// acos, for |x| < 1 (the derivative -1/sqrt(1 - x^2) is then finite).
+template <class T> dual<T> acos(const dual<T>& x) { return {acos(x.v), -(x.d / sqrt((T(1) - x.v) * (T(1) + x.v)))}; }
 template <class T> dual<T> square(const dual<T>& x) { return {square(x.v), T(2) * x.v * x.d}; }
 // |x| where the sign of x is certain (throws otherwise: |x| is not differentiable at 0).
 template <class T> dual<T> abs(const dual<T>& x) {

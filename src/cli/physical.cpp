@@ -16,6 +16,7 @@
 #include "interval/decimal.hpp"
 #include "model/evaluate.hpp"
 #include "model/first_approximation.hpp"
+#include "model/resonance.hpp"
 
 namespace diskcert {
 
@@ -33,8 +34,6 @@ imp positive_input(const option_map& o, const std::string& name) {
   if (!(x.lower() > 0)) throw usage_error("--" + name + " must be > 0, got '" + *v + "'");
   return x;
 }
-
-std::string range_text(const imp& x) { return enclosure_text(x); }
 
 }  // namespace
 
@@ -79,7 +78,7 @@ int cmd_physical(const std::vector<std::string>& args, std::ostream& out) {
     const int l = ev->region;
     const idouble ad = outward<idouble>(a);
     const double b0 = mid_estimate(b);
-    const double border = l % 2 ? mid_estimate(tan(ad) / ad) : mid_estimate(-(cos(ad) / (sin(ad) * ad)));
+    const double border = mid_estimate(region_border_b(l, ad));  // the scan's range only
     const auto sign = [&](double bb) {
       try {
         const auto e = evaluate_point<idouble>(ad, idouble(bb), q_delta);
@@ -120,7 +119,7 @@ int cmd_physical(const std::vector<std::string>& args, std::ostream& out) {
       flagged.emplace_back("delta_zero_on_vertical_line", json::object{{"b", nullptr}, {"note", "no certified sign change of delta below the border at this a"}});
       ftext << "no zero of delta found on the line a = a0 below the region border (delta keeps one certified sign on the samples)\n";
     }
-    const idouble res_b = -(cos(idouble(2) * ad) / (sin(idouble(2) * ad) * ad));
+    const idouble res_b = resonance_curve_b(ad);
     if (ad.lower() > (idouble(2 * l - 1) * constant_pi<idouble>() / idouble(4)).upper() && res_b.lower() > 0) {
       std::string rv = "not evaluated";
       try {
@@ -157,7 +156,7 @@ int cmd_physical(const std::vector<std::string>& args, std::ostream& out) {
   } else {
     s << "diskcert physical: " << axis << " spin axis, R = " << *o.get("radius") << " m, spin = " << *o.get("spin") << " rad/s, h = " << *o.get("height")
       << " m, g = " << g_text << " m/s^2\n"
-      << "  a = " << range_text(a) << "\n  b = " << range_text(b) << "\n";
+      << "  a = " << enclosure_text(a) << "\n  b = " << enclosure_text(b) << "\n";
     if (ev) s << evaluation_text(*ev, q_all, seconds);
     s << "=> " << plain << "\n" << ftext.str();
   }

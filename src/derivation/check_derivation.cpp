@@ -420,10 +420,8 @@ std::string derivation_markdown(const derivation_result& r) {
      << "Result: " << r.agrees << " agree, " << r.disagrees << " disagree, " << r.undecided << " undecided.\n\n"
      << "| group | quantity | compared with | verdict | samples | max scaled discrepancy (upper bound) | note |\n|---|---|---|---|---|---|---|\n";
   for (const auto& c : r.checks) {
-    std::ostringstream d;
-    d.precision(3);
-    d << c.max_discrepancy;
-    md << "| " << c.group << " | " << md_cell(c.name) << " | " << md_cell(c.printed) << " | **" << c.verdict << "** | " << c.samples << " | " << d.str() << " | "
+    const std::string d = format_upper(idouble(c.max_discrepancy), 3);  // an upper bound, printed rounded up
+    md << "| " << c.group << " | " << md_cell(c.name) << " | " << md_cell(c.printed) << " | **" << c.verdict << "** | " << c.samples << " | " << d << " | "
        << md_cell(c.note) << " |\n";
   }
   bool any = false;

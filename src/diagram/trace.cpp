@@ -6,10 +6,12 @@
 #include <cmath>
 #include <sstream>
 
+#include "interval/decimal.hpp"
 #include "interval/interval.hpp"
 #include "model/delta_slope.hpp"
 #include "model/evaluate.hpp"
 #include "model/first_approximation.hpp"
+#include "model/resonance.hpp"
 
 namespace diskcert {
 
@@ -18,22 +20,16 @@ using I = idouble;
 
 double elapsed(std::chrono::steady_clock::time_point t0) { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
 
-std::string num(double x) {
+std::string num(double x) {  // a position, for the notes (6 digits, an estimate)
   std::ostringstream s;
   s.precision(6);
   s << x;
   return s.str();
 }
 
-// The border function b(a) of region l, (5.4).
-I border_b(int l, const I& a) {
-  if (l % 2 == 1) return tan(a) / a;
-  return -(cos(a) / (sin(a) * a));
-}
-I resonance_b(const I& a) {
-  const I t = I(2) * a;
-  return -(cos(t) / (sin(t) * a));
-}
+// A box's b-range for the notes: 6 digits, rounded outward.
+std::string b_range(double lo, double hi) { return "[" + format_lower(I(lo), 6) + ", " + format_upper(I(hi), 6) + "]"; }
+
 
 // Chain of an increasing explicit curve b = f(a) on [a0, a1]: on a cell [lo, hi] the graph lies in
 // [lower f([lo]), upper f([hi])] (f increasing); cells split until the b-extent is at most
@@ -45,7 +41,6 @@ traced_curve trace_explicit(const std::function<I(const I&)>& f, double a0, doub
   traced_curve c;
   const auto t0 = std::chrono::steady_clock::now();
   const double tol = b_max / 400;
-  std::vector<std::pair<double, int>> stack;  // a-cells to do, left to right, as (left end, depth)
   const int n0 = 64;
   std::vector<double> grid(n0 + 1);
   for (int i = 0; i <= n0; ++i) grid[i] = a0 + (a1 - a0) * i / n0;
@@ -70,17 +65,18 @@ traced_curve trace_explicit(const std::function<I(const I&)>& f, double a0, doub
   c.seconds = elapsed(t0);
   return c;
 }
-}  // namespace
-
+// The ends (doubles, rounded inward) of the open strip (l-1) pi/2 < a < l pi/2.
 std::pair<double, double> strip_inner(int l) {
   const I lo = I(l - 1) * constant_pi<I>() / I(2), hi = I(l) * constant_pi<I>() / I(2);
   return {std::nextafter(lo.upper(), INFINITY), std::nextafter(hi.lower(), 0.0)};
 }
 
+}  // namespace
+
 traced_curve trace_border(int l, double b_max) {
   const auto [lo, hi] = strip_inner(l);
   // region 1: tan a / a -> 1 as a -> 0, the cell at 0 is left out (a = 0 is not in the strip)
-  traced_curve c = trace_explicit([l](const I& a) { return border_b(l, a); }, l == 1 ? 1e-3 : lo, hi, b_max);
+  traced_curve c = trace_explicit([l](const I& a) { return region_border_b(l, a); }, l == 1 ? 1e-3 : lo, hi, b_max);
   c.kind = "border";
   c.region = l;
   c.guarantee = std::string("the graph of b = ") + (l % 2 ? "tan a / a" : "-cot a / a") + " (|A| = 1, (5.4)) over each a-cell lies in its box";
@@ -90,7 +86,7 @@ traced_curve trace_border(int l, double b_max) {
 traced_curve trace_resonance(int l, double b_max) {
   const auto [lo, hi] = strip_inner(l);
   const double left = (I(2 * l - 1) * constant_pi<I>() / I(4)).upper();  // (l-1) pi/2 + pi/4
-  traced_curve c = trace_explicit(resonance_b, std::nextafter(left, INFINITY), hi, b_max);
+  traced_curve c = trace_explicit(resonance_curve_b<I>, std::nextafter(left, INFINITY), hi, b_max);
   c.kind = "resonance";
   c.region = l;
   c.guarantee = "the graph of b = -cot 2a / a (A = 0, 4 lambda = " + std::to_string(2 * l - 1) + ") over each a-cell lies in its box";
@@ -130,7 +126,7 @@ traced_curve trace_delta_zero(int l, double b_max, const progress_fn& progress, 
   };
   // an estimate of the b of delta = 0 above a (bisection on certified signs), or NaN
   const auto beta = [&](double a) -> double {
-    const double border = mid_estimate(border_b(l, I(a)));
+    const double border = mid_estimate(region_border_b(l, I(a)));
     double lo = 1e-3, hi = NAN;
     for (double f : {1e-3, 1e-2, 5e-2}) {  // just below the border delta may not be enclosed (kappa -> 0)
       const double top = std::min(b_max, border * (1 - f));
@@ -185,10 +181,10 @@ traced_curve trace_delta_zero(int l, double b_max, const progress_fn& progress, 
   if (!c.boxes.empty()) {
     const auto& f = c.boxes.front();
     const auto& b = c.boxes.back();
-    const double border_at = mid_estimate(border_b(l, I(f.a_lo)));
-    c.start_note = "starts at a = " + num(f.a_lo) + ", b in [" + num(f.b_lo) + ", " + num(f.b_hi) + "]; the border |A| = 1 is at b = " + num(border_at) +
+    const double border_at = mid_estimate(region_border_b(l, I(f.a_lo)));
+    c.start_note = "starts at a = " + num(f.a_lo) + ", b in " + b_range(f.b_lo, f.b_hi) + "; the border |A| = 1 is at b = " + num(border_at) +
                    " there (estimate): nearer to it the normal form (kappa -> 0) is not enclosed at these cell sizes";
-    c.end_note = "ends at a = " + num(b.a_hi) + " (the strip ends at a = " + num(s_hi) + "), b in [" + num(b.b_lo) + ", " + num(b.b_hi) + "]";
+    c.end_note = "ends at a = " + num(b.a_hi) + " (the strip ends at a = " + num(s_hi) + "), b in " + b_range(b.b_lo, b.b_hi);
     if (c.gaps) c.end_note += "; " + std::to_string(c.gaps) + " gap(s) inside the chain: cells that could not be certified";
   } else {
     c.start_note = "no certified box: no sign change of delta found in this region below b = " + num(b_max);

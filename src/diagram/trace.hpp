@@ -48,7 +48,4 @@ traced_curve trace_resonance(int l, double b_max);
 // cells: the number of equal a-cells of the strip (each may be bisected 6 times); the resolution.
 traced_curve trace_delta_zero(int l, double b_max, const progress_fn& progress = {}, int cells = 160);
 
-// The left and right ends (as doubles, rounded inward) of the open strip (l-1) pi/2 < a < l pi/2.
-std::pair<double, double> strip_inner(int l);
-
 }  // namespace diskcert

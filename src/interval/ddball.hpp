@@ -221,8 +221,6 @@ inline const sin_cos_memo& sin_cos_of(const ddball& x) {
 inline ddball sin(const ddball& x) { return ddw::sin_cos_of(x).s; }
 inline ddball cos(const ddball& x) { return ddw::sin_cos_of(x).c; }
 
-inline double mid_estimate(const ddball& x) { return x.hi(); }
-
 template <>
 struct constants<ddball> {
   static ddball pi() {

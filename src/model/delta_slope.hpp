@@ -18,12 +18,6 @@
 
 namespace diskcert {
 
-// acos with its derivative -1/sqrt(1 - x^2), for |x| < 1 certified.
-template <class I>
-dual<I> acos(const dual<I>& x) {
-  return {acos(x.v), -(x.d / sqrt((I(1) - x.v) * (I(1) + x.v)))};
-}
-
 template <class I>
 struct delta_slope {
   I delta, derivative;

@@ -62,7 +62,7 @@ void compute_integrals(evaluation<I>& ev, const model_params<I>& p, unsigned wan
 
 template <class I>
 void finish_nonlinear(evaluation<I>& ev, model_params<I>& p, unsigned want, stopwatch& sw, const model_params<ddball>* accurate = nullptr) {
-  if (want & q_c20 && !ev.c20) ev.c20 = c20_of(p.a, p.b);
+  if ((want & q_c20) && !ev.c20) ev.c20 = c20_of(p.a, p.b);
   if (!(want & (q_c11 | q_c02 | q_d | q_e))) return;
   p.finish();
   compute_integrals(ev, p, want, accurate);
@@ -185,10 +185,11 @@ evaluation<I> evaluate_point(const I& a, const I& b, unsigned want) {
 }
 
 namespace {
-// The fields of MPFR parameters converted by `conv` (finish() done in MPFR, where it is tightest).
-template <class J, class F>
-model_params<J> convert_params(const model_params<imp>& m, const F& conv) {
-  model_params<J> p;
+// Finished MPFR parameters as double-double balls, field by field (ddball has no division, so
+// finish() is done in MPFR, where it is also tightest).
+model_params<ddball> to_ddball(const model_params<imp>& m) {
+  const auto conv = [](const imp& x) { return ddball_from(x); };
+  model_params<ddball> p;
   p.region = m.region;
   p.n = m.n;
   p.detuned = m.detuned;
@@ -222,10 +223,15 @@ evaluation<idouble> evaluate_resonant_accurate(int l, const std::string& b_text,
                           {&ev.kappa, &em.kappa}})
     if (from->has_value()) *to = outward<idouble>(**from);
   if (want & q_c20) ev.c20 = outward<idouble>(m.c20);
-  const model_params<ddball> pdd = convert_params<ddball>(m, [](const imp& x) { return ddball_from(x); });
-  // (finish_nonlinear recomputes the derived fields of p from a, b, kappa, lambda: valid, slightly
-  // wider; they serve the truncation bound only, the node sums use pdd)
-  model_params<idouble> p = convert_params<idouble>(m, [](const imp& x) { return outward<idouble>(x); });
+  const model_params<ddball> pdd = to_ddball(m);
+  // the double parameters serve the truncation bound only (finish_nonlinear derives the rest)
+  model_params<idouble> p;
+  p.region = m.region;
+  p.n = m.n;
+  p.a = outward<idouble>(m.a);
+  p.b = outward<idouble>(m.b);
+  p.lambda = outward<idouble>(m.lambda);
+  p.kappa = outward<idouble>(m.kappa);
   sw.lap("the parameters to double and double-double");
   finish_nonlinear(ev, p, want, sw, &pdd);
   if (ev.integrals_done)

@@ -37,6 +37,14 @@ std::optional<int> strip_of(const I& a) {
   return static_cast<int>(fl) + 1;
 }
 
+// The border |A| = 1 of region l as a graph over its strip, (5.4): b = tan a / a (l odd),
+// b = -cot a / a (l even); the region lies below it.
+template <class I>
+I region_border_b(int l, const I& a) {
+  if (l % 2 == 1) return tan(a) / a;
+  return -(cos(a) / (sin(a) * a));
+}
+
 // sin(2 pi lambda) = (-1)^(l-1) sqrt(1 - A^2): exact identity given (5.5), and much
 // tighter than evaluating sin of an enclosure of lambda.
 template <class I>

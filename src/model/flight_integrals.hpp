@@ -23,9 +23,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <type_traits>
-#include <vector>
 
 #include "autodiff/dual.hpp"
 #include "interval/ddball.hpp"
@@ -69,27 +67,6 @@ P unflatten_from(const I* in) {
   }
 }
 }  // namespace detail
-
-// Gauss-Legendre nodes and weights as double-double balls (from the MPFR rule at 200 bits),
-// per thread and per size.
-struct dd_rule {
-  std::vector<ddball> nodes, weights;
-};
-inline const dd_rule& dd_gauss_legendre(int m) {
-  thread_local std::map<int, dd_rule> cache;
-  auto it = cache.find(m);
-  if (it == cache.end()) {
-    precision_guard guard(200);
-    const gl_rule<imp>& r = gauss_legendre<imp>(m);
-    dd_rule d;
-    for (int i = 0; i < m; ++i) {
-      d.nodes.push_back(ddball_from(r.nodes[static_cast<size_t>(i)]));
-      d.weights.push_back(ddball_from(r.weights[static_cast<size_t>(i)]));
-    }
-    it = cache.emplace(m, std::move(d)).first;
-  }
-  return it->second;
-}
 
 template <class P>
 std::array<P, 4> flight_integrals(const model_params<P>& p, unsigned mask, quadrature_stats& stats, int quad_bits = 0,

@@ -30,6 +30,13 @@ struct resonance_root {
   bool existence_and_uniqueness = false;
 };
 
+// The resonance curve A = 0 as a graph over a: b = -cot 2a / a (on the branch of region l).
+template <class I>
+I resonance_curve_b(const I& a) {
+  const I t = I(2) * a;
+  return -(cos(t) / (sin(t) * a));
+}
+
 template <class I>
 I resonance_phi(const I& a, const I& b) {
   const I t = I(2) * a;

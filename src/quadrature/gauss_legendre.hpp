@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "interval/ddball.hpp"
 #include "interval/interval.hpp"
 
 namespace diskcert {
@@ -168,6 +169,27 @@ const gl_rule<I>& gauss_legendre(int m) {
   const auto key = std::make_pair(m, static_cast<long>(interval_traits<I>::precision()));
   auto it = cache.find(key);
   if (it == cache.end()) it = cache.emplace(key, compute_gauss_legendre<I>(m)).first;
+  return it->second;
+}
+
+// Gauss-Legendre nodes and weights as double-double balls (from the MPFR rule at 200 bits),
+// per thread and per size.
+struct dd_rule {
+  std::vector<ddball> nodes, weights;
+};
+inline const dd_rule& dd_gauss_legendre(int m) {
+  thread_local std::map<int, dd_rule> cache;
+  auto it = cache.find(m);
+  if (it == cache.end()) {
+    precision_guard guard(200);
+    const gl_rule<imp>& r = gauss_legendre<imp>(m);
+    dd_rule d;
+    for (int i = 0; i < m; ++i) {
+      d.nodes.push_back(ddball_from(r.nodes[static_cast<size_t>(i)]));
+      d.weights.push_back(ddball_from(r.weights[static_cast<size_t>(i)]));
+    }
+    it = cache.emplace(m, std::move(d)).first;
+  }
   return it->second;
 }
 
