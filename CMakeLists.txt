@@ -33,6 +33,8 @@ if(NOT DISKCERT_GIT_COMMIT)
 endif()
 configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/diskcert_version.hpp @ONLY)
 
+# The library: interval layer, model, algorithms, claims and their judgement, reports.  No
+# command-line code: the programs below parse, call and print.
 add_library(diskcert_core STATIC
   src/interval/mp_real.cpp
   src/interval/decimal.cpp
@@ -40,30 +42,37 @@ add_library(diskcert_core STATIC
   src/interval/rounding.cpp
   src/model/evaluate.cpp
   src/certify/certify.cpp
+  src/proof/claim.cpp
   src/report/json.cpp
   src/report/certificate.cpp
+  src/report/claim_report.cpp
+  src/report/report_index.cpp
+  src/report/svg_plot.cpp
+  src/derivation/check_derivation.cpp
+  src/diagram/trace.cpp
+  src/diagram/diagram.cpp
+  src/util/input.cpp)
+target_include_directories(diskcert_core PUBLIC src ${CMAKE_BINARY_DIR}/generated ${MPFR_INCLUDE_DIR})
+target_link_libraries(diskcert_core PUBLIC Boost::boost Eigen3::Eigen ${MPFR_LIBRARY} ${GMP_LIBRARY} Threads::Threads)
+target_compile_definitions(diskcert_core PUBLIC EIGEN_MPL2_ONLY DISKCERT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The command line (one file per command), for the program and the tests that run it in-process.
+add_library(diskcert_cli STATIC
+  src/cli/cli.cpp
+  src/cli/eval.cpp
   src/cli/certify.cpp
   src/cli/prove.cpp
   src/cli/table.cpp
   src/cli/derive.cpp
   src/cli/diagram.cpp
   src/cli/physical.cpp
-  src/report/report_index.cpp
-  src/cli/cli.cpp
-  src/cli/eval.cpp
   src/cli/bench.cpp
   src/cli/bench_error.cpp
-  src/cli/bench_extremes.cpp
-  src/report/svg_plot.cpp
-  src/derivation/check_derivation.cpp
-  src/diagram/trace.cpp
-  src/diagram/diagram.cpp)
-target_include_directories(diskcert_core PUBLIC src ${CMAKE_BINARY_DIR}/generated ${MPFR_INCLUDE_DIR})
-target_link_libraries(diskcert_core PUBLIC Boost::boost Eigen3::Eigen ${MPFR_LIBRARY} ${GMP_LIBRARY} Threads::Threads)
-target_compile_definitions(diskcert_core PUBLIC EIGEN_MPL2_ONLY DISKCERT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  src/cli/bench_extremes.cpp)
+target_link_libraries(diskcert_cli PUBLIC diskcert_core)
 
 add_executable(diskcert src/cli/main.cpp)
-target_link_libraries(diskcert PRIVATE diskcert_core)
+target_link_libraries(diskcert PRIVATE diskcert_cli)
 
 include(CTest)
 if(BUILD_TESTING)

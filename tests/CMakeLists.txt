@@ -3,7 +3,7 @@ find_package(Boost 1.70 REQUIRED COMPONENTS unit_test_framework)
 # One executable per area; each registered with CTest.
 function(diskcert_test name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE diskcert_core Boost::unit_test_framework)
+  target_link_libraries(${name} PRIVATE diskcert_cli Boost::unit_test_framework)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK DISKCERT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   add_test(NAME ${name} COMMAND ${name} --log_level=message)
 endfunction()
@@ -18,6 +18,7 @@ diskcert_test(test_certify)
 diskcert_test(test_extremes)
 diskcert_test(test_derivation)
 diskcert_test(test_diagram)
+diskcert_test(test_soundness)
 
 # The published claims, rerun on every test run (the README's test command): exit 0 means every
 # claim was decided (certified or refuted); an undecided or failing proof fails the suite.

@@ -62,10 +62,10 @@ BOOST_AUTO_TEST_CASE(endpoints_of_region_1_against_the_reference) {
     mpfr_sub(w.v, c.hi.get(), c.lo.get(), MPFR_RNDU);
     BOOST_TEST(mpfr_cmp_d(w.v, 1e-30) <= 0);
     // the independent reference sees the same sign change at the bracket ends
-    const bool left = c.side == "left";
+    const bool left = c.kind == curve_fn::left;
     const auto glo = reference_g(1, decimal_down(c.lo, 60), left);
     const auto ghi = reference_g(1, decimal_up(c.hi, 60), left);
-    BOOST_TEST(glo * ghi < 0, c.side << " end: reference signs " << glo.str(5) << " " << ghi.str(5));
+    BOOST_TEST(glo * ghi < 0, curve_fn_name(c.kind) << " end: reference signs " << glo.str(5) << " " << ghi.str(5));
   }
   // the paper's printed ends lie inside the certified section; only their last digit is off
   BOOST_TEST_REQUIRE(r.published.size() == 2u);
@@ -88,9 +88,9 @@ BOOST_AUTO_TEST_CASE(whole_curve_on_a_short_range) {
   BOOST_TEST_REQUIRE(r.sections.size() == 1u);
   int dz = 0;
   for (const auto& c : r.roots)
-    if (c.side == "delta_zero") {
+    if (c.kind == curve_fn::delta) {
       ++dz;
-      BOOST_TEST((r.roots[r.sections[0].first].hi < c.lo && c.hi < r.roots[r.sections[0].second].lo));  // inside
+      BOOST_TEST((r.roots[*r.sections[0].left].hi < c.lo && c.hi < r.roots[*r.sections[0].right].lo));  // inside
     }
   BOOST_TEST(dz == 1);
   BOOST_TEST(r.boxes > 10);

@@ -142,7 +142,7 @@ BOOST_AUTO_TEST_CASE(tolerance_escalates_the_precision) {
   mpfr_set_str(hi.v, m[2].str().c_str(), 10, MPFR_RNDN);
   mpfr_sub(w.v, hi.v, lo.v, MPFR_RNDU);
   BOOST_TEST(mpfr_cmp_d(w.v, 2e-20) <= 0);
-  // and 1e-12 is met in double intervals already (issue #2 item 7)
+  // and 1e-12 is met in double intervals already
   const auto d = run({"eval", "--region", "2", "--b", "0.62", "--only", "delta,rho", "--tol", "1e-12", "--format", "json"});
   BOOST_TEST_REQUIRE(d.code == 0);
   BOOST_TEST(d.out.find("\"met\": true") != std::string::npos);

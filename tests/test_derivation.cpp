@@ -221,10 +221,10 @@ BOOST_AUTO_TEST_CASE(check_derivation_verdicts) {
   int series_disagree = 0;
   for (const auto& c : r.checks) {
     BOOST_TEST(c.samples > 0, c.name);
-    if (c.group == "series_3_4") {
-      if (c.verdict == "disagrees") ++series_disagree;
+    if (c.group == derivation_group::series_3_4) {
+      if (c.verdict == check_outcome::disagrees) ++series_disagree;
     } else {
-      BOOST_TEST(c.verdict == "agrees", c.name << ": " << c.verdict << " " << c.max_discrepancy);
+      BOOST_TEST((c.verdict == check_outcome::agrees), c.name << ": " << check_outcome_text(c.verdict) << " " << c.max_discrepancy);
     }
   }
   BOOST_TEST(series_disagree == 2);  // (3.4) line 1 (exp(8 zeta)) and line 2 (a series in q, not xi)

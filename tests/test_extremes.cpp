@@ -1,4 +1,4 @@
-// Extreme and stiff cases (issue #4 item 3): b -> 0, b -> infinity, high regions, the borders of
+// Extreme and stiff cases: b -> 0, b -> infinity, high regions, the borders of
 // the stability regions, thick inputs.  Every case must give a finite enclosure that agrees with
 // an evaluation in another arithmetic (or an honest "undecided"), never NaN or a wrong verdict.
 #define BOOST_TEST_MODULE extremes
@@ -41,7 +41,7 @@ BOOST_AUTO_TEST_CASE(small_b_asymptotics_down_to_1e_8) {
       BOOST_TEST_MESSAGE("region " << l << " b=" << bt << ": delta (ab)^2 in [" << x.lower() << ", " << x.upper() << "]");
       BOOST_TEST(c.lower() > 1.0);
       BOOST_TEST(c.upper() < 3.0);
-      BOOST_TEST(ev.verdict == "stable");  // |delta| ~ 2/(ab)^2 dominates rho
+      BOOST_TEST((ev.verdict == stability::stable));  // |delta| ~ 2/(ab)^2 dominates rho
     }
 }
 
@@ -55,14 +55,14 @@ BOOST_AUTO_TEST_CASE(large_b_up_to_1e4) {
       const auto em = evaluate_resonant<imp>(l, bm, q_delta | q_rho);
       BOOST_REQUIRE(finite(*em.delta) && finite(*em.rho));
       BOOST_TEST(log2_radius(*em.delta) - log2_magnitude(*em.delta) < -60.0, "region " << l << " b=" << bt);
-      BOOST_TEST(em.verdict == "stable");
+      BOOST_TEST((em.verdict == stability::stable));
       // delta / rho -> 3 as b grows (observed; checked loosely as a sanity bound on both)
       BOOST_TEST(mid_estimate(*em.delta / *em.rho) > 2.5);
       const auto ed = evaluate_resonant<idouble>(l, parse_interval<idouble>(bt), q_delta | q_rho);
       BOOST_REQUIRE(!std::isnan(ed.delta->lower()) && !std::isnan(ed.delta->upper()));
       BOOST_TEST(overlap(*ed.delta, *em.delta));
       BOOST_TEST(overlap(*ed.rho, *em.rho));
-      BOOST_TEST((ed.verdict == "stable" || ed.verdict == "undecided"));
+      BOOST_TEST((ed.verdict == stability::stable || ed.verdict == stability::undecided));
     }
 }
 
@@ -78,7 +78,7 @@ BOOST_AUTO_TEST_CASE(high_regions) {
       BOOST_TEST(overlap(*ed.rho, *em.rho));
       BOOST_TEST(log2_radius(*ed.delta) - log2_magnitude(*ed.delta) < -10.0, "region " << l << " b=" << bt);
       BOOST_TEST(log2_radius(*em.delta) - log2_magnitude(*em.delta) < -80.0);
-      BOOST_TEST(ed.verdict == em.verdict);
+      BOOST_TEST((ed.verdict == em.verdict));
     }
 }
 
@@ -98,10 +98,10 @@ BOOST_AUTO_TEST_CASE(near_the_borders) {
       precision_guard g(256);
       em = evaluate_point<imp>(parse_interval<imp>(p.a), parse_interval<imp>(p.b), q_all);
     }
-    BOOST_TEST_MESSAGE("a=" << p.a << " b=" << p.b << ": double " << ed.verdict << ", mpfr-256 " << em.verdict);
-    BOOST_TEST(!ed.verdict.empty());
-    BOOST_TEST(!em.verdict.empty());
-    if (ed.verdict != "undecided" && em.verdict != "undecided") BOOST_TEST(ed.verdict == em.verdict, "a=" << p.a << " b=" << p.b);
+    BOOST_TEST_MESSAGE("a=" << p.a << " b=" << p.b << ": double " << stability_text(ed.verdict) << ", mpfr-256 " << stability_text(em.verdict));
+    BOOST_TEST((ed.verdict != stability::not_asked));
+    BOOST_TEST((em.verdict != stability::not_asked));
+    if (ed.verdict != stability::undecided && em.verdict != stability::undecided) BOOST_TEST((ed.verdict == em.verdict), "a=" << p.a << " b=" << p.b);
     BOOST_TEST(overlap(*ed.A, *em.A));
     if (ed.delta && em.delta) BOOST_TEST(overlap(*ed.delta, *em.delta));
     if (em.kappa) BOOST_TEST(finite(*em.kappa));

@@ -9,6 +9,12 @@
 
 #include "cli/cli.hpp"
 #include "interval/interval.hpp"
+#include "model/evaluate.hpp"
+
+// Typed outcomes printed by their names in test messages.
+namespace diskcert {
+inline std::ostream& operator<<(std::ostream& o, stability s) { return o << (s == stability::not_asked ? "not_asked" : stability_text(s)); }
+}  // namespace diskcert
 
 namespace testing_support {
 

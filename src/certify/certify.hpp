@@ -11,8 +11,11 @@
 //  2. every zero of delta + rho (left ends), delta - rho (right ends) and delta is refined by
 //     root_refine.hpp to a bracket of width <= opts.width, in MPFR intervals at a precision
 //     chosen from the width and raised (twice at most) when a sign cannot be decided;
-//  3. the sections are read off the zeros in order (a left end opens one, a right end closes
-//     it; between them |delta| < rho on every box), and each published endpoint is compared
+//  3. the sections are read off the zeros in order, starting from the certified state at the
+//     range's lower end (a left end opens one, a right end closes it; a range that starts or ends
+//     inside a section gives a section cut by the range); the state reached must be the certified
+//     state at the upper end, and the boxes must tile the range exactly (check_cover), or the
+//     whole curve is not certified.  Each published endpoint is compared
 //     with its certified counterpart: inside the section?  correctly rounded to its printed
 //     digits?  at what certified distance?
 #include <functional>
@@ -27,7 +30,7 @@ namespace diskcert {
 
 struct published_endpoint {
   int region = 0;
-  std::string side;     // left | right
+  curve_fn side = curve_fn::left;  // left | right
   std::string printed;  // exactly as printed, e.g. "1.18188"
   std::string source;   // where it is printed
 };
@@ -52,8 +55,7 @@ struct certify_options {
 };
 
 struct certified_root {
-  std::string side;  // left | right | delta_zero
-  std::string function;  // "delta + rho" ...
+  curve_fn kind = curve_fn::left;  // left end (delta + rho = 0), right end (delta - rho = 0) or delta = 0
   bool exists = false, unique = false;
   mp_real lo, hi;  // exact bracket ends
   int precision_bits = 0;
@@ -75,6 +77,7 @@ struct published_check {
 };
 
 struct undecided_box {
+  mp_real b_lo, b_hi;  // exact ends
   std::string lo, hi, note;
 };
 
@@ -82,9 +85,33 @@ struct undecided_box {
 // for each of delta + rho, delta - rho, delta, its sign (+1, -1; 0 = one simple zero) and the
 // enclosure over the box that proves it (and the derivative enclosure for a zero).
 struct decided_box {
+  mp_real b_lo, b_hi;  // exact ends
   std::string lo, hi, arithmetic;
   std::array<int, 3> sign{};
   std::array<std::string, 3> value_lo, value_hi, derivative_lo, derivative_hi;
+};
+
+// Whether a finite list of boxes [lo_i, hi_i], in order, tiles [lo, hi]: lo_0 = lo, hi_i = lo_{i+1},
+// hi_last = hi and lo_i < hi_i, all compared exactly.  `index` is the first box that breaks it.
+enum class cover_status { tiles, empty, starts_off, gap_or_overlap, empty_box, ends_off };
+const char* cover_status_text(cover_status s);
+struct cover_check {
+  cover_status status = cover_status::empty;
+  size_t index = 0;
+  bool ok() const { return status == cover_status::tiles; }
+};
+cover_check check_cover(const std::vector<std::pair<mp_real, mp_real>>& boxes, const mp_real& lo, const mp_real& hi);
+
+// The motion at an end of the range: |delta| > rho (stable), |delta| < rho (unstable), or not
+// decided by the enclosures there.
+enum class range_end_state { stable, unstable, undecided };
+const char* range_end_state_text(range_end_state s);
+
+// An instability section on the range: its left and right certified ends (indices into roots), or
+// nullopt where the range itself cuts it (the range starts or ends inside the section).
+struct section {
+  std::optional<size_t> left, right;
+  bool cut() const { return !left || !right; }
 };
 
 struct certify_result {
@@ -96,7 +123,10 @@ struct certify_result {
   std::vector<undecided_box> undecided;
   std::vector<decided_box> decided;                 // in order of b
   std::vector<certified_root> roots;               // sorted by position
-  std::vector<std::pair<size_t, size_t>> sections;  // (left root, right root)
+  std::vector<section> sections;                   // in order of b
+  range_end_state at_range_lo = range_end_state::undecided, at_range_hi = range_end_state::undecided;  // whole curve only
+  mp_real range_lo_exact, range_hi_exact;          // the range covered (outward enclosure of the decimals)
+  cover_check cover;                               // the decided and undecided boxes tile the range
   std::vector<published_check> published;
   std::vector<std::pair<std::string, double>> timings;
   std::string structure_note;  // when the zeros do not pair into sections

@@ -8,10 +8,14 @@
 // curve_sample<I>(l, B) gives, for a b-box B, enclosures over B of the three functions (the
 // centred form around the midpoint m of B intersected with the naive box evaluation) and of
 // their derivatives; curve_point<I>(l, b) their values at a point (a thin box).
+// curve_box_functions and curve_root_function adapt them to the generic branch and bound
+// (branch_and_bound.hpp) and root refinement (root_refine.hpp).
 #include <array>
 #include <limits>
+#include <optional>
 #include <string>
 
+#include "certify/branch_and_bound.hpp"
 #include "model/curve_jet.hpp"
 #include "model/evaluate.hpp"
 
@@ -21,14 +25,6 @@ enum class curve_fn { left = 0, right = 1, delta = 2 };
 inline const char* curve_fn_name(curve_fn f) { return f == curve_fn::left ? "left" : (f == curve_fn::right ? "right" : "delta_zero"); }
 inline const char* curve_fn_formula(curve_fn f) {
   return f == curve_fn::left ? "delta + rho" : (f == curve_fn::right ? "delta - rho" : "delta");
-}
-
-// +1 / -1 if the enclosure is certainly positive / negative, 0 if it contains 0.
-template <class I>
-int certain_sign(const I& x) {
-  if (x.lower() > 0) return 1;
-  if (x.upper() < 0) return -1;
-  return 0;
 }
 
 template <class I>
@@ -97,5 +93,56 @@ curve_box_sample<I> curve_sample(int l, const I& B, int quad_bits = 0, int order
   s.quad_nodes = box.quad.evaluations + at_mid.quad.evaluations;
   return s;
 }
+
+// The three curve functions of region l for branch_and_bound: form 0 the centred (first-order)
+// form, form 1 the second-order form, both sharing the first-order jet at the box's midpoint.
+template <class I>
+class curve_box_functions {
+public:
+  static constexpr size_t components = 3;
+  curve_box_functions(int l, int quad_bits) : l_(l), quad_bits_(quad_bits) {}
+  int forms() const { return 2; }
+  box_enclosure<I, 3> over_box(const I& B, int form) const {
+    const curve_box_sample<I> s = curve_sample(l_, B, quad_bits_, form + 1, mid_jet(B));
+    return {s.value.g, s.derivative};
+  }
+  std::array<I, 3> at_point(const I& x) const { return curve_point(l_, x, quad_bits_).g; }
+
+private:
+  // the jet at the midpoint of B, computed once per box (nullptr if its evaluation fails)
+  const curve_jet<I>* mid_jet(const I& B) const {
+    if (!(have_ && box_.lower() == B.lower() && box_.upper() == B.upper())) {
+      have_ = true;
+      box_ = B;
+      try { jet_ = resonance_curve_jet(l_, midpoint_interval(B), 1, quad_bits_); } catch (const std::exception&) { jet_.reset(); }
+    }
+    return jet_ ? &*jet_ : nullptr;
+  }
+  int l_, quad_bits_;
+  mutable bool have_ = false;
+  mutable I box_{0};
+  mutable std::optional<curve_jet<I>> jet_;
+};
+
+// One curve function of region l for refine_root.
+template <class I>
+struct curve_root_function {
+  int l;
+  curve_fn k;
+  int index() const { return static_cast<int>(k); }
+  I value(const I& x) const { return curve_point(l, x).g[index()]; }
+  // floating-point value and slope at x, from a first-order jet (rho' = (d d' + e e') / rho)
+  bool estimate(const I& x, double& g, double& dg) const {
+    const curve_jet<I> j = resonance_curve_jet(l, x, 1);
+    const I rho = rho_of(j.d[0], j.e[0]);
+    const I drho = (j.d[0] * j.d[1] + j.e[0] * j.e[1]) / rho;
+    const I gv = k == curve_fn::left ? j.delta[0] + rho : (k == curve_fn::right ? j.delta[0] - rho : j.delta[0]);
+    const I gd = k == curve_fn::left ? j.delta[1] + drho : (k == curve_fn::right ? j.delta[1] - drho : j.delta[1]);
+    g = mid_estimate(gv);
+    dg = mid_estimate(gd);
+    return true;
+  }
+  I derivative(const I& X) const { return curve_sample(l, X, 0, 1).derivative[index()]; }
+};
 
 }  // namespace diskcert

@@ -70,7 +70,7 @@ int bench_certify(const std::vector<std::string>& args, std::ostream& out) {
     s << line;
   }
   char line[120];
-  std::snprintf(line, sizeof line, "total (sum of medians): %.3f s (target of issue #3: 0.3 s)\n", total);
+  std::snprintf(line, sizeof line, "total (sum of medians): %.3f s (target: 0.3 s)\n", total);
   s << line;
   out << s.str();
   return 0;

@@ -1,4 +1,4 @@
-// diskcert bench error: error against run time along a precision ladder (issue #4 item 1).
+// diskcert bench error: error against run time along a precision ladder.
 //
 // For one point inside each published section of regions 1-3 (the same points as `bench`) and for
 // each arithmetic of the ladder (double intervals, MPFR at 64 ... 1024 bits, the quadrature
@@ -73,17 +73,17 @@ ladder_result endpoint_job(int l, curve_fn kind, const mp_real& lo, const mp_rea
   std::vector<double> t;
   root_result<I> r;
   const double unreachable = -static_cast<double>(interval_traits<I>::precision()) - 64;
-  r = refine_root<I>(l, kind, start, unreachable, false);  // warm-up (rules, caches)
+  r = refine_root(curve_root_function<I>{l, kind}, start, unreachable, false);  // warm-up (rules, caches)
   for (int k = 0; k < runs; ++k) {
     const auto t0 = clock_type::now();
-    r = refine_root<I>(l, kind, start, unreachable, false);
+    r = refine_root(curve_root_function<I>{l, kind}, start, unreachable, false);
     t.push_back(std::chrono::duration<double>(clock_type::now() - t0).count());
   }
   ladder_result out;
   out.median_s = median(t);
   out.runs = runs;
   out.log2_size = std::log2(radius_upper(r.bracket)) + 1;  // width = 2 * radius
-  out.note = r.note;
+  out.note = root_status_text(r.status);
   return out;
 }
 
@@ -114,8 +114,8 @@ int bench_error(const std::vector<std::string>& args, std::ostream& out) {
     int found = 0;
     for (const auto& r : res.roots) {
       if (!(r.exists && r.unique)) continue;
-      if (r.side == "left") { brackets[i][0] = {r.lo, r.hi}; found |= 1; }
-      if (r.side == "right") { brackets[i][1] = {r.lo, r.hi}; found |= 2; }
+      if (r.kind == curve_fn::left) { brackets[i][0] = {r.lo, r.hi}; found |= 1; }
+      if (r.kind == curve_fn::right) { brackets[i][1] = {r.lo, r.hi}; found |= 2; }
     }
     if (found != 3) throw std::runtime_error("bench error: the endpoints of region " + std::to_string(points[i].first) + " were not certified");
   });

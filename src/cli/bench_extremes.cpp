@@ -1,4 +1,4 @@
-// diskcert bench extremes: the extreme and stiff cases of issue #4 item 3 as a table (Markdown and
+// diskcert bench extremes: the extreme and stiff cases as a table (Markdown and
 // CSV): b -> 0, b -> infinity, high regions, the borders of the stability regions.  Each point is
 // evaluated in double intervals and, while the relative radius of delta or rho exceeds 1e-10 and
 // the cap (512 bits) is not reached, again in MPFR intervals at 128, 256, 512 bits.  Enclosures
@@ -35,7 +35,7 @@ bool fill_row(const extreme_case& c, extreme_row& row) {
   const evaluation<I> ev = c.region.empty() ? evaluate_point<I>(parse_interval<I>(c.a), b, q_all)
                                             : evaluate_resonant_text<I>(std::stoi(c.region), c.b, q_all);
   row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  row.verdict = ev.verdict;
+  row.verdict = stability_text(ev.verdict);
   row.arithmetic = interval_traits<I>::precision() == 53 ? "double" : "mpfr-" + std::to_string(interval_traits<I>::precision());
   bool tight = true;
   const auto rel = [&](const std::optional<I>& x, std::string& text, std::string& r) {
@@ -54,7 +54,7 @@ bool fill_row(const extreme_case& c, extreme_row& row) {
     row.extra = "delta (ab)^2 in [" + format_lower(x, 10) + ", " + format_upper(x, 10) + "]";
   }
   if (!ev.delta) tight = true;  // nothing to refine (|A| >= 1 decided)
-  return tight && ev.verdict != "undecided";
+  return tight && ev.verdict != stability::undecided;
 }
 
 }  // namespace

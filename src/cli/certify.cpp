@@ -1,7 +1,10 @@
 // diskcert certify: the instability sections of one resonance curve, certified.
 
 #include "cli/cli.hpp"
+#include <tuple>
+
 #include "interval/decimal.hpp"
+#include "model/first_approximation.hpp"
 #include "report/certificate.hpp"
 #include "util/progress.hpp"
 
@@ -10,32 +13,18 @@ namespace diskcert {
 certify_options parse_certify_options(const option_map& o) {
   certify_options c;
   if (!o.has("region")) throw usage_error("--region is required");
-  c.region = static_cast<int>(parse_integer(*o.get("region"), 1, 1000, "--region"));
-  if (o.has("width")) {
-    const std::string w = *o.get("width");
-    if (!is_decimal_literal(w)) throw usage_error("--width must be a decimal such as 1e-30, got '" + w + "'");
-    c.width = std::stod(w);
-    if (!(c.width > 0 && c.width < 1)) throw usage_error("--width must be in (0, 1), got '" + w + "'");
-    if (c.width < 1e-300) throw usage_error("--width below 1e-300 is not supported");
-  }
+  c.region = static_cast<int>(parse_integer(*o.get("region"), 1, max_region, "--region"));
+  if (o.has("width")) c.width = parse_decimal(*o.get("width"), 1e-300, 1, "--width");
   if (o.has("tol")) {
     if (o.has("width")) throw usage_error("give --width W or --tol T (the radius, width = 2 T), not both");
-    const std::string t = *o.get("tol");
-    if (!is_decimal_literal(t) || !(std::stod(t) > 0 && std::stod(t) < 0.5)) throw usage_error("--tol must be a decimal in (0, 0.5), got '" + t + "'");
-    if (std::stod(t) < 1e-300) throw usage_error("--tol below 1e-300 is not supported");
-    c.tolerance = t;
-    c.width = 2 * std::stod(t);
+    c.tolerance = *o.get("tol");
+    c.width = 2 * parse_decimal(c.tolerance, 1e-300, 0.5, "--tol");
   }
   if (o.has("range")) {
     const std::string r = *o.get("range");
     const auto comma = r.find(',');
     if (comma == std::string::npos) throw usage_error("--range must be LO,HI, got '" + r + "'");
-    c.range_lo = r.substr(0, comma);
-    c.range_hi = r.substr(comma + 1);
-    if (!is_decimal_literal(c.range_lo) || !is_decimal_literal(c.range_hi)) throw usage_error("--range ends must be decimals, got '" + r + "'");
-    const idouble lo = parse_interval<idouble>(c.range_lo), hi = parse_interval<idouble>(c.range_hi);
-    if (!(lo.lower() > 0)) throw usage_error("--range must lie in b > 0");
-    if (!(hi.lower() > lo.upper())) throw usage_error("--range needs LO < HI");
+    std::tie(c.range_lo, c.range_hi) = parse_b_range(r.substr(0, comma), r.substr(comma + 1), "--range");
   }
   if (o.has("endpoints-only")) c.whole_curve = false;
   try {

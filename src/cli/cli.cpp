@@ -1,10 +1,16 @@
 #include "cli/cli.hpp"
 #include "util/parallel.hpp"
 
+#include <mpfr.h>
+
 #include <cerrno>
+#include <cfloat>
+#include <cmath>
 #include <cstdlib>
+#include <sstream>
 
 #include "diskcert_version.hpp"
+#include "interval/decimal.hpp"
 #include "interval/selftest.hpp"
 
 namespace diskcert {
@@ -31,17 +37,6 @@ std::optional<std::string> option_map::get(const std::string& name) const {
   const auto it = values_.find(name);
   if (it == values_.end()) return std::nullopt;
   return it->second;
-}
-
-long parse_integer(const std::string& text, long lo, long hi, const std::string& what) {
-  if (text.empty() || text.find_first_not_of("+-0123456789") != std::string::npos)
-    throw usage_error(what + " must be an integer, got '" + text + "'");
-  errno = 0;
-  char* end = nullptr;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (errno != 0 || *end != '\0') throw usage_error(what + " must be an integer, got '" + text + "'");
-  if (v < lo || v > hi) throw usage_error(what + " must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " + text);
-  return v;
 }
 
 int parse_threads(const option_map& o) {

@@ -9,13 +9,15 @@
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "util/input.hpp"
 
 namespace diskcert {
 
-struct usage_error : std::invalid_argument {
-  using std::invalid_argument::invalid_argument;
-};
+// Bad input or usage (exit code 2): the library's input_error.
+using usage_error = input_error;
 
 // "--name value" options.  Each allowed option is listed with whether it takes a value;
 // unknown, repeated or value-less options raise usage_error.
@@ -27,9 +29,6 @@ public:
 private:
   std::map<std::string, std::string> values_;
 };
-
-// Strict integer parse in [lo, hi]; `what` names the option in the message.
-long parse_integer(const std::string& text, long lo, long hi, const std::string& what);
 
 // --threads N (1..256; default: every core).  Results never depend on it.
 int parse_threads(const option_map& o);

@@ -20,8 +20,7 @@ int cmd_derive(const std::vector<std::string>& args, std::ostream& out) {
   d.v_samples = static_cast<int>(parse_integer(o.get("samples").value_or("16"), 1, 4096, "--samples"));
   d.precision_bits = static_cast<int>(parse_integer(o.get("prec").value_or("128"), 53, 4096, "--prec"));
   const std::string tol = o.get("tol").value_or(d.precision_bits == 53 ? "1e-9" : "1e-25");
-  if (!is_decimal_literal(tol) || !(std::stod(tol) > 0 && std::stod(tol) < 1)) throw usage_error("--tol must be a decimal in (0, 1), got '" + tol + "'");
-  d.tolerance = std::stod(tol);
+  d.tolerance = parse_decimal(tol, 0, 1, "--tol");
   const std::string format = o.get("format").value_or("md");
   if (format != "md" && format != "json") throw usage_error("--format must be md or json");
   const derivation_result r = check_derivation(d);

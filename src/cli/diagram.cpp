@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include <cmath>
+
 #include "cli/cli.hpp"
 #include "diagram/diagram.hpp"
 #include "interval/decimal.hpp"
@@ -21,8 +23,7 @@ int cmd_diagram(const std::vector<std::string>& args, std::ostream& out) {
   diagram_options d;
   d.regions = static_cast<int>(parse_integer(o.get("regions").value_or("3"), 1, 12, "--regions"));
   const std::string bmax = o.get("b-max").value_or("2.5");
-  if (!is_decimal_literal(bmax) || !(std::stod(bmax) > 0.1 && std::stod(bmax) <= 20)) throw usage_error("--b-max must be a decimal in (0.1, 20], got '" + bmax + "'");
-  d.b_max = std::stod(bmax);  // the drawing range only: every box is certified whatever its value
+  d.b_max = parse_decimal(bmax, 0.1, std::nextafter(20.0, 21.0), "--b-max");  // the drawing range only: every box is certified whatever its value
   d.threads = parse_threads(o);
   d.cells = static_cast<int>(parse_integer(o.get("cells").value_or("160"), 4, 4096, "--cells"));
   const fs::path dir = o.get("out").value_or("reports");

@@ -8,6 +8,7 @@
 
 #include "certify/curve_functions.hpp"
 #include "cli/cli.hpp"
+#include "model/first_approximation.hpp"
 #include "cli/eval_render.hpp"
 #include "util/progress.hpp"
 #include "interval/decimal.hpp"
@@ -77,7 +78,7 @@ eval_run<I> compute_eval(const option_map& o, unsigned want) {
   if (!(b.lower() > 0)) throw usage_error("--b must be > 0, got '" + b_text + "'");
   eval_run<I> r;
   if (o.has("region")) {
-    const int l = static_cast<int>(parse_integer(*o.get("region"), 1, 100000, "--region"));
+    const int l = static_cast<int>(parse_integer(*o.get("region"), 1, max_region, "--region"));
     r.ev = evaluate_resonant_text<I>(l, b_text, want);
     if ((want & (q_delta | q_rho)) && log2_radius(b) > log2_magnitude(b) - 40) tighten_on_box(r.ev, l, b);
   } else {
@@ -141,9 +142,8 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out) {
   }
   // --tol: escalate the precision until the largest radius asked for is <= T, or 4096 bits
   const std::string tol_text = *o.get("tol");
-  if (!is_decimal_literal(tol_text) || !(std::stod(tol_text) > 0)) throw usage_error("--tol must be a positive decimal, got '" + tol_text + "'");
   // the double just below the nearest double to T is certainly <= T: radii are compared with it
-  const double tol_below = std::nextafter(std::stod(tol_text), 0.0);
+  const double tol_below = std::nextafter(parse_decimal(tol_text, 0, 1e300, "--tol"), 0.0);
   json::array ladder;
   bool met = false;
   std::string stopped = "precision cap of 4096 bits reached";

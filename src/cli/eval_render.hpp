@@ -1,11 +1,12 @@
 #pragma once
 // The JSON and text renderings of one evaluation (model/evaluate.hpp), shared by `eval` and
-// `physical`.  Keys of the JSON are fixed by issue #2 (see README "JSON of eval").
+// `physical`.  Keys of the JSON are a contract (see README "JSON of eval"): add, never rename.
 #include <optional>
 #include <sstream>
 #include <string>
 
 #include "model/evaluate.hpp"
+#include "report/assumptions.hpp"
 #include "report/enclosure.hpp"
 
 namespace diskcert {
@@ -49,8 +50,9 @@ inline json::value evaluation_json(const evaluation<I>& ev, unsigned want, const
   if (ev.stability_margin && (want & (q_delta | q_rho))) o.emplace_back("abs_delta_minus_rho", enclosure_json(*ev.stability_margin));
   o.emplace_back("precision_bits", static_cast<long>(interval_traits<I>::precision()));
   o.emplace_back("arithmetic", interval_traits<I>::name);
-  o.emplace_back("verdict", ev.verdict.empty() ? json::value(nullptr) : json::value(ev.verdict));
-  o.emplace_back("verdict_reason", ev.verdict.empty() ? "the quantities asked for do not decide the verdict" : ev.verdict_reason);
+  const bool decided = ev.verdict != stability::not_asked;
+  o.emplace_back("verdict", decided ? json::value(stability_text(ev.verdict)) : json::value(nullptr));
+  o.emplace_back("verdict_reason", decided ? ev.verdict_reason : "the quantities asked for do not decide the verdict");
   json::object proof;
   if (ev.resonance_box) {
     proof.emplace_back("resonance_root",
@@ -67,7 +69,9 @@ inline json::value evaluation_json(const evaluation<I>& ev, unsigned want, const
                                     {"node_evaluations", ev.quad.evaluations},
                                     {"bound_evaluations", ev.quad.bound_evaluations},
                                     {"node_arithmetic", ev.node_arithmetic.empty() ? std::string(interval_traits<I>::name) : ev.node_arithmetic},
-                                    {"log2_truncation_bound_estimate", ev.quad.log2_error_bound}});
+                                    {"log2_truncation_bound_estimate", ev.quad.log2_error_bound},
+                                    {"integrands", integrand_basis()},
+                                    {"model", model_basis()}});
   }
   o.emplace_back("proof", proof);
   json::array timings;
@@ -96,8 +100,9 @@ inline std::string evaluation_text(const evaluation<I>& ev, unsigned want, doubl
     }
   }
   if (ev.stability_margin && (want & (q_delta | q_rho))) s << "  |delta|-rho " << enclosure_text(*ev.stability_margin) << "\n";
-  s << "verdict: " << (ev.verdict.empty() ? "not determined by the quantities asked for" : ev.verdict);
-  if (!ev.verdict.empty()) s << " (" << ev.verdict_reason << ")";
+  const bool decided = ev.verdict != stability::not_asked;
+  s << "verdict: " << (decided ? stability_text(ev.verdict) : "not determined by the quantities asked for");
+  if (decided) s << " (" << ev.verdict_reason << ")";
   s << "\n";
   if (ev.integrals_done) {
     s << "quadrature: " << ev.quad.panels << " panels, " << ev.quad.evaluations << " node evaluations";

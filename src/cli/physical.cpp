@@ -1,8 +1,5 @@
-// diskcert physical: a physical disk (SI units) -> (a, b) by (4.8) -> the verdict with its certificate.
-//
-// Vertical spin axis (angular velocity omega2 = W):  a = omega2 (2h/g)^(1/2),  b = 4g / (omega2^2 R)   (4.8).
-// Horizontal axis (omega1 = W): by the paper's closing note the Hamiltonian is the vertical one with
-// omega2 replaced by 2 omega1, so omega2 = 2W in the same formulas.
+// diskcert physical: a physical disk (SI units) -> (a, b) by (4.8) (model/physical.hpp) -> the
+// verdict with its certificate.
 // Every input is a decimal string enclosed from its text; a and b are enclosed in MPFR intervals.
 // The flagged points nearby (where the fourth-order test cannot decide): the zero of delta on the
 // vertical line a = a0 nearest to b0 (a certified sign change of delta on a bracket), and the resonance
@@ -12,6 +9,7 @@
 #include <sstream>
 
 #include "cli/cli.hpp"
+#include "model/physical.hpp"
 #include "cli/eval_render.hpp"
 #include "interval/decimal.hpp"
 #include "model/evaluate.hpp"
@@ -51,24 +49,25 @@ int cmd_physical(const std::vector<std::string>& args, std::ostream& out) {
   imp g;
   try { g = parse_interval<imp>(g_text); } catch (const std::invalid_argument& e) { throw usage_error(std::string("--g: ") + e.what()); }
   if (!(g.lower() > 0)) throw usage_error("--g must be > 0");
-  const imp omega2 = axis == "vertical" ? W : imp(2) * W;
-  const imp a = omega2 * sqrt(imp(2) * H / g);
-  const imp b = imp(4) * g / (omega2 * omega2 * R);
+  const physical_point<imp> pp = physical_parameters(R, W, axis == "vertical" ? spin_axis::vertical : spin_axis::horizontal, H, g);
+  const imp& a = pp.a;
+  const imp& b = pp.b;
 
-  std::string verdict, reason;
+  stability verdict = stability::not_asked;
+  std::string reason;
   std::optional<evaluation<imp>> ev;
   try {
     ev = evaluate_point<imp>(a, b, q_all);
     verdict = ev->verdict;
     reason = ev->verdict_reason;
   } catch (const std::invalid_argument& e) {
-    verdict = "undecided";
+    verdict = stability::undecided;
     reason = e.what();
   }
   std::string plain;
-  if (verdict == "unstable_first_approximation") plain = "UNSTABLE already in the first approximation (|A| > 1): the periodic bounce is unstable";
-  else if (verdict == "stable") plain = "ORBITALLY STABLE: stable in the first approximation, and the fourth-order normal form decides (delta != 0, no resonance 4 lambda = n)";
-  else if (verdict == "unstable") plain = "UNSTABLE: on a resonance curve inside an instability section";
+  if (verdict == stability::unstable_first_approximation) plain = "UNSTABLE already in the first approximation (|A| > 1): the periodic bounce is unstable";
+  else if (verdict == stability::stable) plain = "ORBITALLY STABLE: stable in the first approximation, and the fourth-order normal form decides (delta != 0, no resonance 4 lambda = n)";
+  else if (verdict == stability::unstable) plain = "UNSTABLE: on a resonance curve inside an instability section";
   else plain = "UNDECIDED: " + reason;
 
   // flagged points nearby
@@ -123,7 +122,7 @@ int cmd_physical(const std::vector<std::string>& args, std::ostream& out) {
     if (ad.lower() > (idouble(2 * l - 1) * constant_pi<idouble>() / idouble(4)).upper() && res_b.lower() > 0) {
       std::string rv = "not evaluated";
       try {
-        rv = evaluate_resonant<idouble>(l, idouble(mid_estimate(res_b)), q_delta | q_rho).verdict;
+        rv = stability_text(evaluate_resonant<idouble>(l, idouble(mid_estimate(res_b)), q_delta | q_rho).verdict);
       } catch (const std::exception& e) {
         rv = std::string("not evaluated: ") + e.what();
       }
@@ -145,7 +144,7 @@ int cmd_physical(const std::vector<std::string>& args, std::ostream& out) {
                                                   : "a = omega2 (2h/g)^(1/2), b = 4g/(omega2^2 R) (4.8) with omega2 = 2 omega1 (closing note), omega1 = spin"},
                    {"a", enclosure_json(a)},
                    {"b", enclosure_json(b)},
-                   {"verdict", verdict},
+                   {"verdict", stability_text(verdict)},
                    {"verdict_reason", reason},
                    {"plain", plain},
                    {"evaluation", ev ? evaluation_json(*ev, q_all, format_lower(b, 20) + ".." + format_upper(b, 20), format_lower(a, 20) + ".." + format_upper(a, 20), seconds)

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <tuple>
 
 #include "cli/cli.hpp"
+#include "model/first_approximation.hpp"
 #include "interval/decimal.hpp"
 #include "model/evaluate.hpp"
 #include "report/svg_plot.hpp"
@@ -29,7 +31,7 @@ std::string row(int l, const std::string& b, const std::string& arith) {
   both(*ev.delta);
   both(*ev.rho);
   both(*ev.stability_margin);
-  s << "," << ev.verdict << "," << arith << "\n";
+  s << "," << stability_text(ev.verdict) << "," << arith << "\n";
   return s.str();
 }
 }  // namespace
@@ -37,24 +39,21 @@ std::string row(int l, const std::string& b, const std::string& arith) {
 int cmd_table(const std::vector<std::string>& args, std::ostream& out) {
   const option_map o(args, {{"region", true}, {"points", true}, {"range", true}, {"out", true}, {"threads", true}});
   if (!o.has("region")) throw usage_error("--region is required");
-  const int l = static_cast<int>(parse_integer(*o.get("region"), 1, 1000, "--region"));
+  const int l = static_cast<int>(parse_integer(*o.get("region"), 1, max_region, "--region"));
   const int n = static_cast<int>(parse_integer(o.get("points").value_or("60"), 2, 100000, "--points"));
   std::string lo = "0.05", hi = "20";
   if (o.has("range")) {
     const std::string r = *o.get("range");
     const auto c = r.find(',');
     if (c == std::string::npos) throw usage_error("--range must be LO,HI");
-    lo = r.substr(0, c);
-    hi = r.substr(c + 1);
-    if (!is_decimal_literal(lo) || !is_decimal_literal(hi) || !(std::stod(lo) > 0) || !(std::stod(hi) > std::stod(lo)))
-      throw usage_error("--range must be two decimals 0 < LO < HI");
+    std::tie(lo, hi) = parse_b_range(r.substr(0, c), r.substr(c + 1), "--range");
   }
   std::ostringstream s;
   s << "# diskcert table: resonance curve of region " << l << " (n = " << 2 * l - 1 << "), lambda = " << 2 * l - 1
     << "/4; every pair of columns is a rigorous enclosure [lo, hi] (decimals rounded outward)\n";
   s << "b,a_lo,a_hi,abs_A_lo,abs_A_hi,lambda_lo,lambda_hi,delta_lo,delta_hi,rho_lo,rho_hi,abs_delta_minus_rho_lo,abs_delta_minus_rho_hi,verdict,arithmetic\n";
   const int threads = parse_threads(o);
-  const double L = std::log(std::stod(lo)), H = std::log(std::stod(hi));
+  const double L = std::log(parse_decimal(lo, 0, 1e300, "--range")), H = std::log(parse_decimal(hi, 0, 1e300, "--range"));
   std::vector<std::string> rows(static_cast<size_t>(n));
   parallel_for(rows.size(), threads, [&](size_t i) {
     char b[32];

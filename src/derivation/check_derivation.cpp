@@ -40,8 +40,9 @@ struct accumulator {
   derivation_check c;
   double tolerance;
   bool excludes_zero = false, too_wide = false;
-  accumulator(std::string group, std::string name, std::string printed, std::string scale, double tol) : tolerance(tol) {
-    c.group = std::move(group);
+  accumulator(derivation_group group, std::string name, std::string printed, std::string scale, double tol, std::string note = "") : tolerance(tol) {
+    c.group = group;
+    c.note = std::move(note);
     c.name = std::move(name);
     c.printed = std::move(printed);
     c.scale = std::move(scale);
@@ -62,7 +63,7 @@ struct accumulator {
     }
   }
   derivation_check finish() {
-    c.verdict = excludes_zero ? "disagrees" : too_wide ? "undecided" : "agrees";
+    c.verdict = excludes_zero ? check_outcome::disagrees : too_wide ? check_outcome::undecided : check_outcome::agrees;
     return c;
   }
 };
@@ -132,31 +133,37 @@ derivation_result run(const derivation_options& o) {
     const std::string name = monomial_name(J::monomials()[m]);
     const auto& pf = printed_formula_names();
     const bool listed = pf.count(name) != 0;
-    ham.emplace_back("hamiltonian", name, listed ? pf.at(name) : "0 (absent from (4.4)-(4.6))",
+    ham.emplace_back(derivation_group::hamiltonian, name, listed ? pf.at(name) : "0 (absent from (4.4)-(4.6))",
                      listed ? "max(1, |printed|)" : "max(1, largest |printed coefficient| at the point)", tol);
   }
   std::vector<accumulator<I>> s3;
-  // "series_3_4": the series (3.4) as printed; "section3": the rest of Section 3, which the derivation uses
-  const auto s3_add = [&](const char* name, const char* printed, const char* scale, const char* group = "section3") {
-    s3.emplace_back(group, name, printed, scale, tol);
+  // series_3_4: the series (3.4) as printed; section3: the rest of Section 3, which the derivation uses
+  const auto s3_add = [&](const char* name, const char* printed, const char* scale, derivation_group group = derivation_group::section3,
+                          const char* note = "") {
+    s3.emplace_back(group, name, printed, scale, tol, note);
     return s3.size() - 1;
   };
   const size_t f_q1 = s3_add("f(zeta, q): q coefficient", "exp(-4 zeta) (small-q formula, Section 3)", "1");
   const size_t f_q3 = s3_add("f(zeta, q): q^3 coefficient", "(25/12) exp(-4 zeta) (1 - exp(-8 zeta)) (small-q formula, Section 3)", "1");
-  const size_t f_q3_printed = s3_add("f(zeta, q): q^3 coefficient, (3.4) line 1", "(25/12) exp(-4 zeta) (1 - exp(8 zeta)) ((3.4) as printed)", "1", "series_3_4");
-  const size_t p_eta = s3_add("p: eta coefficient", "exp(-4Q) ((3.4) line 2)", "1", "series_3_4");
-  const size_t p_xi2eta = s3_add("p: xi^2 eta coefficient", "(25/4) exp(-4Q) (1 - exp(-8Q)) ((3.4) line 2 as printed)", "max(1, |derived|)", "series_3_4");
+  const size_t f_q3_printed =
+      s3_add("f(zeta, q): q^3 coefficient, (3.4) line 1", "(25/12) exp(-4 zeta) (1 - exp(8 zeta)) ((3.4) as printed)", "1", derivation_group::series_3_4,
+             "the known misprint of (3.4) (MODEL.md section 6): the small-q formula above it, with exp(-8 zeta), is the one that agrees");
+  const size_t p_eta = s3_add("p: eta coefficient", "exp(-4Q) ((3.4) line 2)", "1", derivation_group::series_3_4);
+  const size_t p_xi2eta =
+      s3_add("p: xi^2 eta coefficient", "(25/4) exp(-4Q) (1 - exp(-8Q)) ((3.4) line 2 as printed)", "max(1, |derived|)", derivation_group::series_3_4,
+             "as printed, (3.4) line 2 is the series in q, not in xi: q = exp(4Q) xi + O(xi^3), so its xi^2 eta coefficient carries an extra exp(8Q) "
+             "(next check); (4.5)-(4.7) are derived from (3.3) directly and do not depend on it");
   const size_t p_xi2eta_q = s3_add("p: xi^2 eta coefficient, (3.4) read in q", "(25/4) exp(-4Q) (1 - exp(-8Q)) exp(8Q) (q^2 = exp(8Q) xi^2 + ...)", "max(1, |printed|)");
-  const size_t pz_xieta = s3_add("p_zeta - P: xi eta coefficient", "-4/R ((3.4) line 3)", "1", "series_3_4");
-  const size_t pz_xi3eta = s3_add("p_zeta - P: xi^3 eta coefficient", "50/(3R) ((3.4) line 3)", "1", "series_3_4");
+  const size_t pz_xieta = s3_add("p_zeta - P: xi eta coefficient", "-4/R ((3.4) line 3)", "1", derivation_group::series_3_4);
+  const size_t pz_xi3eta = s3_add("p_zeta - P: xi^3 eta coefficient", "50/(3R) ((3.4) line 3)", "1", derivation_group::series_3_4);
   const size_t df_dzeta = s3_add("df/dzeta of (3.3), as a series in q", "-4 sin xi / (1 + 4 sin^2 xi) (used in (3.2))", "1");
   const size_t df_dq = s3_add("df/dq of (3.3), as a series in q", "(1 + 4 sin^2 q) sin xi / (sin q (1 + 4 sin^2 xi)) (used in (3.2))", "1");
   const size_t pde = s3_add("f of (3.3) solves the PDE of Section 3", "df/dzeta + 4 sin q/(1 + 4 sin^2 q) df/dq = 0", "1");
   const size_t impact = s3_add("impact law (1.7) in the new variables", "P+ = -P- (3.1), at finite q, eta, P-", "max(1, |P-|)");
-  accumulator<I> canon("canonical", "{Q, P} of (4.1) in (v, J)", "1 (canonical)", "1", tol);
-  accumulator<I> energy("canonical", "P^2/2 + g Q along the flight", "Gamma(J) = (9 pi^2 g^2 / 8)^(1/3) J^(2/3) (2.9)", "max(1, Gamma)", tol);
+  accumulator<I> canon(derivation_group::canonical, "{Q, P} of (4.1) in (v, J)", "1 (canonical)", "1", tol);
+  accumulator<I> energy(derivation_group::canonical, "P^2/2 + g Q along the flight", "Gamma(J) = (9 pi^2 g^2 / 8)^(1/3) J^(2/3) (2.9)", "max(1, Gamma)", tol);
   std::vector<accumulator<I>> lin;
-  const auto lin_add = [&](const char* name, const char* printed, const char* scale) { lin.emplace_back("linear", name, printed, scale, tol); return lin.size() - 1; };
+  const auto lin_add = [&](const char* name, const char* printed, const char* scale) { lin.emplace_back(derivation_group::linear, name, printed, scale, tol); return lin.size() - 1; };
   const size_t x_res = lin_add("X' - M X, M of the derived H2 (5.1)", "0: X(v) of (5.2) solves (5.1)", "max(1, |X'|)");
   const size_t x_init = lin_add("X(0) - E", "0 (5.2)", "1");
   const size_t x_det = lin_add("det X(2 pi)", "1", "1");
@@ -337,12 +344,8 @@ derivation_result run(const derivation_options& o) {
   res.checks.push_back(energy.finish());
   for (auto& a : lin)
     if (a.c.samples > 0) res.checks.push_back(a.finish());
-  for (auto& c : res.checks) {
-    if (c.name == "f(zeta, q): q^3 coefficient, (3.4) line 1") c.note = "the known misprint of (3.4) (MODEL.md section 6): the small-q formula above it, with exp(-8 zeta), is the one that agrees";
-    if (c.name == "p: xi^2 eta coefficient")
-      c.note = "as printed, (3.4) line 2 is the series in q, not in xi: q = exp(4Q) xi + O(xi^3), so its xi^2 eta coefficient carries an extra exp(8Q) (next check); (4.5)-(4.7) are derived from (3.3) directly and do not depend on it";
-    (c.verdict == "agrees" ? res.agrees : c.verdict == "disagrees" ? res.disagrees : res.undecided)++;
-  }
+  for (const auto& c : res.checks)
+    (c.verdict == check_outcome::agrees ? res.agrees : c.verdict == check_outcome::disagrees ? res.disagrees : res.undecided)++;
   res.step_seconds = {{"hamiltonian (4.4)-(4.7)", t_ham}, {"section 3 and (3.4)", t_s3}, {"(4.1) canonical, (2.9)", t_can}, {"linear theory (5.1)-(6.3)", t_lin}};
   res.seconds = std::chrono::duration<double>(clock::now() - t_start).count();
   return res;
@@ -380,7 +383,7 @@ derivation_result check_derivation(const derivation_options& o) {
 json::value derivation_json(const derivation_result& r) {
   json::array checks, pts, skipped, steps;
   for (const auto& c : r.checks)
-    checks.push_back(json::object{{"group", c.group}, {"quantity", c.name}, {"compared_with", c.printed}, {"scale", c.scale}, {"verdict", c.verdict},
+    checks.push_back(json::object{{"group", derivation_group_text(c.group)}, {"quantity", c.name}, {"compared_with", c.printed}, {"scale", c.scale}, {"verdict", check_outcome_text(c.verdict)},
                                   {"samples", c.samples}, {"max_scaled_discrepancy_upper", c.max_discrepancy}, {"worst_point", c.worst_point},
                                   {"derived_at_worst", c.derived_at_worst}, {"printed_at_worst", c.printed_at_worst}, {"note", c.note}});
   for (const auto& [a, b] : r.options.points) pts.push_back(json::object{{"a", a}, {"b", b}});
@@ -421,12 +424,12 @@ std::string derivation_markdown(const derivation_result& r) {
      << "| group | quantity | compared with | verdict | samples | max scaled discrepancy (upper bound) | note |\n|---|---|---|---|---|---|---|\n";
   for (const auto& c : r.checks) {
     const std::string d = format_upper(idouble(c.max_discrepancy), 3);  // an upper bound, printed rounded up
-    md << "| " << c.group << " | " << md_cell(c.name) << " | " << md_cell(c.printed) << " | **" << c.verdict << "** | " << c.samples << " | " << d << " | "
+    md << "| " << derivation_group_text(c.group) << " | " << md_cell(c.name) << " | " << md_cell(c.printed) << " | **" << check_outcome_text(c.verdict) << "** | " << c.samples << " | " << d << " | "
        << md_cell(c.note) << " |\n";
   }
   bool any = false;
   for (const auto& c : r.checks)
-    if (c.verdict != "agrees") {
+    if (c.verdict != check_outcome::agrees) {
       if (!any) md << "\nWhere a check does not agree (at its worst point):\n\n";
       any = true;
       md << "- " << c.name << " at " << c.worst_point << ": derived " << c.derived_at_worst << ", printed " << c.printed_at_worst << "\n";

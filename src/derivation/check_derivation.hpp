@@ -1,5 +1,5 @@
 #pragma once
-// Verification of the paper's Sections 3-6 formulas from first principles (issue 5).
+// Verification of the paper's Sections 3-6 formulas from first principles.
 //
 // check_derivation(options) runs, at every sample point (a, b) of options.points and every
 // v = pi t, t = 2k/N (k = 0..N-1, one free flight), in the chosen arithmetic:
@@ -34,13 +34,30 @@ struct derivation_options {
   double tolerance = 1e-25;
 };
 
+// What a check compares: (4.5)-(4.7); the rest of Section 3 the chain uses; (3.4) as printed (not
+// used by the chain); (4.1) and (2.9); the linear theory.
+enum class derivation_group { hamiltonian, section3, series_3_4, canonical, linear };
+inline const char* derivation_group_text(derivation_group g) {
+  switch (g) {
+    case derivation_group::hamiltonian: return "hamiltonian";
+    case derivation_group::section3: return "section3";
+    case derivation_group::series_3_4: return "series_3_4";
+    case derivation_group::canonical: return "canonical";
+    case derivation_group::linear: return "linear";
+  }
+  return "";
+}
+enum class check_outcome { agrees, disagrees, undecided };
+inline const char* check_outcome_text(check_outcome c) {
+  return c == check_outcome::agrees ? "agrees" : (c == check_outcome::disagrees ? "disagrees" : "undecided");
+}
+
 struct derivation_check {
-  std::string group;      // "hamiltonian" (4.5)-(4.7), "section3" (the rest of Section 3 the chain uses),
-                          // "series_3_4" ((3.4) as printed; not used by the chain), "canonical" ((4.1), (2.9)), "linear"
+  derivation_group group = derivation_group::hamiltonian;
   std::string name;       // e.g. "x1^2 r"
   std::string printed;    // the formula compared against, with its equation number
   std::string scale;      // what S is
-  std::string verdict;    // agrees | disagrees | undecided
+  check_outcome verdict = check_outcome::undecided;
   int samples = 0;
   double max_discrepancy = 0;   // max over samples of an upper bound of |D|
   std::string worst_point;      // where it was reached

@@ -49,12 +49,17 @@ region_diagram one_region(int l, const diagram_options& o) {
   precision_guard guard(128);
   const auto at = [&](const certified_root& root) { return point_of(resonance_abscissa<imp>(l, imp(root.lo, root.hi)).a, root.lo, root.hi); };
   for (const auto& root : c.roots)
-    if (root.side == "delta_zero" && root.exists) r.crossings.push_back(at(root));
-  for (const auto& [li, ri] : c.sections) {
-    const auto &L = c.roots[li], &R = c.roots[ri];
-    r.sections.emplace_back(at(L), at(R));
+    if (root.kind == curve_fn::delta && root.exists) r.crossings.push_back(at(root));
+  // a section cut by the drawn range ends at the range's end (a point of the curve, not an end)
+  const auto end_at = [&](const std::optional<size_t>& i, const mp_real& range_end) {
+    return i ? at(c.roots[*i]) : point_of(resonance_abscissa<imp>(l, imp(range_end)).a, range_end, range_end);
+  };
+  for (const auto& sec : c.sections) {
+    const mp_real& b0_exact = sec.left ? c.roots[*sec.left].hi : c.range_lo_exact;
+    const mp_real& b1_exact = sec.right ? c.roots[*sec.right].lo : c.range_hi_exact;
+    r.sections.emplace_back(end_at(sec.left, c.range_lo_exact), end_at(sec.right, c.range_hi_exact));
     std::vector<diagram_point> pts;
-    const double b0 = mid_estimate(imp(L.hi)), b1 = mid_estimate(imp(R.lo));
+    const double b0 = mid_estimate(imp(b0_exact)), b1 = mid_estimate(imp(b1_exact));
     for (int k = 0; k <= 16; ++k) {
       const double b = b0 + (b1 - b0) * k / 16;
       const imp bb(b);

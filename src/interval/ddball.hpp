@@ -1,7 +1,7 @@
 #pragma once
 // ddball: ball arithmetic with a double-double midpoint and a double radius, for evaluating
 // the integrands at quadrature nodes in the fast arithmetic without the ~1000 ulps that a
-// chain of interval operations loses (issue #2 item 7).
+// chain of interval operations loses.
 //
 // A ddball x = (hi, lo, rad) denotes the real interval [m - rad, m + rad], m = hi + lo exactly
 // (|lo| <= ulp(hi)).  Guarantee: every operation returns a ball containing the exact result of
@@ -18,7 +18,7 @@
 // four roundings of the radius formula) plus 2^-1000 (which covers underflow).
 // exp, sin, cos: the midpoint through MPFR at 160 bits (correctly rounded), converted to a
 // double-word (relative error <= 2^-104), plus the propagated radius (|sin'|, |cos'| <= 1;
-// exp(m +- r) within exp(m)(1 +- expm1(r)), expm1 rounded up by (1 + 2^-48)).
+// exp(m +- r) within exp(m)(1 +- g), g = r / (1 - r) >= e^r - 1, rounded up: no libm bound is used).
 // Division and square roots are not offered: parameters are computed in MPFR and converted.
 //
 // Rounding mode: the error-free transformations need round-to-nearest, which is the mode
@@ -190,10 +190,16 @@ inline ddball mpfr_mid(const ddball& x, double extra_rel_to_value, double extra_
 }
 }  // namespace ddw
 
+namespace ddw {
+// An upper bound of exp(r) - 1 for 0 <= r < 1/2, proved without libm: e^-r >= 1 - r gives
+// e^r - 1 <= r / (1 - r); 1 - r and the quotient are each rounded to nearest (relative error
+// <= u each, so (1 + u)^2 / (1 - u) < slack covers both), and tiny covers a subnormal quotient.
+inline double expm1_upper(double r) { return r / (1.0 - r) * slack + tiny; }
+}  // namespace ddw
+
 inline ddball exp(const ddball& x) {
   if (!(x.rad() < 0.5)) throw std::domain_error("ddball exp: radius too large");
-  const double g = std::expm1(x.rad()) * (1 + 0x1p-48);
-  return ddw::mpfr_mid<&mpfr_exp>(x, g, 0.0);
+  return ddw::mpfr_mid<&mpfr_exp>(x, ddw::expm1_upper(x.rad()), 0.0);
 }
 namespace ddw {
 // sin and cos of the same ball are asked for together (cos s, sin s): one mpfr_sin_cos serves

@@ -67,6 +67,14 @@ T sq(const T& x) {
 template <class I>
 auto lower_of(const I& x) { return x.lower(); }
 
+// An enclosure is usable only if neither end is NaN (an operation such as 0 * inf can leave a NaN
+// end without an exception, and std::max / Boost's max silently drop a NaN).  Every reduction
+// over enclosures (maxima, sums of node values, bounds) checks this first.
+template <class I>
+bool is_valid_enclosure(const I& x) {
+  return x.lower() <= x.upper();  // false when either end is NaN
+}
+
 // Point interval at the (rounded-to-nearest) midpoint: a place to evaluate, not a bound.
 template <class I>
 I midpoint_interval(const I& x) { return I(boost::numeric::median(x)); }

@@ -11,6 +11,7 @@
 #include "model/resonance.hpp"
 #include "interval/ddball.hpp"
 #include "interval/decimal.hpp"
+#include "interval/integers.hpp"
 
 namespace diskcert {
 
@@ -131,12 +132,12 @@ evaluation<I> evaluate_point(const I& a, const I& b, unsigned want) {
   ev.abs_A = abs(A);
   sw.lap("A");
   if (A.lower() > 1 || A.upper() < -1) {
-    ev.verdict = "unstable_first_approximation";
+    ev.verdict = stability::unstable_first_approximation;
     ev.verdict_reason = "|A| > 1 certified (5.3)";
     return ev;
   }
   if (!(A.lower() > -1 && A.upper() < 1)) {
-    ev.verdict = "undecided";
+    ev.verdict = stability::undecided;
     ev.verdict_reason = "the enclosure of A contains -1 or 1: on the border of the stability region";
     return ev;
   }
@@ -148,11 +149,15 @@ evaluation<I> evaluate_point(const I& a, const I& b, unsigned want) {
   p.lambda = characteristic_exponent(A, *l);
   ev.lambda = p.lambda;
   // resonance 4 lambda = n possible?
-  const I four_lambda = I(4) * p.lambda;
-  const double lo = std::ceil(mid_estimate(I(four_lambda.lower()))), hi = std::floor(mid_estimate(I(four_lambda.upper())));
+  // the integers n that 4 lambda may equal (lambda < max_region/2 in region l, so each fits an int)
+  const auto found = integers_in(I(4) * p.lambda, 0, 2LL * max_region, 2);
+  if (!found) {
+    ev.verdict = stability::undecided;
+    ev.verdict_reason = "the enclosure of 4 lambda is too wide to list the resonances it may contain";
+    return ev;
+  }
   std::vector<int> candidates;
-  for (double k = lo - 1; k <= hi + 1; ++k)
-    if (boost::numeric::in(I(k).lower(), four_lambda)) candidates.push_back(static_cast<int>(k));
+  for (long long k : *found) candidates.push_back(static_cast<int>(k));  // in [0, 2 max_region]
   if (candidates.size() == 1) { ev.n = candidates[0]; p.n = candidates[0]; p.detuned = true; }
   if (want & q_kappa) {
     p.kappa = kappa_of(sin_two_pi_lambda(A, *l), a);
@@ -164,21 +169,21 @@ evaluation<I> evaluate_point(const I& a, const I& b, unsigned want) {
   if (!ev.delta) return ev;
   const bool delta_nonzero = !boost::numeric::zero_in(*ev.delta);
   if (candidates.empty()) {
-    ev.verdict = delta_nonzero ? "stable" : "undecided";
+    ev.verdict = delta_nonzero ? stability::stable : stability::undecided;
     ev.verdict_reason = delta_nonzero ? "4 lambda is not an integer and delta != 0 certified (6.8)"
                                       : "the enclosure of delta contains 0 (6.8): fourth-order terms do not decide";
   } else if (candidates.size() == 1 && ev.rho) {
     ev.stability_margin = abs(*ev.delta) - *ev.rho;
     if (delta_nonzero && ev.stability_margin->lower() > 0) {
-      ev.verdict = "stable";
+      ev.verdict = stability::stable;
       ev.verdict_reason = "4 lambda may be the integer n; both delta != 0 (6.8) and |delta| > rho (6.9) certified";
     } else {
-      ev.verdict = "undecided";
+      ev.verdict = stability::undecided;
       ev.verdict_reason = "4 lambda may equal " + std::to_string(candidates[0]) +
                           " (resonance not excluded) and the tests (6.8), (6.9) do not agree on stability";
     }
   } else {
-    ev.verdict = "undecided";
+    ev.verdict = stability::undecided;
     ev.verdict_reason = candidates.size() > 1 ? "the enclosure of 4 lambda contains several integers" : "resonance possible; rho not computed";
   }
   return ev;

@@ -45,13 +45,33 @@ struct step_time {
   double seconds;
 };
 
+// The conclusion of (5.3), (6.8), (6.9) at a point or on a box.
+enum class stability {
+  not_asked,                     // the quantities asked for do not decide it
+  unstable_first_approximation,  // |A| > 1 certified
+  stable,
+  unstable,
+  undecided
+};
+// The contract names ("stable", ...; empty for not_asked), used by every report.
+inline const char* stability_text(stability s) {
+  switch (s) {
+    case stability::not_asked: return "";
+    case stability::unstable_first_approximation: return "unstable_first_approximation";
+    case stability::stable: return "stable";
+    case stability::unstable: return "unstable";
+    case stability::undecided: return "undecided";
+  }
+  return "";
+}
+
 template <class I>
 struct evaluation {
   int region = 0;
   std::optional<int> n;  // resonance order used for d, e (on the curve: 2l-1)
   bool on_resonance_curve = false;
   std::optional<I> a, b, A, abs_A, lambda, kappa, c20, c11, c02, delta, d, e, rho;
-  std::string verdict;   // empty if the asked-for quantities do not decide it
+  stability verdict = stability::not_asked;
   std::string verdict_reason;
   // proof data
   std::optional<I> resonance_box;     // X0 of the interval Newton test (on the curve)
@@ -69,13 +89,13 @@ template <class I>
 void set_resonant_verdict(evaluation<I>& ev, const I& margin, const std::string& where) {
   ev.stability_margin = margin;
   if (margin.lower() > 0) {
-    ev.verdict = "stable";
+    ev.verdict = stability::stable;
     ev.verdict_reason = "|delta| - rho > 0 certified " + where + " (6.9)";
   } else if (margin.upper() < 0) {
-    ev.verdict = "unstable";
+    ev.verdict = stability::unstable;
     ev.verdict_reason = "|delta| - rho < 0 certified " + where + " (6.9)";
   } else {
-    ev.verdict = "undecided";
+    ev.verdict = stability::undecided;
     ev.verdict_reason = "the enclosure of |delta| - rho " + where + " contains 0: fourth-order terms do not decide";
   }
 }

@@ -11,8 +11,10 @@
 #include <Eigen/Core>
 #include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "interval/eigen_support.hpp"
+#include "interval/integers.hpp"
 #include "interval/interval.hpp"
 
 namespace diskcert {
@@ -23,18 +25,25 @@ I monodromy_half_trace(const I& a, const I& b) {
   return cos(two_a) + a * b * sin(two_a);
 }
 
+// The regions diskcert computes in, the same for every command: 1 .. max_region.
+constexpr int max_region = 100000;
+
 // The strip index l with (l-1) pi/2 < a < l pi/2 for every a in the box, or nullopt if the
-// box touches a line a = k pi/2 (then the region cannot be decided at this precision).
+// box touches a line a = k pi/2 (then the region cannot be decided at this precision).  A box
+// that lies in a strip beyond max_region, or too far out to be placed, is refused
+// (std::invalid_argument): the index is proved in range before it becomes an int.
 template <class I>
 std::optional<int> strip_of(const I& a) {
   if (!(a.lower() > 0)) return std::nullopt;
   const I q = I(2) * a / constant_pi<I>();
-  const double lo = mid_estimate(I(q.lower())), hi = mid_estimate(I(q.upper()));
-  const double fl = std::floor(lo), fh = std::floor(hi);
-  if (fl != fh) return std::nullopt;
-  // Confirm rigorously: fl < q.lower() and q.upper() < fl + 1.
-  if (!(q.lower() > I(fl).upper() && q.upper() < I(fl + 1).lower())) return std::nullopt;
-  return static_cast<int>(fl) + 1;
+  const auto fl = strict_floor_in(q, 0, (1LL << 52));
+  if (!fl) {
+    if (detail::placeable(q)) return std::nullopt;  // the box meets a border (or spans several strips)
+    throw std::invalid_argument("a is too large to place it in a region at this precision (diskcert computes regions 1 to " + std::to_string(max_region) + ")");
+  }
+  if (*fl + 1 > max_region)
+    throw std::invalid_argument("a lies in region " + std::to_string(*fl + 1) + "; diskcert computes regions 1 to " + std::to_string(max_region));
+  return static_cast<int>(*fl + 1);  // in [1, max_region]
 }
 
 // The border |A| = 1 of region l as a graph over its strip, (5.4): b = tan a / a (l odd),

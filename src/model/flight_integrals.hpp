@@ -16,7 +16,7 @@
 // arithmetic with double-double Gauss-Legendre nodes and weights, and only the truncation bound
 // (complex boxes) in double intervals; the truncation tolerance is set 2^-56 below the
 // integrand's size.  The result is still an enclosure in double intervals, now within a few
-// ulps instead of ~1000 (issue #2 item 7).
+// ulps instead of ~1000.
 //
 // Returned: {Int(k20+k02), Int(3k40+k22+3k04), 4 pi d, 4 pi e} of normal_form.hpp; the
 // entries not in `mask` are 0.

@@ -84,6 +84,9 @@ resonance_root<I> resonance_abscissa(int l, const I& b) {
       // keep the box inside the open branch
       X = I(std::max(X.lower(), branch_lo.upper()), std::min(X.upper(), branch_hi.lower()));
     }
+    // the theorem's preconditions: the expansion point m0 inside X (the mean value theorem links
+    // phi(m0) to a root in X only then), X non-degenerate
+    if (!(X.lower() < X.upper() && boost::numeric::in(m0.lower(), X) && boost::numeric::in(m0.upper(), X))) continue;
     const I d = resonance_phi_derivative(X, b);
     if (boost::numeric::zero_in(d)) continue;
     const I N = m0 - resonance_phi(m0, b) / d;

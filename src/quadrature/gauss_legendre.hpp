@@ -3,7 +3,8 @@
 //
 // gauss_legendre<I>(m) returns enclosures x_i of the m roots of the Legendre polynomial
 // P_m and enclosures w_i of the weights w_i = 2 / ((1 - x_i^2) P_m'(x_i)^2).
-// Guarantee: each exact node lies in its x_i and each exact weight in its w_i.
+// Guarantee: each exact node lies in its x_i and each exact weight in its w_i; the node boxes
+// are pairwise disjoint (verify_distinct_nodes), so the m boxes hold the m distinct roots.
 // Method (as Arb's arb_hypgeom_legendre_p_ui_root): a Newton iteration on point
 // intervals gives an approximation t; the interval Newton operator
 //     N(X) = t - P_m(t) / P_m'(X),   X = [t - r, t + r]
@@ -146,6 +147,23 @@ gl_rule<I> compute_gauss_legendre_direct(int m) {
   return rule;
 }
 
+// The m node boxes of a rule each hold exactly one root of P_m (interval Newton); they enclose
+// all m roots, each its own, only if they are pairwise disjoint.  Checked for every rule built
+// (every order and precision the product uses): ascending with nodes[i].upper < nodes[i+1].lower,
+// inside (-1, 1).  Throws std::runtime_error otherwise.
+template <class I>
+void verify_distinct_nodes(const gl_rule<I>& rule) {
+  if (static_cast<int>(rule.nodes.size()) != rule.m || static_cast<int>(rule.weights.size()) != rule.m)
+    throw std::runtime_error("Gauss-Legendre rule: wrong number of nodes or weights");
+  for (int i = 0; i < rule.m; ++i) {
+    const I& x = rule.nodes[static_cast<size_t>(i)];
+    if (!(x.lower() > -1 && x.upper() < 1)) throw std::runtime_error("Gauss-Legendre rule: a node box leaves (-1, 1)");
+    if (i + 1 < rule.m && !(x.upper() < rule.nodes[static_cast<size_t>(i) + 1].lower()))
+      throw std::runtime_error("Gauss-Legendre rule of " + std::to_string(rule.m) + " nodes: node boxes " + std::to_string(i) + " and " +
+                               std::to_string(i + 1) + " are not disjoint");
+  }
+}
+
 template <class I>
 gl_rule<I> compute_gauss_legendre(int m) {
   gl_rule<imp> wide;
@@ -160,6 +178,8 @@ gl_rule<I> compute_gauss_legendre(int m) {
     rule.nodes.push_back(outward<I>(wide.nodes[static_cast<size_t>(i)]));
     rule.weights.push_back(outward<I>(wide.weights[static_cast<size_t>(i)]));
   }
+  verify_distinct_nodes(wide);
+  verify_distinct_nodes(rule);
   return rule;
 }
 

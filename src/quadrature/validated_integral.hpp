@@ -130,7 +130,12 @@ void integrate_panel(const F& f, const I& c, const I& h, double hd, const std::a
         if (++st.bound_evaluations > opts.max_bound_evaluations)
           throw std::length_error("quadrature: work limit reached (the integrand needs more panels than allowed at this precision)");
         const auto vals = f(box);
-        for (size_t k = 0; k < K; ++k) M[k] = boost::numeric::max(M[k], abs_bound(vals[k]));
+        for (size_t k = 0; k < K; ++k) {
+          const I bound = abs_bound(vals[k]);
+          if (!is_valid_enclosure(bound) || !is_valid_enclosure(vals[k].re) || !is_valid_enclosure(vals[k].im))
+            throw std::domain_error("quadrature: NaN in a bound on the ellipse");  // no bound on this ellipse
+          M[k] = boost::numeric::max(M[k], bound);
+        }
       }
       for (size_t k = 0; k < K; ++k)
         m_needed = std::max(m_needed, nodes_needed(hd, log2_magnitude(M[k]), rhos[i], tol[k], opts.max_nodes));
@@ -181,11 +186,14 @@ void integrate_panel(const F& f, const I& c, const I& h, double hd, const std::a
       for (size_t k = 0; k < K; ++k) sum[k] += rule.weights[i] * vals[k];
     }
   }
+  for (size_t k = 0; k < K; ++k)
+    if (!is_valid_enclosure(sum[k])) throw std::runtime_error("quadrature: NaN in a node sum");
   const I rI(best_rho);
   const I factor = h * I(64) / I(15) / (boost::numeric::square(rI) - I(1)) * boost::numeric::pow(I(1) / rI, 2 * best_m - 2);
   for (size_t k = 0; k < K; ++k) {
     const I E = factor * bestM[k];
     const auto Eu = E.upper();
+    if (!is_valid_enclosure(E)) throw std::runtime_error("quadrature: NaN in a truncation bound");
     acc[k] += h * sum[k] + I(-Eu, Eu);
     err[k] = log2_sum(err[k], log2_magnitude(E));
   }

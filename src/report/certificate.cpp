@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "interval/decimal.hpp"
+#include "report/assumptions.hpp"
 #include "report/enclosure.hpp"
 
 namespace diskcert {
@@ -33,8 +34,8 @@ json::value root_json(const certify_result& r, size_t i, bool with_published) {
   const auto& c = r.roots[i];
   const int dg = root_digits(c);
   json::object o;
-  if (c.side != "delta_zero") o.emplace_back("side", c.side);
-  o.emplace_back("function", c.function);
+  if (c.kind != curve_fn::delta) o.emplace_back("side", curve_fn_name(c.kind));
+  o.emplace_back("function", curve_fn_formula(c.kind));
   o.emplace_back("b", json::object{{"lo", decimal_down(c.lo, dg)}, {"hi", decimal_up(c.hi, dg)}});
   o.emplace_back("b_exact", json::object{{"lo", exact_hex(c.lo)}, {"hi", exact_hex(c.hi)}});
   o.emplace_back("exists", c.exists);
@@ -50,10 +51,10 @@ json::value root_json(const certify_result& r, size_t i, bool with_published) {
     o.emplace_back("correctly_rounded", pc ? opt_str(pc->correctly_rounded) : json::value(nullptr));
     if (pc) o.emplace_back("published_minus_certified", json::object{{"lo", pc->distance_lo}, {"hi", pc->distance_hi}});
   }
-  json::object proof{{"existence", "certified opposite signs of " + c.function + " at the two exactly representable ends b_exact.lo, b_exact.hi"},
+  json::object proof{{"existence", std::string("certified opposite signs of ") + curve_fn_formula(c.kind) + " at the two exactly representable ends b_exact.lo, b_exact.hi"},
                      {"value_at_lo", json::object{{"lo", c.g_at_lo_lo}, {"hi", c.g_at_lo_hi}}},
                      {"value_at_hi", json::object{{"lo", c.g_at_hi_lo}, {"hi", c.g_at_hi_hi}}},
-                     {"uniqueness", "the b-derivative of " + c.function + " over [b_exact.lo, b_exact.hi] excludes 0 (second-order centred form of forward-mode derivatives through a(b) and the integrals)"},
+                     {"uniqueness", std::string("the b-derivative of ") + curve_fn_formula(c.kind) + " over [b_exact.lo, b_exact.hi] excludes 0 (second-order centred form of forward-mode derivatives through a(b) and the integrals)"},
                      {"derivative", json::object{{"lo", c.derivative_lo}, {"hi", c.derivative_hi}}},
                      {"precision_bits", c.precision_bits},
                      {"stopped_because", c.stopped_because},
@@ -72,29 +73,53 @@ json::value certify_json(const certify_result& r) {
   o.emplace_back("n", r.n);
   json::array endpoints, dzero, flagged;
   for (size_t i = 0; i < r.roots.size(); ++i) {
-    if (r.roots[i].side == "delta_zero") dzero.push_back(root_json(r, i, false));
+    if (r.roots[i].kind == curve_fn::delta) dzero.push_back(root_json(r, i, false));
     else endpoints.push_back(root_json(r, i, true));
   }
   o.emplace_back("endpoints", endpoints);
   o.emplace_back("delta_zero", dzero);
   json::array sections;
-  for (const auto& [li, ri] : r.sections) {
-    const int dl = root_digits(r.roots[li]), dr = root_digits(r.roots[ri]);
-    sections.push_back(json::object{{"left", json::object{{"lo", decimal_down(r.roots[li].lo, dl)}, {"hi", decimal_up(r.roots[li].hi, dl)}}},
-                                    {"right", json::object{{"lo", decimal_down(r.roots[ri].lo, dr)}, {"hi", decimal_up(r.roots[ri].hi, dr)}}}});
+  for (const auto& sec : r.sections) {
+    const auto end = [&](const std::optional<size_t>& i) -> json::value {
+      if (!i) return nullptr;
+      const int dg = root_digits(r.roots[*i]);
+      return json::object{{"lo", decimal_down(r.roots[*i].lo, dg)}, {"hi", decimal_up(r.roots[*i].hi, dg)}};
+    };
+    sections.push_back(json::object{{"left", end(sec.left)},
+                                    {"right", end(sec.right)},
+                                    {"cut_by_range_start", !sec.left},
+                                    {"cut_by_range_end", !sec.right}});
   }
   o.emplace_back("sections", sections);
+  // Only the ends of the sections need higher-order terms: a crossing of delta = 0 lies on the
+  // resonance curve, where (6.9) applies and gives |delta| = 0 < rho, unstable at fourth order.
+  json::array decided_points;
   for (const auto& c : r.roots) {
     const int dg = root_digits(c);
-    flagged.push_back(json::object{
-        {"b", json::object{{"lo", decimal_down(c.lo, dg)}, {"hi", decimal_up(c.hi, dg)}}},
-        {"why", c.side == "delta_zero" ? "delta = 0 (a dashed curve of Fig. 3 crosses the resonance curve): the non-resonant fourth-order test (6.8) does not decide"
-                                       : "|delta| = rho (an end of an instability section): the resonant fourth-order test (6.9) does not decide"},
-        {"higher_order_terms_needed", true}});
+    const json::object b{{"lo", decimal_down(c.lo, dg)}, {"hi", decimal_up(c.hi, dg)}};
+    if (c.kind == curve_fn::delta)
+      decided_points.push_back(json::object{
+          {"b", b},
+          {"why", "delta = 0 (a dashed curve of Fig. 3 crosses the resonance curve); on the curve the resonant test (6.9) applies"},
+          {"verdict", "unstable"},
+          {"criterion", "(6.9): |delta| < rho, certified on every box around the crossing (it lies inside an instability section)"}});
+    else
+      flagged.push_back(json::object{
+          {"b", b},
+          {"why", "|delta| = rho (an end of an instability section): the resonant fourth-order test (6.9) does not decide"},
+          {"higher_order_terms_needed", true},
+          {"next_order", 6}});
   }
   o.emplace_back("flagged_points", flagged);
+  o.emplace_back("decided_points", decided_points);
   o.emplace_back("range", json::object{{"lo", r.range_lo}, {"hi", r.range_hi}});
   o.emplace_back("whole_curve_checked", r.whole_curve);
+  if (r.whole_curve) {
+    o.emplace_back("range_exact", json::object{{"lo", exact_hex(r.range_lo_exact)}, {"hi", exact_hex(r.range_hi_exact)}});
+    o.emplace_back("state_at_range_lo", range_end_state_text(r.at_range_lo));
+    o.emplace_back("state_at_range_hi", range_end_state_text(r.at_range_hi));
+    o.emplace_back("boxes_tile_range", r.cover.ok());
+  }
   o.emplace_back("whole_curve_certified", r.whole_curve_certified);
   o.emplace_back("undecided_boxes", static_cast<int>(r.undecided.size()));
   json::array und;
@@ -140,7 +165,9 @@ json::value certify_json(const certify_result& r) {
       {"curve", "resonance curve a b + cot 2a = 0 of region l, a(b) by interval Newton; lambda = (2l-1)/4, n = 2l-1"},
       {"functions", "left ends: zeros of delta + rho; right ends: zeros of delta - rho; unstable exactly where |delta| < rho (6.9)"},
       {"whole_curve", "branch and bound over b: on every box each of delta + rho, delta - rho, delta has a certified sign or exactly one simple zero; enclosures over boxes by first/second-order centred forms"},
-      {"arithmetic", "double intervals for the branch and bound (MPFR at 128/256 bits for boxes it cannot decide), MPFR intervals for the zeros"}});
+      {"arithmetic", "double intervals for the branch and bound (MPFR at 128/256 bits for boxes it cannot decide), MPFR intervals for the zeros"},
+      {"integrands", integrand_basis()},
+      {"model", model_basis()}});
   o.emplace_back("software", software_json());
   o.emplace_back("seconds", r.seconds);
   return o;
@@ -157,24 +184,27 @@ std::string certify_text(const certify_result& r) {
   for (size_t i = 0; i < r.roots.size(); ++i) {
     const auto& c = r.roots[i];
     const int dg = std::min(root_digits(c), 40);
-    s << "  " << (c.side == "delta_zero" ? "delta = 0  " : (c.side == "left" ? "left end   " : "right end  ")) << "b in [" << decimal_down(c.lo, dg)
+    s << "  " << (c.kind == curve_fn::delta ? "delta = 0  " : (c.kind == curve_fn::left ? "left end   " : "right end  ")) << "b in [" << decimal_down(c.lo, dg)
       << ", " << decimal_up(c.hi, dg) << "]  exists: " << (c.exists ? "yes" : "NO") << ", unique: " << (c.unique ? "yes" : "NO") << "\n";
   }
   for (const auto& p : r.published) {
-    s << "  published " << p.pub.side << " end " << p.pub.printed << ": ";
+    s << "  published " << curve_fn_name(p.pub.side) << " end " << p.pub.printed << ": ";
     if (!p.root) { s << "no certified endpoint to compare with\n"; continue; }
     s << "certified value rounds to " << (p.correctly_rounded ? *p.correctly_rounded : std::string("(undecided)"))
       << (p.published_correctly_rounded ? (*p.published_correctly_rounded ? " = printed (correctly rounded)" : " != printed (the printed digit is refuted)") : "")
       << "; inside the certified section: " << (p.inside_section ? (*p.inside_section ? "yes" : "no") : "undecided") << "; printed - certified in ["
       << p.distance_lo << ", " << p.distance_hi << "]\n";
   }
+  for (const auto& sec : r.sections)
+    if (sec.cut()) s << "  a section is cut by the range's " << (!sec.left && !sec.right ? "start and end" : (!sec.left ? "start" : "end"))
+                    << ": the range " << (!sec.left ? "starts" : "ends") << " inside it\n";
   for (const auto& u : r.undecided) s << "  UNDECIDED box [" << u.lo << ", " << u.hi << "]: " << u.note << "\n";
   if (!r.structure_note.empty()) s << "  structure: " << r.structure_note << "\n";
   if (!r.roots.empty()) {
     s << "precision: zeros refined in MPFR from " << r.start_bits << " bits (cap " << r.cap_bits << ") to width <= " << r.width;
     if (!r.tolerance.empty()) s << " (--tol " << r.tolerance << ")";
     s << "\n";
-    for (const auto& c : r.roots) s << "  " << c.side << " near " << decimal_down(c.lo, 10) << ": " << c.stopped_because << "\n";
+    for (const auto& c : r.roots) s << "  " << curve_fn_name(c.kind) << " near " << decimal_down(c.lo, 10) << ": " << c.stopped_because << "\n";
   }
   s << "time: " << r.seconds << " s\n";
   return s.str();
@@ -185,40 +215,48 @@ std::string certify_markdown(const certify_result& r) {
   s << "# Certificate: instability sections of the resonance curve of region " << r.region << "\n\n";
   s << "Curve: `a b + cot 2a = 0`, branch `(" << 2 * r.region - 1 << ") pi/4 < a < " << r.region << " pi/2`; on it A = 0, lambda = "
     << 2 * r.region - 1 << "/4, n = " << r.n << ". Unstable exactly where |delta| < rho (6.9).\n\n";
-  if (r.whole_curve)
+  if (r.whole_curve) {
     s << "**Whole curve, b in [" << r.range_lo << ", " << r.range_hi << "]: " << (r.whole_curve_certified ? "certified" : "not certified")
       << "** — " << r.boxes << " boxes on each of which delta + rho, delta - rho and delta have a certified sign or one simple zero; "
       << r.undecided.size() << " undecided. Outside this range nothing is claimed. Every decided box, with the enclosures that decide it, "
-      << "is listed in the JSON certificate (`certificate.boxes.list`).\n\n";
-  else
+      << "is listed in the JSON certificate (`certificate.boxes.list`); together with the undecided ones they "
+      << (r.cover.ok() ? "tile the range exactly (checked on the exact ends)" : "do **not** tile the range") << ". At b = " << r.range_lo << ": "
+      << range_end_state_text(r.at_range_lo) << "; at b = " << r.range_hi << ": " << range_end_state_text(r.at_range_hi) << ".\n\n";
+    for (const auto& sec : r.sections)
+      if (sec.cut()) s << "An instability section is **cut by the range**: the range " << (!sec.left ? "starts" : "ends")
+                       << " inside it, so its " << (!sec.left ? "left" : "right") << " end lies outside the range and is not certified here.\n\n";
+  } else {
     s << "**Endpoints only**: brackets around the published values; the rest of the curve is not checked by this run.\n\n";
+  }
   s << "## Zeros (enclosures; existence by certified sign change at exact ends, uniqueness by a derivative enclosure)\n\n";
   s << "| what | b lower | b upper | exists | unique | value at lower end | value at upper end | derivative over bracket | bits |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : r.roots) {
     const int dg = std::min(root_digits(c), 40);
-    s << "| " << (c.side == "delta_zero" ? "delta = 0" : c.side + " end: " + c.function + " = 0") << " | " << decimal_down(c.lo, dg) << " | "
+    s << "| " << (c.kind == curve_fn::delta ? "delta = 0" : std::string(curve_fn_name(c.kind)) + " end: " + curve_fn_formula(c.kind) + " = 0") << " | " << decimal_down(c.lo, dg) << " | "
       << decimal_up(c.hi, dg) << " | " << (c.exists ? "yes" : "**no**") << " | " << (c.unique ? "yes" : "**no**") << " | "
       << pair_text(c.g_at_lo_lo, c.g_at_lo_hi, 6) << " | " << pair_text(c.g_at_hi_lo, c.g_at_hi_hi, 6) << " | "
       << pair_text(c.derivative_lo, c.derivative_hi, 6) << " | " << c.precision_bits << " |\n";
   }
   s << "\nExact bracket ends (hexadecimal, for rechecking): \n\n";
-  for (const auto& c : r.roots) s << "- " << c.side << ": `" << exact_hex(c.lo) << "` .. `" << exact_hex(c.hi) << "`\n";
+  for (const auto& c : r.roots) s << "- " << curve_fn_name(c.kind) << ": `" << exact_hex(c.lo) << "` .. `" << exact_hex(c.hi) << "`\n";
   s << "\n## Published values\n\n| printed | side | where | certified, rounded to the printed digits | correctly rounded? | inside the certified section? | printed - certified |\n|---|---|---|---|---|---|---|\n";
   for (const auto& p : r.published) {
-    s << "| " << p.pub.printed << " | " << p.pub.side << " | " << p.pub.source << " | " << (p.correctly_rounded ? *p.correctly_rounded : "undecided") << " | "
+    s << "| " << p.pub.printed << " | " << curve_fn_name(p.pub.side) << " | " << p.pub.source << " | " << (p.correctly_rounded ? *p.correctly_rounded : "undecided") << " | "
       << (p.published_correctly_rounded ? (*p.published_correctly_rounded ? "yes" : "**no**") : "undecided") << " | "
       << (p.inside_section ? (*p.inside_section ? "yes" : "no") : "undecided") << " | " << pair_text(p.distance_lo, p.distance_hi, 8) << " |\n";
   }
-  s << "\n## Flagged points: the fourth-order test cannot decide, higher-order terms are needed\n\n";
+  s << "\n## Flagged points: the fourth-order test cannot decide, higher-order terms (sixth order next) are needed\n\n";
   for (const auto& c : r.roots) {
     const int dg = std::min(root_digits(c), 25);
-    s << "- b in [" << decimal_down(c.lo, dg) << ", " << decimal_up(c.hi, dg) << "]: "
-      << (c.side == "delta_zero" ? "delta = 0 (a dashed curve crosses the resonance curve)" : "|delta| = rho (end of an instability section)") << "\n";
+    if (c.kind != curve_fn::delta) s << "- b in [" << decimal_down(c.lo, dg) << ", " << decimal_up(c.hi, dg) << "]: |delta| = rho (end of an instability section)\n";
   }
+  s << "\nThe crossings of delta = 0 with the curve are decided at fourth order: on the resonance curve (6.9) applies, and there "
+       "|delta| = 0 < rho (certified on the boxes around them, inside an instability section), so the motion is unstable.\n";
   if (!r.undecided.empty()) {
     s << "\n## Undecided boxes\n\n";
     for (const auto& u : r.undecided) s << "- [" << u.lo << ", " << u.hi << "]: " << u.note << "\n";
   }
+  s << "\n## What this rests on\n\n- " << model_basis() << ";\n- " << integrand_basis() << ".\n";
   s << "\n## Timings\n\n";
   for (const auto& [step, t] : r.timings) s << "- " << step << ": " << t << " s\n";
   s << "- total: " << r.seconds << " s\n";

@@ -1,5 +1,5 @@
 #pragma once
-// Rendering of a certify_result: JSON (keys fixed by issue #3), Markdown for people, text.
+// Rendering of a certify_result: JSON (its keys are a contract: scripts read them), Markdown for people, text.
 #include <string>
 
 #include "certify/certify.hpp"

@@ -17,8 +17,13 @@ namespace diskcert {
 class progress_line {
 public:
   explicit progress_line(std::string prefix) : prefix_(std::move(prefix)), on_(isatty(fileno(stderr)) && std::getenv("CI") == nullptr) {}
-  ~progress_line() {
+  ~progress_line() { clear(); }
+  // Erases the line (call before printing results, so they do not follow the progress text).
+  void clear() {
+    std::lock_guard<std::mutex> lock(mutex_);
     if (on_ && shown_) std::fprintf(stderr, "\r\033[K");
+    std::fflush(stderr);
+    shown_ = false;
   }
   progress_line(const progress_line&) = delete;
   progress_line& operator=(const progress_line&) = delete;

@@ -1,0 +1,79 @@
+#pragma once
+// Claims of the paper as files, and the judgement of a claim against a certificate.
+//
+// Claim files (one claim each, "key: value" lines, '#' comments):
+//   claim: endpoint | section | delta_zero_inside_section | perturbed_hamiltonian | series_3_4
+//   region: L                          (endpoint, section, delta_zero_inside_section)
+//   side: left | right                 (endpoint)
+//   published: 1.18188 [1.26758]       (endpoint: one value; section: left and right, as printed)
+//   range: LO HI                       (section, delta_zero_inside_section: the b-range checked)
+//   width: 1e-30                       (optional)
+//   source: where the paper prints it  (optional, free text)
+// and for the derivation claims (derivation/check_derivation.hpp):
+//   points: A B; A B; ...              (sample parameter points, decimals)
+//   v_samples: N                       (v = pi 2k/N, k < N; default 16)
+//   precision: BITS                    (53: double intervals; default 128)
+//   tolerance: T                       (on every scaled discrepancy; default 1e-25)
+//
+// Outcomes: certified (the printed statement holds, to its printed digits), refuted (it does not;
+// the certified truth is reported beside it), undecided (the certificate does not decide).  A
+// verdict that holds only at sample points says so in its scope.
+#include <string>
+#include <vector>
+
+#include "certify/certify.hpp"
+#include "derivation/check_derivation.hpp"
+#include "util/input.hpp"
+
+namespace diskcert {
+
+enum class claim_kind { endpoint, section, delta_zero_inside_section, perturbed_hamiltonian, series_3_4 };
+const char* claim_kind_text(claim_kind k);
+
+struct claim {
+  std::string file, name, source, text;  // text: the file as read
+  claim_kind kind = claim_kind::endpoint;
+  int region = 0;
+  curve_fn side = curve_fn::left;  // endpoint claims: left or right
+  std::vector<std::string> published;
+  std::string range_lo, range_hi;  // empty: endpoints only
+  double width = 1e-30;
+  derivation_options derivation;  // the derivation claims
+  bool is_derivation() const { return kind == claim_kind::perturbed_hamiltonian || kind == claim_kind::series_3_4; }
+};
+
+// Reads and checks a claim file; throws input_error naming file and line for anything malformed.
+claim parse_claim(const std::string& path);
+// The same for claim text given directly (`file` names it in messages).
+claim parse_claim_text(const std::string& text, const std::string& file);
+
+// The statement of the claim in words, as the paper makes it.
+std::string claim_statement(const claim& c);
+
+// The certify run a (non-derivation) claim needs, and a key shared by claims that need the same one.
+certify_options certify_job(const claim& c, const std::vector<published_endpoint>& published);
+std::string certify_job_key(const claim& c);
+std::string derivation_job_key(const claim& c);
+
+enum class claim_outcome { certified, refuted, undecided };
+const char* claim_outcome_text(claim_outcome o);
+
+struct claim_check {
+  std::string what, result;
+};
+
+struct claim_verdict {
+  claim_outcome outcome = claim_outcome::undecided;
+  std::string scope;  // where the verdict holds when not everywhere ("at the sample points"), or empty
+  std::vector<std::string> reasons;
+  std::vector<claim_check> checks;
+  std::string said() const { return std::string(claim_outcome_text(outcome)) + (scope.empty() ? "" : " " + scope); }
+};
+
+// The judgement of an endpoint, section or delta_zero_inside_section claim on a certify_result
+// made by certify_job(c, ...).
+claim_verdict judge(const claim& c, const certify_result& r);
+// perturbed_hamiltonian: every check the chain rests on agrees; series_3_4: the printed (3.4) agrees.
+claim_verdict judge_derivation(const claim& c, const derivation_result& r);
+
+}  // namespace diskcert

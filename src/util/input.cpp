@@ -1,0 +1,49 @@
+#include "util/input.hpp"
+
+#include <mpfr.h>
+
+#include <cerrno>
+#include <cfloat>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "interval/decimal.hpp"
+
+namespace diskcert {
+
+long parse_integer(const std::string& text, long lo, long hi, const std::string& what) {
+  if (text.empty() || text.find_first_not_of("+-0123456789") != std::string::npos)
+    throw input_error(what + " must be an integer, got '" + text + "'");
+  errno = 0;
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (errno != 0 || *end != '\0') throw input_error(what + " must be an integer, got '" + text + "'");
+  if (v < lo || v > hi) throw input_error(what + " must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " + text);
+  return v;
+}
+
+double parse_decimal(const std::string& text, double lo, double hi, const std::string& what) {
+  std::ostringstream range;
+  range << "(" << lo << ", " << hi << ")";
+  const auto bad = [&] { return input_error(what + " must be a decimal in " + range.str() + ", got '" + text + "'"); };
+  if (!is_decimal_literal(text)) throw bad();
+  mpfr_t x;
+  mpfr_init2(x, 53);
+  mpfr_strtofr(x, text.c_str(), nullptr, 10, MPFR_RNDN);
+  const bool zero = mpfr_zero_p(x) != 0;
+  const double v = mpfr_get_d(x, MPFR_RNDN);
+  mpfr_clear(x);
+  if (!std::isfinite(v) || (!zero && std::fabs(v) < DBL_MIN) || !(v > lo && v < hi)) throw bad();
+  return v;
+}
+
+std::pair<std::string, std::string> parse_b_range(const std::string& lo, const std::string& hi, const std::string& what, double max_b) {
+  parse_decimal(lo, 0, max_b, what + " lower end");
+  parse_decimal(hi, 0, max_b, what + " upper end");
+  const idouble l = parse_interval<idouble>(lo), h = parse_interval<idouble>(hi);
+  if (!(h.lower() > l.upper())) throw input_error(what + " needs LO < HI, got " + lo + ", " + hi);
+  return {lo, hi};
+}
+
+}  // namespace diskcert

@@ -1,0 +1,26 @@
+#pragma once
+// Checked parsing of user input (command-line options, claim files): every number is refused with
+// an input_error naming what it is for, never converted out of range.
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace diskcert {
+
+// Bad input: the message says what was expected and what was given.
+struct input_error : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+// Strict integer parse in [lo, hi]; `what` names the option in the message.
+long parse_integer(const std::string& text, long lo, long hi, const std::string& what);
+
+// A decimal value as the double nearest to it, checked: a plain decimal, finite and normal as a
+// double (no overflow to infinity, no underflow), and lo < value < hi.  Otherwise input_error
+// naming `what` (e.g. "--tol must be a decimal in (0, 0.5), got '1e-400'").
+double parse_decimal(const std::string& text, double lo, double hi, const std::string& what);
+
+// Two decimal strings with 0 < LO < HI < max_b, each parsed as above.
+std::pair<std::string, std::string> parse_b_range(const std::string& lo, const std::string& hi, const std::string& what, double max_b = 1e300);
+
+}  // namespace diskcert
