@@ -42,7 +42,9 @@ add_library(diskcert_core STATIC
   src/interval/rounding.cpp
   src/model/evaluate.cpp
   src/certify/certify.cpp
+  src/certify/structure.cpp
   src/proof/claim.cpp
+  src/check/checker.cpp
   src/report/json.cpp
   src/report/certificate.cpp
   src/report/claim_report.cpp
@@ -61,6 +63,7 @@ add_library(diskcert_cli STATIC
   src/cli/cli.cpp
   src/cli/eval.cpp
   src/cli/certify.cpp
+  src/cli/check.cpp
   src/cli/prove.cpp
   src/cli/table.cpp
   src/cli/derive.cpp

@@ -138,6 +138,23 @@ struct certify_result {
 
 certify_result certify_region(const certify_options& opts);
 
+// The structure of a certificate (structure.cpp), shared by certify_region and the checker.
+// The motion at the exact point b of the curve of region l (double intervals if b is a double, then
+// MPFR at >= 128 bits).
+range_end_state motion_at(int l, const mp_real& b);
+// Step 3 of certify_region: res.sections from res.roots (sorted) and, for a whole curve, the states at
+// the range's ends; returns a note if the zeros and those states do not fit together (empty if they do).
+std::string pair_sections(certify_result& res, bool whole_curve);
+// Step 4: a published value against the certified zeros and sections of res.
+published_check compare_published(const published_endpoint& p, const certify_result& res);
+// The decided and undecided boxes of res against its exact range.
+cover_check cover_of(const certify_result& res);
+// Is hi - lo <= W for the decimal W the user gave (w the double nearest to it)?  Decided exactly:
+// the width rounded up against the double below w, which is certainly <= W.
+bool width_at_most(const mp_real& lo, const mp_real& hi, double w);
+// The MPFR interval [lo, hi] at the working precision, rounded outward.
+imp imp_box(const mp_real& lo, const mp_real& hi);
+
 // Decimal rounding to `decimals` places of every number in [lo, hi]: the common result, or
 // nullopt when a rounding boundary lies inside (the rounding is not decided).
 std::optional<std::string> round_decimals(const mp_real& lo, const mp_real& hi, int decimals);

@@ -88,6 +88,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     if (cmd == "derive") return cmd_derive(rest, out);
     if (cmd == "diagram") return cmd_diagram(rest, out);
     if (cmd == "physical") return cmd_physical(rest, out);
+    if (cmd == "check") return cmd_check(rest, out);
     throw usage_error("unknown command '" + cmd + "' (try diskcert --help)");
   } catch (const usage_error& e) {
     err << "diskcert " << cmd << ": " << e.what() << "\n";

@@ -126,6 +126,15 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
   write_atomically(outdir / "index.json", json::value(json::object{{"claims", index_json}, {"software", software_json()}}).dump() + "\n");
   write_report_index(outdir.string());
   out << claims.size() << " claims, " << undecided << " undecided; reports in " << outdir.string() << "\n";
+  // the certificates just written, rechecked from their files alone
+  std::vector<std::string> written;
+  for (const auto& c : claims) written.push_back((outdir / (c.name + ".json")).string());
+  std::ostringstream check_log;
+  if (check_certificates(written, threads, check_log) != 0) {
+    err << "diskcert prove: a certificate just written does not pass the checker:\n" << check_log.str();
+    return 4;
+  }
+  out << "checked: " << written.size() << " certificates rechecked from their files (diskcert check)\n";
   if (undecided > 0) {
     err << "diskcert prove: " << undecided << " claim(s) undecided\n";
     return 5;

@@ -77,6 +77,19 @@ json::value certify_json(const certify_result& r) {
     else endpoints.push_back(root_json(r, i, true));
   }
   o.emplace_back("endpoints", endpoints);
+  json::array pubs;  // every comparison, also of several printed values with the same certified end
+  for (const auto& p : r.published) {
+    json::value end = nullptr;
+    if (p.root) end = json::object{{"lo", exact_hex(r.roots[*p.root].lo)}, {"hi", exact_hex(r.roots[*p.root].hi)}};
+    pubs.push_back(json::object{{"printed", p.pub.printed},
+                                {"side", curve_fn_name(p.pub.side)},
+                                {"source", p.pub.source},
+                                {"endpoint_b_exact", end},
+                                {"correctly_rounded", opt_str(p.correctly_rounded)},
+                                {"published_correctly_rounded", opt_bool(p.published_correctly_rounded)},
+                                {"published_inside_section", opt_bool(p.inside_section)}});
+  }
+  o.emplace_back("published_checks", pubs);
   o.emplace_back("delta_zero", dzero);
   json::array sections;
   for (const auto& sec : r.sections) {
@@ -123,7 +136,8 @@ json::value certify_json(const certify_result& r) {
   o.emplace_back("whole_curve_certified", r.whole_curve_certified);
   o.emplace_back("undecided_boxes", static_cast<int>(r.undecided.size()));
   json::array und;
-  for (const auto& u : r.undecided) und.push_back(json::object{{"lo", u.lo}, {"hi", u.hi}, {"why", u.note}});
+  for (const auto& u : r.undecided)
+    und.push_back(json::object{{"lo", u.lo}, {"hi", u.hi}, {"b_exact", json::object{{"lo", exact_hex(u.b_lo)}, {"hi", exact_hex(u.b_hi)}}}, {"why", u.note}});
   o.emplace_back("undecided", und);
   json::array list;
   for (const auto& d : r.decided) {
@@ -147,6 +161,7 @@ json::value certify_json(const certify_result& r) {
                                        {"list", list}});
   if (!r.structure_note.empty()) o.emplace_back("structure_note", r.structure_note);
   o.emplace_back("width", r.width);
+  o.emplace_back("width_exact", exact_hex(mp_real(r.width)));  // the double the widths are checked against
   {
     bool met = true;
     for (const auto& c : r.roots) met = met && c.exists && c.unique;

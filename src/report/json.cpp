@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
+#include <string>
 
 namespace diskcert::json {
 
@@ -81,5 +83,185 @@ void value::write(std::string& out, int indent, int depth) const {
     out += ']';
   }
 }
+
+const object* value::as_object() const {
+  auto o = std::get_if<std::shared_ptr<object>>(&v_);
+  return o ? o->get() : nullptr;
+}
+const array* value::as_array() const {
+  auto a = std::get_if<std::shared_ptr<array>>(&v_);
+  return a ? a->get() : nullptr;
+}
+const std::string* value::as_string() const { return std::get_if<std::string>(&v_); }
+std::optional<bool> value::as_bool() const {
+  if (auto b = std::get_if<bool>(&v_)) return *b;
+  return std::nullopt;
+}
+std::optional<long long> value::as_integer() const {
+  if (auto i = std::get_if<long long>(&v_)) return *i;
+  return std::nullopt;
+}
+std::optional<double> value::as_number() const {
+  if (auto i = std::get_if<long long>(&v_)) return static_cast<double>(*i);
+  if (auto d = std::get_if<double>(&v_)) return *d;
+  return std::nullopt;
+}
+object* value::edit_object() {
+  auto o = std::get_if<std::shared_ptr<object>>(&v_);
+  return o ? o->get() : nullptr;
+}
+array* value::edit_array() {
+  auto a = std::get_if<std::shared_ptr<array>>(&v_);
+  return a ? a->get() : nullptr;
+}
+value* value::edit(const std::string& key) {
+  object* o = edit_object();
+  if (!o) return nullptr;
+  for (auto& [k, v] : *o)
+    if (k == key) return &v;
+  return nullptr;
+}
+
+const value* value::find(const std::string& key) const {
+  const object* o = as_object();
+  if (!o) return nullptr;
+  for (const auto& [k, v] : *o)
+    if (k == key) return &v;
+  return nullptr;
+}
+
+namespace {
+class reader {
+public:
+  explicit reader(const std::string& t) : t_(t) {}
+  value document() {
+    value v = any();
+    skip();
+    if (i_ != t_.size()) fail("trailing characters");
+    return v;
+  }
+
+private:
+  [[noreturn]] void fail(const std::string& why) const { throw std::invalid_argument("JSON: " + why + " at offset " + std::to_string(i_)); }
+  void skip() {
+    while (i_ < t_.size() && (t_[i_] == ' ' || t_[i_] == '\n' || t_[i_] == '\t' || t_[i_] == '\r')) ++i_;
+  }
+  bool eat(char c) {
+    skip();
+    if (i_ < t_.size() && t_[i_] == c) { ++i_; return true; }
+    return false;
+  }
+  void expect(char c) {
+    if (!eat(c)) fail(std::string("expected '") + c + "'");
+  }
+  bool word(const char* w) {
+    const size_t n = std::char_traits<char>::length(w);
+    if (t_.compare(i_, n, w) != 0) return false;
+    i_ += n;
+    return true;
+  }
+  value any() {
+    if (++depth_ > 200) fail("nesting too deep");
+    skip();
+    if (i_ >= t_.size()) fail("unexpected end");
+    value v;
+    const char c = t_[i_];
+    if (c == '{') v = obj();
+    else if (c == '[') v = arr();
+    else if (c == '"') v = str();
+    else if (word("null")) v = nullptr;
+    else if (word("true")) v = true;
+    else if (word("false")) v = false;
+    else v = num();
+    --depth_;
+    return v;
+  }
+  value obj() {
+    expect('{');
+    object o;
+    if (eat('}')) return o;
+    do {
+      skip();
+      std::string k = str_raw();
+      expect(':');
+      o.emplace_back(std::move(k), any());
+    } while (eat(','));
+    expect('}');
+    return o;
+  }
+  value arr() {
+    expect('[');
+    array a;
+    if (eat(']')) return a;
+    do a.push_back(any());
+    while (eat(','));
+    expect(']');
+    return a;
+  }
+  value str() { return str_raw(); }
+  std::string str_raw() {
+    skip();
+    if (i_ >= t_.size() || t_[i_] != '"') fail("expected a string");
+    ++i_;
+    std::string s;
+    while (true) {
+      if (i_ >= t_.size()) fail("unterminated string");
+      const char c = t_[i_++];
+      if (c == '"') return s;
+      if (c != '\\') { s += c; continue; }
+      if (i_ >= t_.size()) fail("unterminated escape");
+      const char e = t_[i_++];
+      switch (e) {
+        case '"': s += '"'; break;
+        case '\\': s += '\\'; break;
+        case '/': s += '/'; break;
+        case 'n': s += '\n'; break;
+        case 't': s += '\t'; break;
+        case 'r': s += '\r'; break;
+        case 'b': s += '\b'; break;
+        case 'f': s += '\f'; break;
+        case 'u': {
+          if (i_ + 4 > t_.size()) fail("short \\u escape");
+          const unsigned cp = static_cast<unsigned>(std::stoul(t_.substr(i_, 4), nullptr, 16));
+          i_ += 4;
+          if (cp < 0x80) s += static_cast<char>(cp);
+          else if (cp < 0x800) { s += static_cast<char>(0xC0 | (cp >> 6)); s += static_cast<char>(0x80 | (cp & 0x3F)); }
+          else { s += static_cast<char>(0xE0 | (cp >> 12)); s += static_cast<char>(0x80 | ((cp >> 6) & 0x3F)); s += static_cast<char>(0x80 | (cp & 0x3F)); }
+          break;
+        }
+        default: fail("bad escape");
+      }
+    }
+  }
+  value num() {
+    const size_t start = i_;
+    bool integral = true;
+    if (i_ < t_.size() && t_[i_] == '-') ++i_;
+    while (i_ < t_.size() && std::string("0123456789.eE+-").find(t_[i_]) != std::string::npos) {
+      if (t_[i_] == '.' || t_[i_] == 'e' || t_[i_] == 'E') integral = false;
+      ++i_;
+    }
+    const std::string n = t_.substr(start, i_ - start);
+    if (n.empty() || n == "-") fail("expected a value");
+    try {
+      size_t used = 0;
+      if (integral) {
+        const long long v = std::stoll(n, &used);
+        if (used == n.size()) return v;
+      }
+      const double d = std::stod(n, &used);
+      if (used != n.size()) fail("malformed number");
+      return d;
+    } catch (const std::logic_error&) {
+      fail("malformed number");
+    }
+  }
+  const std::string& t_;
+  size_t i_ = 0;
+  int depth_ = 0;
+};
+}  // namespace
+
+value parse(const std::string& text) { return reader(text).document(); }
 
 }  // namespace diskcert::json

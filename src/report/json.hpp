@@ -1,7 +1,10 @@
 #pragma once
-// A minimal JSON writer with insertion-ordered objects: certificates are read by people
-// as well as by programs, so keys keep the order in which they were written.
+// A minimal JSON writer and reader with insertion-ordered objects: certificates are read by people
+// as well as by programs, so keys keep the order in which they were written.  The reader (parse)
+// serves the certificate checker: numbers are kept as written (long long when integral, else
+// double); every enclosure in a certificate is a pair of strings, never a JSON number.
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <variant>
@@ -30,11 +33,28 @@ public:
   // Serialise; indent < 0 gives one line.
   std::string dump(int indent = 2) const;
 
+  // Reading: nullptr / nullopt when the value is not of that kind (or the key is absent).
+  bool is_null() const { return std::holds_alternative<std::nullptr_t>(v_); }
+  const object* as_object() const;
+  const array* as_array() const;
+  const std::string* as_string() const;
+  std::optional<bool> as_bool() const;
+  std::optional<long long> as_integer() const;
+  std::optional<double> as_number() const;
+  const value* find(const std::string& key) const;  // in an object
+  // Editing in place (tests that mutate certificates): a copy of a value shares its object or array.
+  object* edit_object();
+  array* edit_array();
+  value* edit(const std::string& key);
+
 private:
   void write(std::string& out, int indent, int depth) const;
   std::variant<std::nullptr_t, bool, long long, double, std::string, std::shared_ptr<object>, std::shared_ptr<array>> v_;
 };
 
 std::string escape(const std::string& s);
+
+// Parses a JSON text; throws std::invalid_argument naming the offset of the first error.
+value parse(const std::string& text);
 
 }  // namespace diskcert::json

@@ -50,7 +50,9 @@ while IFS= read -r line; do
   if ! cmake --build "$work/build" -j"$jobs" > "$work/mutant-build.log" 2>&1; then
     result="caught (does not compile)"
   else
-    if (cd "$work/build" && ctest -j"$jobs" --stop-on-failure --timeout 600 > "$work/mutant-test.log" 2>&1); then
+    # the targeted suite first (seconds), then everything else
+    if (cd "$work/build" && ctest -R '^test_soundness$' --timeout 600 > "$work/mutant-test.log" 2>&1 &&
+        ctest -j"$jobs" -E '^test_soundness$' --stop-on-failure --timeout 600 >> "$work/mutant-test.log" 2>&1); then
       result="SURVIVED"
     fi
     first=$(grep -m1 -E '\*\*\*Failed|Failed  |Exception|Not Run' "$work/mutant-test.log" | sed -E 's/.*Test +#[0-9]+: ([^ ]+).*/\1/' || true)

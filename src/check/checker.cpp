@@ -1,0 +1,418 @@
+#include "check/checker.hpp"
+
+#include <mpfr.h>
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "certify/branch_and_bound.hpp"
+#include "certify/certify.hpp"
+#include "certify/curve_functions.hpp"
+#include "certify/root_refine.hpp"
+#include "derivation/check_derivation.hpp"
+#include "interval/decimal.hpp"
+#include "model/first_approximation.hpp"
+#include "proof/claim.hpp"
+#include "util/parallel.hpp"
+
+namespace diskcert {
+
+namespace {
+
+// A failed item: thrown inside the checker, turned into the result at the top.
+struct failure {
+  check_item item;
+  std::string detail;
+};
+[[noreturn]] void fail(check_item i, const std::string& d) { throw failure{i, d}; }
+
+// ---- reading fields ---------------------------------------------------------------------------
+
+const json::value& need(const json::value& v, const std::string& key) {
+  const json::value* f = v.find(key);
+  if (!f) fail(check_item::format, "missing field '" + key + "'");
+  return *f;
+}
+std::string need_string(const json::value& v, const std::string& key) {
+  const std::string* s = need(v, key).as_string();
+  if (!s) fail(check_item::format, "field '" + key + "' is not a string");
+  return *s;
+}
+long long need_integer(const json::value& v, const std::string& key) {
+  const auto i = need(v, key).as_integer();
+  if (!i) fail(check_item::format, "field '" + key + "' is not an integer");
+  return *i;
+}
+bool need_bool(const json::value& v, const std::string& key) {
+  const auto b = need(v, key).as_bool();
+  if (!b) fail(check_item::format, "field '" + key + "' is not true or false");
+  return *b;
+}
+const json::array& need_array(const json::value& v, const std::string& key) {
+  const json::array* a = need(v, key).as_array();
+  if (!a) fail(check_item::format, "field '" + key + "' is not an array");
+  return *a;
+}
+
+// An exact number written by exact_hex ("0x1.8p+0"), at the precision it needs.
+mp_real exact_of(const std::string& hex, const std::string& what) {
+  mpfr_t x;
+  mpfr_init2(x, 8192);
+  char* end = nullptr;
+  const int t = mpfr_strtofr(x, hex.c_str(), &end, 16, MPFR_RNDN);
+  const bool ok = end && *end == '\0' && !hex.empty() && t == 0 && mpfr_number_p(x);
+  const mpfr_prec_t need_bits = ok ? std::max<mpfr_prec_t>(mpfr_min_prec(x), 2) : 2;
+  mp_real r = mp_real::with_precision(need_bits);
+  if (ok) mpfr_set(r.get(), x, MPFR_RNDN);  // exact: need_bits bits suffice
+  mpfr_clear(x);
+  if (!ok) fail(check_item::format, what + ": '" + hex + "' is not an exact hexadecimal number");
+  return r;
+}
+
+// Significant digits of a decimal written by format_lower/format_upper ("1.2345e+00": 5).
+int significant_digits(const std::string& dec) {
+  int n = 0;
+  for (char c : dec) {
+    if (c == 'e' || c == 'E') break;
+    if (c >= '0' && c <= '9') ++n;
+  }
+  return n;
+}
+
+curve_fn function_of(const std::string& formula) {
+  for (curve_fn k : {curve_fn::left, curve_fn::right, curve_fn::delta})
+    if (formula == curve_fn_formula(k)) return k;
+  fail(check_item::format, "unknown curve function '" + formula + "'");
+}
+
+// ---- zeros -----------------------------------------------------------------------------------
+
+// One bracket: decimal ends, representability, existence, uniqueness, width.
+certified_root check_zero(int l, const json::value& z, double width, int& items) {
+  certified_root cr;
+  cr.kind = function_of(need_string(z, "function"));
+  const std::string name = std::string(curve_fn_name(cr.kind)) + " zero";
+  const json::value& ex = need(z, "b_exact");
+  cr.lo = exact_of(need_string(ex, "lo"), name + " b_exact.lo");
+  cr.hi = exact_of(need_string(ex, "hi"), name + " b_exact.hi");
+  if (!(cr.lo < cr.hi)) fail(check_item::zero_decimal, name + ": b_exact.lo is not below b_exact.hi");
+  const json::value& dec = need(z, "b");
+  const std::string dlo = need_string(dec, "lo"), dhi = need_string(dec, "hi");
+  if (dlo != decimal_down(cr.lo, significant_digits(dlo)) || dhi != decimal_up(cr.hi, significant_digits(dhi)))
+    fail(check_item::zero_decimal, name + " near " + dlo + ": the decimal ends are not the exact ends rounded outward");
+  ++items;
+  cr.exists = need_bool(z, "exists");
+  cr.unique = need_bool(z, "unique");
+  const json::value& proof = need(z, "proof");
+  cr.precision_bits = static_cast<int>(need_integer(proof, "precision_bits"));
+  if (!cr.exists) return cr;  // nothing is claimed for this bracket
+  if (cr.precision_bits < 2 || cr.precision_bits > 1 << 16 || mpfr_min_prec(cr.lo.get()) > cr.precision_bits ||
+      mpfr_min_prec(cr.hi.get()) > cr.precision_bits)
+    fail(check_item::zero_precision, name + " near " + dlo + ": the exact ends are not representable at the recorded " +
+                                         std::to_string(cr.precision_bits) + " bits");
+  {
+    precision_guard g(cr.precision_bits);
+    const curve_root_function<imp> f{l, cr.kind};
+    const int s_lo = certain_sign(f.value(imp(cr.lo))), s_hi = certain_sign(f.value(imp(cr.hi)));
+    if (s_lo == 0 || s_hi == 0 || s_lo == s_hi)
+      fail(check_item::zero_existence, name + " near " + dlo + ": no certified sign change of " + curve_fn_formula(cr.kind) + " at the exact ends at " +
+                                           std::to_string(cr.precision_bits) + " bits");
+  }
+  ++items;
+  if (cr.unique) {
+    const idouble box(mpfr_get_d(cr.lo.get(), MPFR_RNDD), mpfr_get_d(cr.hi.get(), MPFR_RNDU));
+    idouble der(0);
+    if (!prove_unique_zero(curve_root_function<idouble>{l, cr.kind}, box, der))
+      fail(check_item::zero_uniqueness, name + " near " + dlo + ": the derivative over the bracket does not exclude 0");
+    ++items;
+    if (!width_at_most(cr.lo, cr.hi, width)) fail(check_item::zero_width, name + " near " + dlo + ": the bracket is wider than the recorded width");
+    ++items;
+  }
+  return cr;
+}
+
+// ---- boxes of a whole curve ------------------------------------------------------------------
+
+struct box_record {
+  mp_real lo, hi;
+  int bits = 53;
+  std::array<box_sign, 3> sign{};
+};
+
+box_record read_box(const json::value& b) {
+  box_record r;
+  const json::value& e = need(b, "b");
+  r.lo = exact_of(need_string(e, "lo"), "box end");
+  r.hi = exact_of(need_string(e, "hi"), "box end");
+  const std::string arith = need_string(b, "arithmetic");
+  if (arith == "53 bits") r.bits = 53;
+  else if (arith == "128 bits") r.bits = 128;
+  else if (arith == "256 bits") r.bits = 256;
+  else fail(check_item::format, "box arithmetic '" + arith + "'");
+  const json::array& fns = need_array(b, "functions");
+  if (fns.size() != 3) fail(check_item::format, "a box needs three functions");
+  for (size_t k = 0; k < 3; ++k) {
+    if (need_string(fns[k], "function") != curve_fn_formula(static_cast<curve_fn>(k))) fail(check_item::format, "box functions out of order");
+    const json::value& s = need(fns[k], "sign");
+    if (const auto i = s.as_integer(); i && (*i == 1 || *i == -1)) r.sign[k] = static_cast<box_sign>(*i);
+    else if (s.as_string() && *s.as_string() == "one simple zero") r.sign[k] = box_sign::one_simple_zero;
+    else fail(check_item::format, "box sign must be 1, -1 or \"one simple zero\"");
+  }
+  return r;
+}
+
+template <class I>
+bool box_gives(int l, const box_record& r) {
+  const I B(interval_traits<I>::from_mpfr(r.lo.get(), MPFR_RNDN), interval_traits<I>::from_mpfr(r.hi.get(), MPFR_RNDN));
+  const curve_box_functions<I> f(l, 24);
+  for (int form = 0; form < f.forms(); ++form) {
+    box_failure why = box_failure::none;
+    int comp = -1;
+    const auto p = decide_box(f, B, form, why, comp);
+    if (p && p->sign == r.sign) return true;
+  }
+  return false;
+}
+
+// Every decided box again, in its arithmetic; they and the undecided ones must tile the exact range.
+void check_boxes(int l, const json::value& c, certify_result& r, const check_options& opts, int& items) {
+  const json::array& list = need_array(need(c, "boxes"), "list");
+  std::vector<box_record> boxes;
+  for (const auto& b : list) boxes.push_back(read_box(b));
+  for (const auto& b : boxes)
+    if (b.bits == 53 && (mpfr_min_prec(b.lo.get()) > 53 || mpfr_min_prec(b.hi.get()) > 53 || !mpfr_number_p(b.lo.get())))
+      fail(check_item::box, "a double-interval box end is not a double");
+  std::vector<char> good(boxes.size(), 0);
+  parallel_for(boxes.size(), opts.threads, [&](size_t i) {
+    const box_record& b = boxes[i];
+    try {
+      if (b.bits == 53) good[i] = box_gives<idouble>(l, b);
+      else { precision_guard g(b.bits); good[i] = box_gives<imp>(l, b); }
+    } catch (const std::exception&) {
+      good[i] = 0;
+    }
+  });
+  for (size_t i = 0; i < boxes.size(); ++i)
+    if (!good[i])
+      fail(check_item::box, "the box [" + decimal_down(boxes[i].lo, 17) + ", " + decimal_up(boxes[i].hi, 17) + "] does not give its recorded signs in " +
+                                std::to_string(boxes[i].bits) + " bits");
+  items += static_cast<int>(boxes.size());
+  for (const auto& b : boxes) {
+    decided_box d;
+    d.b_lo = b.lo;
+    d.b_hi = b.hi;
+    r.decided.push_back(d);
+  }
+  for (const auto& u : need_array(c, "undecided")) {
+    const json::value& e = need(u, "b_exact");
+    r.undecided.push_back({exact_of(need_string(e, "lo"), "undecided box end"), exact_of(need_string(e, "hi"), "undecided box end"), "", "", ""});
+  }
+  r.boxes = static_cast<int>(boxes.size());
+  r.cover = cover_of(r);
+  if (!r.cover.ok()) fail(check_item::cover, std::string("the boxes do not tile the range: ") + cover_status_text(r.cover.status) + " (box " + std::to_string(r.cover.index) + ")");
+  ++items;
+}
+
+void check_range(int l, const json::value& c, certify_result& r, int& items) {
+  const json::value& range = need(c, "range");
+  r.range_lo = need_string(range, "lo");
+  r.range_hi = need_string(range, "hi");
+  const json::value& ex = need(c, "range_exact");
+  r.range_lo_exact = exact_of(need_string(ex, "lo"), "range_exact.lo");
+  r.range_hi_exact = exact_of(need_string(ex, "hi"), "range_exact.hi");
+  precision_guard g(256);
+  const imp lo = parse_interval<imp>(r.range_lo), hi = parse_interval<imp>(r.range_hi);
+  if (!(r.range_lo_exact <= lo.lower() && hi.upper() <= r.range_hi_exact && r.range_lo_exact < r.range_hi_exact))
+    fail(check_item::range, "the exact range does not contain the decimal range [" + r.range_lo + ", " + r.range_hi + "]");
+  ++items;
+  r.at_range_lo = motion_at(l, r.range_lo_exact);
+  r.at_range_hi = motion_at(l, r.range_hi_exact);
+  if (need_string(c, "state_at_range_lo") != range_end_state_text(r.at_range_lo) || need_string(c, "state_at_range_hi") != range_end_state_text(r.at_range_hi))
+    fail(check_item::range_state, "the motion at an end of the range is not the recorded one");
+  ++items;
+}
+
+// The recorded sections against those read off the zeros again.
+void check_sections(const json::value& c, const certify_result& r, int& items) {
+  const json::array& rec = need_array(c, "sections");
+  if (rec.size() != r.sections.size()) fail(check_item::structure, "the zeros give " + std::to_string(r.sections.size()) + " sections, the certificate " + std::to_string(rec.size()));
+  for (size_t i = 0; i < rec.size(); ++i)
+    if (need_bool(rec[i], "cut_by_range_start") != !r.sections[i].left || need_bool(rec[i], "cut_by_range_end") != !r.sections[i].right)
+      fail(check_item::structure, "section " + std::to_string(i) + " is cut differently");
+  if (need_bool(c, "whole_curve_certified") != r.whole_curve_certified) fail(check_item::structure, "whole_curve_certified differs from what the boxes and zeros prove");
+  ++items;
+}
+
+std::optional<bool> opt_bool(const json::value& v) { return v.is_null() ? std::nullopt : v.as_bool(); }
+
+// Every published comparison again, from the exact brackets.
+void check_published(const json::value& c, certify_result& r, int& items) {
+  for (const auto& e : need_array(c, "published_checks")) {
+    const std::string side = need_string(e, "side");
+    if (side != "left" && side != "right") fail(check_item::format, "published side '" + side + "'");
+    published_endpoint p{r.region, side == "left" ? curve_fn::left : curve_fn::right, need_string(e, "printed"), need_string(e, "source")};
+    if (!is_decimal_literal(p.printed)) fail(check_item::published, "published value '" + p.printed + "' is not a decimal");
+    const published_check pc = compare_published(p, r);
+    const json::value& end = need(e, "endpoint_b_exact");
+    const bool same_root = end.is_null() ? !pc.root
+                                         : (pc.root && r.roots[*pc.root].lo == exact_of(need_string(end, "lo"), "endpoint") &&
+                                            r.roots[*pc.root].hi == exact_of(need_string(end, "hi"), "endpoint"));
+    const json::value& rounded = need(e, "correctly_rounded");
+    const bool same = same_root && opt_bool(need(e, "published_correctly_rounded")) == pc.published_correctly_rounded &&
+                      opt_bool(need(e, "published_inside_section")) == pc.inside_section &&
+                      (rounded.is_null() ? !pc.correctly_rounded : (pc.correctly_rounded && rounded.as_string() && *rounded.as_string() == *pc.correctly_rounded));
+    if (!same) fail(check_item::published, "the comparison of the published " + p.printed + " with its certified end differs when recomputed");
+    r.published.push_back(pc);
+    ++items;
+  }
+  // each endpoint's own "published" field is one of those comparisons, with its own end
+  for (const auto& e : need_array(c, "endpoints")) {
+    const json::value& printed = need(e, "published");
+    if (printed.is_null()) continue;
+    const mp_real lo = exact_of(need_string(need(e, "b_exact"), "lo"), "endpoint");
+    const bool listed = printed.as_string() && std::any_of(r.published.begin(), r.published.end(), [&](const published_check& pc) {
+                          return pc.pub.printed == *printed.as_string() && pc.root && r.roots[*pc.root].lo == lo;
+                        });
+    if (!listed) fail(check_item::published, "an endpoint's published value is not among the recomputed comparisons");
+  }
+}
+
+certify_result check_certify(const json::value& c, const check_options& opts, int& items) {
+  certify_result r;
+  const long long l = need_integer(c, "region");
+  if (l < 1 || l > max_region || need_integer(c, "n") != 2 * l - 1) fail(check_item::region, "region " + std::to_string(l) + " with n " + std::to_string(need_integer(c, "n")));
+  r.region = static_cast<int>(l);
+  r.n = static_cast<int>(2 * l - 1);
+  ++items;
+  r.whole_curve = need_bool(c, "whole_curve_checked");
+  r.width = mpfr_get_d(exact_of(need_string(c, "width_exact"), "width_exact").get(), MPFR_RNDN);
+  for (const char* key : {"endpoints", "delta_zero"})
+    for (const auto& z : need_array(c, key)) r.roots.push_back(check_zero(r.region, z, r.width, items));
+  std::sort(r.roots.begin(), r.roots.end(), [](const certified_root& x, const certified_root& y) { return x.lo < y.lo; });
+  if (r.whole_curve) {
+    check_range(r.region, c, r, items);
+    check_boxes(r.region, c, r, opts, items);
+  }
+  const std::string note = pair_sections(r, r.whole_curve);
+  if (r.whole_curve) r.whole_curve_certified = r.undecided.empty() && r.cover.ok() && note.empty();
+  r.structure_note = note;
+  check_sections(c, r, items);
+  check_published(c, r, items);
+  return r;
+}
+
+// ---- derivations -----------------------------------------------------------------------------
+
+derivation_result check_derivation_doc(const json::value& d, const derivation_options* from_claim, int& items) {
+  derivation_options o;
+  if (from_claim) {
+    o = *from_claim;
+  } else {
+    for (const auto& p : need_array(d, "points")) o.points.emplace_back(need_string(p, "a"), need_string(p, "b"));
+    o.v_samples = static_cast<int>(need_integer(d, "v_samples"));
+    o.precision_bits = static_cast<int>(need_integer(d, "precision_bits"));
+    const auto t = need(d, "tolerance").as_number();
+    if (!t) fail(check_item::format, "tolerance is not a number");
+    o.tolerance = *t;
+  }
+  derivation_result r;
+  try {
+    r = check_derivation(o);
+  } catch (const std::invalid_argument& e) {
+    fail(check_item::format, std::string("derivation options: ") + e.what());
+  }
+  const json::array& rec = need_array(d, "checks");
+  if (rec.size() != r.checks.size()) fail(check_item::derivation, "the derivation gives " + std::to_string(r.checks.size()) + " checks, the certificate " + std::to_string(rec.size()));
+  for (size_t i = 0; i < rec.size(); ++i) {
+    if (need_string(rec[i], "quantity") != r.checks[i].name || need_string(rec[i], "verdict") != check_outcome_text(r.checks[i].verdict))
+      fail(check_item::derivation, "check '" + r.checks[i].name + "' does not give its recorded outcome");
+    ++items;
+  }
+  return r;
+}
+
+// ---- documents -------------------------------------------------------------------------------
+
+bool is_derivation_certificate(const json::value& c) { return c.find("checks") && c.find("v_samples"); }
+
+void check_claim_report(const json::value& doc, const check_options& opts, int& items) {
+  claim cl;
+  try {
+    cl = parse_claim_text(need_string(doc, "claim_text"), need_string(doc, "file"));
+  } catch (const input_error& e) {
+    fail(check_item::format, std::string("claim text: ") + e.what());
+  }
+  const json::value& cert = need(doc, "certificate");
+  claim_verdict v;
+  if (cl.is_derivation()) {
+    if (!is_derivation_certificate(cert)) fail(check_item::format, "a derivation claim needs a derivation certificate");
+    v = judge_derivation(cl, check_derivation_doc(cert, &cl.derivation, items));
+  } else {
+    std::shared_ptr<const certify_result> rp;
+    const std::string key = opts.cache ? cert.dump(-1) : "";
+    if (opts.cache && opts.cache->count(key)) rp = opts.cache->at(key);
+    else {
+      rp = std::make_shared<const certify_result>(check_certify(cert, opts, items));
+      if (opts.cache) opts.cache->emplace(key, rp);
+    }
+    const certify_result& r = *rp;
+    if (r.region != cl.region || r.whole_curve != !cl.range_lo.empty() || (r.whole_curve && (r.range_lo != cl.range_lo || r.range_hi != cl.range_hi)))
+      fail(check_item::verdict, "the certificate is not the one the claim asks for (region or range)");
+    v = judge(cl, r);
+  }
+  if (need_string(doc, "verdict") != claim_outcome_text(v.outcome))
+    fail(check_item::verdict, std::string("the claim judged again is ") + claim_outcome_text(v.outcome) + ", the certificate says " + need_string(doc, "verdict"));
+  ++items;
+}
+
+}  // namespace
+
+const char* check_item_text(check_item i) {
+  switch (i) {
+    case check_item::none: return "every item holds";
+    case check_item::format: return "format";
+    case check_item::region: return "region";
+    case check_item::zero_decimal: return "zero: decimal ends";
+    case check_item::zero_precision: return "zero: precision";
+    case check_item::zero_existence: return "zero: existence";
+    case check_item::zero_uniqueness: return "zero: uniqueness";
+    case check_item::zero_width: return "zero: width";
+    case check_item::range: return "range";
+    case check_item::box: return "box";
+    case check_item::cover: return "cover";
+    case check_item::range_state: return "state at the range's ends";
+    case check_item::structure: return "sections";
+    case check_item::published: return "published value";
+    case check_item::derivation: return "derivation";
+    case check_item::verdict: return "verdict";
+  }
+  return "";
+}
+
+check_result check_document(const json::value& doc, const check_options& opts) {
+  check_result res;
+  try {
+    if (!doc.as_object()) fail(check_item::format, "not a JSON object");
+    if (doc.find("claim_text")) check_claim_report(doc, opts, res.items);
+    else if (is_derivation_certificate(doc)) check_derivation_doc(doc, nullptr, res.items);
+    else if (doc.find("endpoints") && doc.find("region")) check_certify(doc, opts, res.items);
+    else fail(check_item::format, "not a certificate diskcert writes (a claim report, certify or derive JSON)");
+  } catch (const failure& f) {
+    res.failed = f.item;
+    res.detail = f.detail;
+  }
+  return res;
+}
+
+check_result check_file(const std::string& path, const check_options& opts) {
+  std::ifstream f(path);
+  if (!f) throw std::invalid_argument("cannot read " + path);
+  std::stringstream text;
+  text << f.rdbuf();
+  return check_document(json::parse(text.str()), opts);
+}
+
+}  // namespace diskcert

@@ -1,0 +1,83 @@
+#pragma once
+// The certificate checker: re-verifies a certificate from its JSON alone, without searching.
+//
+// check_document(doc) takes what `prove` writes per claim (a claim report: claim text, verdict and
+// the certificate it was judged on) or what `certify --format json` and `derive --format json`
+// write, and checks, in this order, every item another person needs to trust it:
+//   certify certificates
+//     region        : region in 1..max_region and n = 2l - 1;
+//     zeros         : each bracket's decimal ends are the exact (hexadecimal) ends rounded outward
+//                     to the digits printed; its exact ends are representable at the recorded
+//                     precision; "exists": the curve function has certified opposite signs at the
+//                     two exact ends, evaluated at that precision; "unique": an enclosure of its
+//                     derivative over the whole bracket excludes 0; the width is <= the recorded width;
+//     whole curve   : the decimal range lies inside the exact range; every decided box, evaluated
+//                     again in its recorded arithmetic, gives the recorded sign of each of
+//                     delta + rho, delta - rho, delta (certain on the box, or a simple zero or none
+//                     by a derivative excluding 0 and certified signs at the box's exact ends); the
+//                     boxes tile the exact range with no gap or overlap (exact comparison); the motion
+//                     at both ends of the range is the recorded one;
+//     structure     : the sections read off the zeros again (certify/structure.cpp) are the recorded
+//                     ones, and so is whole_curve_certified;
+//     published     : every published-value comparison is recomputed from the exact brackets;
+//   derivation certificates: the checks are run again at the recorded points, samples, precision
+//     and tolerance (they involve no search) and each outcome must be the recorded one;
+//   claim reports: the claim is parsed again from the recorded claim text and judged again on the
+//     rechecked certificate (proof/claim.hpp); the outcome must be the recorded verdict.
+// The first item that fails ends the check and is named in the result.
+//
+// What it calls: the evaluator (model/), the curve functions and the per-box decision
+// (certify/curve_functions.hpp, decide_box in certify/branch_and_bound.hpp, prove_unique_zero in
+// certify/root_refine.hpp), the certificate structure (certify/structure.cpp), the claim judgement
+// (proof/claim.cpp), the derivation checks, the JSON reader and the interval layer.  Not the
+// branch-and-bound search, the root refinement, the precision ladders or the report writers.
+#include <map>
+#include <memory>
+#include <string>
+
+#include "report/json.hpp"
+
+namespace diskcert {
+
+enum class check_item {
+  none,          // every item holds
+  format,        // not a certificate diskcert writes, or a field missing or malformed
+  region,
+  zero_decimal,  // a bracket's decimal ends do not match its exact ends
+  zero_precision,
+  zero_existence,
+  zero_uniqueness,
+  zero_width,
+  range,
+  box,           // a decided box does not give its recorded signs
+  cover,
+  range_state,
+  structure,     // sections or whole_curve_certified differ
+  published,
+  derivation,
+  verdict        // the claim's recomputed verdict differs from the recorded one
+};
+const char* check_item_text(check_item i);
+
+struct check_result {
+  check_item failed = check_item::none;
+  std::string detail;  // the first failing item, in words
+  int items = 0;       // items checked
+  bool ok() const { return failed == check_item::none; }
+};
+
+struct certify_result;
+
+struct check_options {
+  int threads = 1;  // box checks in parallel; the result does not depend on it
+  // Certificates already rechecked in this run, by their text (claims sharing one certify run carry
+  // the same certificate: it is rechecked once).  May be null.
+  std::map<std::string, std::shared_ptr<const certify_result>>* cache = nullptr;
+};
+
+check_result check_document(const json::value& doc, const check_options& opts = {});
+
+// Reads and checks one file.  Throws std::invalid_argument if it cannot be read or is not JSON.
+check_result check_file(const std::string& path, const check_options& opts = {});
+
+}  // namespace diskcert

@@ -1,0 +1,67 @@
+// diskcert check FILE.json... | DIR: re-verify certificates from their JSON alone (check/checker.hpp).
+// A folder is checked file by file: every claim report (*.json but index.json) in it.
+// Exit codes: 0 every item of every certificate holds; 7 an item fails (the first one is named);
+// 2 a file that cannot be read or is not a certificate.
+#include <algorithm>
+#include <filesystem>
+
+#include "certify/certify.hpp"
+#include "check/checker.hpp"
+#include "cli/cli.hpp"
+
+namespace fs = std::filesystem;
+
+namespace diskcert {
+
+std::vector<std::string> certificate_files(const std::vector<std::string>& names) {
+  std::vector<std::string> files;
+  for (const auto& n : names) {
+    if (fs::is_directory(n)) {
+      std::vector<std::string> in;
+      for (const auto& e : fs::directory_iterator(n))
+        if (e.path().extension() == ".json" && e.path().filename() != "index.json") in.push_back(e.path().string());
+      std::sort(in.begin(), in.end());
+      if (in.empty()) throw usage_error("no certificates (*.json) in " + n);
+      files.insert(files.end(), in.begin(), in.end());
+    } else if (fs::is_regular_file(n)) {
+      files.push_back(n);
+    } else {
+      throw usage_error(n + " is neither a certificate file nor a folder of them");
+    }
+  }
+  return files;
+}
+
+int check_certificates(const std::vector<std::string>& files, int threads, std::ostream& out) {
+  std::map<std::string, std::shared_ptr<const certify_result>> cache;
+  check_options co;
+  co.threads = threads;
+  co.cache = &cache;
+  for (const auto& f : files) {
+    check_result r;
+    try {
+      r = check_file(f, co);
+    } catch (const std::invalid_argument& e) {
+      throw usage_error(f + ": " + e.what());
+    }
+    if (!r.ok()) {
+      out << f << ": FAILED at " << check_item_text(r.failed) << ": " << r.detail << "\n";
+      return 7;
+    }
+    out << f << ": ok (" << r.items << " items rechecked)\n";
+  }
+  return 0;
+}
+
+int cmd_check(const std::vector<std::string>& args, std::ostream& out) {
+  std::vector<std::string> names, opts;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i].rfind("--", 0) == 0) { opts.assign(args.begin() + static_cast<long>(i), args.end()); break; }
+    names.push_back(args[i]);
+  }
+  if (names.empty()) throw usage_error("usage: diskcert check FILE.json...|DIR [--threads N]");
+  const option_map o(opts, {{"threads", true}});
+  return check_certificates(certificate_files(names), parse_threads(o), out);
+}
+
+}  // namespace diskcert

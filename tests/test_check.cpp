@@ -1,0 +1,179 @@
+// The certificate checker: genuine certificates pass, and every kind of tampering is refused at the
+// item it breaks (a bracket moved past its root, a box removed, a sign flipped, a published value
+// changed, a precision lowered, a decimal end edited without its exact form and the converse, a
+// verdict changed).
+#define BOOST_TEST_MODULE check
+#include <boost/test/unit_test.hpp>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "certify/certify.hpp"
+#include "check/checker.hpp"
+#include "interval/decimal.hpp"
+#include "report/certificate.hpp"
+#include "test_support.hpp"
+
+using namespace diskcert;
+using testing_support::run;
+namespace fs = std::filesystem;
+
+namespace std {
+inline ostream& operator<<(ostream& o, diskcert::check_item i) { return o << diskcert::check_item_text(i); }
+}  // namespace std
+
+namespace {
+// One whole-curve certificate of region 1 on [1.0, 1.4] (a section, a crossing, published ends).
+const std::string& genuine_text() {
+  static const std::string text = [] {
+    certify_options o;
+    o.region = 1;
+    o.range_lo = "1.0";
+    o.range_hi = "1.4";
+    o.width = 1e-20;
+    o.published = read_published(default_published_path());
+    return certify_json(certify_region(o)).dump();
+  }();
+  return text;
+}
+json::value fresh() { return json::parse(genuine_text()); }
+check_item checked(const json::value& v) { return check_document(v).failed; }
+
+json::value& at(json::value& v, const std::string& key) {
+  json::value* f = v.edit(key);
+  BOOST_REQUIRE(f);
+  return *f;
+}
+json::value& first(json::value& v, const std::string& key) { return at(v, key).edit_array()->front(); }
+
+mp_real exact(const json::value& v) {
+  mpfr_t x;
+  mpfr_init2(x, 8192);
+  mpfr_strtofr(x, v.as_string()->c_str(), nullptr, 16, MPFR_RNDN);
+  mp_real r = mp_real::with_precision(std::max<mpfr_prec_t>(mpfr_min_prec(x), 2));
+  mpfr_set(r.get(), x, MPFR_RNDN);
+  mpfr_clear(x);
+  return r;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_genuine_certificate_passes) {
+  const check_result r = check_document(fresh());
+  BOOST_TEST(r.ok(), r.detail);
+  BOOST_TEST(r.items > 20);
+}
+
+BOOST_AUTO_TEST_CASE(a_bracket_moved_past_its_root_is_refused) {
+  // the left end's bracket moved up by its own width plus one ulp: decimals rewritten to match, so
+  // only the sign change can reveal it
+  json::value v = fresh();
+  json::value& z = first(v, "endpoints");
+  json::value& ex = at(z, "b_exact");
+  const mp_real lo = exact(at(ex, "lo")), hi = exact(at(ex, "hi"));
+  const mpfr_prec_t p = std::max(lo.precision(), hi.precision());
+  mp_real nlo = mp_real::with_precision(p), nhi = mp_real::with_precision(p);
+  mpfr_set(nlo.get(), hi.get(), MPFR_RNDN);
+  mpfr_nextabove(nlo.get());
+  mpfr_sub(nhi.get(), hi.get(), lo.get(), MPFR_RNDN);
+  mpfr_add(nhi.get(), nhi.get(), nlo.get(), MPFR_RNDU);
+  at(ex, "lo") = exact_hex(nlo);
+  at(ex, "hi") = exact_hex(nhi);
+  json::value& dec = at(z, "b");
+  at(dec, "lo") = decimal_down(nlo, static_cast<int>(at(dec, "lo").as_string()->find('e')) - 1);
+  at(dec, "hi") = decimal_up(nhi, static_cast<int>(at(dec, "hi").as_string()->find('e')) - 1);
+  BOOST_TEST(checked(v) == check_item::zero_existence);
+}
+
+BOOST_AUTO_TEST_CASE(a_box_removed_from_the_cover_is_refused) {
+  json::value v = fresh();
+  json::array& list = *at(at(v, "boxes"), "list").edit_array();
+  BOOST_TEST_REQUIRE(list.size() > 3u);
+  list.erase(list.begin() + 2);
+  BOOST_TEST(checked(v) == check_item::cover);
+}
+
+BOOST_AUTO_TEST_CASE(a_flipped_box_sign_is_refused) {
+  json::value v = fresh();
+  json::value& f = first(at(v, "boxes"), "list").edit(("functions"))->edit_array()->at(0);
+  const auto s = at(f, "sign").as_integer();
+  BOOST_TEST_REQUIRE(s.has_value());
+  at(f, "sign") = static_cast<int>(-*s);
+  BOOST_TEST(checked(v) == check_item::box);
+}
+
+BOOST_AUTO_TEST_CASE(a_changed_published_value_is_refused) {
+  json::value v = fresh();
+  json::value& p = first(v, "published_checks");
+  at(p, "printed") = std::string("1.18187");  // the true rounding: the recorded comparison no longer holds
+  BOOST_TEST(checked(v) == check_item::published);
+  json::value w = fresh();
+  at(first(w, "endpoints"), "published") = std::string("1.18189");  // an endpoint's own field edited
+  BOOST_TEST(checked(w) == check_item::published);
+}
+
+BOOST_AUTO_TEST_CASE(a_lowered_precision_is_refused) {
+  json::value v = fresh();
+  at(at(first(v, "endpoints"), "proof"), "precision_bits") = 53;
+  BOOST_TEST(checked(v) == check_item::zero_precision);
+}
+
+BOOST_AUTO_TEST_CASE(decimal_and_exact_ends_must_agree) {
+  json::value v = fresh();
+  json::value& dec = at(first(v, "endpoints"), "b");
+  std::string lo = *at(dec, "lo").as_string();
+  const size_t e = lo.find('e');
+  lo[e - 1] = lo[e - 1] == '0' ? '1' : '0';  // the last printed digit changed
+  at(dec, "lo") = lo;
+  BOOST_TEST(checked(v) == check_item::zero_decimal);
+  json::value w = fresh();
+  json::value& ex = at(first(w, "endpoints"), "b_exact");
+  mp_real x = exact(at(ex, "lo"));
+  mp_real y = mp_real::with_precision(x.precision() + 8);
+  mpfr_set(y.get(), x.get(), MPFR_RNDN);
+  mpfr_nextbelow(y.get());
+  for (int i = 0; i < 300; ++i) mpfr_nextbelow(y.get());  // below, but by less than the decimal's last digit
+  at(ex, "lo") = exact_hex(y);
+  const check_item got = checked(w);
+  BOOST_TEST((got == check_item::zero_decimal || got == check_item::zero_existence), check_item_text(got));
+}
+
+BOOST_AUTO_TEST_CASE(the_recorded_state_and_sections_are_rechecked) {
+  json::value v = fresh();
+  at(v, "state_at_range_lo") = std::string(range_end_state_text(range_end_state::unstable));
+  BOOST_TEST(checked(v) == check_item::range_state);
+  json::value w = fresh();
+  at(w, "whole_curve_certified") = false;
+  BOOST_TEST(checked(w) == check_item::structure);
+}
+
+BOOST_AUTO_TEST_CASE(claim_reports_and_verdicts_through_the_command_line) {
+  const fs::path d = fs::temp_directory_path() / ("diskcert-check-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d / "claims");
+  std::ofstream(d / "claims" / "left.claim") << "claim: endpoint\nregion: 1\nside: left\npublished: 1.18188\nwidth: 1e-20\n";
+  std::ofstream(d / "claims" / "deriv.claim") << "claim: perturbed_hamiltonian\npoints: 1.2 1.2\nv_samples: 2\nprecision: 53\ntolerance: 1e-8\n";
+  const auto p = run({"prove", (d / "claims").string(), "--out", (d / "reports").string(), "--threads", "1"});
+  BOOST_TEST_REQUIRE(p.code == 0, p.err);
+  BOOST_TEST(p.out.find("checked: 2 certificates") != std::string::npos, p.out);
+  BOOST_TEST(run({"check", (d / "reports").string()}).code == 0);
+  // the verdict edited in the file: refused with exit 7, the item named
+  const fs::path f = d / "reports" / "left.json";
+  std::string text;
+  {
+    std::ifstream in(f);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto pos = text.find("\"verdict\": \"refuted\"");
+  BOOST_TEST_REQUIRE(pos != std::string::npos);
+  text.replace(pos, std::string("\"verdict\": \"refuted\"").size(), "\"verdict\": \"certified\"");
+  std::ofstream(f) << text;
+  const auto c = run({"check", f.string()});
+  BOOST_TEST(c.code == 7);
+  BOOST_TEST(c.out.find("FAILED at verdict") != std::string::npos, c.out);
+  BOOST_TEST(run({"check", (d / "nothing.json").string()}).code == 2);
+  std::ofstream(d / "bad.json") << "{\"region\": ";
+  BOOST_TEST(run({"check", (d / "bad.json").string()}).code == 2);
+  fs::remove_all(d);
+}
