@@ -31,6 +31,21 @@ execute_process(COMMAND git rev-parse --short=12 HEAD
 if(NOT DISKCERT_GIT_COMMIT)
   set(DISKCERT_GIT_COMMIT "unknown")
 endif()
+# whether the tree differed from the commit when the build was configured
+execute_process(COMMAND git status --porcelain --untracked-files=no
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE DISKCERT_GIT_STATUS OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE DISKCERT_GIT_RESULT)
+if(NOT DISKCERT_GIT_RESULT EQUAL 0)
+  set(DISKCERT_GIT_DIRTY "unknown")
+elseif(DISKCERT_GIT_STATUS)
+  set(DISKCERT_GIT_DIRTY "modified")
+else()
+  set(DISKCERT_GIT_DIRTY "clean")
+endif()
+string(TOUPPER "${CMAKE_BUILD_TYPE}" DISKCERT_BUILD_TYPE_UPPER)
+set(DISKCERT_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${DISKCERT_BUILD_TYPE_UPPER}} -frounding-math -ffp-contract=off -std=c++20")
+string(STRIP "${DISKCERT_CXX_FLAGS}" DISKCERT_CXX_FLAGS)
 configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/diskcert_version.hpp @ONLY)
 
 # The library: interval layer, model, algorithms, claims and their judgement, reports.  No

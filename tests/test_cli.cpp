@@ -63,7 +63,7 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected_with_exit_code_2) {
     BOOST_TEST(r.out.empty(), "stdout not empty for: " << joined);
     BOOST_TEST(!r.err.empty(), "no message for: " << joined);
     // one line, or the usage text when no command is given
-    BOOST_TEST(std::count(r.err.begin(), r.err.end(), '\n') <= (args.empty() ? 30 : 12), "message too long for: " << joined);
+    BOOST_TEST(std::count(r.err.begin(), r.err.end(), '\n') <= (args.empty() ? 120 : 12), "message too long for: " << joined);
   }
 }
 
@@ -166,4 +166,32 @@ BOOST_AUTO_TEST_CASE(derive_reports_the_derivation_checks) {
   // a tolerance double intervals cannot meet: undecided, exit 5, never "agrees" for all
   const auto u = run({"derive", "--points", "1.2 1.2", "--samples", "2", "--prec", "53", "--tol", "1e-30"});
   BOOST_TEST(u.code == 5);
+}
+
+BOOST_AUTO_TEST_CASE(help_version_and_exit_codes) {
+  for (const char* cmd : {"eval", "certify", "prove", "check", "table", "derive", "diagram", "physical", "bench"})
+    for (const char* h : {"--help", "-h"}) {
+      const auto r = run({cmd, h});
+      BOOST_TEST(r.code == 0, cmd << " " << h);
+      BOOST_TEST(r.out.find(std::string("diskcert ") + cmd) != std::string::npos, r.out);
+    }
+  BOOST_TEST(run({"eval", "--help"}).out.find("--tol") != std::string::npos);
+  BOOST_TEST(run({"certify", "-h"}).out.find("--threads") != std::string::npos);
+  for (const char* v : {"--version", "-V", "version"}) {
+    const auto r = run({v});
+    BOOST_TEST(r.code == 0);
+    BOOST_TEST(r.out.find("MPFR") != std::string::npos);
+    BOOST_TEST(r.out.find("commit") != std::string::npos);
+  }
+  const auto needs = run({"eval", "--region", "--b", "1"});
+  BOOST_TEST(needs.code == 2);
+  BOOST_TEST(needs.err.find("--region needs a value") != std::string::npos, needs.err);
+  BOOST_TEST(run({"evl"}).err.find("did you mean 'eval'") != std::string::npos);
+  BOOST_TEST(run({"eval", "--regoin", "1", "--b", "1"}).err.find("did you mean '--region'") != std::string::npos);
+  const auto miss = run({"physical", "--spin", "3"});
+  BOOST_TEST(miss.code == 2);
+  BOOST_TEST((miss.err.find("--radius") != std::string::npos && miss.err.find("--axis") != std::string::npos && miss.err.find("--height") != std::string::npos));
+  const auto io = run({"table", "--region", "1", "--points", "2", "--out", "/nonexistent-dir/x.csv"});
+  BOOST_TEST(io.code == 6, io.err);
+  BOOST_TEST(run({"certify", "--region", "4", "--endpoints-only"}).err.find("nothing to certify") != std::string::npos);
 }

@@ -1,6 +1,7 @@
 // diskcert certify: the instability sections of one resonance curve, certified.
 
 #include "cli/cli.hpp"
+#include <algorithm>
 #include <tuple>
 
 #include "interval/decimal.hpp"
@@ -32,6 +33,9 @@ certify_options parse_certify_options(const option_map& o) {
   } catch (const std::invalid_argument& e) {
     throw usage_error(e.what());
   }
+  if (!c.whole_curve && std::none_of(c.published.begin(), c.published.end(), [&](const published_endpoint& p) { return p.region == c.region; }))
+    throw usage_error("--endpoints-only: nothing to certify, the published values file " + o.get("published").value_or(default_published_path()) +
+                      " has no value for region " + std::to_string(c.region));
   return c;
 }
 
@@ -44,6 +48,7 @@ int cmd_certify(const std::vector<std::string>& args, std::ostream& out) {
   if (progress.enabled()) c.progress = [&](const std::string& m) { progress(m); };
   c.threads = parse_threads(o);
   const certify_result r = certify_region(c);
+  progress.clear();
   std::string rendered;
   if (format == "json") rendered = certify_json(r).dump() + "\n";
   else if (format == "md") rendered = certify_markdown(r);

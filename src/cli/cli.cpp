@@ -8,8 +8,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <algorithm>
+#include <filesystem>
 
 #include "diskcert_version.hpp"
+#include "util/input.hpp"
 #include "interval/decimal.hpp"
 #include "interval/selftest.hpp"
 
@@ -23,10 +26,15 @@ option_map::option_map(const std::vector<std::string>& args, const std::map<std:
     bool inline_val = false;
     if (const auto eq = name.find('='); eq != std::string::npos) { val = name.substr(eq + 1); name = name.substr(0, eq); inline_val = true; }
     const auto it = allowed.find(name);
-    if (it == allowed.end()) throw usage_error("unknown option '--" + name + "'");
+    if (it == allowed.end()) {
+      std::vector<std::string> names;
+      for (const auto& [n, v] : allowed) names.push_back(n);
+      const std::string near = nearest_name(name, names);
+      throw usage_error("unknown option '--" + name + "'" + (near.empty() ? "" : " (did you mean '--" + near + "'?)"));
+    }
     if (values_.count(name)) throw usage_error("option '--" + name + "' given twice");
     if (it->second && !inline_val) {
-      if (i + 1 >= args.size()) throw usage_error("option '--" + name + "' needs a value");
+      if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0) throw usage_error("--" + name + " needs a value");
       val = args[++i];
     }
     values_[name] = val;
@@ -44,36 +52,135 @@ int parse_threads(const option_map& o) {
 }
 
 namespace {
-const char* kUsage =
-    "usage: diskcert <command> [options]\n"
-    "commands:\n"
-    "  eval   --region L --b B | --a A --b B  [--prec BITS] [--format json|text] [--only LIST]\n"
-    "         rigorous enclosures of A, lambda, kappa, c20, c11, c02, delta, d, e, rho\n"
-    "  certify --region L [--width W] [--range LO,HI] [--endpoints-only] [--format json|md|text]\n"
-    "         certified instability sections of the resonance curve of region L\n"
-    "  prove  DIR [--out REPORTS] [--threads N]   rerun every claim file DIR/*.claim, write certificates\n"
-    "  table  --region L [--points N] [--range LO,HI] [--out FILE]   CSV of enclosures along the curve\n"
-    "  derive [--points 'A B; A B'] [--samples N] [--prec BITS] [--tol T] [--format md|json]\n"
-    "         check (4.4)-(4.7), (3.4), (4.1) and the linear theory from the Hamiltonian (1.6)\n"
-    "  diagram [--regions L] [--b-max B] [--cells N] [--out DIR] [--threads N]\n"
-    "         Fig. 3 from certified box chains: SVG (+PNG), CSV of boxes, report index\n"
-    "  physical --radius R --spin W --axis vertical|horizontal --height H [--g G] [--prec BITS] [--format text|json]\n"
-    "         verdict for a physical disk (SI units), with its certificate\n"
-    "  bench  [--repeat N]   median time and radius of one (delta, rho) evaluation\n"
-    "  version\n";
+
+// Each command's usage: every option with its default and units.
+const std::vector<std::pair<std::string, std::string>>& command_help() {
+  static const std::vector<std::pair<std::string, std::string>> help = {
+      {"eval",
+       "diskcert eval --region L --b B | --a A --b B [options]\n"
+       "  rigorous enclosures of a, A, |A|, lambda, kappa, c20, c11, c02, delta, d, e, rho and the verdict at one point\n"
+       "  --region L          a point of the resonance curve of region L (1..100000) ...\n"
+       "  --a A               ... or any point (a > 0, dimensionless); its region follows from a\n"
+       "  --b B               b > 0 (dimensionless): a decimal, X+-R or [LO,HI]; required\n"
+       "  --prec BITS         MPFR intervals at 64..4096 bits (default: double intervals)\n"
+       "  --tol T             raise the precision until every radius asked for is <= T (T > 0)\n"
+       "  --only LIST         compute only these quantities (comma-separated names above) and what they need\n"
+       "  --format text|json  default text\n"},
+      {"certify",
+       "diskcert certify --region L [options]\n"
+       "  certified ends of the instability sections of the resonance curve of region L (1..100000)\n"
+       "  --range LO,HI       the b-range of the whole-curve check (default 0.05,20)\n"
+       "  --width W           width of every certified zero's bracket, 1e-300 < W < 1 (default 1e-30)\n"
+       "  --tol T             the same as --width 2T\n"
+       "  --endpoints-only    only brackets around the published values (no whole-curve check)\n"
+       "  --published FILE    published values (default data/published_sections.csv)\n"
+       "  --threads N         1..256 (default: every core; the result does not depend on it)\n"
+       "  --format text|md|json  default text\n"},
+      {"prove",
+       "diskcert prove DIR|FILE.claim... [options]\n"
+       "  rerun every claim (DIR/*.claim or the files given), write a certificate per claim, recheck them\n"
+       "  --out REPORTS       output folder (default reports)\n"
+       "  --published FILE    published values (default data/published_sections.csv); a claim may state its own\n"
+       "  --threads N         1..256 (default: every core)\n"
+       "  exit 0 every claim decided, 5 some undecided, 2 a malformed claim file (file:line), 4 a verification failure\n"},
+      {"check",
+       "diskcert check FILE.json...|DIR [--threads N]\n"
+       "  recheck certificates from their JSON alone (claim reports, certify and derive JSON); DIR: every *.json but index.json\n"
+       "  exit 0 every item holds, 7 an item fails (named), 2 a file that cannot be read or is not a certificate\n"},
+      {"table",
+       "diskcert table --region L [options]\n"
+       "  CSV of enclosures of a, |A|, lambda, delta, rho along the resonance curve of region L\n"
+       "  --points N          2..100000 rows, b spaced logarithmically (default 60)\n"
+       "  --range LO,HI       b-range (default 0.05,20)\n"
+       "  --out FILE          write there (default: standard output)\n"
+       "  --threads N         1..256 (default: every core; the file does not depend on it)\n"},
+      {"derive",
+       "diskcert derive [options]\n"
+       "  check (4.4)-(4.7), (3.4), (4.1) and the linear theory from the Hamiltonian (1.6) at sample points\n"
+       "  --points 'A B; ...' sample points (default: two in each of regions 1-3)\n"
+       "  --samples N         v samples per flight, 1..4096 (default 16)\n"
+       "  --prec BITS         53 (double intervals) or 64..4096 (default 128)\n"
+       "  --tol T             tolerance on every scaled discrepancy, 0 < T < 1 (default 1e-25)\n"
+       "  --format md|json    default md\n"},
+      {"diagram",
+       "diskcert diagram [options]\n"
+       "  Fig. 3 from certified box chains: diagram.svg (+ diagram.png with rsvg-convert), diagram_boxes.csv, diagram.md\n"
+       "  --regions L         regions 1..L drawn, L <= 12 (the figure's scale; default 3)\n"
+       "  --b-max B           0.1 < B <= 20 (default 2.5)\n"
+       "  --cells N           a-cells per curve, 4..4096 (default 160)\n"
+       "  --out DIR           default reports\n"
+       "  --threads N         1..256 (default: every core)\n"},
+      {"physical",
+       "diskcert physical --radius R --spin W --axis vertical|horizontal --height H [options]\n"
+       "  a disk in SI units: (a, b) by (4.8), the verdict, its certificate and the nearest flagged points\n"
+       "  --radius R          disk radius, m            --spin W    angular velocity, rad/s\n"
+       "  --height H          bounce height, m          --axis      vertical|horizontal spin axis\n"
+       "  --g G               m/s^2 (default 9.80665)   --prec BITS 64..4096 (default 128)\n"
+       "  --format text|json  default text\n"},
+      {"bench",
+       "diskcert bench [--repeat N] [--arith all|double|mpfr]   median time and radius of one (delta, rho) evaluation\n"
+       "diskcert bench certify [--repeat N]                     the six published endpoints, width 1e-30\n"
+       "diskcert bench error [--out DIR] [--repeat N] [--threads N] [--max-bits B]   precision ladder, CSV + SVG\n"
+       "diskcert bench extremes [--out DIR] [--threads N]       the extreme and stiff cases as a table\n"},
+      {"version", "diskcert version | --version | -V   version, commit, tree state, compiler, build type, flags, MPFR\n"}};
+  return help;
+}
+
+std::string usage() {
+  std::string s = "usage: diskcert <command> [options]   (diskcert <command> --help for its options)\n\n";
+  for (const auto& [name, text] : command_help()) s += text + "\n";
+  s += "exit codes: 0 success, 2 bad input or usage, 3 the rounding self-test failed, 4 a verification failure,\n"
+       "            5 undecided (prove), 6 an input/output error, 7 a certificate item fails (check)\n";
+  return s;
+}
+
+std::string version_text() {
+  return std::string("diskcert ") + DISKCERT_VERSION + "\ncommit " + DISKCERT_GIT_COMMIT + " (tree " + DISKCERT_GIT_TREE + " when configured)\n" +
+         "compiler g++ " + __VERSION__ + "\nbuild " + DISKCERT_BUILD_TYPE + ", flags " + DISKCERT_CXX_FLAGS + "\nMPFR " + mpfr_get_version() + "\n";
+}
+
+// Edit distance, for "did you mean".
+size_t distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> d(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) d[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t prev = d[0];
+    d[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t cur = d[j];
+      d[j] = std::min({d[j] + 1, d[j - 1] + 1, prev + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      prev = cur;
+    }
+  }
+  return d[b.size()];
+}
+
+}  // namespace
+
+std::string nearest_name(const std::string& given, const std::vector<std::string>& names) {
+  std::string best;
+  size_t bd = 3;  // suggest only close names
+  for (const auto& n : names)
+    if (const size_t dd = distance(given, n); dd < bd) { bd = dd; best = n; }
+  return best;
 }
 
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  if (args.empty() || args[0] == "--help" || args[0] == "help") {
-    (args.empty() ? err : out) << kUsage;
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    (args.empty() ? err : out) << usage();
     return args.empty() ? 2 : 0;
   }
   const std::string cmd = args[0];
   const std::vector<std::string> rest(args.begin() + 1, args.end());
-  if (cmd == "version") {
-    out << "diskcert " << DISKCERT_VERSION << " (" << DISKCERT_GIT_COMMIT << ")\n";
+  if (cmd == "version" || cmd == "--version" || cmd == "-V") {
+    out << version_text();
     return 0;
   }
+  for (const auto& [name, text] : command_help())
+    if (name == cmd && !rest.empty() && (rest.back() == "--help" || rest.back() == "-h" || rest.front() == "--help" || rest.front() == "-h")) {
+      out << text;
+      return 0;
+    }
   const std::string failure = rounding_self_test();
   if (!failure.empty()) {
     err << "diskcert: rounding self-test failed, refusing to certify: " << failure << "\n";
@@ -89,10 +196,19 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     if (cmd == "diagram") return cmd_diagram(rest, out);
     if (cmd == "physical") return cmd_physical(rest, out);
     if (cmd == "check") return cmd_check(rest, out);
-    throw usage_error("unknown command '" + cmd + "' (try diskcert --help)");
+    std::vector<std::string> names;
+    for (const auto& h : command_help()) names.push_back(h.first);
+    const std::string near = nearest_name(cmd, names);
+    throw usage_error("unknown command '" + cmd + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; try diskcert --help");
   } catch (const usage_error& e) {
     err << "diskcert " << cmd << ": " << e.what() << "\n";
     return 2;
+  } catch (const io_error& e) {
+    err << "diskcert " << cmd << ": " << e.what() << "\n";
+    return 6;
+  } catch (const std::filesystem::filesystem_error& e) {
+    err << "diskcert " << cmd << ": " << e.what() << "\n";
+    return 6;
   } catch (const std::exception& e) {
     err << "diskcert " << cmd << ": verification failed: " << e.what() << "\n";
     return 4;

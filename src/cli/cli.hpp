@@ -3,7 +3,9 @@
 // whole output into a string and prints it only when it has succeeded.
 //
 // Exit codes: 0 success; 2 bad input or usage (one line on stderr); 3 the rounding
-// self-test failed, nothing is certified; 4 a verification step failed unexpectedly.
+// self-test failed, nothing is certified; 4 a verification step failed unexpectedly; 5 undecided
+// (prove); 6 an input/output error (a file that cannot be written, a full disk); 7 a certificate
+// item fails (check).
 #include <map>
 #include <optional>
 #include <ostream>
@@ -32,6 +34,9 @@ private:
 
 // --threads N (1..256; default: every core).  Results never depend on it.
 int parse_threads(const option_map& o);
+
+// The name among `names` nearest to `given` (edit distance < 3), or empty.
+std::string nearest_name(const std::string& given, const std::vector<std::string>& names);
 
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int cmd_eval(const std::vector<std::string>& args, std::ostream& out);

@@ -29,8 +29,9 @@ int cmd_diagram(const std::vector<std::string>& args, std::ostream& out) {
   const fs::path dir = o.get("out").value_or("reports");
   progress_line progress("diskcert diagram");
   if (progress.enabled()) d.progress = [&](const std::string& m) { progress(m); };
+  fs::create_directories(dir);  // before any work
   const diagram_result r = make_diagram(d);
-  fs::create_directories(dir);
+  progress.clear();
   write_file_atomically((dir / "diagram.svg").string(), diagram_svg(r));
   write_file_atomically((dir / "diagram_boxes.csv").string(), diagram_csv(r));
   write_file_atomically((dir / "diagram.md").string(), diagram_markdown(r));
@@ -54,6 +55,7 @@ int cmd_diagram(const std::vector<std::string>& args, std::ostream& out) {
       << g.sections.size() << " section(s), " << g.crossings.size() << " crossing(s)" << (g.whole_curve_certified ? "" : " [resonance curve NOT fully decided]") << "\n";
   }
   s << "wrote " << (dir / "diagram.svg").string() << (png ? " (+ .png)" : "") << ", diagram_boxes.csv, diagram.md, index.md, index.html in " << r.seconds << " s\n";
+  if (!png) s << "no diagram.png: rsvg-convert is not installed (apt-get install librsvg2-bin); the SVG is the figure\n";
   out << s.str();
   for (const auto& g : r.regions)
     if (!g.whole_curve_certified) return 5;

@@ -176,6 +176,7 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out) {
     precision_guard g(bits);
     rung(imp(), bits);
   }
+  progress.clear();
   if (!render_last) throw std::runtime_error("no precision up to 4096 bits could evaluate this point");
   rendered = render_last(json::object{{"requested", tol_text}, {"cap_bits", 4096}, {"met", met}, {"stopped_because", stopped}, {"ladder", ladder}});
   out << rendered;

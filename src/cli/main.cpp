@@ -4,5 +4,11 @@
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  return diskcert::run_cli(args, std::cout, std::cerr);
+  const int code = diskcert::run_cli(args, std::cout, std::cerr);
+  std::cout.flush();
+  if (!std::cout) {  // e.g. standard output is a full disk: what was printed is incomplete
+    std::cerr << "diskcert: cannot write the output (standard output failed)\n";
+    return 6;
+  }
+  return code;
 }

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli/cli.hpp"
+#include "model/nearby.hpp"
 #include "model/physical.hpp"
 #include "cli/eval_render.hpp"
 #include "interval/decimal.hpp"
@@ -33,11 +34,54 @@ imp positive_input(const option_map& o, const std::string& name) {
   return x;
 }
 
+// The flagged points near (a, b): the nearest zero of delta on the vertical line, and the resonance
+// curve at the same a with the verdict there.
+void flagged_points_near(const evaluation<imp>& ev, const imp& a, const imp& b, json::object& flagged, std::ostringstream& ftext) {
+  const int l = ev.region;
+  const idouble ad = outward<idouble>(a);
+  const double b0 = mid_estimate(b);
+  const auto best = nearest_delta_zero(l, ad, b0);
+  if (best) {
+    const std::string lo = format_lower(idouble(best->first), 17), hi = format_upper(idouble(best->second), 17);
+    flagged.emplace_back("delta_zero_on_vertical_line",
+                         json::object{{"b", json::object{{"lo", lo}, {"hi", hi}}},
+                                      {"proof", "delta has opposite certified signs at the two ends (double intervals, a enclosed)"},
+                                      {"distance_in_b_estimate", std::fabs((best->first + best->second) / 2 - b0)},
+                                      {"relative_distance_estimate", std::fabs((best->first + best->second) / 2 - b0) / b0}});
+    ftext << "nearest delta = 0 point at this a: b in [" << lo << ", " << hi << "], |b - b0| ~ " << std::fabs((best->first + best->second) / 2 - b0)
+          << " (" << 100 * std::fabs((best->first + best->second) / 2 - b0) / b0 << " % of b, estimate)\n";
+  } else {
+    flagged.emplace_back("delta_zero_on_vertical_line", json::object{{"b", nullptr}, {"note", "no certified sign change of delta below the border at this a"}});
+    ftext << "no zero of delta found on the line a = a0 below the region border (delta keeps one certified sign on the samples)\n";
+  }
+  const idouble res_b = resonance_curve_b(ad);
+  if (ad.lower() > (idouble(2 * l - 1) * constant_pi<idouble>() / idouble(4)).upper() && res_b.lower() > 0) {
+    std::string rv = "not evaluated";
+    try {
+      rv = stability_text(evaluate_resonant<idouble>(l, idouble(mid_estimate(res_b)), q_delta | q_rho).verdict);
+    } catch (const std::exception& e) {
+      rv = std::string("not evaluated: ") + e.what();
+    }
+    flagged.emplace_back("resonance_curve_at_same_a",
+                         json::object{{"b", json::object{{"lo", format_lower(res_b, 17)}, {"hi", format_upper(res_b, 17)}}},
+                                      {"distance_in_b_estimate", std::fabs(mid_estimate(res_b) - b0)},
+                                      {"verdict_there", rv}});
+    ftext << "resonance curve 4 lambda = " << 2 * l - 1 << " at this a: b in " << enclosure_text(res_b) << ", |b - b0| ~ " << std::fabs(mid_estimate(res_b) - b0)
+          << " (estimate); verdict there: " << rv << "\n";
+  } else {
+    ftext << "the resonance curve of region " << l << " does not pass through this a (a < (2l-1) pi/4)\n";
+  }
+}
+
 }  // namespace
 
 int cmd_physical(const std::vector<std::string>& args, std::ostream& out) {
   const auto t0 = std::chrono::steady_clock::now();
   const option_map o(args, {{"radius", true}, {"spin", true}, {"axis", true}, {"height", true}, {"g", true}, {"prec", true}, {"format", true}});
+  std::string missing;
+  for (const char* k : {"radius", "spin", "axis", "height"})
+    if (!o.has(k)) missing += std::string(missing.empty() ? "" : ", ") + "--" + k;
+  if (!missing.empty()) throw usage_error("missing " + missing + " (see diskcert physical --help)");
   const std::string axis = o.get("axis").value_or("");
   if (axis != "vertical" && axis != "horizontal") throw usage_error("--axis must be vertical or horizontal");
   const std::string format = o.get("format").value_or("text");
@@ -70,72 +114,9 @@ int cmd_physical(const std::vector<std::string>& args, std::ostream& out) {
   else if (verdict == stability::unstable) plain = "UNSTABLE: on a resonance curve inside an instability section";
   else plain = "UNDECIDED: " + reason;
 
-  // flagged points nearby
   json::object flagged;
   std::ostringstream ftext;
-  if (ev && ev->lambda) {
-    const int l = ev->region;
-    const idouble ad = outward<idouble>(a);
-    const double b0 = mid_estimate(b);
-    const double border = mid_estimate(region_border_b(l, ad));  // the scan's range only
-    const auto sign = [&](double bb) {
-      try {
-        const auto e = evaluate_point<idouble>(ad, idouble(bb), q_delta);
-        return e.delta ? (e.delta->lower() > 0 ? 1 : e.delta->upper() < 0 ? -1 : 0) : 0;
-      } catch (const std::exception&) {
-        return 0;
-      }
-    };
-    std::optional<std::pair<double, double>> best;
-    const int n = 60;
-    double prev_b = 0;
-    int prev_s = 0;
-    for (int k = 1; k <= n; ++k) {
-      const double bb = border * (0.995 * k / n);
-      const int s = sign(bb);
-      if (s != 0 && prev_s != 0 && s != prev_s) {
-        double lo = prev_b, hi = bb;
-        for (int it = 0; it < 40; ++it) {
-          const double m = lo + (hi - lo) / 2;
-          const int sm = sign(m);
-          if (sm == 0) break;
-          (sm == prev_s ? lo : hi) = m;
-        }
-        if (!best || std::fabs((lo + hi) / 2 - b0) < std::fabs((best->first + best->second) / 2 - b0)) best = std::make_pair(lo, hi);
-      }
-      if (s != 0) { prev_b = bb; prev_s = s; }
-    }
-    if (best) {
-      const std::string lo = format_lower(idouble(best->first), 17), hi = format_upper(idouble(best->second), 17);
-      flagged.emplace_back("delta_zero_on_vertical_line",
-                           json::object{{"b", json::object{{"lo", lo}, {"hi", hi}}},
-                                        {"proof", "delta has opposite certified signs at the two ends (double intervals, a enclosed)"},
-                                        {"distance_in_b_estimate", std::fabs((best->first + best->second) / 2 - b0)},
-                                        {"relative_distance_estimate", std::fabs((best->first + best->second) / 2 - b0) / b0}});
-      ftext << "nearest delta = 0 point at this a: b in [" << lo << ", " << hi << "], |b - b0| ~ " << std::fabs((best->first + best->second) / 2 - b0)
-            << " (" << 100 * std::fabs((best->first + best->second) / 2 - b0) / b0 << " % of b, estimate)\n";
-    } else {
-      flagged.emplace_back("delta_zero_on_vertical_line", json::object{{"b", nullptr}, {"note", "no certified sign change of delta below the border at this a"}});
-      ftext << "no zero of delta found on the line a = a0 below the region border (delta keeps one certified sign on the samples)\n";
-    }
-    const idouble res_b = resonance_curve_b(ad);
-    if (ad.lower() > (idouble(2 * l - 1) * constant_pi<idouble>() / idouble(4)).upper() && res_b.lower() > 0) {
-      std::string rv = "not evaluated";
-      try {
-        rv = stability_text(evaluate_resonant<idouble>(l, idouble(mid_estimate(res_b)), q_delta | q_rho).verdict);
-      } catch (const std::exception& e) {
-        rv = std::string("not evaluated: ") + e.what();
-      }
-      flagged.emplace_back("resonance_curve_at_same_a",
-                           json::object{{"b", json::object{{"lo", format_lower(res_b, 17)}, {"hi", format_upper(res_b, 17)}}},
-                                        {"distance_in_b_estimate", std::fabs(mid_estimate(res_b) - b0)},
-                                        {"verdict_there", rv}});
-      ftext << "resonance curve 4 lambda = " << 2 * l - 1 << " at this a: b in " << enclosure_text(res_b) << ", |b - b0| ~ " << std::fabs(mid_estimate(res_b) - b0)
-            << " (estimate); verdict there: " << rv << "\n";
-    } else {
-      ftext << "the resonance curve of region " << l << " does not pass through this a (a < (2l-1) pi/4)\n";
-    }
-  }
+  if (ev && ev->lambda) flagged_points_near(*ev, a, b, flagged, ftext);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ostringstream s;
   if (format == "json") {

@@ -79,6 +79,7 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
   std::vector<claim> claims;
   for (const auto& f : claim_files(names)) claims.push_back(parse_claim(f.string()));  // all parsed before anything runs
   const std::vector<published_endpoint> published = published_values(claims, o.get("published").value_or(default_published_path()));
+  fs::create_directories(outdir);  // before any work: an output folder that cannot be made fails at once
 
   // distinct certify jobs one after the other, each using the threads (the reports do not depend on their number)
   std::map<std::string, certify_result> results;
@@ -99,7 +100,6 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
   }
   progress.clear();
 
-  fs::create_directories(outdir);
   json::array index_json;
   std::vector<claim_row> rows;
   std::ostringstream index_md;

@@ -49,8 +49,10 @@ int cmd_table(const std::vector<std::string>& args, std::ostream& out) {
     std::tie(lo, hi) = parse_b_range(r.substr(0, c), r.substr(c + 1), "--range");
   }
   std::ostringstream s;
-  s << "# diskcert table: resonance curve of region " << l << " (n = " << 2 * l - 1 << "), lambda = " << 2 * l - 1
-    << "/4; every pair of columns is a rigorous enclosure [lo, hi] (decimals rounded outward)\n";
+  // one comment line without commas (a csv reader that does not skip comments reads it as one field)
+  s << "# diskcert table: resonance curve of region " << l << " (n = " << 2 * l - 1 << ") lambda = " << 2 * l - 1 << "/4; " << n
+    << " values of b from " << lo << " to " << hi << " spaced logarithmically (printed to 6 digits: each row is exact at its printed b); "
+    << "every _lo/_hi column pair is a rigorous enclosure (decimals rounded outward)\n";
   s << "b,a_lo,a_hi,abs_A_lo,abs_A_hi,lambda_lo,lambda_hi,delta_lo,delta_hi,rho_lo,rho_hi,abs_delta_minus_rho_lo,abs_delta_minus_rho_hi,verdict,arithmetic\n";
   const int threads = parse_threads(o);
   const double L = std::log(parse_decimal(lo, 0, 1e300, "--range")), H = std::log(parse_decimal(hi, 0, 1e300, "--range"));

@@ -65,6 +65,57 @@ json::value root_json(const certify_result& r, size_t i, bool with_published) {
   return o;
 }
 
+// Every decided box, with the enclosures that decide it.
+json::value boxes_json(const certify_result& r) {
+  json::array list;
+  for (const auto& d : r.decided) {
+    json::array fns;
+    for (int k = 0; k < 3; ++k) {
+      json::object f{{"function", curve_fn_formula(static_cast<curve_fn>(k))},
+                     {"sign", d.sign[k] == 0 ? json::value("one simple zero") : json::value(d.sign[k])},
+                     {"enclosure", json::object{{"lo", d.value_lo[k]}, {"hi", d.value_hi[k]}}}};
+      if (!d.derivative_lo[k].empty()) {
+        f.emplace_back("derivative", json::object{{"lo", d.derivative_lo[k]}, {"hi", d.derivative_hi[k]}});
+        f.emplace_back("by", "monotone on the box (derivative excludes 0); sign from certified point values at the box's ends");
+      } else {
+        f.emplace_back("by", "the enclosure over the box excludes 0");
+      }
+      fns.push_back(f);
+    }
+    list.push_back(json::object{{"b", json::object{{"lo", d.lo}, {"hi", d.hi}}}, {"arithmetic", d.arithmetic}, {"functions", fns}});
+  }
+  return json::object{{"decided", r.boxes}, {"evaluated", r.boxes_evaluated}, {"evaluated_in_mpfr", r.boxes_mpfr},
+                                       {"note", "each decided box: exact ends (hexadecimal) and, per function, the enclosure over the box that fixes its sign, or for a box with one simple zero the derivative enclosure (signs at the ends are those of the neighbouring boxes' enclosures and of point evaluations)"},
+                                       {"list", list}};
+}
+
+// Every published comparison, also of several printed values with the same certified end.
+json::value published_checks_json(const certify_result& r) {
+  json::array pubs;
+  for (const auto& p : r.published) {
+    json::value end = nullptr;
+    if (p.root) end = json::object{{"lo", exact_hex(r.roots[*p.root].lo)}, {"hi", exact_hex(r.roots[*p.root].hi)}};
+    pubs.push_back(json::object{{"printed", p.pub.printed},
+                                {"side", curve_fn_name(p.pub.side)},
+                                {"source", p.pub.source},
+                                {"endpoint_b_exact", end},
+                                {"correctly_rounded", opt_str(p.correctly_rounded)},
+                                {"published_correctly_rounded", opt_bool(p.published_correctly_rounded)},
+                                {"published_inside_section", opt_bool(p.inside_section)}});
+  }
+  return pubs;
+}
+
+json::value method_json() {
+  return json::object{
+      {"curve", "resonance curve a b + cot 2a = 0 of region l, a(b) by interval Newton; lambda = (2l-1)/4, n = 2l-1"},
+      {"functions", "left ends: zeros of delta + rho; right ends: zeros of delta - rho; unstable exactly where |delta| < rho (6.9)"},
+      {"whole_curve", "branch and bound over b: on every box each of delta + rho, delta - rho, delta has a certified sign or exactly one simple zero; enclosures over boxes by first/second-order centred forms"},
+      {"arithmetic", "double intervals for the branch and bound (MPFR at 128/256 bits for boxes it cannot decide), MPFR intervals for the zeros"},
+      {"integrands", integrand_basis()},
+      {"model", model_basis()}};
+}
+
 }  // namespace
 
 json::value certify_json(const certify_result& r) {
@@ -77,19 +128,7 @@ json::value certify_json(const certify_result& r) {
     else endpoints.push_back(root_json(r, i, true));
   }
   o.emplace_back("endpoints", endpoints);
-  json::array pubs;  // every comparison, also of several printed values with the same certified end
-  for (const auto& p : r.published) {
-    json::value end = nullptr;
-    if (p.root) end = json::object{{"lo", exact_hex(r.roots[*p.root].lo)}, {"hi", exact_hex(r.roots[*p.root].hi)}};
-    pubs.push_back(json::object{{"printed", p.pub.printed},
-                                {"side", curve_fn_name(p.pub.side)},
-                                {"source", p.pub.source},
-                                {"endpoint_b_exact", end},
-                                {"correctly_rounded", opt_str(p.correctly_rounded)},
-                                {"published_correctly_rounded", opt_bool(p.published_correctly_rounded)},
-                                {"published_inside_section", opt_bool(p.inside_section)}});
-  }
-  o.emplace_back("published_checks", pubs);
+  o.emplace_back("published_checks", published_checks_json(r));
   o.emplace_back("delta_zero", dzero);
   json::array sections;
   for (const auto& sec : r.sections) {
@@ -139,26 +178,7 @@ json::value certify_json(const certify_result& r) {
   for (const auto& u : r.undecided)
     und.push_back(json::object{{"lo", u.lo}, {"hi", u.hi}, {"b_exact", json::object{{"lo", exact_hex(u.b_lo)}, {"hi", exact_hex(u.b_hi)}}}, {"why", u.note}});
   o.emplace_back("undecided", und);
-  json::array list;
-  for (const auto& d : r.decided) {
-    json::array fns;
-    for (int k = 0; k < 3; ++k) {
-      json::object f{{"function", curve_fn_formula(static_cast<curve_fn>(k))},
-                     {"sign", d.sign[k] == 0 ? json::value("one simple zero") : json::value(d.sign[k])},
-                     {"enclosure", json::object{{"lo", d.value_lo[k]}, {"hi", d.value_hi[k]}}}};
-      if (!d.derivative_lo[k].empty()) {
-        f.emplace_back("derivative", json::object{{"lo", d.derivative_lo[k]}, {"hi", d.derivative_hi[k]}});
-        f.emplace_back("by", "monotone on the box (derivative excludes 0); sign from certified point values at the box's ends");
-      } else {
-        f.emplace_back("by", "the enclosure over the box excludes 0");
-      }
-      fns.push_back(f);
-    }
-    list.push_back(json::object{{"b", json::object{{"lo", d.lo}, {"hi", d.hi}}}, {"arithmetic", d.arithmetic}, {"functions", fns}});
-  }
-  o.emplace_back("boxes", json::object{{"decided", r.boxes}, {"evaluated", r.boxes_evaluated}, {"evaluated_in_mpfr", r.boxes_mpfr},
-                                       {"note", "each decided box: exact ends (hexadecimal) and, per function, the enclosure over the box that fixes its sign, or for a box with one simple zero the derivative enclosure (signs at the ends are those of the neighbouring boxes' enclosures and of point evaluations)"},
-                                       {"list", list}});
+  o.emplace_back("boxes", boxes_json(r));
   if (!r.structure_note.empty()) o.emplace_back("structure_note", r.structure_note);
   o.emplace_back("width", r.width);
   o.emplace_back("width_exact", exact_hex(mp_real(r.width)));  // the double the widths are checked against
@@ -176,13 +196,7 @@ json::value certify_json(const certify_result& r) {
   json::array timings;
   for (const auto& [step, s] : r.timings) timings.push_back(json::object{{"step", step}, {"seconds", s}});
   o.emplace_back("timings", timings);
-  o.emplace_back("method", json::object{
-      {"curve", "resonance curve a b + cot 2a = 0 of region l, a(b) by interval Newton; lambda = (2l-1)/4, n = 2l-1"},
-      {"functions", "left ends: zeros of delta + rho; right ends: zeros of delta - rho; unstable exactly where |delta| < rho (6.9)"},
-      {"whole_curve", "branch and bound over b: on every box each of delta + rho, delta - rho, delta has a certified sign or exactly one simple zero; enclosures over boxes by first/second-order centred forms"},
-      {"arithmetic", "double intervals for the branch and bound (MPFR at 128/256 bits for boxes it cannot decide), MPFR intervals for the zeros"},
-      {"integrands", integrand_basis()},
-      {"model", model_basis()}});
+  o.emplace_back("method", method_json());
   o.emplace_back("software", software_json());
   o.emplace_back("seconds", r.seconds);
   return o;

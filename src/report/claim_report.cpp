@@ -32,8 +32,8 @@ std::string claim_report_markdown(const claim& c, const claim_verdict& v, const 
   md << "**Verdict:** " << v.said() << " — ";
   for (const auto& s : v.reasons) md << s << ". ";
   md << "\n\nClaim file `" << c.file << "`:\n\n```\n" << c.text << "```\n\n" << certificate_md;
-  md << "\nSoftware: diskcert " << DISKCERT_VERSION << " (" << DISKCERT_GIT_COMMIT << "), g++ " << __VERSION__ << ", MPFR " << mpfr_get_version()
-     << ", flags -frounding-math -ffp-contract=off.\n";
+  md << "\nSoftware: diskcert " << DISKCERT_VERSION << " (commit " << DISKCERT_GIT_COMMIT << ", tree " << DISKCERT_GIT_TREE << "), g++ " << __VERSION__
+     << ", " << DISKCERT_BUILD_TYPE << " build, flags " << DISKCERT_CXX_FLAGS << ", MPFR " << mpfr_get_version() << ".\n";
   return md.str();
 }
 

@@ -26,8 +26,10 @@ inline json::value software_json() {
   return json::object{{"name", "diskcert"},
                       {"version", DISKCERT_VERSION},
                       {"commit", DISKCERT_GIT_COMMIT},
+                      {"tree", DISKCERT_GIT_TREE},
                       {"compiler", std::string("g++ ") + __VERSION__},
-                      {"flags", "-frounding-math -ffp-contract=off"},
+                      {"build_type", DISKCERT_BUILD_TYPE},
+                      {"flags", DISKCERT_CXX_FLAGS},
                       {"mpfr", mpfr_get_version()}};
 }
 

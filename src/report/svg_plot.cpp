@@ -1,4 +1,5 @@
 #include "report/svg_plot.hpp"
+#include "util/input.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -32,12 +33,12 @@ void write_file_atomically(const std::string& path, const std::string& text) {
     f.close();
     if (!f) {
       std::remove(tmp.c_str());
-      throw std::runtime_error("cannot write " + path);
+      throw io_error("cannot write " + path);
     }
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + path);
+    throw io_error("cannot write " + path);
   }
 }
 

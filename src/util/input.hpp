@@ -12,6 +12,11 @@ struct input_error : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+// A file or stream that cannot be read or written (exit code 6).
+struct io_error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // Strict integer parse in [lo, hi]; `what` names the option in the message.
 long parse_integer(const std::string& text, long lo, long hi, const std::string& what);
 
