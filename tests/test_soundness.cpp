@@ -18,6 +18,7 @@
 #include "interval/decimal.hpp"
 #include "interval/integers.hpp"
 #include "model/evaluate.hpp"
+#include "proof/claim.hpp"
 #include "quadrature/validated_integral.hpp"
 #include "test_support.hpp"
 
@@ -92,20 +93,20 @@ BOOST_AUTO_TEST_CASE(a_section_cut_by_the_range_is_a_section) {
   BOOST_TEST((half.sections[0].left.has_value() && !half.sections[0].right));
 
   // claims on such ranges are judged on what is certified: never a false "refuted"
-  const fs::path d = fs::temp_directory_path() / ("diskcert-cut-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  std::ofstream(d / "cut-section.claim") << "claim: section\nregion: 1\npublished: 1.18188 1.26758\nrange: 1.19 1.26\nwidth: 1e-20\n";
-  std::ofstream(d / "cut-crossing.claim") << "claim: delta_zero_inside_section\nregion: 1\nrange: 1.19 1.26\nwidth: 1e-20\n";
-  std::ofstream(d / "half-section.claim") << "claim: section\nregion: 1\npublished: 1.18188 1.26758\nrange: 1.0 1.25\nwidth: 1e-20\n";
-  std::ofstream(d / "half-wrong.claim") << "claim: section\nregion: 1\npublished: 1.18187 1.24000\nrange: 1.0 1.25\nwidth: 1e-20\n";
-  std::ofstream(d / "pub.csv") << "region,side,printed,source\n1,left,1.18188,p\n1,right,1.26758,p\n1,left,1.18187,t\n1,right,1.24000,t\n";
-  const auto r = run({"prove", d.string(), "--out", (d / "reports").string(), "--published", (d / "pub.csv").string()});
-  BOOST_TEST(r.out.find("cut-section: undecided") != std::string::npos, r.out);
-  BOOST_TEST(r.out.find("cut-crossing: certified") != std::string::npos, r.out);
-  BOOST_TEST(r.out.find("half-section: refuted") != std::string::npos, r.out);  // the left end 1.18188 is wrong in its last digit
-  BOOST_TEST(r.out.find("half-wrong: refuted") != std::string::npos, r.out);    // 1.24 < 1.25, but b = 1.25 is unstable
-  fs::remove_all(d);
+  std::vector<published_endpoint> pub = read_published(default_published_path());
+  pub.push_back({1, curve_fn::left, "1.18187", "test"});
+  pub.push_back({1, curve_fn::right, "1.24000", "test"});
+  const auto judged = [&](const std::string& text) {
+    const claim c = parse_claim_text(text, "test.claim");
+    return judge(c, certify_region(certify_job(c, pub))).outcome;
+  };
+  BOOST_TEST((judged("claim: section\nregion: 1\npublished: 1.18188 1.26758\nrange: 1.19 1.26\nwidth: 1e-20\n") == claim_outcome::undecided));
+  BOOST_TEST((judged("claim: delta_zero_inside_section\nregion: 1\nrange: 1.19 1.26\nwidth: 1e-20\n") == claim_outcome::certified));
+  // the left end 1.18188 is wrong in its last digit
+  BOOST_TEST((judged("claim: section\nregion: 1\npublished: 1.18188 1.26758\nrange: 1.0 1.25\nwidth: 1e-20\n") == claim_outcome::refuted));
+  // 1.24 < 1.25, but b = 1.25 is unstable
+  BOOST_TEST((judged("claim: section\nregion: 1\npublished: 1.18187 1.24000\nrange: 1.0 1.25\nwidth: 1e-20\n") == claim_outcome::refuted));
+  BOOST_TEST((judged("claim: section\nregion: 1\npublished: 1.18187 1.26759\nrange: 1.0 1.25\nwidth: 1e-20\n") == claim_outcome::undecided));
 }
 
 // ---- quadrature: the truncation term is what makes the enclosure valid at few nodes -----------

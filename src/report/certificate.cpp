@@ -246,7 +246,7 @@ std::string certify_markdown(const certify_result& r) {
     << 2 * r.region - 1 << "/4, n = " << r.n << ". Unstable exactly where |delta| < rho (6.9).\n\n";
   if (r.whole_curve) {
     s << "**Whole curve, b in [" << r.range_lo << ", " << r.range_hi << "]: " << (r.whole_curve_certified ? "certified" : "not certified")
-      << "** — " << r.boxes << " boxes on each of which delta + rho, delta - rho and delta have a certified sign or one simple zero; "
+      << "**: " << r.boxes << " boxes on each of which delta + rho, delta - rho and delta have a certified sign or one simple zero; "
       << r.undecided.size() << " undecided. Outside this range nothing is claimed. Every decided box, with the enclosures that decide it, "
       << "is listed in the JSON certificate (`certificate.boxes.list`); together with the undecided ones they "
       << (r.cover.ok() ? "tile the range exactly (checked on the exact ends)" : "do **not** tile the range") << ". At b = " << r.range_lo << ": "

@@ -29,7 +29,7 @@ std::string claim_report_markdown(const claim& c, const claim_verdict& v, const 
   std::ostringstream md;
   md << "# Claim `" << c.name << "`: " << v.said() << "\n\n**Statement (as printed):** " << claim_statement(c) << ".\n\n";
   if (!c.source.empty()) md << "**Source:** " << c.source << "\n\n";
-  md << "**Verdict:** " << v.said() << " — ";
+  md << "**Verdict:** " << v.said() << ": ";
   for (const auto& s : v.reasons) md << s << ". ";
   md << "\n\nClaim file `" << c.file << "`:\n\n```\n" << c.text << "```\n\n" << certificate_md;
   md << "\nSoftware: diskcert " << DISKCERT_VERSION << " (commit " << DISKCERT_GIT_COMMIT << ", tree " << DISKCERT_GIT_TREE << "), g++ " << __VERSION__

@@ -57,10 +57,11 @@ std::string claims_tsv(const std::vector<claim_row>& rows) {
 void write_report_index(const std::string& dir_text) {
   const fs::path dir = fs::absolute(dir_text);
   const fs::path data = fs::path(DISKCERT_SOURCE_DIR) / "data";
+  // the report stands on its own: the tables and figures it links are copied into DIR/data/
   const auto rel = [&](const fs::path& p) {
-    std::error_code ec;
-    const fs::path r = fs::relative(p, dir, ec);
-    return (ec || r.empty() ? p : r).generic_string();
+    fs::create_directories(dir / "data");
+    fs::copy_file(p, dir / "data" / p.filename(), fs::copy_options::overwrite_existing);
+    return "data/" + p.filename().generic_string();
   };
   const std::vector<claim_row> claims = read_claims(dir / "claims.tsv");
   std::vector<link> diagram, tables, figures;
