@@ -182,9 +182,9 @@ void check_boxes(int l, const json::value& c, certify_result& r, const check_opt
   const json::array& list = need_array(need(c, "boxes"), "list");
   std::vector<box_record> boxes;
   for (const auto& b : list) boxes.push_back(read_box(b));
-  for (const auto& b : boxes)
-    if (b.bits == 53 && (mpfr_min_prec(b.lo.get()) > 53 || mpfr_min_prec(b.hi.get()) > 53 || !mpfr_number_p(b.lo.get())))
-      fail(check_item::box, "a double-interval box end is not a double");
+  for (const auto& b : boxes)  // the box evaluated must be exactly the recorded one
+    if (mpfr_min_prec(b.lo.get()) > b.bits || mpfr_min_prec(b.hi.get()) > b.bits || !(b.lo < b.hi))
+      fail(check_item::box, "a box end is not representable in the box's recorded arithmetic (" + std::to_string(b.bits) + " bits)");
   std::vector<char> good(boxes.size(), 0);
   parallel_for(boxes.size(), opts.threads, [&](size_t i) {
     const box_record& b = boxes[i];
