@@ -338,7 +338,7 @@ derivation_result check_derivation_doc(const json::value& d, const derivation_op
 
 bool is_derivation_certificate(const json::value& c) { return c.find("checks") && c.find("v_samples"); }
 
-void check_claim_report(const json::value& doc, const check_options& opts, int& items) {
+void check_claim_report(const json::value& doc, const check_options& opts, int& items, bool& reused) {
   claim cl;
   try {
     cl = parse_claim_text(need_string(doc, "claim_text"), need_string(doc, "file"));
@@ -353,8 +353,10 @@ void check_claim_report(const json::value& doc, const check_options& opts, int& 
   } else {
     std::shared_ptr<const certify_result> rp;
     const std::string key = opts.cache ? cert.dump(-1) : "";
-    if (opts.cache && opts.cache->count(key)) rp = opts.cache->at(key);
-    else {
+    if (opts.cache && opts.cache->count(key)) {
+      rp = opts.cache->at(key);
+      reused = true;
+    } else {
       rp = std::make_shared<const certify_result>(check_certify(cert, opts, items));
       if (opts.cache) opts.cache->emplace(key, rp);
     }
@@ -396,7 +398,7 @@ check_result check_document(const json::value& doc, const check_options& opts) {
   check_result res;
   try {
     if (!doc.as_object()) fail(check_item::format, "not a JSON object");
-    if (doc.find("claim_text")) check_claim_report(doc, opts, res.items);
+    if (doc.find("claim_text")) check_claim_report(doc, opts, res.items, res.reused);
     else if (is_derivation_certificate(doc)) check_derivation_doc(doc, nullptr, res.items);
     else if (doc.find("endpoints") && doc.find("region")) check_certify(doc, opts, res.items);
     else fail(check_item::format, "not a certificate diskcert writes (a claim report, certify or derive JSON)");

@@ -63,6 +63,7 @@ struct check_result {
   check_item failed = check_item::none;
   std::string detail;  // the first failing item, in words
   int items = 0;       // items checked
+  bool reused = false;  // its certificate was rechecked with an earlier document of this run (check_options::cache)
   bool ok() const { return failed == check_item::none; }
 };
 

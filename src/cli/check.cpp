@@ -48,7 +48,8 @@ int check_certificates(const std::vector<std::string>& files, int threads, std::
       out << f << ": FAILED at " << check_item_text(r.failed) << ": " << r.detail << "\n";
       return 7;
     }
-    out << f << ": ok (" << r.items << " items rechecked)\n";
+    out << f << ": ok (" << r.items << (r.items == 1 ? " item" : " items") << " rechecked"
+        << (r.reused ? "; its certificate was rechecked with an earlier file" : "") << ")\n";
   }
   return 0;
 }
