@@ -1,5 +1,5 @@
 #pragma once
-// The paper's Fig. 3 redrawn from certified box chains (issue 6).
+// The paper's Fig. 3 redrawn from certified box chains.
 //
 // make_diagram(options) computes, for regions 1..options.regions, the chains of trace.hpp (the
 // border |A| = 1, the resonance curve A = 0, the zeros of delta = 0 on each vertical), the certified instability
