@@ -76,13 +76,7 @@ BOOST_AUTO_TEST_CASE(endpoints_of_region_1_against_the_reference) {
 }
 
 BOOST_AUTO_TEST_CASE(whole_curve_on_a_short_range) {
-  certify_options o;
-  o.region = 1;
-  o.range_lo = "1.0";
-  o.range_hi = "1.4";
-  o.width = 1e-20;
-  o.published = read_published(default_published_path());
-  const certify_result r = certify_region(o);
+  const certify_result r = testing_support::certify_region_1();
   BOOST_TEST(r.whole_curve_certified);
   BOOST_TEST(r.undecided.empty());
   BOOST_TEST_REQUIRE(r.sections.size() == 1u);

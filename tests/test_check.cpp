@@ -27,15 +27,7 @@ inline ostream& operator<<(ostream& o, diskcert::check_item i) { return o << dis
 namespace {
 // One whole-curve certificate of region 1 on [1.0, 1.4] (a section, a crossing, published ends).
 const std::string& genuine_text() {
-  static const std::string text = [] {
-    certify_options o;
-    o.region = 1;
-    o.range_lo = "1.0";
-    o.range_hi = "1.4";
-    o.width = 1e-20;
-    o.published = read_published(default_published_path());
-    return certify_json(certify_region(o)).dump();
-  }();
+  static const std::string text = certify_json(testing_support::certify_region_1()).dump();
   return text;
 }
 json::value fresh() { return json::parse(genuine_text()); }

@@ -67,26 +67,14 @@ BOOST_AUTO_TEST_CASE(a_far_region_is_refused_not_wrapped) {
 
 // ---- a range that starts or ends inside a section ---------------------------------------------
 
-namespace {
-certify_result certify_range(const char* lo, const char* hi) {
-  certify_options o;
-  o.region = 1;
-  o.range_lo = lo;
-  o.range_hi = hi;
-  o.width = 1e-20;
-  o.published = read_published(default_published_path());
-  return certify_region(o);
-}
-}  // namespace
-
 BOOST_AUTO_TEST_CASE(a_section_cut_by_the_range_is_a_section) {
-  const certify_result in = certify_range("1.19", "1.26");  // wholly inside 1.18187.. < b < 1.26758..
+  const certify_result in = testing_support::certify_region_1("1.19", "1.26");  // wholly inside 1.18187.. < b < 1.26758..
   BOOST_TEST(in.whole_curve_certified);
   BOOST_TEST(in.cover.ok());
   BOOST_TEST((in.at_range_lo == range_end_state::unstable && in.at_range_hi == range_end_state::unstable));
   BOOST_TEST_REQUIRE(in.sections.size() == 1u);
   BOOST_TEST((!in.sections[0].left && !in.sections[0].right));
-  const certify_result half = certify_range("1.0", "1.25");  // starts stable, ends inside
+  const certify_result half = testing_support::certify_region_1("1.0", "1.25");  // starts stable, ends inside
   BOOST_TEST(half.whole_curve_certified);
   BOOST_TEST((half.at_range_lo == range_end_state::stable && half.at_range_hi == range_end_state::unstable));
   BOOST_TEST_REQUIRE(half.sections.size() == 1u);

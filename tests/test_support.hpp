@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "certify/certify.hpp"
 #include "cli/cli.hpp"
 #include "interval/interval.hpp"
 #include "model/evaluate.hpp"
@@ -64,6 +65,18 @@ inline std::string random_decimal(std::mt19937_64& rng, double lo, double hi, in
 inline unsigned long long test_seed() {
   if (const char* s = std::getenv("DISKCERT_TEST_SEED")) return std::strtoull(s, nullptr, 10);
   return 20261214ULL;
+}
+
+// The whole resonance curve of region 1 on [lo, hi] (default [1.0, 1.4]: one section, one crossing,
+// the published ends), zeros to width 1e-20: the certificate several suites examine.
+inline diskcert::certify_result certify_region_1(const char* lo = "1.0", const char* hi = "1.4") {
+  diskcert::certify_options o;
+  o.region = 1;
+  o.range_lo = lo;
+  o.range_hi = hi;
+  o.width = 1e-20;
+  o.published = diskcert::read_published(diskcert::default_published_path());
+  return diskcert::certify_region(o);
 }
 
 // Runs the command line in-process.

@@ -21,12 +21,10 @@ double since(clock_type::time_point t0) { return std::chrono::duration<double>(c
 
 template <class I>
 mp_real to_mp(const typename interval_traits<I>::endpoint& e) {
-  mpfr_t t;
-  mpfr_init2(t, interval_traits<I>::precision());
-  interval_traits<I>::to_mpfr(t, e);
-  auto r = mp_real::with_precision(mpfr_get_prec(t));
-  mpfr_set(r.get(), t, MPFR_RNDN);  // exact
-  mpfr_clear(t);
+  mpfr_scratch t(interval_traits<I>::precision());
+  interval_traits<I>::to_mpfr(t.v, e);
+  auto r = mp_real::with_precision(mpfr_get_prec(t.v));
+  mpfr_set(r.get(), t.v, MPFR_RNDN);  // exact
   return r;
 }
 

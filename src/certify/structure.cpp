@@ -14,12 +14,6 @@ namespace diskcert {
 
 namespace {
 
-struct scratch {
-  explicit scratch(mpfr_prec_t p) { mpfr_init2(v, p); }
-  ~scratch() { mpfr_clear(v); }
-  mpfr_t v;
-};
-
 std::vector<std::string> split_csv(const std::string& line) {
   std::vector<std::string> out;
   std::string cur;
@@ -47,12 +41,9 @@ int compare_decimal(const std::string& dec, const mp_real& x) {
 // Is hi - lo <= W, for the decimal W the user gave (enclosed by the double w within half an ulp)?
 // Decided exactly: the width rounded up against the double below w, which is certainly <= W.
 bool width_at_most(const mp_real& lo, const mp_real& hi, double w) {
-  mpfr_t d;
-  mpfr_init2(d, 64);
-  mpfr_sub(d, hi.get(), lo.get(), MPFR_RNDU);
-  const bool ok = mpfr_cmp_d(d, std::nextafter(w, 0.0)) <= 0;
-  mpfr_clear(d);
-  return ok;
+  mpfr_scratch d(64);
+  mpfr_sub(d.v, hi.get(), lo.get(), MPFR_RNDU);
+  return mpfr_cmp_d(d.v, std::nextafter(w, 0.0)) <= 0;
 }
 
 
@@ -79,7 +70,7 @@ std::optional<std::string> round_decimals(const mp_real& lo, const mp_real& hi, 
   // 10^d = 2^d 5^d and 5^d has at most ceil(d log2 5) + 1 bits: at this precision 10^d and the
   // products x 10^d (x of at most P bits) are exact, for any number of decimals
   const mpfr_prec_t p = std::max(lo.precision(), hi.precision()) + static_cast<mpfr_prec_t>(std::ceil(decimals * 2.3219280948873623)) + 8;
-  scratch a(p), b(p), s(p);
+  mpfr_scratch a(p), b(p), s(p);
   if (mpfr_ui_pow_ui(s.v, 10, static_cast<unsigned long>(decimals), MPFR_RNDN) != 0 || mpfr_mul(a.v, lo.get(), s.v, MPFR_RNDN) != 0 ||
       mpfr_mul(b.v, hi.get(), s.v, MPFR_RNDN) != 0)
     throw std::logic_error("round_decimals: a product was not exact");  // the ternary value says exact = 0

@@ -21,6 +21,16 @@ mpfr_prec_t working_precision();
 void set_working_precision(mpfr_prec_t bits);
 
 // Sets the working precision for the lifetime of the guard, restores it afterwards.
+// A raw MPFR temporary of a given precision, cleared on scope exit (for code that calls MPFR
+// directly: exact comparisons, decimal rounding).
+struct mpfr_scratch {
+  explicit mpfr_scratch(mpfr_prec_t p) { mpfr_init2(v, p); }
+  ~mpfr_scratch() { mpfr_clear(v); }
+  mpfr_scratch(const mpfr_scratch&) = delete;
+  mpfr_scratch& operator=(const mpfr_scratch&) = delete;
+  mpfr_t v;
+};
+
 class precision_guard {
 public:
   explicit precision_guard(mpfr_prec_t bits) : saved_(working_precision()) { set_working_precision(bits); }

@@ -7,11 +7,7 @@
 namespace diskcert {
 
 namespace {
-struct mp {
-  explicit mp(mpfr_prec_t p) { mpfr_init2(v, p); }
-  ~mp() { mpfr_clear(v); }
-  mpfr_t v;
-};
+using mp = mpfr_scratch;
 bool encloses(double lo, double hi, mpfr_srcptr x) { return mpfr_cmp_d(x, lo) >= 0 && mpfr_cmp_d(x, hi) <= 0; }
 }  // namespace
 
