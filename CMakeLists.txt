@@ -58,8 +58,11 @@ add_library(diskcert_core STATIC
   src/model/evaluate.cpp
   src/certify/certify.cpp
   src/certify/structure.cpp
+  src/certify/point_eval.cpp
   src/proof/claim.cpp
   src/check/checker.cpp
+  src/check/check_eval.cpp
+  src/check/check_diagram.cpp
   src/report/json.cpp
   src/report/certificate.cpp
   src/report/claim_report.cpp

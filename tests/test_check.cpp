@@ -11,6 +11,9 @@
 #include <fstream>
 
 #include "certify/certify.hpp"
+#include "certify/point_eval.hpp"
+#include "diagram/diagram.hpp"
+#include "report/evaluation_report.hpp"
 #include "check/checker.hpp"
 #include "interval/decimal.hpp"
 #include "report/certificate.hpp"
@@ -168,4 +171,84 @@ BOOST_AUTO_TEST_CASE(claim_reports_and_verdicts_through_the_command_line) {
   std::ofstream(d / "bad.json") << "{\"region\": ";
   BOOST_TEST(run({"check", (d / "bad.json").string()}).code == 2);
   fs::remove_all(d);
+}
+
+// ---- eval, physical and diagram certificates ------------------------------------------------
+
+namespace {
+template <class I>
+json::value eval_doc(const point_request& r) {
+  const evaluation<I> ev = evaluate_request<I>(r);
+  return json::parse(evaluation_json(ev, r.want, r.b_text, r.a_text, 0.0).dump());
+}
+point_request on_curve(int l, const std::string& b) {
+  point_request r;
+  r.region = l;
+  r.b_text = b;
+  return r;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(eval_certificates_are_rechecked_and_tampering_refused) {
+  point_request off;
+  off.a_text = "1.2";
+  off.b_text = "0.8";
+  json::value mp;
+  {
+    precision_guard g(256);
+    mp = eval_doc<imp>(on_curve(2, "0.7"));
+  }
+  for (const json::value& v : {eval_doc<idouble>(on_curve(1, "1.18188")), mp, eval_doc<idouble>(off), eval_doc<idouble>(on_curve(1, "[1.18,1.19]"))}) {
+    const check_result r = check_document(v);
+    BOOST_TEST(r.ok(), r.detail);
+    BOOST_TEST(r.items > 5);
+  }
+  json::value v = eval_doc<idouble>(on_curve(1, "1.18188"));
+  at(at(v, "delta"), "hi") = *at(at(v, "delta"), "lo").as_string();  // the enclosure narrowed to its lower end
+  BOOST_TEST(checked(v) == check_item::enclosure);
+  json::value w = eval_doc<idouble>(on_curve(1, "1.18188"));
+  at(w, "verdict") = std::string("stable");
+  BOOST_TEST(checked(w) == check_item::verdict);
+  json::value x = mp;
+  at(x, "precision_bits") = 64;  // recomputed at 64 bits: wider than the recorded 256-bit enclosures
+  BOOST_TEST(checked(x) == check_item::enclosure);
+  json::value y = eval_doc<idouble>(on_curve(1, "1.18188"));
+  at(at(y, "inputs"), "b") = std::string("1.18189");  // another point: the recorded b no longer contains it
+  BOOST_TEST(checked(y) == check_item::enclosure);
+}
+
+BOOST_AUTO_TEST_CASE(physical_certificates_are_rechecked) {
+  const auto p = run({"physical", "--radius", "0.05", "--spin", "20", "--axis", "vertical", "--height", "0.01", "--format", "json"});
+  BOOST_TEST_REQUIRE(p.code == 0, p.err);
+  BOOST_TEST(check_document(json::parse(p.out)).ok());
+  json::value v = json::parse(p.out);
+  at(at(v, "inputs"), "radius_m") = std::string("0.051");
+  BOOST_TEST(checked(v) == check_item::enclosure);
+}
+
+BOOST_AUTO_TEST_CASE(diagram_chains_are_rechecked_box_by_box) {
+  diagram_options o;
+  o.regions = 1;
+  o.b_max = 1.5;
+  o.cells = 8;
+  o.threads = 2;
+  const std::string text = diagram_json(make_diagram(o)).dump();
+  BOOST_TEST(check_document(json::parse(text)).ok());
+  const auto chain = [](json::value& d, size_t k) -> json::value& { return first(d, "regions").edit("chains")->edit_array()->at(k); };
+  const auto boxes = [&](json::value& d, size_t k) -> json::array& { return *at(chain(d, k), "boxes").edit_array(); };
+  json::value v = json::parse(text);  // a delta = 0 box moved up by its height: delta > 0 on both edges
+  json::value& b = boxes(v, 2).at(1);
+  at(b, "b_lo") = *at(b, "b_hi").as_string();
+  BOOST_TEST(checked(v) == check_item::chain_box);
+  json::value w = json::parse(text);  // a border box lowered to its bottom
+  json::value& c = boxes(w, 0).at(3);
+  at(c, "b_hi") = *at(c, "b_lo").as_string();
+  BOOST_TEST(checked(w) == check_item::chain_box);
+  json::value x = json::parse(text);  // a resonance box removed from the chain
+  BOOST_TEST_REQUIRE(boxes(x, 1).size() > 4u);
+  boxes(x, 1).erase(boxes(x, 1).begin() + 2);
+  BOOST_TEST(checked(x) == check_item::chain_cover);
+  json::value y = json::parse(text);  // a gap claimed that is not there
+  at(chain(y, 2), "gaps") = static_cast<int>(*at(chain(y, 2), "gaps").as_integer() + 1);
+  BOOST_TEST(checked(y) == check_item::chain_cover);
 }

@@ -16,61 +16,15 @@
 #include "interval/decimal.hpp"
 #include "model/first_approximation.hpp"
 #include "proof/claim.hpp"
+#include "check/parts.hpp"
+#include "check/reading.hpp"
 #include "util/parallel.hpp"
 
 namespace diskcert {
 
 namespace {
 
-// A failed item: thrown inside the checker, turned into the result at the top.
-struct failure {
-  check_item item;
-  std::string detail;
-};
-[[noreturn]] void fail(check_item i, const std::string& d) { throw failure{i, d}; }
-
-// ---- reading fields ---------------------------------------------------------------------------
-
-const json::value& need(const json::value& v, const std::string& key) {
-  const json::value* f = v.find(key);
-  if (!f) fail(check_item::format, "missing field '" + key + "'");
-  return *f;
-}
-std::string need_string(const json::value& v, const std::string& key) {
-  const std::string* s = need(v, key).as_string();
-  if (!s) fail(check_item::format, "field '" + key + "' is not a string");
-  return *s;
-}
-long long need_integer(const json::value& v, const std::string& key) {
-  const auto i = need(v, key).as_integer();
-  if (!i) fail(check_item::format, "field '" + key + "' is not an integer");
-  return *i;
-}
-bool need_bool(const json::value& v, const std::string& key) {
-  const auto b = need(v, key).as_bool();
-  if (!b) fail(check_item::format, "field '" + key + "' is not true or false");
-  return *b;
-}
-const json::array& need_array(const json::value& v, const std::string& key) {
-  const json::array* a = need(v, key).as_array();
-  if (!a) fail(check_item::format, "field '" + key + "' is not an array");
-  return *a;
-}
-
-// An exact number written by exact_hex ("0x1.8p+0"), at the precision it needs.
-mp_real exact_of(const std::string& hex, const std::string& what) {
-  mpfr_t x;
-  mpfr_init2(x, 8192);
-  char* end = nullptr;
-  const int t = mpfr_strtofr(x, hex.c_str(), &end, 16, MPFR_RNDN);
-  const bool ok = end && *end == '\0' && !hex.empty() && t == 0 && mpfr_number_p(x);
-  const mpfr_prec_t need_bits = ok ? std::max<mpfr_prec_t>(mpfr_min_prec(x), 2) : 2;
-  mp_real r = mp_real::with_precision(need_bits);
-  if (ok) mpfr_set(r.get(), x, MPFR_RNDN);  // exact: need_bits bits suffice
-  mpfr_clear(x);
-  if (!ok) fail(check_item::format, what + ": '" + hex + "' is not an exact hexadecimal number");
-  return r;
-}
+using namespace check_detail;
 
 // Significant digits of a decimal written by format_lower/format_upper ("1.2345e+00": 5).
 int significant_digits(const std::string& dec) {
@@ -280,7 +234,9 @@ void check_published(const json::value& c, certify_result& r, int& items) {
   }
 }
 
-certify_result check_certify(const json::value& c, const check_options& opts, int& items) {
+}  // namespace
+
+certify_result check_detail::check_certify(const json::value& c, const check_options& opts, int& items) {
   certify_result r;
   const long long l = need_integer(c, "region");
   if (l < 1 || l > max_region || need_integer(c, "n") != 2 * l - 1) fail(check_item::region, "region " + std::to_string(l) + " with n " + std::to_string(need_integer(c, "n")));
@@ -303,6 +259,8 @@ certify_result check_certify(const json::value& c, const check_options& opts, in
   check_published(c, r, items);
   return r;
 }
+
+namespace {
 
 // ---- derivations -----------------------------------------------------------------------------
 
@@ -389,6 +347,9 @@ const char* check_item_text(check_item i) {
     case check_item::structure: return "sections";
     case check_item::published: return "published value";
     case check_item::derivation: return "derivation";
+    case check_item::enclosure: return "enclosure";
+    case check_item::chain_box: return "diagram box";
+    case check_item::chain_cover: return "diagram chain";
     case check_item::verdict: return "verdict";
   }
   return "";
@@ -401,7 +362,10 @@ check_result check_document(const json::value& doc, const check_options& opts) {
     if (doc.find("claim_text")) check_claim_report(doc, opts, res.items, res.reused);
     else if (is_derivation_certificate(doc)) check_derivation_doc(doc, nullptr, res.items);
     else if (doc.find("endpoints") && doc.find("region")) check_certify(doc, opts, res.items);
-    else fail(check_item::format, "not a certificate diskcert writes (a claim report, certify or derive JSON)");
+    else if (is_diagram_certificate(doc)) check_diagram(doc, opts, res.items);
+    else if (is_physical_certificate(doc)) check_physical(doc, res.items);
+    else if (is_evaluation_certificate(doc)) check_evaluation(doc, res.items);
+    else fail(check_item::format, "not a certificate diskcert writes (a claim report, certify, derive, eval, physical or diagram JSON)");
   } catch (const failure& f) {
     res.failed = f.item;
     res.detail = f.detail;

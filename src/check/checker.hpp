@@ -55,6 +55,9 @@ enum class check_item {
   structure,     // sections or whole_curve_certified differ
   published,
   derivation,
+  enclosure,     // a recorded enclosure of eval / physical does not contain the recomputed one
+  chain_box,     // a diagram box does not have its guarantee
+  chain_cover,   // a diagram chain's boxes are not consecutive in a (beyond its recorded gaps)
   verdict        // the claim's recomputed verdict differs from the recorded one
 };
 const char* check_item_text(check_item i);

@@ -35,6 +35,7 @@ int cmd_diagram(const std::vector<std::string>& args, std::ostream& out) {
   write_file_atomically((dir / "diagram.svg").string(), diagram_svg(r));
   write_file_atomically((dir / "diagram_boxes.csv").string(), diagram_csv(r));
   write_file_atomically((dir / "diagram.md").string(), diagram_markdown(r));
+  write_file_atomically((dir / "diagram.json").string(), diagram_json(r).dump() + "\n");
   // PNG where a converter is installed (optional: the SVG is the figure)
   bool png = false;
   if (std::system("command -v rsvg-convert >/dev/null 2>&1") == 0) {
@@ -54,7 +55,7 @@ int cmd_diagram(const std::vector<std::string>& args, std::ostream& out) {
       << g.delta_zero.boxes.size() << " (" << g.delta_zero.start_note.substr(0, g.delta_zero.start_note.find(';')) << ", " << g.delta_zero.end_note << "); "
       << g.sections.size() << " section(s), " << g.crossings.size() << " crossing(s)" << (g.whole_curve_certified ? "" : " [resonance curve NOT fully decided]") << "\n";
   }
-  s << "wrote " << (dir / "diagram.svg").string() << (png ? " (+ .png)" : "") << ", diagram_boxes.csv, diagram.md, index.md, index.html in " << r.seconds << " s\n";
+  s << "wrote " << (dir / "diagram.svg").string() << (png ? " (+ .png)" : "") << ", diagram_boxes.csv, diagram.md, diagram.json, index.md, index.html in " << r.seconds << " s\n";
   if (!png) s << "no diagram.png: rsvg-convert is not installed (apt-get install librsvg2-bin); the SVG is the figure\n";
   out << s.str();
   for (const auto& g : r.regions)

@@ -6,10 +6,10 @@
 #include <limits>
 #include <sstream>
 
-#include "certify/curve_functions.hpp"
+#include "certify/point_eval.hpp"
 #include "cli/cli.hpp"
 #include "model/first_approximation.hpp"
-#include "cli/eval_render.hpp"
+#include "report/evaluation_report.hpp"
 #include "util/progress.hpp"
 #include "interval/decimal.hpp"
 #include "model/evaluate.hpp"
@@ -38,32 +38,6 @@ unsigned parse_only(const std::string& list) {
 }
 
 template <class I>
-I parse_input(const std::string& text, const std::string& what) {
-  try {
-    return parse_interval<I>(text);
-  } catch (const std::invalid_argument& e) {
-    throw usage_error(what + ": " + e.what());
-  }
-}
-
-// A thick b (an interval, not a decimal's enclosure): the naive interval evaluation of delta and
-// rho over the box suffers from dependency.  The second-order form in b of the certification
-// (curve_functions.hpp: value and derivative at the midpoint, second derivative over the box) is
-// valid for the whole box too; both are intersected, and the verdict is re-read from them.
-template <class I>
-void tighten_on_box(evaluation<I>& ev, int l, const I& b) {
-  if (!ev.delta || !ev.rho) return;
-  const curve_box_sample<I> s = curve_sample(l, b, 0, 2);
-  ev.delta = boost::numeric::intersect(*ev.delta, s.value.delta);
-  ev.rho = boost::numeric::intersect(*ev.rho, s.value.rho);
-  // |delta| - rho from g- = delta + rho and g+ = delta - rho where the sign of delta is certain
-  I margin = abs(*ev.delta) - *ev.rho;
-  if (ev.delta->upper() < 0) margin = boost::numeric::intersect(margin, -(s.value.g[0]));
-  if (ev.delta->lower() > 0) margin = boost::numeric::intersect(margin, s.value.g[1]);
-  set_resonant_verdict(ev, margin, "on the whole b-box (second-order form in b)");
-}
-
-template <class I>
 struct eval_run {
   evaluation<I> ev;
   std::optional<std::string> a_text;
@@ -73,24 +47,14 @@ struct eval_run {
 template <class I>
 eval_run<I> compute_eval(const option_map& o, unsigned want) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::string b_text = *o.get("b");
-  const I b = parse_input<I>(b_text, "--b");
-  if (!(b.lower() > 0)) throw usage_error("--b must be > 0, got '" + b_text + "'");
+  point_request req;
+  req.b_text = *o.get("b");
+  req.want = want;
+  if (o.has("region")) req.region = static_cast<int>(parse_integer(*o.get("region"), 1, max_region, "--region"));
+  else req.a_text = *o.get("a");
   eval_run<I> r;
-  if (o.has("region")) {
-    const int l = static_cast<int>(parse_integer(*o.get("region"), 1, max_region, "--region"));
-    r.ev = evaluate_resonant_text<I>(l, b_text, want);
-    if ((want & (q_delta | q_rho)) && log2_radius(b) > log2_magnitude(b) - 40) tighten_on_box(r.ev, l, b);
-  } else {
-    r.a_text = *o.get("a");
-    const I a = parse_input<I>(*r.a_text, "--a");
-    if (!(a.lower() > 0)) throw usage_error("--a must be > 0, got '" + *r.a_text + "'");
-    try {
-      r.ev = evaluate_point<I>(a, b, want);
-    } catch (const std::invalid_argument& e) {
-      throw usage_error(e.what());
-    }
-  }
+  r.ev = evaluate_request<I>(req);
+  r.a_text = req.a_text;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

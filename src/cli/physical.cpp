@@ -11,7 +11,7 @@
 #include "cli/cli.hpp"
 #include "model/nearby.hpp"
 #include "model/physical.hpp"
-#include "cli/eval_render.hpp"
+#include "report/evaluation_report.hpp"
 #include "interval/decimal.hpp"
 #include "model/evaluate.hpp"
 #include "model/first_approximation.hpp"

@@ -7,6 +7,8 @@
 
 #include "interval/decimal.hpp"
 #include "model/resonance.hpp"
+#include "report/certificate.hpp"
+#include "report/enclosure.hpp"
 #include "report/report_index.hpp"
 #include "report/svg_plot.hpp"
 #include "util/parallel.hpp"
@@ -42,7 +44,8 @@ region_diagram one_region(int l, const diagram_options& o) {
   co.range_hi = hi.str();
   co.width = 1e-12;
   co.threads = 1;
-  const certify_result c = certify_region(co);
+  r.resonance_certificate = certify_region(co);
+  const certify_result& c = r.resonance_certificate;
   r.whole_curve_certified = c.whole_curve_certified;
   r.undecided_boxes = static_cast<int>(c.undecided.size());
   r.certify_seconds = c.seconds;
@@ -172,6 +175,28 @@ std::string diagram_csv(const diagram_result& d) {
     for (const auto& p : r.crossings) s << "crossing," << r.region << "," << p.a_lo << "," << p.a_hi << "," << p.b_lo << "," << p.b_hi << "\n";
   }
   return s.str();
+}
+
+json::value diagram_json(const diagram_result& d) {
+  json::array regions;
+  for (const auto& r : d.regions) {
+    json::array chains;
+    for (const traced_curve* c : {&r.border, &r.resonance, &r.delta_zero}) {
+      json::array boxes;
+      for (const auto& b : c->boxes)
+        boxes.push_back(json::object{{"a_lo", exact_hex(mp_real(b.a_lo))}, {"a_hi", exact_hex(mp_real(b.a_hi))},
+                                     {"b_lo", exact_hex(mp_real(b.b_lo))}, {"b_hi", exact_hex(mp_real(b.b_hi))}});
+      chains.push_back(json::object{{"kind", c->kind}, {"guarantee", c->guarantee}, {"gaps", c->gaps}, {"start", c->start_note},
+                                    {"end", c->end_note}, {"boxes", boxes}});
+    }
+    regions.push_back(json::object{{"region", r.region}, {"chains", chains}, {"resonance_certificate", certify_json(r.resonance_certificate)}});
+  }
+  return json::object{{"kind", "diagram"},
+                      {"options", json::object{{"regions", d.options.regions}, {"b_max", d.options.b_max}, {"cells", d.options.cells}}},
+                      {"box_arithmetic", interval_traits<idouble>::name},
+                      {"regions", regions},
+                      {"software", software_json()},
+                      {"seconds", d.seconds}};
 }
 
 std::string diagram_markdown(const diagram_result& d) {

@@ -12,11 +12,13 @@
 // green = delta = 0 boxes (the polyline joins box centres); red = the certified instability
 // sections (through certified points a(b) of the resonance curve); circles = the crossings.
 // diagram_csv: every box, one per line, ends printed outward (lower ends rounded down, upper up).
+// diagram_json: the same boxes with their exact ends, for the checker (check/check_diagram.cpp).
 #include <string>
 #include <vector>
 
 #include "certify/certify.hpp"
 #include "diagram/trace.hpp"
+#include "report/json.hpp"
 
 namespace diskcert {
 
@@ -39,6 +41,7 @@ struct region_diagram {
   std::vector<std::pair<diagram_point, diagram_point>> sections;  // certified ends (left, right)
   std::vector<std::vector<diagram_point>> section_points;         // certified points of each section, for drawing
   std::vector<diagram_point> crossings;                            // delta = 0 on the resonance curve
+  certify_result resonance_certificate;  // the sections and crossings: certify_region on [0.05, b_max]
   bool whole_curve_certified = false;
   int undecided_boxes = 0;
   double certify_seconds = 0;
@@ -54,5 +57,8 @@ diagram_result make_diagram(const diagram_options& options);
 std::string diagram_svg(const diagram_result& d);
 std::string diagram_csv(const diagram_result& d);
 std::string diagram_markdown(const diagram_result& d);
+// diagram.json, the certificate `check` rereads: per region every chain with its boxes' exact ends
+// (hexadecimal doubles) and gaps, and the certify certificate of the resonance curve.
+json::value diagram_json(const diagram_result& d);
 
 }  // namespace diskcert

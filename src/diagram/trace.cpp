@@ -71,114 +71,143 @@ std::pair<double, double> strip_inner(int l) {
   return {std::nextafter(lo.upper(), INFINITY), std::nextafter(hi.lower(), 0.0)};
 }
 
+std::function<I(const I&)> explicit_curve(chain_kind k, int l) {
+  if (k == chain_kind::border) return [l](const I& a) { return region_border_b(l, a); };
+  return resonance_curve_b<I>;
+}
+
+// The a-range of the tracer for an explicit curve: inside the open strip, where the curve is increasing.
+std::pair<double, double> explicit_domain(chain_kind k, int l) {
+  const auto [lo, hi] = strip_inner(l);
+  if (k == chain_kind::border) return {l == 1 ? 1e-3 : lo, hi};  // region 1: tan a / a -> 1 as a -> 0, a = 0 is not in the strip
+  const double left = (I(2 * l - 1) * constant_pi<I>() / I(4)).upper();  // (l-1) pi/2 + pi/4
+  return {std::nextafter(left, INFINITY), hi};
+}
+
+// The sign of delta on the thick a-edge [lo, hi] x {b}: the centred form in a (model/delta_slope.hpp);
+// 0 where it is not decided or not computable (|A| < 1 not certain, the normal form not enclosed).
+int edge_sign(double lo, double hi, double b) {
+  try {
+    const I d = delta_on_a_box(I(lo, hi), I(b));
+    return d.lower() > 0 ? 1 : d.upper() < 0 ? -1 : 0;
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
 }  // namespace
 
+const char* chain_kind_text(chain_kind k) {
+  switch (k) {
+    case chain_kind::border: return "border";
+    case chain_kind::resonance: return "resonance";
+    case chain_kind::delta_zero: return "delta_zero";
+  }
+  return "";
+}
+
+bool chain_box_holds(chain_kind k, int l, const curve_box& b) {
+  if (!(b.a_lo < b.a_hi) || !(b.b_lo <= b.b_hi)) return false;
+  if (k == chain_kind::delta_zero) {
+    const auto [s_lo, s_hi] = strip_inner(l);
+    return b.a_lo >= s_lo && b.a_hi <= s_hi && b.b_lo > 0 && edge_sign(b.a_lo, b.a_hi, b.b_lo) == -1 && edge_sign(b.a_lo, b.a_hi, b.b_hi) == 1;
+  }
+  const auto [d_lo, d_hi] = explicit_domain(k, l);
+  const auto f = explicit_curve(k, l);
+  return b.a_lo >= d_lo && b.a_hi <= d_hi && f(I(b.a_lo)).lower() >= b.b_lo && f(I(b.a_hi)).upper() <= b.b_hi;
+}
+
 traced_curve trace_border(int l, double b_max) {
-  const auto [lo, hi] = strip_inner(l);
-  // region 1: tan a / a -> 1 as a -> 0, the cell at 0 is left out (a = 0 is not in the strip)
-  traced_curve c = trace_explicit([l](const I& a) { return region_border_b(l, a); }, l == 1 ? 1e-3 : lo, hi, b_max);
-  c.kind = "border";
+  const auto [lo, hi] = explicit_domain(chain_kind::border, l);
+  traced_curve c = trace_explicit(explicit_curve(chain_kind::border, l), lo, hi, b_max);
+  c.kind = chain_kind_text(chain_kind::border);
   c.region = l;
   c.guarantee = std::string("the graph of b = ") + (l % 2 ? "tan a / a" : "-cot a / a") + " (|A| = 1, (5.4)) over each a-cell lies in its box";
   return c;
 }
 
 traced_curve trace_resonance(int l, double b_max) {
-  const auto [lo, hi] = strip_inner(l);
-  const double left = (I(2 * l - 1) * constant_pi<I>() / I(4)).upper();  // (l-1) pi/2 + pi/4
-  traced_curve c = trace_explicit(resonance_curve_b<I>, std::nextafter(left, INFINITY), hi, b_max);
-  c.kind = "resonance";
+  const auto [lo, hi] = explicit_domain(chain_kind::resonance, l);
+  traced_curve c = trace_explicit(explicit_curve(chain_kind::resonance, l), lo, hi, b_max);
+  c.kind = chain_kind_text(chain_kind::resonance);
   c.region = l;
   c.guarantee = "the graph of b = -cot 2a / a (A = 0, 4 lambda = " + std::to_string(2 * l - 1) + ") over each a-cell lies in its box";
   return c;
 }
 
-traced_curve trace_delta_zero(int l, double b_max, const progress_fn& progress, int cells) {
-  traced_curve c;
-  c.kind = "delta_zero";
-  c.region = l;
-  c.guarantee = "delta < 0 on the whole bottom edge and delta > 0 on the whole top edge of each box (double intervals, thick edges): "
-                "every vertical line of the box meets delta = 0";
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto [s_lo, s_hi] = strip_inner(l);
-  const double margin = (s_hi - s_lo) * 1e-3;
-  const double a0 = s_lo + margin, a1 = s_hi - margin;
-  // sign of delta at a point or on a box: +1, -1, or 0 (not decided / not computable)
-  const auto sign = [&](const I& a, const I& b) {
+namespace {
+
+// The delta = 0 chain of one region, in named steps: estimates of the zero on a grid of verticals,
+// certification cell by cell (chain_box_holds), the chain assembled from the certified cells.
+struct delta_zero_tracer {
+  int l;
+  double b_max;
+  const progress_fn& progress;
+  traced_curve& c;
+
+  // the certified sign of delta at a point: +1, -1, or 0 (not decided / not computable)
+  int sign(double a, double b) {
     ++c.evaluations;
     try {
-      const evaluation<I> ev = evaluate_point(a, b, q_delta);
+      const evaluation<I> ev = evaluate_point(I(a), I(b), q_delta);
       if (!ev.delta) return 0;
       return ev.delta->lower() > 0 ? 1 : ev.delta->upper() < 0 ? -1 : 0;
     } catch (const std::exception&) {
       return 0;
     }
-  };
-  // the sign of delta on a thick a-edge at height b: the centred form in a (model/delta_slope.hpp)
-  const auto edge_sign = [&](double lo, double hi, double b) {
-    c.evaluations += 2;
-    try {
-      const I d = delta_on_a_box(I(lo, hi), I(b));
-      return d.lower() > 0 ? 1 : d.upper() < 0 ? -1 : 0;
-    } catch (const std::exception&) {
-      return 0;
-    }
-  };
+  }
   // an estimate of the b of delta = 0 above a (bisection on certified signs), or NaN
-  const auto beta = [&](double a) -> double {
+  double beta(double a) {
     const double border = mid_estimate(region_border_b(l, I(a)));
     double lo = 1e-3, hi = NAN;
     for (double f : {1e-3, 1e-2, 5e-2}) {  // just below the border delta may not be enclosed (kappa -> 0)
       const double top = std::min(b_max, border * (1 - f));
-      if (top > lo && sign(I(a), I(top)) == 1) { hi = top; break; }
+      if (top > lo && sign(a, top) == 1) { hi = top; break; }
     }
-    if (std::isnan(hi) || sign(I(a), I(lo)) != -1) return NAN;
+    if (std::isnan(hi) || sign(a, lo) != -1) return NAN;
     for (int it = 0; it < 40 && hi - lo > 1e-7; ++it) {
       const double m = lo + (hi - lo) / 2;
-      const int s = sign(I(a), I(m));
+      const int s = sign(a, m);
       if (s == 0) break;
       (s < 0 ? lo : hi) = m;
     }
     return lo + (hi - lo) / 2;
-  };
-  const int n0 = cells;
-  std::vector<double> grid(n0 + 1), est(n0 + 1);
-  for (int i = 0; i <= n0; ++i) {
-    grid[i] = a0 + (a1 - a0) * i / n0;
-    est[i] = beta(grid[i]);
-    if (progress) progress("region " + std::to_string(l) + ": delta = 0, locating " + std::to_string(i + 1) + "/" + std::to_string(n0 + 1));
   }
-  // certify cell [lo, hi] with estimates blo, bhi into `out`; bisect up to depth 6
-  const std::function<bool(double, double, double, double, int, std::vector<curve_box>&)> cell =
-      [&](double lo, double hi, double blo, double bhi, int depth, std::vector<curve_box>& out) -> bool {
+  // certifies the cell [lo, hi] with zero estimates blo, bhi into `out`, bisecting up to depth 6
+  bool cell(double lo, double hi, double blo, double bhi, int depth, std::vector<curve_box>& out) {
     const double m = 0.5 * std::fabs(bhi - blo) + 3e-3 * (1 + std::max(blo, bhi));
-    const double bot = std::min(blo, bhi) - m, top = std::max(blo, bhi) + m;
-    if (bot > 0 && edge_sign(lo, hi, bot) == -1 && edge_sign(lo, hi, top) == 1) {
-      out.push_back({lo, hi, bot, top});
+    const curve_box box{lo, hi, std::min(blo, bhi) - m, std::max(blo, bhi) + m};
+    c.evaluations += 4;
+    if (chain_box_holds(chain_kind::delta_zero, l, box)) {
+      out.push_back(box);
       return true;
     }
     if (depth >= 6) return false;
     const double mid = lo + (hi - lo) / 2, bm = beta(mid);
     if (std::isnan(bm)) return false;
     return cell(lo, mid, blo, bm, depth + 1, out) && cell(mid, hi, bm, bhi, depth + 1, out);
-  };
-  std::vector<std::vector<curve_box>> cell_boxes(n0);
-  std::vector<char> ok(n0, 0);
-  for (int i = 0; i < n0; ++i) {
-    if (progress) progress("region " + std::to_string(l) + ": delta = 0, certifying cell " + std::to_string(i + 1) + "/" + std::to_string(n0));
-    if (std::isnan(est[i]) || std::isnan(est[i + 1])) continue;
-    ok[i] = cell(grid[i], grid[i + 1], est[i], est[i + 1], 0, cell_boxes[i]);  // a cell is kept whole or not at all
   }
-  const auto first = std::find(ok.begin(), ok.end(), 1) - ok.begin();
-  const auto last = n0 - 1 - (std::find(ok.rbegin(), ok.rend(), 1) - ok.rbegin());
-  for (auto i = first; i <= last && first < n0; ++i) {
-    if (!ok[i]) {
-      if (i == first || ok[i - 1]) ++c.gaps;
-      continue;
+  void say(const std::string& what, int i, int n) {
+    if (progress) progress("region " + std::to_string(l) + ": delta = 0, " + what + " " + std::to_string(i) + "/" + std::to_string(n));
+  }
+  // the certified cells, each kept whole or not at all; gaps counted between the first and last
+  void assemble(const std::vector<std::vector<curve_box>>& cell_boxes, const std::vector<char>& ok) {
+    const long n0 = static_cast<long>(ok.size());
+    const long first = std::find(ok.begin(), ok.end(), 1) - ok.begin();
+    const long last = n0 - 1 - (std::find(ok.rbegin(), ok.rend(), 1) - ok.rbegin());
+    for (long i = first; i <= last && first < n0; ++i) {
+      if (!ok[i]) {
+        if (i == first || ok[i - 1]) ++c.gaps;
+        continue;
+      }
+      c.boxes.insert(c.boxes.end(), cell_boxes[i].begin(), cell_boxes[i].end());
     }
-    c.boxes.insert(c.boxes.end(), cell_boxes[i].begin(), cell_boxes[i].end());
   }
-  if (!c.boxes.empty()) {
+  void notes(double s_hi) {
+    if (c.boxes.empty()) {
+      c.start_note = "no certified box: no sign change of delta found in this region below b = " + num(b_max);
+      return;
+    }
     const auto& f = c.boxes.front();
     const auto& b = c.boxes.back();
     const double border_at = mid_estimate(region_border_b(l, I(f.a_lo)));
@@ -186,9 +215,37 @@ traced_curve trace_delta_zero(int l, double b_max, const progress_fn& progress, 
                    " there (estimate): nearer to it the normal form (kappa -> 0) is not enclosed at these cell sizes";
     c.end_note = "ends at a = " + num(b.a_hi) + " (the strip ends at a = " + num(s_hi) + "), b in " + b_range(b.b_lo, b.b_hi);
     if (c.gaps) c.end_note += "; " + std::to_string(c.gaps) + " gap(s) inside the chain: cells that could not be certified";
-  } else {
-    c.start_note = "no certified box: no sign change of delta found in this region below b = " + num(b_max);
   }
+};
+
+}  // namespace
+
+traced_curve trace_delta_zero(int l, double b_max, const progress_fn& progress, int cells) {
+  traced_curve c;
+  c.kind = chain_kind_text(chain_kind::delta_zero);
+  c.region = l;
+  c.guarantee = "delta < 0 on the whole bottom edge and delta > 0 on the whole top edge of each box (double intervals, thick edges): "
+                "every vertical line of the box meets delta = 0";
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto [s_lo, s_hi] = strip_inner(l);
+  const double margin = (s_hi - s_lo) * 1e-3;
+  const double a0 = s_lo + margin, a1 = s_hi - margin;
+  delta_zero_tracer t{l, b_max, progress, c};
+  const int n0 = cells;
+  std::vector<double> grid(n0 + 1), est(n0 + 1);
+  for (int i = 0; i <= n0; ++i) {
+    grid[i] = a0 + (a1 - a0) * i / n0;
+    est[i] = t.beta(grid[i]);
+    t.say("locating", i + 1, n0 + 1);
+  }
+  std::vector<std::vector<curve_box>> cell_boxes(n0);
+  std::vector<char> ok(n0, 0);
+  for (int i = 0; i < n0; ++i) {
+    t.say("certifying cell", i + 1, n0);
+    if (!std::isnan(est[i]) && !std::isnan(est[i + 1])) ok[i] = t.cell(grid[i], grid[i + 1], est[i], est[i + 1], 0, cell_boxes[i]);
+  }
+  t.assemble(cell_boxes, ok);
+  t.notes(s_hi);
   c.seconds = elapsed(t0);
   return c;
 }

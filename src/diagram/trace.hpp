@@ -31,6 +31,16 @@ struct curve_box {
   double a_lo, a_hi, b_lo, b_hi;
 };
 
+enum class chain_kind { border, resonance, delta_zero };
+// The contract names: "border", "resonance", "delta_zero" (traced_curve::kind, the CSV's and JSON's kind).
+const char* chain_kind_text(chain_kind k);
+
+// Whether the box has the guarantee of its kind in region l (above), proved again from its exact
+// ends: what the tracers require of every box they keep, and what the checker asks of every box of
+// a recorded chain.  For border and resonance the a-range must also lie where the curve is
+// increasing (the tracer's a-range); for delta_zero inside the open strip of region l, with b_lo > 0.
+bool chain_box_holds(chain_kind k, int l, const curve_box& b);
+
 struct traced_curve {
   std::string kind;   // border | resonance | delta_zero
   int region = 0;

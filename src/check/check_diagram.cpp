@@ -1,0 +1,73 @@
+// The checker for diagram.json (see checker.hpp): every box of every chain is proved again from its
+// exact ends (diagram/trace.hpp, chain_box_holds), each chain's boxes must be consecutive in a except
+// at its recorded gaps, and the resonance curve's certify certificate is rechecked as any other.
+#include <mpfr.h>
+
+#include "certify/certify.hpp"
+#include "check/parts.hpp"
+#include "check/reading.hpp"
+#include "diagram/trace.hpp"
+#include "model/first_approximation.hpp"
+#include "util/parallel.hpp"
+
+namespace diskcert::check_detail {
+
+namespace {
+
+// An exact end that must be a double (the chains are in double intervals).
+double exact_double(const json::value& b, const std::string& key) {
+  const mp_real x = exact_of(need_string(b, key), key);
+  const double d = mpfr_get_d(x.get(), MPFR_RNDN);
+  if (mpfr_cmp_d(x.get(), d) != 0) fail(check_item::format, key + " '" + need_string(b, key) + "' is not a double");
+  return d;
+}
+
+chain_kind kind_of(const std::string& k) {
+  for (chain_kind c : {chain_kind::border, chain_kind::resonance, chain_kind::delta_zero})
+    if (k == chain_kind_text(c)) return c;
+  fail(check_item::format, "unknown chain kind '" + k + "'");
+}
+
+void check_chain(int l, const json::value& chain, int threads, int& items) {
+  const chain_kind k = kind_of(need_string(chain, "kind"));
+  const std::string name = "region " + std::to_string(l) + " " + chain_kind_text(k);
+  const json::array& boxes = need_array(chain, "boxes");
+  std::vector<curve_box> bx;
+  for (const json::value& b : boxes) bx.push_back({exact_double(b, "a_lo"), exact_double(b, "a_hi"), exact_double(b, "b_lo"), exact_double(b, "b_hi")});
+  std::vector<char> holds(bx.size(), 0);
+  parallel_for(bx.size(), threads, [&](size_t i) { holds[i] = chain_box_holds(k, l, bx[i]); });
+  long breaks = 0;
+  double prev_hi = 0;
+  for (size_t i = 0; i < boxes.size(); ++i) {
+    const curve_box& b = bx[i];
+    if (!holds[i])
+      fail(check_item::chain_box, name + " box " + std::to_string(i) + " (a from " + need_string(boxes[i], "a_lo") + "): its guarantee does not hold");
+    if (i > 0 && b.a_lo < prev_hi) fail(check_item::chain_cover, name + " box " + std::to_string(i) + " overlaps the one before it in a");
+    if (i > 0 && b.a_lo != prev_hi) ++breaks;
+    prev_hi = b.a_hi;
+    ++items;
+  }
+  const long long gaps = need_integer(chain, "gaps");
+  if (breaks != (k == chain_kind::delta_zero ? gaps : 0))
+    fail(check_item::chain_cover, name + ": " + std::to_string(breaks) + " break(s) between consecutive boxes, " + std::to_string(gaps) + " gap(s) recorded");
+  ++items;
+}
+
+}  // namespace
+
+bool is_diagram_certificate(const json::value& doc) {
+  const json::value* k = doc.find("kind");
+  return k && k->as_string() && *k->as_string() == "diagram";
+}
+
+void check_diagram(const json::value& doc, const check_options& opts, int& items) {
+  for (const json::value& r : need_array(doc, "regions")) {
+    const long long l = need_integer(r, "region");
+    if (l < 1 || l > max_region) fail(check_item::region, "region " + std::to_string(l));
+    for (const json::value& chain : need_array(r, "chains")) check_chain(static_cast<int>(l), chain, opts.threads, items);
+    const certify_result c = check_certify(need(r, "resonance_certificate"), opts, items);
+    if (c.region != l) fail(check_item::region, "the resonance certificate of region " + std::to_string(l) + " is for region " + std::to_string(c.region));
+  }
+}
+
+}  // namespace diskcert::check_detail

@@ -1,0 +1,129 @@
+// The checker for `eval --format json` and `physical --format json` (see checker.hpp): the point is
+// evaluated again from its recorded input texts, in the recorded arithmetic and precision, and every
+// recorded enclosure must contain the recomputed one (exact decimal comparison), and the verdict must
+// be the recomputed one.  No search is involved: an evaluation is a fixed sequence of operations.
+#include "check/parts.hpp"
+
+#include "certify/point_eval.hpp"
+#include "check/reading.hpp"
+#include "interval/decimal.hpp"
+#include "model/physical.hpp"
+#include "report/evaluation_report.hpp"
+
+namespace diskcert::check_detail {
+
+namespace {
+
+// The quantities a recorded evaluation shows (its keys), as a `want`.
+unsigned recorded_want(const json::value& doc) {
+  unsigned want = 0;
+  for (const auto& [name, q] : quantity_names())
+    if (doc.find(name)) want |= q;
+  if (doc.find("abs_delta_minus_rho")) want |= q_delta | q_rho;
+  return want;
+}
+
+void check_contains(const json::value& doc, const std::string& key, const std::optional<bool>& has, bool ok, int& items) {
+  if (!has) return;
+  if (!*has) fail(check_item::enclosure, "'" + key + "' is recorded but not computed again");
+  if (!ok) fail(check_item::enclosure, "the recorded enclosure of " + key + " [" + need_string(need(doc, key), "lo") + ", " +
+                                           need_string(need(doc, key), "hi") + "] does not contain the recomputed one");
+  ++items;
+}
+
+// Every recorded enclosure contains the recomputed one; the verdict is the recomputed one.
+template <class I>
+void compare(const json::value& doc, const evaluation<I>& ev, int& items) {
+  const auto one = [&](const std::string& key, const std::optional<I>& x) {
+    const json::value* rec = doc.find(key);
+    if (!rec) return;
+    check_contains(doc, key, x.has_value(), x && recorded_contains(*rec, *x), items);
+  };
+  one("b", ev.b);
+  for (const auto& [name, q] : quantity_names()) one(name, *field(ev, q));
+  one("abs_delta_minus_rho", ev.stability_margin);
+  const json::value& v = need(doc, "verdict");
+  const std::string recorded = v.is_null() ? "" : need_string(doc, "verdict");
+  if (recorded != stability_text(ev.verdict))
+    fail(check_item::verdict, std::string("the verdict computed again is '") + stability_text(ev.verdict) + "', the certificate says '" + recorded + "'");
+  ++items;
+}
+
+// Runs f.template operator()<I>() in the recorded arithmetic: double intervals, or MPFR intervals
+// at the recorded precision.
+template <class F>
+void in_recorded_arithmetic(const json::value& doc, F&& f) {
+  const std::string arith = need_string(doc, "arithmetic");
+  const long long bits = need_integer(doc, "precision_bits");
+  if (arith == interval_traits<idouble>::name) {
+    if (bits != 53) fail(check_item::format, "double intervals with precision_bits " + std::to_string(bits));
+    f.template operator()<idouble>();
+  } else if (arith == interval_traits<imp>::name) {
+    if (bits < 2 || bits > 1 << 16) fail(check_item::format, "precision_bits " + std::to_string(bits) + " out of range");
+    precision_guard g(static_cast<mpfr_prec_t>(bits));
+    f.template operator()<imp>();
+  } else {
+    fail(check_item::format, "unknown arithmetic '" + arith + "'");
+  }
+}
+
+}  // namespace
+
+bool is_evaluation_certificate(const json::value& doc) { return doc.find("mode") && doc.find("inputs") && doc.find("verdict"); }
+bool is_physical_certificate(const json::value& doc) { return doc.find("inputs") && doc.find("mapping") && doc.find("evaluation"); }
+
+void check_evaluation(const json::value& doc, int& items) {
+  const json::value& in = need(doc, "inputs");
+  point_request req;
+  req.b_text = need_string(in, "b");
+  const std::string mode = need_string(doc, "mode");
+  if (mode == "resonance_curve") req.region = static_cast<int>(need_integer(in, "region"));
+  else if (mode == "point") req.a_text = need_string(in, "a");
+  else fail(check_item::format, "unknown mode '" + mode + "'");
+  req.want = recorded_want(doc);
+  in_recorded_arithmetic(doc, [&]<class I>() {
+    evaluation<I> ev;
+    try {
+      ev = evaluate_request<I>(req);
+    } catch (const std::exception& e) {
+      fail(check_item::enclosure, std::string("the point cannot be evaluated again: ") + e.what());
+    }
+    compare(doc, ev, items);
+  });
+}
+
+void check_physical(const json::value& doc, int& items) {
+  const json::value& in = need(doc, "inputs");
+  const json::value& evd = need(doc, "evaluation");
+  const std::string axis = need_string(in, "axis");
+  if (axis != "vertical" && axis != "horizontal") fail(check_item::format, "axis '" + axis + "'");
+  if (evd.is_null()) fail(check_item::format, "no evaluation recorded");
+  if (need_string(evd, "arithmetic") != interval_traits<imp>::name) fail(check_item::format, "physical evaluations are in MPFR intervals");
+  precision_guard g(static_cast<mpfr_prec_t>(std::clamp<long long>(need_integer(evd, "precision_bits"), 2, 1 << 16)));
+  const auto input = [&](const char* key) {
+    try {
+      return parse_interval<imp>(need_string(in, key));
+    } catch (const std::invalid_argument& e) {
+      fail(check_item::format, std::string(key) + ": " + e.what());
+    }
+  };
+  physical_point<imp> pp;
+  try {
+    pp = physical_parameters(input("radius_m"), input("spin_rad_per_s"), axis == "vertical" ? spin_axis::vertical : spin_axis::horizontal,
+                             input("height_m"), input("g_m_per_s2"));
+  } catch (const std::invalid_argument& e) {
+    fail(check_item::enclosure, e.what());
+  }
+  check_contains(doc, "a", true, recorded_contains(need(doc, "a"), pp.a), items);
+  check_contains(doc, "b", true, recorded_contains(need(doc, "b"), pp.b), items);
+  evaluation<imp> ev;
+  try {
+    ev = evaluate_point<imp>(pp.a, pp.b, q_all);
+  } catch (const std::exception& e) {
+    fail(check_item::enclosure, std::string("the point cannot be evaluated again: ") + e.what());
+  }
+  compare(evd, ev, items);
+  if (need_string(doc, "verdict") != stability_text(ev.verdict)) fail(check_item::verdict, "the verdict differs from the evaluation's");
+}
+
+}  // namespace diskcert::check_detail
