@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "certify/certify.hpp"
+#include "proof/claim.hpp"
 #include "cli/cli.hpp"
 #include "interval/decimal.hpp"
 #include "reference_model.hpp"
@@ -131,8 +132,6 @@ BOOST_AUTO_TEST_CASE(certify_json_contract) {
 
 BOOST_AUTO_TEST_CASE(claims_that_must_be_refused) {
   const fs::path d = temp_dir("refuse");
-  const fs::path proofs = d / "proofs";
-  fs::create_directories(proofs);
   // published values: the true ones, one with a digit changed, one shifted, one of another region, one off the branch
   write(d / "pub.csv",
         "region,side,printed,source\n"
@@ -141,26 +140,28 @@ BOOST_AUTO_TEST_CASE(claims_that_must_be_refused) {
         "1,right,1.26958,shifted by 2e-3\n"
         "2,left,1.18188,region 1 value claimed for region 2\n"
         "3,right,0.00001,too close to b = 0\n");
-  write(proofs / "digit.claim", "claim: endpoint\nregion: 1\nside: left\npublished: 1.18198\nwidth: 1e-20\n");
-  write(proofs / "shifted.claim", "claim: endpoint\nregion: 1\nside: right\npublished: 1.26958\nwidth: 1e-20\n");
-  write(proofs / "region.claim", "claim: endpoint\nregion: 2\nside: left\npublished: 1.18188\nwidth: 1e-20\n");
-  write(proofs / "branch.claim", "claim: endpoint\nregion: 3\nside: right\npublished: 0.00001\nwidth: 1e-20\n");
-  write(proofs / "section.claim", "claim: section\nregion: 1\npublished: 1.18198 1.26758\nrange: 1.0 1.4\nwidth: 1e-20\n");
+  const std::vector<published_endpoint> pub = read_published((d / "pub.csv").string());
+  const auto outcome = [&](const std::string& text) {
+    const claim c = parse_claim_text(text, "test.claim");
+    if (c.is_derivation()) return judge_derivation(c, check_derivation(c.derivation)).outcome;
+    return judge(c, certify_region(certify_job(c, pub))).outcome;
+  };
+  BOOST_TEST(outcome("claim: endpoint\nregion: 1\nside: left\npublished: 1.18198\nwidth: 1e-20\n") == claim_outcome::refuted);
+  BOOST_TEST(outcome("claim: endpoint\nregion: 1\nside: right\npublished: 1.26958\nwidth: 1e-20\n") != claim_outcome::certified);
+  BOOST_TEST(outcome("claim: endpoint\nregion: 2\nside: left\npublished: 1.18188\nwidth: 1e-20\n") == claim_outcome::undecided);
+  BOOST_TEST(outcome("claim: endpoint\nregion: 3\nside: right\npublished: 0.00001\nwidth: 1e-20\n") == claim_outcome::undecided);
+  BOOST_TEST(outcome("claim: section\nregion: 1\npublished: 1.18198 1.26758\nrange: 1.0 1.4\nwidth: 1e-20\n") == claim_outcome::refuted);
   // (3.4) as printed has two wrong coefficients; a tolerance below what 64 bits resolve cannot certify
-  write(proofs / "series.claim", "claim: series_3_4\npoints: 1.2 1.2\nv_samples: 4\nprecision: 64\ntolerance: 1e-12\n");
-  write(proofs / "tight.claim", "claim: perturbed_hamiltonian\npoints: 1.2 1.2\nv_samples: 4\nprecision: 64\ntolerance: 1e-30\n");
-  const auto r = run({"prove", proofs.string(), "--out", (d / "reports").string(), "--published", (d / "pub.csv").string(), "--threads", "1"});
-  BOOST_TEST(r.out.find(": certified") == std::string::npos, r.out);  // no claim certified
-  BOOST_TEST(r.out.find("digit: refuted") != std::string::npos, r.out);
-  BOOST_TEST(r.out.find("shifted: certified") == std::string::npos, r.out);
-  BOOST_TEST(r.out.find("region: undecided") != std::string::npos, r.out);
-  BOOST_TEST(r.out.find("branch: undecided") != std::string::npos, r.out);
-  BOOST_TEST(r.out.find("section: refuted") != std::string::npos, r.out);
-  BOOST_TEST(r.out.find("series: refuted") != std::string::npos, r.out);
-  BOOST_TEST(r.out.find("tight: undecided") != std::string::npos, r.out);
-  BOOST_TEST(r.code == 5);  // undecided claims fail the run
+  BOOST_TEST(outcome("claim: series_3_4\npoints: 1.2 1.2\nv_samples: 4\nprecision: 64\ntolerance: 1e-12\n") == claim_outcome::refuted);
+  const std::string tight = "claim: perturbed_hamiltonian\npoints: 1.2 1.2\nv_samples: 4\nprecision: 64\ntolerance: 1e-30\n";
+  BOOST_TEST(outcome(tight) == claim_outcome::undecided);
+  // through the command line: an undecided claim fails the run with exit 5, its report is still written
+  fs::create_directories(d / "proofs");
+  write(d / "proofs" / "tight.claim", tight);
+  const auto r = run({"prove", (d / "proofs").string(), "--out", (d / "reports").string(), "--threads", "1"});
+  BOOST_TEST(r.code == 5, r.out + r.err);
   BOOST_TEST(fs::exists(d / "reports" / "index.md"));
-  BOOST_TEST(fs::exists(d / "reports" / "digit.json"));
+  BOOST_TEST(fs::exists(d / "reports" / "tight.json"));
   fs::remove_all(d);
 }
 

@@ -10,17 +10,27 @@
 #include "cli/cli.hpp"
 #include "interval/decimal.hpp"
 #include "model/evaluate.hpp"
+#include "report/json.hpp"
 #include "test_support.hpp"
 
 using namespace diskcert;
 
 namespace {
 using testing_support::run;
-bool has_key(const std::string& json, const std::string& key) { return json.find("\"" + key + "\":") != std::string::npos; }
-std::string enclosure_lo(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\": \\{\\s*\"lo\": \"([^\"]+)\",\\s*\"hi\": \"([^\"]+)\"");
-  std::smatch m;
-  return std::regex_search(json, m, re) ? m[1].str() : "";
+// The JSON a command printed, read back (the contract is its keys and values, not its layout).
+json::value out_json(const testing_support::run_result& r) { return json::parse(r.out); }
+bool has_key(const json::value& v, const std::string& key) { return v.find(key) != nullptr; }
+std::string text_of(const json::value& v, const std::string& key) {
+  const json::value* f = v.find(key);
+  return f && f->as_string() ? *f->as_string() : "";
+}
+std::optional<long long> integer_of(const json::value& v, const std::string& key) {
+  const json::value* f = v.find(key);
+  return f ? f->as_integer() : std::nullopt;
+}
+std::string enclosure_end(const json::value& v, const std::string& key, const char* end) {
+  const json::value* f = v.find(key);
+  return f ? text_of(*f, end) : "";
 }
 }  // namespace
 
@@ -70,29 +80,33 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected_with_exit_code_2) {
 BOOST_AUTO_TEST_CASE(eval_json_contract_on_the_resonance_curve) {
   const auto r = run({"eval", "--region", "1", "--b", "1.22", "--format", "json"});
   BOOST_TEST_REQUIRE(r.code == 0);
+  const json::value j = out_json(r);
   for (const char* k : {"a", "A", "abs_A", "lambda", "kappa", "c20", "c11", "c02", "delta", "d", "e", "rho", "region", "n",
                         "precision_bits", "verdict", "seconds"})
-    BOOST_TEST(has_key(r.out, k), "missing key " << k);
-  BOOST_TEST(r.out.find("\"verdict\": \"unstable\"") != std::string::npos);
-  BOOST_TEST(r.out.find("\"n\": 1") != std::string::npos);
-  BOOST_TEST(r.out.find("\"precision_bits\": 53") != std::string::npos);
+    BOOST_TEST(has_key(j, k), "missing key " << k);
+  BOOST_TEST(text_of(j, "verdict") == stability_text(stability::unstable));
+  BOOST_TEST(integer_of(j, "n").value_or(-1) == 1);
+  BOOST_TEST(integer_of(j, "precision_bits").value_or(-1) == 53);
   // the printed decimal ends are themselves an enclosure of the engine's interval
   const auto ev = evaluate_resonant_text<idouble>(1, "1.22", q_delta);  // what eval computes in double
-  const std::string lo = enclosure_lo(r.out, "delta");
+  const std::string lo = enclosure_end(j, "delta", "lo"), hi = enclosure_end(j, "delta", "hi");
   BOOST_TEST_REQUIRE(!lo.empty());
-  testing_support::mp x(200);
+  testing_support::mp x(200), y(200);
   mpfr_set_str(x.v, lo.c_str(), 10, MPFR_RNDN);
+  mpfr_set_str(y.v, hi.c_str(), 10, MPFR_RNDN);
   BOOST_TEST(mpfr_cmp_d(x.v, ev.delta->lower()) <= 0);
+  BOOST_TEST(mpfr_cmp_d(y.v, ev.delta->upper()) >= 0);
   BOOST_TEST(lo.size() >= 17u);
 }
 
 BOOST_AUTO_TEST_CASE(eval_json_at_high_precision_prints_more_digits) {
   const auto r = run({"eval", "--region", "2", "--b", "0.62", "--prec", "256", "--format", "json", "--only", "delta,rho"});
   BOOST_TEST_REQUIRE(r.code == 0);
-  BOOST_TEST(r.out.find("\"precision_bits\": 256") != std::string::npos);
-  BOOST_TEST(enclosure_lo(r.out, "delta").size() >= 78u);
-  BOOST_TEST(!has_key(r.out, "c11"));  // not asked for: absent
-  BOOST_TEST(has_key(r.out, "rho"));
+  const json::value j = out_json(r);
+  BOOST_TEST(integer_of(j, "precision_bits").value_or(-1) == 256);
+  BOOST_TEST(enclosure_end(j, "delta", "lo").size() >= 78u);
+  BOOST_TEST(!has_key(j, "c11"));  // not asked for: absent
+  BOOST_TEST(has_key(j, "rho"));
 }
 
 BOOST_AUTO_TEST_CASE(only_computes_what_it_needs) {
@@ -104,49 +118,54 @@ BOOST_AUTO_TEST_CASE(only_computes_what_it_needs) {
   BOOST_TEST(!ev.c11.has_value());
   const auto r = run({"eval", "--a", "1.0", "--b", "0.5", "--only", "A,lambda", "--format", "json"});
   BOOST_TEST_REQUIRE(r.code == 0);
-  BOOST_TEST((has_key(r.out, "A") && has_key(r.out, "lambda")));
-  BOOST_TEST((!has_key(r.out, "delta") && !has_key(r.out, "c02") && !has_key(r.out, "rho") && !has_key(r.out, "kappa")));
-  BOOST_TEST(r.out.find("\"quadrature\"") == std::string::npos);
-  BOOST_TEST(r.out.find("\"verdict\": null") != std::string::npos);
+  const json::value j = out_json(r);
+  BOOST_TEST((has_key(j, "A") && has_key(j, "lambda")));
+  BOOST_TEST((!has_key(j, "delta") && !has_key(j, "c02") && !has_key(j, "rho") && !has_key(j, "kappa")));
+  BOOST_TEST(!has_key(*j.find("proof"), "quadrature"));
+  BOOST_TEST(j.find("verdict")->is_null());
   const auto c11_only = evaluate_resonant<idouble>(1, b, q_c11);
   BOOST_TEST((c11_only.c11.has_value() && !c11_only.c02.has_value() && !c11_only.d.has_value()));
 }
 
 BOOST_AUTO_TEST_CASE(first_approximation_instability_gets_nothing_else) {
+  const auto ev = evaluate_point<idouble>(parse_interval<idouble>("2.0"), parse_interval<idouble>("0.3"), q_all);
+  BOOST_TEST(ev.verdict == stability::unstable_first_approximation);
+  BOOST_TEST((ev.A.has_value() && !ev.lambda && !ev.kappa && !ev.c11 && !ev.delta && !ev.rho));
   const auto r = run({"eval", "--a", "2.0", "--b", "0.3", "--format", "json"});
   BOOST_TEST_REQUIRE(r.code == 0);
-  BOOST_TEST(r.out.find("\"verdict\": \"unstable_first_approximation\"") != std::string::npos);
-  BOOST_TEST(has_key(r.out, "A"));
-  for (const char* k : {"lambda", "kappa", "c11", "c02", "delta", "d", "e", "rho"}) BOOST_TEST(!has_key(r.out, k), k);
+  const json::value j = out_json(r);
+  BOOST_TEST(text_of(j, "verdict") == stability_text(stability::unstable_first_approximation));
+  BOOST_TEST(has_key(j, "A"));
+  for (const char* k : {"lambda", "kappa", "c11", "c02", "delta", "d", "e", "rho"}) BOOST_TEST(!has_key(j, k), k);
 }
 
 BOOST_AUTO_TEST_CASE(non_resonant_point_has_no_d_e_rho) {
-  const auto r = run({"eval", "--a", "1.0", "--b", "0.5", "--format", "json"});
-  BOOST_TEST_REQUIRE(r.code == 0);
-  BOOST_TEST(r.out.find("\"n\": null") != std::string::npos);
-  BOOST_TEST((has_key(r.out, "delta") && !has_key(r.out, "rho") && !has_key(r.out, "d")));
-  BOOST_TEST(r.out.find("\"verdict\": \"stable\"") != std::string::npos);
+  const auto ev = evaluate_point<idouble>(parse_interval<idouble>("1.0"), parse_interval<idouble>("0.5"), q_all);
+  BOOST_TEST(!ev.n.has_value());
+  BOOST_TEST((ev.delta.has_value() && !ev.rho && !ev.d));
+  BOOST_TEST(ev.verdict == stability::stable);
+  const json::value j = out_json(run({"eval", "--a", "1.0", "--b", "0.5", "--format", "json"}));
+  BOOST_TEST(j.find("n")->is_null());
+  BOOST_TEST((has_key(j, "delta") && !has_key(j, "rho") && !has_key(j, "d")));
+  BOOST_TEST(text_of(j, "verdict") == stability_text(stability::stable));
 }
 
 BOOST_AUTO_TEST_CASE(tolerance_escalates_the_precision) {
   // region 2 in double intervals reaches about 1e-15; --tol 1e-20 must climb to MPFR and meet it
   const auto r = run({"eval", "--region", "2", "--b", "0.62", "--only", "delta,rho", "--tol", "1e-20", "--format", "json"});
   BOOST_TEST_REQUIRE(r.code == 0);
-  BOOST_TEST(r.out.find("\"met\": true") != std::string::npos);
-  BOOST_TEST(r.out.find("\"arithmetic\": \"MPFR") != std::string::npos);  // the answer is not the double one
-  const std::regex re("\"delta\": \\{\\s*\"lo\": \"([^\"]+)\",\\s*\"hi\": \"([^\"]+)\"");
-  std::smatch m;
-  BOOST_TEST_REQUIRE(std::regex_search(r.out, m, re));
+  const json::value j = out_json(r);
+  BOOST_TEST(j.find("tolerance")->find("met")->as_bool().value_or(false));
+  BOOST_TEST(text_of(j, "arithmetic") == interval_traits<imp>::name);  // the answer is not the double one
   testing_support::mp lo(300), hi(300), w(300);
-  mpfr_set_str(lo.v, m[1].str().c_str(), 10, MPFR_RNDN);
-  mpfr_set_str(hi.v, m[2].str().c_str(), 10, MPFR_RNDN);
+  mpfr_set_str(lo.v, enclosure_end(j, "delta", "lo").c_str(), 10, MPFR_RNDN);
+  mpfr_set_str(hi.v, enclosure_end(j, "delta", "hi").c_str(), 10, MPFR_RNDN);
   mpfr_sub(w.v, hi.v, lo.v, MPFR_RNDU);
   BOOST_TEST(mpfr_cmp_d(w.v, 2e-20) <= 0);
   // and 1e-12 is met in double intervals already
-  const auto d = run({"eval", "--region", "2", "--b", "0.62", "--only", "delta,rho", "--tol", "1e-12", "--format", "json"});
-  BOOST_TEST_REQUIRE(d.code == 0);
-  BOOST_TEST(d.out.find("\"met\": true") != std::string::npos);
-  BOOST_TEST(d.out.find("\"precision_bits\": 53") != std::string::npos, d.out);
+  const json::value d = out_json(run({"eval", "--region", "2", "--b", "0.62", "--only", "delta,rho", "--tol", "1e-12", "--format", "json"}));
+  BOOST_TEST(d.find("tolerance")->find("met")->as_bool().value_or(false));
+  BOOST_TEST(integer_of(d, "precision_bits").value_or(-1) == 53);
 }
 
 BOOST_AUTO_TEST_CASE(text_output_and_version) {

@@ -11,10 +11,12 @@
 #include "cli/cli.hpp"
 #include "interval/interval.hpp"
 #include "model/evaluate.hpp"
+#include "proof/claim.hpp"
 
 // Typed outcomes printed by their names in test messages.
 namespace diskcert {
 inline std::ostream& operator<<(std::ostream& o, stability s) { return o << (s == stability::not_asked ? "not_asked" : stability_text(s)); }
+inline std::ostream& operator<<(std::ostream& o, claim_outcome c) { return o << claim_outcome_text(c); }
 }  // namespace diskcert
 
 namespace testing_support {

@@ -87,23 +87,13 @@ ladder_result endpoint_job(int l, curve_fn kind, const mp_real& lo, const mp_rea
   return out;
 }
 
-}  // namespace
+using bench_point = std::pair<int, std::string>;  // region, b
+using bracket_pair = std::array<std::pair<mp_real, mp_real>, 2>;  // left and right end
 
-int bench_error(const std::vector<std::string>& args, std::ostream& out) {
-  const option_map o(args, {{"out", true}, {"repeat", true}, {"threads", true}, {"max-bits", true}});
-  const std::string dir = o.get("out").value_or("reports/bench");
-  const int repeat = static_cast<int>(parse_integer(o.get("repeat").value_or("5"), 1, 1000, "--repeat"));
-  const int threads = parse_threads(o);
-  const long max_bits = parse_integer(o.get("max-bits").value_or("1024"), 53, 4096, "--max-bits");
-  std::vector<int> ladder = {53};
-  for (int b : {64, 128, 256, 512, 1024, 2048, 4096})
-    if (b <= max_bits) ladder.push_back(b);
-  const std::vector<std::pair<int, std::string>> points = {{1, "1.22"}, {2, "0.626"}, {3, "0.42"}};
-  const auto t_all = clock_type::now();
-
-  // common starting brackets: the endpoints certified (existence, uniqueness) to width 1e-6
+// The common starting brackets: the endpoints certified (existence, uniqueness) to width 1e-6.
+std::vector<bracket_pair> starting_brackets(const std::vector<bench_point>& points, int threads) {
   const auto published = read_published(default_published_path());
-  std::vector<std::array<std::pair<mp_real, mp_real>, 2>> brackets(points.size());
+  std::vector<bracket_pair> brackets(points.size());
   parallel_for(points.size(), threads, [&](size_t i) {
     certify_options c;
     c.region = points[i].first;
@@ -119,48 +109,47 @@ int bench_error(const std::vector<std::string>& args, std::ostream& out) {
     }
     if (found != 3) throw std::runtime_error("bench error: the endpoints of region " + std::to_string(points[i].first) + " were not certified");
   });
+  return brackets;
+}
 
-  std::vector<ladder_job> jobs;
-  for (const auto& [l, b] : points)
-    for (int bits : ladder)
-      for (const char* q : {"point", "left_end", "right_end"}) jobs.push_back({l, bits, q});
-  std::vector<std::vector<std::pair<std::string, ladder_result>>> results(jobs.size());
-  progress_line progress("diskcert bench error");
-  std::atomic<int> done{0};
-  parallel_for(jobs.size(), threads, [&](size_t j) {
-    const ladder_job& job = jobs[j];
-    progress(std::to_string(done++) + "/" + std::to_string(jobs.size()) + " jobs done");
-    const size_t pi = static_cast<size_t>(job.region - 1);
-    const int runs = job.bits >= 512 ? std::max(1, repeat / 2) : repeat;
-    if (job.quantity == "point") {
-      std::pair<ladder_result, ladder_result> r;
-      if (job.bits == 53) r = point_job<idouble>(job.region, points[pi].second, runs);
-      else { precision_guard g(job.bits); r = point_job<imp>(job.region, points[pi].second, runs); }
-      results[j] = {{"delta", r.first}, {"rho", r.second}};
-    } else {
-      const int side = job.quantity == "left_end" ? 0 : 1;
-      const curve_fn kind = side == 0 ? curve_fn::left : curve_fn::right;
-      const auto& [lo, hi] = brackets[pi][static_cast<size_t>(side)];
-      const int eruns = std::max(1, runs / 2);
-      ladder_result r;
-      if (job.bits == 53) r = endpoint_job<idouble>(job.region, kind, lo, hi, eruns);
-      else { precision_guard g(job.bits); r = endpoint_job<imp>(job.region, kind, lo, hi, eruns); }
-      results[j] = {{job.quantity, r}};
-    }
-  });
+using job_results = std::vector<std::pair<std::string, ladder_result>>;
 
+// One job of the ladder: the point's radii, or one endpoint's narrowest bracket.
+job_results run_job(const ladder_job& job, const bench_point& point, const bracket_pair& brackets, int repeat) {
+  const int runs = job.bits >= 512 ? std::max(1, repeat / 2) : repeat;
+  if (job.quantity == "point") {
+    std::pair<ladder_result, ladder_result> r;
+    if (job.bits == 53) r = point_job<idouble>(job.region, point.second, runs);
+    else { precision_guard g(job.bits); r = point_job<imp>(job.region, point.second, runs); }
+    return {{"delta", r.first}, {"rho", r.second}};
+  }
+  const int side = job.quantity == "left_end" ? 0 : 1;
+  const curve_fn kind = side == 0 ? curve_fn::left : curve_fn::right;
+  const auto& [lo, hi] = brackets[static_cast<size_t>(side)];
+  const int eruns = std::max(1, runs / 2);
+  ladder_result r;
+  if (job.bits == 53) r = endpoint_job<idouble>(job.region, kind, lo, hi, eruns);
+  else { precision_guard g(job.bits); r = endpoint_job<imp>(job.region, kind, lo, hi, eruns); }
+  return {{job.quantity, r}};
+}
+
+// The CSV, the text table and the plot's series of the results.
+struct rendered_ladder {
   std::ostringstream csv, txt;
-  csv << "# diskcert bench error: size = radius (delta, rho at the point b) or certified bracket width (endpoints); "
-         "log10_size is its log10 rounded to 2 decimals (an estimate of that rigorous size, for plotting); median wall time in seconds\n";
-  csv << "region,b,quantity,arithmetic,precision_bits,median_seconds,runs,log10_size\n";
-  txt << "diskcert bench error: precision ladder, " << threads << " concurrent jobs, medians of up to " << repeat << " runs\n";
-  txt << "region  b      quantity    arithmetic  median_ms   size (radius or width; estimate of log10, 1 decimal)\n";
   std::vector<svg_series> series;
+};
+
+void render_results(const std::vector<bench_point>& points, const std::vector<ladder_job>& jobs, const std::vector<job_results>& results,
+                    rendered_ladder& out) {
+  out.csv << "# diskcert bench error: size = radius (delta, rho at the point b) or certified bracket width (endpoints); "
+             "log10_size is its log10 rounded to 2 decimals (an estimate of that rigorous size, for plotting); median wall time in seconds\n";
+  out.csv << "region,b,quantity,arithmetic,precision_bits,median_seconds,runs,log10_size\n";
+  out.txt << "region  b      quantity    arithmetic  median_ms   size (radius or width; estimate of log10, 1 decimal)\n";
   const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c"};
   const std::vector<std::pair<std::string, std::string>> styles = {{"delta", ""}, {"rho", "6,3"}, {"left_end", "2,3"}, {"right_end", "8,3,2,3"}};
   for (size_t pi = 0; pi < points.size(); ++pi)
     for (const auto& [q, dash] : styles)
-      series.push_back({"region " + std::to_string(points[pi].first) + " " + q, colours[pi], dash, true, {}});
+      out.series.push_back({"region " + std::to_string(points[pi].first) + " " + q, colours[pi], dash, true, {}});
   for (size_t j = 0; j < jobs.size(); ++j) {
     const ladder_job& job = jobs[j];
     const size_t pi = static_cast<size_t>(job.region - 1);
@@ -170,26 +159,58 @@ int bench_error(const std::vector<std::string>& args, std::ostream& out) {
       char line[256];
       std::snprintf(line, sizeof line, "%d,%s,%s,%s,%d,%.6g,%d,%.2f\n", job.region, points[pi].second.c_str(), q.c_str(), arith.c_str(),
                     job.bits, r.median_s, r.runs, l10);
-      csv << line;
+      out.csv << line;
       std::snprintf(line, sizeof line, "%-7d %-6s %-11s %-11s %9.3f   1e%.1f  %s\n", job.region, points[pi].second.c_str(), q.c_str(), arith.c_str(),
                     r.median_s * 1e3, l10, r.note.c_str());
-      txt << line;
+      out.txt << line;
       for (size_t s = 0; s < styles.size(); ++s)
-        if (styles[s].first == q) series[pi * styles.size() + s].points.push_back({std::log10(r.median_s), l10});
+        if (styles[s].first == q) out.series[pi * styles.size() + s].points.push_back({std::log10(r.median_s), l10});
     }
   }
+}
+
+}  // namespace
+
+int bench_error(const std::vector<std::string>& args, std::ostream& out) {
+  const option_map o(args, {{"out", true}, {"repeat", true}, {"threads", true}, {"max-bits", true}});
+  const std::string dir = o.get("out").value_or("reports/bench");
+  const int repeat = static_cast<int>(parse_integer(o.get("repeat").value_or("5"), 1, 1000, "--repeat"));
+  const int threads = parse_threads(o);
+  const long max_bits = parse_integer(o.get("max-bits").value_or("1024"), 53, 4096, "--max-bits");
+  std::vector<int> ladder = {53};
+  for (int b : {64, 128, 256, 512, 1024, 2048, 4096})
+    if (b <= max_bits) ladder.push_back(b);
+  const std::vector<bench_point> points = {{1, "1.22"}, {2, "0.626"}, {3, "0.42"}};
+  const auto t_all = clock_type::now();
+  const std::vector<bracket_pair> brackets = starting_brackets(points, threads);
+  std::vector<ladder_job> jobs;
+  for (const auto& [l, b] : points)
+    for (int bits : ladder)
+      for (const char* q : {"point", "left_end", "right_end"}) jobs.push_back({l, bits, q});
+  std::vector<job_results> results(jobs.size());
+  progress_line progress("diskcert bench error");
+  std::atomic<int> done{0};
+  parallel_for(jobs.size(), threads, [&](size_t j) {
+    progress(std::to_string(done++) + "/" + std::to_string(jobs.size()) + " jobs done");
+    const size_t pi = static_cast<size_t>(jobs[j].region - 1);
+    results[j] = run_job(jobs[j], points[pi], brackets[pi], repeat);
+  });
+  progress.clear();
+  rendered_ladder r;
+  r.txt << "diskcert bench error: precision ladder, " << threads << " concurrent jobs, medians of up to " << repeat << " runs\n";
+  render_results(points, jobs, results, r);
   svg_axes ax;
   ax.title = "diskcert: certified size against wall time (double, MPFR 64 ... " + std::to_string(ladder.back()) + " bits)";
   ax.x_label = "median wall time per evaluation or endpoint refinement [s]";
   ax.y_label = "radius of delta, rho / width of the endpoint bracket";
   ax.x_log10 = ax.y_log10 = true;
-  fit_axes(ax, series);
+  fit_axes(ax, r.series);
   std::filesystem::create_directories(dir);
-  write_file_atomically(dir + "/error_vs_time.csv", csv.str());
-  write_file_atomically(dir + "/error_vs_time.svg", render_line_plot(ax, series));
+  write_file_atomically(dir + "/error_vs_time.csv", r.csv.str());
+  write_file_atomically(dir + "/error_vs_time.svg", render_line_plot(ax, r.series));
   const double total = std::chrono::duration<double>(clock_type::now() - t_all).count();
-  txt << "wrote " << dir << "/error_vs_time.csv and " << dir << "/error_vs_time.svg (" << total << " s)\n";
-  out << txt.str();
+  r.txt << "wrote " << dir << "/error_vs_time.csv and " << dir << "/error_vs_time.svg (" << total << " s)\n";
+  out << r.txt.str();
   return 0;
 }
 

@@ -116,20 +116,7 @@ json::value method_json() {
       {"model", model_basis()}};
 }
 
-}  // namespace
-
-json::value certify_json(const certify_result& r) {
-  json::object o;
-  o.emplace_back("region", r.region);
-  o.emplace_back("n", r.n);
-  json::array endpoints, dzero, flagged;
-  for (size_t i = 0; i < r.roots.size(); ++i) {
-    if (r.roots[i].kind == curve_fn::delta) dzero.push_back(root_json(r, i, false));
-    else endpoints.push_back(root_json(r, i, true));
-  }
-  o.emplace_back("endpoints", endpoints);
-  o.emplace_back("published_checks", published_checks_json(r));
-  o.emplace_back("delta_zero", dzero);
+json::array sections_json(const certify_result& r) {
   json::array sections;
   for (const auto& sec : r.sections) {
     const auto end = [&](const std::optional<size_t>& i) -> json::value {
@@ -142,10 +129,14 @@ json::value certify_json(const certify_result& r) {
                                     {"cut_by_range_start", !sec.left},
                                     {"cut_by_range_end", !sec.right}});
   }
-  o.emplace_back("sections", sections);
-  // Only the ends of the sections need higher-order terms: a crossing of delta = 0 lies on the
-  // resonance curve, where (6.9) applies and gives |delta| = 0 < rho, unstable at fourth order.
-  json::array decided_points;
+  return sections;
+}
+
+// The flagged points (the sections' ends: fourth order does not decide) and the decided ones.
+// Only the ends of the sections need higher-order terms: a crossing of delta = 0 lies on the
+// resonance curve, where (6.9) applies and gives |delta| = 0 < rho, unstable at fourth order.
+std::pair<json::array, json::array> flagged_and_decided_json(const certify_result& r) {
+  json::array flagged, decided_points;
   for (const auto& c : r.roots) {
     const int dg = root_digits(c);
     const json::object b{{"lo", decimal_down(c.lo, dg)}, {"hi", decimal_up(c.hi, dg)}};
@@ -162,8 +153,38 @@ json::value certify_json(const certify_result& r) {
           {"higher_order_terms_needed", true},
           {"next_order", 6}});
   }
-  o.emplace_back("flagged_points", flagged);
-  o.emplace_back("decided_points", decided_points);
+  return {flagged, decided_points};
+}
+
+json::value tolerance_json(const certify_result& r) {
+  bool met = true;
+  for (const auto& c : r.roots) met = met && c.exists && c.unique;
+  return json::object{{"requested", r.tolerance.empty() ? json::value(nullptr) : json::value(r.tolerance)},
+                      {"width", r.width},
+                      {"start_bits", r.start_bits},
+                      {"cap_bits", r.cap_bits},
+                      {"met", met},
+                      {"note", "each zero is refined in MPFR from start_bits, doubling up to cap_bits, until its bracket is <= width; roots[].stopped_because says what ended it"}};
+}
+
+}  // namespace
+
+json::value certify_json(const certify_result& r) {
+  json::object o;
+  o.emplace_back("region", r.region);
+  o.emplace_back("n", r.n);
+  json::array endpoints, dzero;
+  for (size_t i = 0; i < r.roots.size(); ++i) {
+    if (r.roots[i].kind == curve_fn::delta) dzero.push_back(root_json(r, i, false));
+    else endpoints.push_back(root_json(r, i, true));
+  }
+  o.emplace_back("endpoints", endpoints);
+  o.emplace_back("published_checks", published_checks_json(r));
+  o.emplace_back("delta_zero", dzero);
+  o.emplace_back("sections", sections_json(r));
+  auto [flagged, decided_points] = flagged_and_decided_json(r);
+  o.emplace_back("flagged_points", std::move(flagged));
+  o.emplace_back("decided_points", std::move(decided_points));
   o.emplace_back("range", json::object{{"lo", r.range_lo}, {"hi", r.range_hi}});
   o.emplace_back("whole_curve_checked", r.whole_curve);
   if (r.whole_curve) {
@@ -182,17 +203,7 @@ json::value certify_json(const certify_result& r) {
   if (!r.structure_note.empty()) o.emplace_back("structure_note", r.structure_note);
   o.emplace_back("width", r.width);
   o.emplace_back("width_exact", exact_hex(mp_real(r.width)));  // the double the widths are checked against
-  {
-    bool met = true;
-    for (const auto& c : r.roots) met = met && c.exists && c.unique;
-    json::object tol{{"requested", r.tolerance.empty() ? json::value(nullptr) : json::value(r.tolerance)},
-                     {"width", r.width},
-                     {"start_bits", r.start_bits},
-                     {"cap_bits", r.cap_bits},
-                     {"met", met},
-                     {"note", "each zero is refined in MPFR from start_bits, doubling up to cap_bits, until its bracket is <= width; roots[].stopped_because says what ended it"}};
-    o.emplace_back("tolerance", tol);
-  }
+  o.emplace_back("tolerance", tolerance_json(r));
   json::array timings;
   for (const auto& [step, s] : r.timings) timings.push_back(json::object{{"step", step}, {"seconds", s}});
   o.emplace_back("timings", timings);
