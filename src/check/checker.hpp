@@ -2,8 +2,8 @@
 // The certificate checker: re-verifies a certificate from its JSON alone, without searching.
 //
 // check_document(doc) takes what `prove` writes per claim (a claim report: claim text, verdict and
-// the certificate it was judged on) or what `certify --format json` and `derive --format json`
-// write, and checks, in this order, every item another person needs to trust it:
+// the certificate it was judged on) or what `certify`, `derive`, `eval`, `physical` (--format json)
+// and `diagram` (diagram.json) write, and checks, in this order, every item another person needs to trust it:
 //   certify certificates
 //     region        : region in 1..max_region and n = 2l - 1;
 //     zeros         : each bracket's decimal ends are the exact (hexadecimal) ends rounded outward
@@ -23,10 +23,17 @@
 //   derivation certificates: the checks are run again at the recorded points, samples, precision
 //     and tolerance (they involve no search) and each outcome must be the recorded one;
 //   claim reports: the claim is parsed again from the recorded claim text and judged again on the
-//     rechecked certificate (proof/claim.hpp); the outcome must be the recorded verdict.
+//     rechecked certificate (proof/claim.hpp); the outcome must be the recorded verdict;
+//   eval and physical certificates (check_eval.cpp): the point is evaluated again from its recorded
+//     input texts (certify/point_eval.hpp; physical: (4.8) from the SI inputs) in the recorded
+//     arithmetic and precision; every recorded enclosure must contain the recomputed one (exact
+//     comparison of its decimal ends) and the verdict must be the recomputed one;
+//   diagram certificates (check_diagram.cpp): every box of every chain has its guarantee, proved again
+//     from its exact ends (chain_box_holds, diagram/trace.hpp); a chain's boxes are consecutive in a
+//     except at its recorded gaps; the resonance curve's certify certificate is rechecked as above.
 // The first item that fails ends the check and is named in the result.
 //
-// What it calls: the evaluator (model/), the curve functions and the per-box decision
+// What it calls: the evaluator (model/, certify/point_eval.hpp), the diagram box predicate, the curve functions and the per-box decision
 // (certify/curve_functions.hpp, decide_box in certify/branch_and_bound.hpp, prove_unique_zero in
 // certify/root_refine.hpp), the certificate structure (certify/structure.cpp), the claim judgement
 // (proof/claim.cpp), the derivation checks, the JSON reader and the interval layer.  Not the

@@ -35,7 +35,7 @@ int cmd_diagram(const std::vector<std::string>& args, std::ostream& out) {
   write_file_atomically((dir / "diagram.svg").string(), diagram_svg(r));
   write_file_atomically((dir / "diagram_boxes.csv").string(), diagram_csv(r));
   write_file_atomically((dir / "diagram.md").string(), diagram_markdown(r));
-  write_file_atomically((dir / "diagram.json").string(), diagram_json(r).dump() + "\n");
+  write_file_atomically((dir / "diagram.json").string(), diagram_json(r).dump(-1) + "\n");  // compact: thousands of boxes
   // PNG where a converter is installed (optional: the SVG is the figure)
   bool png = false;
   if (std::system("command -v rsvg-convert >/dev/null 2>&1") == 0) {
