@@ -67,6 +67,7 @@ add_library(diskcert_core STATIC
   src/report/certificate.cpp
   src/report/claim_report.cpp
   src/report/report_index.cpp
+  src/report/provenance.cpp
   src/report/svg_plot.cpp
   src/derivation/check_derivation.cpp
   src/diagram/trace.cpp

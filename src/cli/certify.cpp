@@ -40,7 +40,8 @@ certify_options parse_certify_options(const option_map& o) {
 }
 
 int cmd_certify(const std::vector<std::string>& args, std::ostream& out) {
-  const option_map o(args, {{"region", true}, {"width", true}, {"format", true}, {"range", true}, {"endpoints-only", false}, {"published", true}, {"threads", true}, {"tol", true}});
+  const option_map o(args, {{"region", true}, {"width", true}, {"format", true}, {"range", true}, {"endpoints-only", false}, {"published", true}, {"threads", true}, {"tol", true}, {"digits", true}});
+  apply_digits(o);
   const std::string format = o.get("format").value_or("text");
   if (format != "json" && format != "md" && format != "text") throw usage_error("--format must be json, md or text, got '" + format + "'");
   certify_options c = parse_certify_options(o);

@@ -1,4 +1,5 @@
 #include "cli/cli.hpp"
+#include "report/enclosure.hpp"
 #include "util/parallel.hpp"
 
 #include <mpfr.h>
@@ -47,6 +48,10 @@ std::optional<std::string> option_map::get(const std::string& name) const {
   return it->second;
 }
 
+void apply_digits(const option_map& o) {
+  if (o.has("digits")) display_digits() = static_cast<int>(parse_integer(*o.get("digits"), 1, 1000, "--digits"));
+}
+
 int parse_threads(const option_map& o) {
   return static_cast<int>(parse_integer(o.get("threads").value_or(std::to_string(default_threads())), 1, 256, "--threads"));
 }
@@ -65,7 +70,9 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  --prec BITS         MPFR intervals at 64..4096 bits (default: double intervals)\n"
        "  --tol T             raise the precision until every radius asked for is <= T (T > 0)\n"
        "  --only LIST         compute only these quantities (comma-separated names above) and what they need\n"
-       "  --format text|json  default text\n"},
+       "  --format text|json  default text\n"
+       "  --digits N          significant digits of enclosures in text and Markdown, 1..1000, rounded outward\n"
+       "                      (default: every digit the precision carries; JSON always keeps the full ends)\n"},
       {"certify",
        "diskcert certify --region L [options]\n"
        "  certified ends of the instability sections of the resonance curve of region L (1..100000)\n"
@@ -75,17 +82,22 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  --endpoints-only    only brackets around the published values (no whole-curve check)\n"
        "  --published FILE    published values (default data/published_sections.csv)\n"
        "  --threads N         1..256 (default: every core; the result does not depend on it)\n"
-       "  --format text|md|json  default text\n"},
+       "  --format text|md|json  default text\n"
+       "  --digits N          significant digits of enclosures in text and Markdown, 1..1000, rounded outward\n"
+       "                      (default: every digit the precision carries; JSON always keeps the full ends)\n"},
       {"prove",
        "diskcert prove DIR|FILE.claim... [options]\n"
        "  rerun every claim (DIR/*.claim or the files given), write a certificate per claim, recheck them\n"
        "  --out REPORTS       output folder (default reports)\n"
        "  --published FILE    published values (default data/published_sections.csv); a claim may state its own\n"
        "  --threads N         1..256 (default: every core)\n"
+       "  --digits N          significant digits of enclosures in text and Markdown, 1..1000, rounded outward\n"
+       "                      (default: every digit the precision carries; JSON always keeps the full ends)\n"
        "  exit 0 every claim decided, 5 some undecided, 2 a malformed claim file (file:line), 4 a verification failure\n"},
       {"check",
        "diskcert check FILE.json...|DIR [--threads N]\n"
-       "  recheck certificates from their JSON alone (claim reports, certify and derive JSON); DIR: every *.json but index.json\n"
+       "  recheck certificates from their JSON alone (claim reports; certify, derive, eval, physical JSON; diagram.json);\n"
+       "  DIR: every *.json but index.json\n"
        "  exit 0 every item holds, 7 an item fails (named), 2 a file that cannot be read or is not a certificate\n"},
       {"table",
        "diskcert table --region L [options]\n"
@@ -116,7 +128,9 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  --radius R          disk radius, m            --spin W    angular velocity, rad/s\n"
        "  --height H          bounce height, m          --axis      vertical|horizontal spin axis\n"
        "  --g G               m/s^2 (default 9.80665)   --prec BITS 64..4096 (default 128)\n"
-       "  --format text|json  default text\n"},
+       "  --format text|json  default text\n"
+       "  --digits N          significant digits of enclosures in text and Markdown, 1..1000, rounded outward\n"
+       "                      (default: every digit the precision carries; JSON always keeps the full ends)\n"},
       {"bench",
        "diskcert bench [--repeat N] [--arith all|double|mpfr]   median time and radius of one (delta, rho) evaluation\n"
        "diskcert bench certify [--repeat N]                     the six published endpoints, width 1e-30\n"

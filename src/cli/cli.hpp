@@ -34,6 +34,8 @@ private:
 
 // --threads N (1..256; default: every core).  Results never depend on it.
 int parse_threads(const option_map& o);
+// --digits N: the significant digits of enclosures in text and Markdown (report/enclosure.hpp display_digits).
+void apply_digits(const option_map& o);
 
 // The name among `names` nearest to `given` (edit distance < 3), or empty.
 std::string nearest_name(const std::string& given, const std::vector<std::string>& names);

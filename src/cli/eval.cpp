@@ -75,18 +75,34 @@ std::pair<double, bool> worst_radius(const evaluation<I>& ev, unsigned want, dou
   return {worst, within};
 }
 
+// The --tol ladder for people: one line per precision tried, then whether T was met.
+std::string tolerance_text(const json::value& t) {
+  if (!t.find("ladder")) return "";
+  std::ostringstream s;
+  s << "tolerance " << *t.find("requested")->as_string() << ": " << *t.find("stopped_because")->as_string() << "\n";
+  for (const json::value& rung : *t.find("ladder")->as_array()) {
+    s << "  " << *rung.find("precision_bits")->as_integer() << " bits: ";
+    if (const json::value* f = rung.find("failed")) s << "could not finish (" << *f->as_string() << ")\n";
+    else {
+      const double w = *rung.find("log2_worst_radius_estimate")->as_number();
+      s << "largest radius ~ " << (std::isfinite(w) ? "2^" + std::to_string(std::lround(w)) : std::string("0")) << " (estimate), "
+        << *rung.find("seconds")->as_number() << " s\n";
+    }
+  }
+  return s.str();
+}
+
 template <class I>
 std::string render_eval(const eval_run<I>& r, const option_map& o, unsigned want, const std::string& format, const json::object& tol_info) {
   if (format == "json") return evaluation_json(r.ev, want, *o.get("b"), r.a_text, r.seconds, tol_info).dump() + "\n";
-  std::string t = evaluation_text(r.ev, want, r.seconds);
-  if (!tol_info.empty()) t += "tolerance: " + json::value(tol_info).dump(-1) + "\n";
-  return t;
+  return evaluation_text(r.ev, want, r.seconds) + tolerance_text(json::value(tol_info));
 }
 
 }  // namespace
 
 int cmd_eval(const std::vector<std::string>& args, std::ostream& out) {
-  const option_map o(args, {{"region", true}, {"a", true}, {"b", true}, {"prec", true}, {"format", true}, {"only", true}, {"tol", true}});
+  const option_map o(args, {{"region", true}, {"a", true}, {"b", true}, {"prec", true}, {"format", true}, {"only", true}, {"tol", true}, {"digits", true}});
+  apply_digits(o);
   if (!o.has("b")) throw usage_error("--b is required");
   if (o.has("region") == o.has("a")) throw usage_error("give exactly one of --region L (a point of the resonance curve) or --a A");
   const std::string format = o.get("format").value_or("text");

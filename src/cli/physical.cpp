@@ -66,7 +66,7 @@ void flagged_points_near(const evaluation<imp>& ev, const imp& a, const imp& b, 
                          json::object{{"b", json::object{{"lo", format_lower(res_b, 17)}, {"hi", format_upper(res_b, 17)}}},
                                       {"distance_in_b_estimate", std::fabs(mid_estimate(res_b) - b0)},
                                       {"verdict_there", rv}});
-    ftext << "resonance curve 4 lambda = " << 2 * l - 1 << " at this a: b in " << enclosure_text(res_b) << ", |b - b0| ~ " << std::fabs(mid_estimate(res_b) - b0)
+    ftext << "resonance curve 4 lambda = " << 2 * l - 1 << " at this a: b in " << enclosure_display(res_b) << ", |b - b0| ~ " << std::fabs(mid_estimate(res_b) - b0)
           << " (estimate); verdict there: " << rv << "\n";
   } else {
     ftext << "the resonance curve of region " << l << " does not pass through this a (a < (2l-1) pi/4)\n";
@@ -77,7 +77,8 @@ void flagged_points_near(const evaluation<imp>& ev, const imp& a, const imp& b, 
 
 int cmd_physical(const std::vector<std::string>& args, std::ostream& out) {
   const auto t0 = std::chrono::steady_clock::now();
-  const option_map o(args, {{"radius", true}, {"spin", true}, {"axis", true}, {"height", true}, {"g", true}, {"prec", true}, {"format", true}});
+  const option_map o(args, {{"radius", true}, {"spin", true}, {"axis", true}, {"height", true}, {"g", true}, {"prec", true}, {"format", true}, {"digits", true}});
+  apply_digits(o);
   std::string missing;
   for (const char* k : {"radius", "spin", "axis", "height"})
     if (!o.has(k)) missing += std::string(missing.empty() ? "" : ", ") + "--" + k;
@@ -136,7 +137,7 @@ int cmd_physical(const std::vector<std::string>& args, std::ostream& out) {
   } else {
     s << "diskcert physical: " << axis << " spin axis, R = " << *o.get("radius") << " m, spin = " << *o.get("spin") << " rad/s, h = " << *o.get("height")
       << " m, g = " << g_text << " m/s^2\n"
-      << "  a = " << enclosure_text(a) << "\n  b = " << enclosure_text(b) << "\n";
+      << "  a = " << enclosure_display(a) << "\n  b = " << enclosure_display(b) << "\n";
     if (ev) s << evaluation_text(*ev, q_all, seconds);
     s << "=> " << plain << "\n" << ftext.str();
   }

@@ -11,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "report/provenance.hpp"
 #include "cli/cli.hpp"
 #include "proof/claim.hpp"
 #include "report/certificate.hpp"
@@ -73,7 +74,8 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
     names.push_back(args[i]);
   }
   if (names.empty()) throw usage_error("usage: diskcert prove DIR|FILE.claim... [--out REPORTS] [--threads N] [--published FILE]");
-  const option_map o(opts, {{"out", true}, {"threads", true}, {"published", true}});
+  const option_map o(opts, {{"out", true}, {"threads", true}, {"published", true}, {"digits", true}});
+  apply_digits(o);
   const fs::path outdir = o.get("out").value_or("reports");
   const int threads = parse_threads(o);
   std::vector<claim> claims;
@@ -123,7 +125,7 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
   }
   write_atomically(outdir / "claims.md", index_md.str());
   write_atomically(outdir / "claims.tsv", claims_tsv(rows));
-  write_atomically(outdir / "index.json", json::value(json::object{{"claims", index_json}, {"software", software_json()}}).dump() + "\n");
+  write_atomically(outdir / "index.json", json::value(json::object{{"claims", index_json}, {"software", software_json()}, {"run", run_json()}}).dump() + "\n");
   write_report_index(outdir.string());
   out << claims.size() << " claims, " << undecided << " undecided; reports in " << outdir.string() << "\n";
   // the certificates just written, rechecked from their files alone

@@ -15,6 +15,7 @@
 #include "model/normal_form.hpp"
 #include "report/enclosure.hpp"
 #include "report/report_index.hpp"
+#include "report/provenance.hpp"
 
 namespace diskcert {
 
@@ -436,7 +437,8 @@ json::value derivation_json(const derivation_result& r) {
                       {"skipped", skipped},
                       {"step_seconds", steps},
                       {"seconds", r.seconds},
-                      {"software", software_json()}};
+                      {"software", software_json()},
+                      {"run", run_json()}};
 }
 
 std::string derivation_markdown(const derivation_result& r) {

@@ -12,6 +12,7 @@
 #include "report/report_index.hpp"
 #include "report/svg_plot.hpp"
 #include "util/parallel.hpp"
+#include "report/provenance.hpp"
 
 namespace diskcert {
 
@@ -196,6 +197,7 @@ json::value diagram_json(const diagram_result& d) {
                       {"box_arithmetic", interval_traits<idouble>::name},
                       {"regions", regions},
                       {"software", software_json()},
+                      {"run", run_json()},
                       {"seconds", d.seconds}};
 }
 

@@ -5,6 +5,7 @@
 #include "interval/decimal.hpp"
 #include "report/assumptions.hpp"
 #include "report/enclosure.hpp"
+#include "report/provenance.hpp"
 
 namespace diskcert {
 
@@ -116,6 +117,13 @@ json::value method_json() {
       {"model", model_basis()}};
 }
 
+// A zero's bracket for people: outward ends at display_digits() (or its own digits, at most `cap`),
+// common digits once.
+std::string bracket_display(const certified_root& c, int cap) {
+  const int dg = display_digits() ? display_digits() : std::min(root_digits(c), cap);
+  return common_digits(decimal_down(c.lo, dg), decimal_up(c.hi, dg));
+}
+
 json::array sections_json(const certify_result& r) {
   json::array sections;
   for (const auto& sec : r.sections) {
@@ -209,6 +217,7 @@ json::value certify_json(const certify_result& r) {
   o.emplace_back("timings", timings);
   o.emplace_back("method", method_json());
   o.emplace_back("software", software_json());
+  o.emplace_back("run", run_json());
   o.emplace_back("seconds", r.seconds);
   return o;
 }
@@ -223,9 +232,8 @@ std::string certify_text(const certify_result& r) {
     s << "endpoints only (brackets around the published values); the rest of the curve is not checked\n";
   for (size_t i = 0; i < r.roots.size(); ++i) {
     const auto& c = r.roots[i];
-    const int dg = std::min(root_digits(c), 40);
-    s << "  " << (c.kind == curve_fn::delta ? "delta = 0  " : (c.kind == curve_fn::left ? "left end   " : "right end  ")) << "b in [" << decimal_down(c.lo, dg)
-      << ", " << decimal_up(c.hi, dg) << "]  exists: " << (c.exists ? "yes" : "NO") << ", unique: " << (c.unique ? "yes" : "NO") << "\n";
+    s << "  " << (c.kind == curve_fn::delta ? "delta = 0  " : (c.kind == curve_fn::left ? "left end   " : "right end  ")) << "b in " << bracket_display(c, 40)
+      << "  exists: " << (c.exists ? "yes" : "NO") << ", unique: " << (c.unique ? "yes" : "NO") << "\n";
   }
   for (const auto& p : r.published) {
     s << "  published " << curve_fn_name(p.pub.side) << " end " << p.pub.printed << ": ";
@@ -269,11 +277,10 @@ std::string certify_markdown(const certify_result& r) {
     s << "**Endpoints only**: brackets around the published values; the rest of the curve is not checked by this run.\n\n";
   }
   s << "## Zeros (enclosures; existence by certified sign change at exact ends, uniqueness by a derivative enclosure)\n\n";
-  s << "| what | b lower | b upper | exists | unique | value at lower end | value at upper end | derivative over bracket | bits |\n|---|---|---|---|---|---|---|---|---|\n";
+  s << "| what | b (common digits, then [lower, upper]) | exists | unique | value at lower end | value at upper end | derivative over bracket | bits |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : r.roots) {
-    const int dg = std::min(root_digits(c), 40);
-    s << "| " << (c.kind == curve_fn::delta ? "delta = 0" : std::string(curve_fn_name(c.kind)) + " end: " + curve_fn_formula(c.kind) + " = 0") << " | " << decimal_down(c.lo, dg) << " | "
-      << decimal_up(c.hi, dg) << " | " << (c.exists ? "yes" : "**no**") << " | " << (c.unique ? "yes" : "**no**") << " | "
+    s << "| " << (c.kind == curve_fn::delta ? "delta = 0" : std::string(curve_fn_name(c.kind)) + " end: " + curve_fn_formula(c.kind) + " = 0") << " | "
+      << bracket_display(c, 40) << " | " << (c.exists ? "yes" : "**no**") << " | " << (c.unique ? "yes" : "**no**") << " | "
       << pair_text(c.g_at_lo_lo, c.g_at_lo_hi, 6) << " | " << pair_text(c.g_at_hi_lo, c.g_at_hi_hi, 6) << " | "
       << pair_text(c.derivative_lo, c.derivative_hi, 6) << " | " << c.precision_bits << " |\n";
   }
@@ -287,8 +294,7 @@ std::string certify_markdown(const certify_result& r) {
   }
   s << "\n## Flagged points: the fourth-order test cannot decide, higher-order terms (sixth order next) are needed\n\n";
   for (const auto& c : r.roots) {
-    const int dg = std::min(root_digits(c), 25);
-    if (c.kind != curve_fn::delta) s << "- b in [" << decimal_down(c.lo, dg) << ", " << decimal_up(c.hi, dg) << "]: |delta| = rho (end of an instability section)\n";
+    if (c.kind != curve_fn::delta) s << "- b in " << bracket_display(c, 25) << ": |delta| = rho (end of an instability section)\n";
   }
   s << "\nThe crossings of delta = 0 with the curve are decided at fourth order: on the resonance curve (6.9) applies, and there "
        "|delta| = 0 < rho (certified on the boxes around them, inside an instability section), so the motion is unstable.\n";

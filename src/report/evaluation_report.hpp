@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "report/provenance.hpp"
 #include "model/evaluate.hpp"
 #include "report/assumptions.hpp"
 #include "report/enclosure.hpp"
@@ -79,6 +80,7 @@ inline json::value evaluation_json(const evaluation<I>& ev, unsigned want, const
   o.emplace_back("timings", timings);
   if (!tolerance.empty()) o.emplace_back("tolerance", tolerance);
   o.emplace_back("software", software_json());
+  o.emplace_back("run", run_json());
   o.emplace_back("seconds", seconds);
   return o;
 }
@@ -89,17 +91,17 @@ inline std::string evaluation_text(const evaluation<I>& ev, unsigned want, doubl
   s << "diskcert eval: " << (ev.on_resonance_curve ? "resonance curve of region " : "point in region ") << ev.region;
   if (ev.n) s << ", n = " << *ev.n;
   s << "\narithmetic: " << interval_traits<I>::name << ", " << interval_traits<I>::precision() << " bits\n";
-  s << "all values are rigorous enclosures [lower, upper]\n";
-  s << "  b       " << enclosure_text(*ev.b) << "\n";
+  s << "all values are rigorous enclosures: common digits, then [lower, upper] continuations\n";
+  s << "  b       " << enclosure_display(*ev.b) << "\n";
   for (const auto& [name, q] : quantity_names()) {
     const auto* f = field(ev, q);
     if (f && f->has_value() && ((want & q) || q == q_a || (q == q_A && !ev.lambda))) {
       std::string pad = name;
       pad.resize(8, ' ');
-      s << "  " << pad << enclosure_text(**f) << "\n";
+      s << "  " << pad << enclosure_display(**f) << "\n";
     }
   }
-  if (ev.stability_margin && (want & (q_delta | q_rho))) s << "  |delta|-rho " << enclosure_text(*ev.stability_margin) << "\n";
+  if (ev.stability_margin && (want & (q_delta | q_rho))) s << "  |delta|-rho " << enclosure_display(*ev.stability_margin) << "\n";
   const bool decided = ev.verdict != stability::not_asked;
   s << "verdict: " << (decided ? stability_text(ev.verdict) : "not determined by the quantities asked for");
   if (decided) s << " (" << ev.verdict_reason << ")";
