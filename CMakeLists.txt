@@ -68,6 +68,8 @@ add_library(diskcert_core STATIC
   src/report/claim_report.cpp
   src/report/report_index.cpp
   src/report/provenance.cpp
+  src/report/markdown_html.cpp
+  src/report/report_summary.cpp
   src/report/svg_plot.cpp
   src/derivation/check_derivation.cpp
   src/diagram/trace.cpp

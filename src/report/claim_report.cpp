@@ -6,8 +6,49 @@
 
 #include "diskcert_version.hpp"
 #include "report/enclosure.hpp"
+#include "report/provenance.hpp"
 
 namespace diskcert {
+
+const char* limit_kind_text(limit_kind k) {
+  switch (k) {
+    case limit_kind::rest_of_curve: return "rest_of_curve";
+    case limit_kind::beyond_range: return "beyond_range";
+    case limit_kind::section_ends: return "section_ends";
+    case limit_kind::off_curve: return "off_curve";
+    case limit_kind::model: return "model";
+    case limit_kind::framework: return "framework";
+    case limit_kind::between_samples: return "between_samples";
+    case limit_kind::identities: return "identities";
+  }
+  return "";
+}
+
+std::vector<claim_limit> claim_limits(const claim& c) {
+  std::vector<claim_limit> v;
+  if (c.is_derivation()) {
+    v.push_back({limit_kind::between_samples, "anything between the sample points: the agreement is checked at " + std::to_string(c.derivation.points.size()) +
+                                                  " points (a, b) and " + std::to_string(c.derivation.v_samples) + " values of v each, not on a continuum"});
+    v.push_back({limit_kind::identities, "the algebraic identities behind the closed-form integrands (checked numerically, not symbolically)"});
+    return v;
+  }
+  if (c.range_lo.empty())
+    v.push_back({limit_kind::rest_of_curve, "the rest of the resonance curve of region " + std::to_string(c.region) +
+                                                ": only brackets around the printed ends were refined; that these are the only ends, and the motion "
+                                                "between and beyond them, are not checked by this run"});
+  else
+    v.push_back({limit_kind::beyond_range, "b outside [" + c.range_lo + ", " + c.range_hi + "]: nothing is claimed beyond the range (the paper's claim is for every b > 0)"});
+  v.push_back({limit_kind::section_ends, "stability at the section ends themselves: there |delta| = rho and the fourth-order test (6.9) does not decide; "
+                                         "higher-order normal forms are needed"});
+  v.push_back({limit_kind::off_curve, "anything off the resonance curves: the verdicts elsewhere in the stability regions ((6.8): delta != 0) "
+                                      "are not part of this certificate"});
+  v.push_back({limit_kind::model, "the model: every number rests on the paper's reduction (4.4)-(4.7), which agrees with a derivation from the "
+                                  "Hamiltonian (1.6) at sample points (claim perturbed_hamiltonian) but is not proved symbolically; a second route "
+                                  "through the exact impact map of the physical model is not part of this certificate"});
+  v.push_back({limit_kind::framework, "stability of the full nonlinear motion beyond the paper's framework (first approximation, fourth-order "
+                                      "normal form (6.1), the Arnold-Moser theorem as the paper applies it)"});
+  return v;
+}
 
 json::value claim_report_json(const claim& c, const claim_verdict& v, const json::value& certificate) {
   json::array reasons, checks;
@@ -22,7 +63,24 @@ json::value claim_report_json(const claim& c, const claim_verdict& v, const json
                       {"verdict_scope", v.scope.empty() ? json::value(nullptr) : json::value(v.scope)},
                       {"reasons", reasons},
                       {"checks", checks},
+                      {"does_not_prove", [&] {
+                         json::array a;
+                         for (const auto& l : claim_limits(c)) a.push_back(json::object{{"kind", limit_kind_text(l.kind)}, {"text", l.text}});
+                         return a;
+                       }()},
                       {"certificate", certificate}};
+}
+
+// Markdown headings one level down (the certificate's page is a part of the claim's page: one title).
+std::string demoted(const std::string& md) {
+  std::istringstream in(md);
+  std::string out;
+  bool code = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("```", 0) == 0) code = !code;
+    out += (!code && line.rfind("#", 0) == 0 ? "#" : "") + line + "\n";
+  }
+  return out;
 }
 
 std::string claim_report_markdown(const claim& c, const claim_verdict& v, const std::string& certificate_md) {
@@ -31,9 +89,12 @@ std::string claim_report_markdown(const claim& c, const claim_verdict& v, const 
   if (!c.source.empty()) md << "**Source:** " << c.source << "\n\n";
   md << "**Verdict:** " << v.said() << ": ";
   for (const auto& s : v.reasons) md << s << ". ";
-  md << "\n\nClaim file `" << c.file << "`:\n\n```\n" << c.text << "```\n\n" << certificate_md;
-  md << "\nSoftware: diskcert " << DISKCERT_VERSION << " (commit " << DISKCERT_GIT_COMMIT << ", tree " << DISKCERT_GIT_TREE << "), g++ " << __VERSION__
-     << ", " << DISKCERT_BUILD_TYPE << " build, flags " << DISKCERT_CXX_FLAGS << ", MPFR " << mpfr_get_version() << ".\n";
+  md << "\n\n> **What this does not prove**\n>\n";
+  for (const auto& l : claim_limits(c)) md << "> - " << l.text << "\n";
+  md << "\nClaim file `" << c.file << "`:\n\n```\n" << c.text << "```\n\n" << demoted(certificate_md);
+  md << "\n## Provenance\n\n- Software: diskcert " << DISKCERT_VERSION << " (commit " << DISKCERT_GIT_COMMIT << ", tree " << DISKCERT_GIT_TREE << "), g++ "
+     << __VERSION__ << ", " << DISKCERT_BUILD_TYPE << " build, flags " << DISKCERT_CXX_FLAGS << ", MPFR " << mpfr_get_version() << "\n- Run: " << run_text()
+     << "\n- Recheck: `diskcert check " << c.name << ".json`\n";
   return md.str();
 }
 

@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "diskcert_version.hpp"
+#include "report/markdown_html.hpp"
+#include "report/report_summary.hpp"
 #include "report/svg_plot.hpp"
 
 namespace fs = std::filesystem;
@@ -81,55 +83,55 @@ void write_report_index(const std::string& dir_text) {
   }
   if (fs::exists(data / "benchmarks" / "extremes.md")) figures.push_back({"extreme and stiff parameters", rel(data / "benchmarks" / "extremes.md"), "Markdown"});
 
-  std::ostringstream md, html;
+  std::ostringstream md;
   const std::string software = std::string("diskcert ") + DISKCERT_VERSION + " (" + DISKCERT_GIT_COMMIT + "), g++ " + __VERSION__ + ", MPFR " + mpfr_get_version();
   md << "# diskcert report\n\nEverything below was computed by " << software
-     << ". Each enclosure in the linked files is rigorous unless it is labelled an estimate.\n\n";
-  html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>diskcert report</title>\n"
-       << "<style>body{font-family:sans-serif;max-width:1150px;margin:2em auto;padding:0 1em}table{border-collapse:collapse}"
-       << "td,th{border:1px solid #bbb;padding:4px 8px;vertical-align:top}.certified{color:#176d2c}.refuted{color:#b3261e}.undecided{color:#8a6d00}</style>"
-       << "</head><body>\n<h1>diskcert report</h1>\n<p>Everything below was computed by " << xml_escape(software)
-       << ". Each enclosure in the linked files is rigorous unless it is labelled an estimate.</p>\n";
+     << ". Each enclosure in the linked files is rigorous unless it is labelled an estimate; every certificate can be rechecked "
+        "from its file alone with `diskcert check`.\n\n";
+  md << summary_markdown(read_summary(dir.string()));
   md << "## Certificates of the published claims\n\n";
-  html << "<h2>Certificates of the published claims</h2>\n";
   if (claims.empty()) {
     md << "(none in this directory: run `diskcert prove proofs --out " << dir_text << "`)\n\n";
-    html << "<p>(none in this directory)</p>\n";
   } else {
     md << "| claim | statement | verdict | why | certificate |\n|---|---|---|---|---|\n";
-    html << "<table><tr><th>claim</th><th>statement</th><th>verdict</th><th>why</th><th>certificate</th></tr>\n";
-    for (const auto& c : claims) {
+    for (const auto& c : claims)
       md << "| [" << c.claim << "](" << c.claim << ".md) | " << md_cell(c.statement) << " | **" << c.verdict << "** | " << md_cell(c.reason) << " | [JSON](" << c.claim
          << ".json) |\n";
-      html << "<tr><td><a href=\"" << xml_escape(c.claim) << ".md\">" << xml_escape(c.claim) << "</a></td><td>" << xml_escape(c.statement) << "</td><td class=\""
-           << xml_escape(c.verdict) << "\"><b>" << xml_escape(c.verdict) << "</b></td><td>" << xml_escape(c.reason) << "</td><td><a href=\"" << xml_escape(c.claim)
-           << ".json\">JSON</a></td></tr>\n";
-    }
-    html << "</table>\n";
     md << "\n";
   }
   const auto section = [&](const char* title, const std::vector<link>& links, const char* missing) {
     md << "## " << title << "\n\n";
-    html << "<h2>" << title << "</h2>\n";
     if (links.empty()) {
       md << missing << "\n\n";
-      html << "<p>" << xml_escape(missing) << "</p>\n";
       return;
     }
     for (const auto& l : links) {
       if (l.image) md << "![" << l.title << "](" << l.target << ")\n\n";
       md << "- [" << l.title << "](" << l.target << ") (" << l.what << ")\n";
-      if (l.image) html << "<p><img src=\"" << xml_escape(l.target) << "\" alt=\"" << xml_escape(l.title) << "\" style=\"max-width:100%\"></p>\n";
-      html << "<p><a href=\"" << xml_escape(l.target) << "\">" << xml_escape(l.title) << "</a> (" << l.what << ")</p>\n";
     }
     md << "\n";
   };
   section("Diagram", diagram, "(not in this directory: run `diskcert diagram --out DIR`)");
   section("Curve tables", tables, "(none found in data/)");
   section("Error against time, extreme cases", figures, "(none found in data/benchmarks/)");
-  html << "</body></html>\n";
   write_file_atomically((dir / "index.md").string(), md.str());
-  write_file_atomically((dir / "index.html").string(), html.str());
+  // every Markdown page of the report also as HTML (links between pages point at the HTML)
+  for (const fs::path& d : {dir, dir / "data"}) {
+    if (!fs::is_directory(d)) continue;
+    for (const auto& e : fs::directory_iterator(d)) {
+      if (e.path().extension() != ".md") continue;
+      std::ifstream in(e.path());
+      std::stringstream text;
+      text << in.rdbuf();
+      const std::string page = text.str();
+      const size_t h = page.find("# ");
+      std::string title = h == 0 ? page.substr(2, page.find('\n') - 2) : e.path().stem().string();
+      title.erase(std::remove(title.begin(), title.end(), '`'), title.end());
+      fs::path html = e.path();
+      html.replace_extension(".html");
+      write_file_atomically(html.string(), markdown_html(page, title));
+    }
+  }
 }
 
 }  // namespace diskcert

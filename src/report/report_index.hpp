@@ -6,7 +6,9 @@
 // verdict, statement, reason), diagram.svg / .md / _boxes.csv / .png (written by `diskcert
 // diagram`) -- and links the tables and figures kept in the source tree's data/ directory
 // (relative links when dir lies inside the tree).  Both commands call it last, so the index always
-// lists what the directory holds.  Files are written atomically.
+// lists what the directory holds.  The index opens with the summary of report_summary.hpp; every
+// Markdown page of the folder (and of its data/) is also written as HTML (markdown_html.hpp), so
+// the folder reads the same in a browser.  Files are written atomically.
 #include <string>
 #include <vector>
 

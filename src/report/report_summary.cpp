@@ -1,0 +1,131 @@
+#include "report/report_summary.hpp"
+
+#include <mpfr.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "certify/certify.hpp"
+#include "report/enclosure.hpp"
+#include "report/json.hpp"
+
+namespace fs = std::filesystem;
+
+namespace diskcert {
+
+namespace {
+
+std::string str(const json::value& v, const std::string& key) {
+  const json::value* f = v.find(key);
+  return f && f->as_string() ? *f->as_string() : "";
+}
+std::string yes_no(const json::value& v, const std::string& key) {
+  const json::value* f = v.find(key);
+  if (!f || !f->as_bool()) return "undecided";
+  return *f->as_bool() ? "yes" : "no";
+}
+
+// A bracket given by exact hexadecimal ends, to 16 digits rounded outward, common digits once.
+std::string bracket_of(const json::value& ex) {
+  mp_real lo = mp_real::with_precision(512), hi = mp_real::with_precision(512);
+  if (mpfr_set_str(lo.get(), str(ex, "lo").c_str(), 16, MPFR_RNDD) != 0 || mpfr_set_str(hi.get(), str(ex, "hi").c_str(), 16, MPFR_RNDU) != 0) return "?";
+  return common_digits(decimal_down(lo, 16), decimal_up(hi, 16));
+}
+
+void add_once(std::vector<std::string>& v, const std::string& s) {
+  if (std::find(v.begin(), v.end(), s) == v.end()) v.push_back(s);
+}
+
+void read_one(const json::value& doc, report_summary& s, std::set<std::string>& seen) {
+  const std::string verdict = str(doc, "verdict"), statement = str(doc, "statement");
+  add_once(verdict == "certified" ? s.certified : verdict == "refuted" ? s.refuted : s.undecided, statement + " (`" + str(doc, "claim") + "`)");
+  const json::value* cert = doc.find("certificate");
+  const long region = cert && cert->find("region") && cert->find("region")->as_integer() ? *cert->find("region")->as_integer() : 0;
+  if (const json::value* n = doc.find("does_not_prove"); n && n->as_array())
+    for (const auto& l : *n->as_array()) {
+      const std::string kind = str(l, "kind");
+      if (kind == "beyond_range") s.whole_range_regions.insert(region);
+      s.limits.push_back({region, kind, str(l, "text")});
+    }
+  const json::value* pubs = cert ? cert->find("published_checks") : nullptr;
+  if (!pubs || !pubs->as_array()) return;
+  for (const auto& p : *pubs->as_array()) {
+    const std::string key = std::to_string(region) + str(p, "side") + str(p, "printed");
+    const json::value* ex = p.find("endpoint_b_exact");
+    if (seen.count(key) || !ex || ex->is_null()) continue;
+    seen.insert(key);
+    s.ends.push_back({region, str(p, "side"), str(p, "printed"), bracket_of(*ex), str(p, "correctly_rounded"), yes_no(p, "published_correctly_rounded"),
+                      yes_no(p, "published_inside_section")});
+  }
+}
+
+}  // namespace
+
+report_summary read_summary(const std::string& dir) {
+  report_summary s;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".json") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::set<std::string> seen;
+  for (const auto& f : files) {
+    std::ifstream in(f);
+    std::stringstream text;
+    text << in.rdbuf();
+    try {
+      const json::value doc = json::parse(text.str());
+      if (doc.find("claim_text")) read_one(doc, s, seen);
+    } catch (const std::exception&) {
+      continue;  // not a claim report
+    }
+  }
+  std::sort(s.ends.begin(), s.ends.end(), [](const summary_end& a, const summary_end& b) { return std::tie(a.region, a.side) < std::tie(b.region, b.side); });
+  // a region's "rest of the curve" is not a limit of the folder when a whole-range claim of that region is in it
+  for (const auto& l : s.limits)
+    if (!(l.kind == "rest_of_curve" && s.whole_range_regions.count(l.region))) add_once(s.not_proved, l.text);
+  std::map<long, int> inside;
+  for (const auto& e : s.ends) inside[e.region] += e.inside_section == "yes" ? 1 : 0;
+  for (const auto& [r, n] : inside)
+    if (n == 2) s.inner_regions.push_back(r);
+  return s;
+}
+
+std::string summary_markdown(const report_summary& s) {
+  std::ostringstream md;
+  md << "## Summary\n\n";
+  if (!s.ends.empty()) {
+    md << "| region | end | printed | certified (existence and uniqueness proved) | certified, rounded to the printed digits | printed correctly rounded? | printed value inside the certified section? |\n"
+          "|---|---|---|---|---|---|---|\n";
+    for (const auto& e : s.ends)
+      md << "| " << e.region << " | " << e.side << " | " << e.printed << " | " << e.certified << " | " << e.rounded << " | " << e.correctly_rounded << " | "
+         << e.inside_section << " |\n";
+    md << "\n";
+    if (!s.inner_regions.empty()) {
+      md << "**Finding:** in region" << (s.inner_regions.size() > 1 ? "s" : "");
+      for (size_t i = 0; i < s.inner_regions.size(); ++i) md << (i ? (i + 1 == s.inner_regions.size() ? " and " : ", ") : " ") << s.inner_regions[i];
+      md << " both printed ends lie inside the certified instability section: the printed sections are inner approximations "
+            "(the printed left ends are a little too large, the right ends a little too small), not the correctly rounded ends.\n\n";
+    }
+  }
+  const auto list = [&](const char* title, const std::vector<std::string>& v) {
+    if (v.empty()) return;
+    md << "**" << title << "**\n\n";
+    for (const auto& x : v) md << "- " << x << "\n";
+    md << "\n";
+  };
+  list("Certified", s.certified);
+  list("Refuted (the certificate contradicts the printed statement)", s.refuted);
+  list("Undecided", s.undecided);
+  if (!s.not_proved.empty()) {
+    md << "> **What these certificates do not prove**\n>\n";
+    for (const auto& x : s.not_proved) md << "> - " << x << "\n";
+    md << "\n";
+  }
+  return md.str();
+}
+
+}  // namespace diskcert

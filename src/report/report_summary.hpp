@@ -1,0 +1,36 @@
+#pragma once
+// The summary a report opens with (index.md / index.html), read from the claim reports in a folder:
+// the certified ends beside the printed ones, what the comparison finds, and what is certified,
+// refuted, undecided and not proved.
+#include <set>
+#include <string>
+#include <vector>
+
+namespace diskcert {
+
+struct summary_end {
+  long region = 0;
+  std::string side, printed, certified, rounded;  // certified: the bracket, common digits once
+  std::string correctly_rounded, inside_section;  // "yes" | "no" | "undecided"
+};
+
+struct report_summary {
+  std::vector<summary_end> ends;                       // by region, left before right
+  std::vector<long> inner_regions;                     // regions whose printed section lies inside the certified one
+  std::vector<std::string> certified, refuted, undecided;  // claim statements
+  std::vector<std::string> not_proved;                 // the does_not_prove items of the claims, once each, but a
+                                                       // region's rest_of_curve when a whole-range claim of it is present
+  // as read: every item with its claim's region and kind, and the regions with a whole-range claim
+  struct limit_item {
+    long region;
+    std::string kind, text;
+  };
+  std::vector<limit_item> limits;
+  std::set<long> whole_range_regions;
+};
+
+// Reads every claim report (*.json with a claim_text) in dir; files that are not are skipped.
+report_summary read_summary(const std::string& dir);
+std::string summary_markdown(const report_summary& s);
+
+}  // namespace diskcert
