@@ -23,6 +23,8 @@
 #include "util/progress.hpp"
 #include "interval/decimal.hpp"
 #include "model/evaluate.hpp"
+#include "diskcert_version.hpp"
+#include "report/provenance.hpp"
 #include "report/svg_plot.hpp"
 #include "util/parallel.hpp"
 
@@ -201,6 +203,7 @@ int bench_error(const std::vector<std::string>& args, std::ostream& out) {
   render_results(points, jobs, results, r);
   svg_axes ax;
   ax.title = "diskcert: certified size against wall time (double, MPFR 64 ... " + std::to_string(ladder.back()) + " bits)";
+  ax.subtitle = std::string("diskcert ") + DISKCERT_VERSION + " (" + DISKCERT_GIT_COMMIT + ", " + DISKCERT_GIT_TREE + "); " + run_text();
   ax.x_label = "median wall time per evaluation or endpoint refinement [s]";
   ax.y_label = "radius of delta, rho / width of the endpoint bracket";
   ax.x_log10 = ax.y_log10 = true;

@@ -3,8 +3,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
+#include "diskcert_version.hpp"
 #include "interval/decimal.hpp"
 #include "model/resonance.hpp"
 #include "report/certificate.hpp"
@@ -103,27 +105,24 @@ diagram_result make_diagram(const diagram_options& o) {
   return d;
 }
 
-std::string diagram_svg(const diagram_result& d) {
-  svg_axes ax;
-  ax.title = "Stability regions 1-" + std::to_string(d.options.regions) + " of the bouncing disk (Fig. 3), from certified box chains";
-  ax.x_label = "a = omega2 (2h/g)^(1/2)";
-  ax.y_label = "b = 4g / (omega2^2 R)";
-  ax.x_lo = 0;
-  ax.x_hi = d.options.regions * M_PI / 2;
-  ax.y_lo = 0;
-  ax.y_hi = d.options.b_max;
-  ax.width = 1250;
-  ax.legend_width = 380;
-  ax.height = 620;
+namespace {
+
+struct diagram_layers {
   std::vector<svg_polygon> polys;
   std::vector<svg_boxes> boxes;
   std::vector<svg_series> lines;
   std::vector<svg_text> labels;
+};
+
+// Everything drawn, in data coordinates; `legend`: label the entries (the main plot only).
+diagram_layers layers_of(const diagram_result& d, bool legend) {
+  diagram_layers g;
   const double top = d.options.b_max * 1.1;
   for (const auto& r : d.regions) {
+    const bool lab = legend && r.region == 1;
     const double left = (r.region - 1) * M_PI / 2;
     svg_polygon hatch;
-    hatch.label = r.region == 1 ? "|A| > 1 certified: unstable (first approximation)" : "";
+    hatch.label = lab ? "|A| > 1 certified: unstable (first approximation)" : "";
     hatch.fill = "#888888";
     hatch.hatched = true;
     const auto& bx = r.border.boxes;
@@ -135,30 +134,74 @@ std::string diagram_svg(const diagram_result& d) {
       }
       hatch.points.emplace_back(bx.back().a_hi, top);
       hatch.points.emplace_back(left, top);
-      polys.push_back(hatch);
+      g.polys.push_back(hatch);
     }
-    boxes.push_back({r.region == 1 ? "boxes of the border |A| = 1" : "", "#000000", as_rects(r.border)});
-    boxes.push_back({r.region == 1 ? "boxes of the resonance curve A = 0" : "", "#1f5fbf", as_rects(r.resonance)});
-    boxes.push_back({r.region == 1 ? "boxes meeting delta = 0 on every vertical" : "", "#7fcf8f", as_rects(r.delta_zero)});
-    svg_series border{r.region == 1 ? "|A| = 1 (region border)" : "", "#000000", "", false, centres(r.border), 1.4};
-    svg_series res{r.region == 1 ? "resonance curve A = 0 (4 lambda = 2l - 1)" : "", "#1f5fbf", "", false, centres(r.resonance), 1.4};
-    svg_series dz{r.region == 1 ? "delta = 0, joining box centres (dashed)" : "", "#0b5d1e", "6,4", false, centres(r.delta_zero), 1.4};
-    svg_series line{"", "#000000", "", false, {{r.region * M_PI / 2, 0.0}, {r.region * M_PI / 2, top}}, 1.0};
-    lines.push_back(border);
-    lines.push_back(res);
-    lines.push_back(dz);
-    lines.push_back(line);
+    g.boxes.push_back({lab ? "boxes of the border |A| = 1" : "", "#000000", as_rects(r.border)});
+    g.boxes.push_back({lab ? "boxes of the resonance curve A = 0" : "", "#1f5fbf", as_rects(r.resonance)});
+    g.boxes.push_back({lab ? "boxes meeting delta = 0 on every vertical" : "", "#3fae55", as_rects(r.delta_zero)});
+    g.lines.push_back({lab ? "|A| = 1 (region border)" : "", "#000000", "", false, centres(r.border), 1.4});
+    g.lines.push_back({lab ? "resonance curve A = 0 (4 lambda = 2l - 1)" : "", "#1f5fbf", "", false, centres(r.resonance), 1.4});
+    g.lines.push_back({lab ? "delta = 0, joining box centres (dashed)" : "", "#0b5d1e", "6,4", false, centres(r.delta_zero), 1.4});
+    g.lines.push_back({"", "#000000", "", false, {{r.region * M_PI / 2, 0.0}, {r.region * M_PI / 2, top}}, 1.0});
     for (const auto& pts : r.section_points) {
-      svg_series sec{r.region == 1 ? "instability section (certified)" : "", "#d62728", "", false, {}, 4.0};
+      svg_series sec{lab ? "instability section (certified)" : "", "#d62728", "", false, {}, 4.0};
       for (const auto& p : pts) sec.points.emplace_back(p.a, p.b);
-      lines.push_back(sec);
+      g.lines.push_back(sec);
     }
-    svg_series cross{r.region == 1 ? "delta = 0 on the resonance curve (certified)" : "", "#000000", "", true, {}, 0.0};
+    svg_series cross{lab ? "delta = 0 on the resonance curve (certified)" : "", "#000000", "", true, {}, 0.0};
     for (const auto& p : r.crossings) cross.points.emplace_back(p.a, p.b);
-    lines.push_back(cross);
-    labels.push_back({left + M_PI / 4, d.options.b_max * 0.06, std::to_string(r.region)});
+    g.lines.push_back(cross);
+    if (legend) g.labels.push_back({left + M_PI / 4, d.options.b_max * 0.06, std::to_string(r.region)});
   }
-  return render_plot(ax, polys, boxes, lines, labels);
+  return g;
+}
+
+// The zoomed inset around region r's sections and crossings, or nothing when it has none.
+std::optional<svg_axes> inset_axes(const region_diagram& r, int width, int height) {
+  double a0 = INFINITY, a1 = -INFINITY, b0 = INFINITY, b1 = -INFINITY;
+  for (const auto& pts : r.section_points)
+    for (const auto& p : pts) a0 = std::min(a0, p.a), a1 = std::max(a1, p.a), b0 = std::min(b0, p.b), b1 = std::max(b1, p.b);
+  for (const auto& p : r.crossings) a0 = std::min(a0, p.a), a1 = std::max(a1, p.a), b0 = std::min(b0, p.b), b1 = std::max(b1, p.b);
+  if (!(a0 <= a1 && b0 <= b1)) return std::nullopt;
+  const double ma = std::max(0.6 * (a1 - a0), 1e-4), mb = std::max(0.6 * (b1 - b0), 1e-4);
+  svg_axes ax;
+  ax.title = "region " + std::to_string(r.region) + ": the instability section, zoomed";
+  ax.x_label = "a";
+  ax.y_label = "b";
+  ax.x_lo = a0 - ma, ax.x_hi = a1 + ma, ax.y_lo = b0 - mb, ax.y_hi = b1 + mb;
+  ax.width = width, ax.height = height, ax.legend_width = 20;
+  ax.id = "inset" + std::to_string(r.region);
+  return ax;
+}
+
+}  // namespace
+
+std::string diagram_svg(const diagram_result& d) {
+  svg_axes ax;
+  ax.title = "Stability regions 1-" + std::to_string(d.options.regions) + " of the bouncing disk (Fig. 3), from certified box chains";
+  ax.subtitle = "diskcert " DISKCERT_VERSION " (" DISKCERT_GIT_COMMIT "); zoomed insets below: the sections are too short to see at this scale";
+  ax.x_label = "a = omega2 (2h/g)^(1/2)";
+  ax.y_label = "b = 4g / (omega2^2 R)";
+  ax.x_lo = 0;
+  ax.x_hi = d.options.regions * M_PI / 2;
+  ax.y_lo = 0;
+  ax.y_hi = d.options.b_max;
+  ax.width = 1250;
+  ax.legend_width = 380;
+  ax.height = 620;
+  ax.id = "main";
+  const diagram_layers main = layers_of(d, true), plain = layers_of(d, false);
+  std::vector<svg_panel> panels{{render_plot(ax, main.polys, main.boxes, main.lines, main.labels), 0, 0}};
+  const int per_row = 3, iw = ax.width / per_row, ih = 340;
+  int k = 0;
+  for (const auto& r : d.regions) {
+    const auto in = inset_axes(r, iw, ih);
+    if (!in) continue;
+    panels.push_back({render_plot(*in, plain.polys, plain.boxes, plain.lines, {}), static_cast<double>((k % per_row) * iw),
+                      static_cast<double>(ax.height + (k / per_row) * ih)});
+    ++k;
+  }
+  return compose_svg(panels, ax.width, ax.height + ((k + per_row - 1) / per_row) * ih);
 }
 
 std::string diagram_csv(const diagram_result& d) {

@@ -75,9 +75,13 @@ std::string tick_label(double v, bool log10) {
 }
 std::vector<double> ticks(double lo, double hi, bool log10) {
   std::vector<double> t;
-  if (log10) {
-    const int step = std::max(1, static_cast<int>(std::ceil((hi - lo) / 12)));
-    for (double v = std::ceil(lo); v <= hi + 1e-9; v += step) t.push_back(v);
+  if (log10) {  // whole decades at a round step, multiples of the step
+    double step = 1;
+    for (double c : {1.0, 2.0, 5.0, 10.0, 20.0, 25.0, 50.0, 100.0, 200.0, 500.0, 1000.0}) {
+      step = c;
+      if ((hi - lo) / c <= 12) break;
+    }
+    for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9; v += step) t.push_back(v);
     return t;
   }
   const double raw = (hi - lo) / 8;
@@ -87,6 +91,15 @@ std::vector<double> ticks(double lo, double hi, bool log10) {
   return t;
 }
 }  // namespace
+
+std::string compose_svg(const std::vector<svg_panel>& panels, double width, double height) {
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(width) << "\" height=\"" << num(height) << "\">\n";
+  s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  for (const auto& p : panels) s << "<g transform=\"translate(" << num(p.x) << "," << num(p.y) << ")\">\n" << p.svg << "</g>\n";
+  s << "</svg>\n";
+  return s.str();
+}
 
 std::string render_line_plot(const svg_axes& ax, const std::vector<svg_series>& series) { return render_plot(ax, {}, {}, series, {}); }
 
@@ -99,14 +112,16 @@ std::string render_plot(const svg_axes& ax, const std::vector<svg_polygon>& poly
   std::ostringstream s;
   s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << ax.width << "\" height=\"" << ax.height
     << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
-  s << "<defs><clipPath id=\"frame\"><rect x=\"" << num(L) << "\" y=\"" << num(T) << "\" width=\"" << num(W) << "\" height=\"" << num(H) << "\"/></clipPath>\n";
+  s << "<defs><clipPath id=\"" << ax.id << "frame\"><rect x=\"" << num(L) << "\" y=\"" << num(T) << "\" width=\"" << num(W) << "\" height=\"" << num(H) << "\"/></clipPath>\n";
   for (size_t i = 0; i < polygons.size(); ++i)
     if (polygons[i].hatched)
-      s << "<pattern id=\"hatch" << i << "\" width=\"8\" height=\"8\" patternUnits=\"userSpaceOnUse\" patternTransform=\"rotate(45)\">"
+      s << "<pattern id=\"" << ax.id << "hatch" << i << "\" width=\"8\" height=\"8\" patternUnits=\"userSpaceOnUse\" patternTransform=\"rotate(45)\">"
         << "<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"8\" stroke=\"" << polygons[i].fill << "\" stroke-width=\"1.5\"/></pattern>\n";
   s << "</defs>\n";
   s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  s << "<text x=\"" << num(L + W / 2) << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" << xml_escape(ax.title) << "</text>\n";
+  s << "<text x=\"" << num(L + W / 2) << "\" y=\"" << (ax.subtitle.empty() ? 22 : 17) << "\" text-anchor=\"middle\" font-size=\"15\">" << xml_escape(ax.title) << "</text>\n";
+  if (!ax.subtitle.empty())
+    s << "<text x=\"" << num(L + W / 2) << "\" y=\"33\" text-anchor=\"middle\" font-size=\"10\" fill=\"#555555\">" << xml_escape(ax.subtitle) << "</text>\n";
   for (double v : ticks(ax.x_lo, ax.x_hi, ax.x_log10)) {
     s << "<line x1=\"" << num(X(v)) << "\" y1=\"" << num(T) << "\" x2=\"" << num(X(v)) << "\" y2=\"" << num(T + H)
       << "\" stroke=\"#dddddd\"/>\n";
@@ -119,11 +134,11 @@ std::string render_plot(const svg_axes& ax, const std::vector<svg_polygon>& poly
   }
   s << "<text x=\"" << num(L + W / 2) << "\" y=\"" << num(ax.height - 18) << "\" text-anchor=\"middle\">" << xml_escape(ax.x_label) << "</text>\n";
   s << "<text transform=\"translate(20," << num(T + H / 2) << ") rotate(-90)\" text-anchor=\"middle\">" << xml_escape(ax.y_label) << "</text>\n";
-  s << "<g clip-path=\"url(#frame)\">\n";
+  s << "<g clip-path=\"url(#" << ax.id << "frame)\">\n";
   for (size_t i = 0; i < polygons.size(); ++i) {
     std::string pts;
     for (const auto& [x, y] : polygons[i].points) pts += num(X(x)) + "," + num(Y(y)) + " ";
-    const std::string fill = polygons[i].hatched ? "url(#hatch" + std::to_string(i) + ")" : polygons[i].fill;
+    const std::string fill = polygons[i].hatched ? "url(#" + ax.id + "hatch" + std::to_string(i) + ")" : polygons[i].fill;
     s << "<polygon fill=\"" << fill << "\" stroke=\"none\" points=\"" << pts << "\"/>\n";
   }
   for (const auto& bx : boxes)
@@ -157,11 +172,11 @@ std::string render_plot(const svg_axes& ax, const std::vector<svg_polygon>& poly
     ly += 18;
   };
   for (size_t i = 0; i < polygons.size(); ++i) {
-    const std::string fill = polygons[i].hatched ? "url(#hatch" + std::to_string(i) + ")" : polygons[i].fill;
+    const std::string fill = polygons[i].hatched ? "url(#" + ax.id + "hatch" + std::to_string(i) + ")" : polygons[i].fill;
     legend(polygons[i].label, "<rect x=\"" + num(L + W + 12) + "\" y=\"" + num(ly - 6) + "\" width=\"30\" height=\"12\" fill=\"" + fill + "\" stroke=\"#888888\"/>\n");
   }
   for (const auto& bx : boxes)
-    legend(bx.label, "<rect x=\"" + num(L + W + 12) + "\" y=\"" + num(ly - 4) + "\" width=\"30\" height=\"8\" fill=\"" + bx.colour + "\" fill-opacity=\"0.35\"/>\n");
+    legend(bx.label, "<rect x=\"" + num(L + W + 12) + "\" y=\"" + num(ly - 4) + "\" width=\"30\" height=\"10\" fill=\"" + bx.colour + "\" fill-opacity=\"0.6\" stroke=\"" + bx.colour + "\"/>\n");
   for (const auto& se : series) {
     const std::string dash = se.dash.empty() ? "" : " stroke-dasharray=\"" + se.dash + "\"";
     const std::string marker = se.markers ? "<circle cx=\"" + num(L + W + 27) + "\" cy=\"" + num(ly) + "\" r=\"2.5\" fill=\"" + se.colour + "\"/>\n" : "";

@@ -19,6 +19,8 @@ struct svg_series {
 
 struct svg_axes {
   std::string title, x_label, y_label;
+  std::string subtitle;  // a small line under the title (e.g. which run produced the figure), or empty
+  std::string id;        // prefix of the SVG ids (clip path, patterns): distinct for plots composed into one figure
   double x_lo = 0, x_hi = 1, y_lo = 0, y_hi = 1;
   bool x_log10 = false, y_log10 = false;  // tick labels as 10^k (the data are already log10)
   int width = 820, height = 560;
@@ -50,6 +52,13 @@ std::string render_line_plot(const svg_axes& ax, const std::vector<svg_series>& 
 // the frame.  Boxes are drawn at least 1 pixel wide and high so thin ones stay visible.
 std::string render_plot(const svg_axes& ax, const std::vector<svg_polygon>& polygons, const std::vector<svg_boxes>& boxes,
                         const std::vector<svg_series>& series, const std::vector<svg_text>& labels);
+
+// Plots side by side and below each other in one SVG: each (svg, x, y) placed at its offset.
+struct svg_panel {
+  std::string svg;
+  double x = 0, y = 0;
+};
+std::string compose_svg(const std::vector<svg_panel>& panels, double width, double height);
 
 // Writes text to path via a temporary file and a rename: never half a file.
 void write_file_atomically(const std::string& path, const std::string& text);
