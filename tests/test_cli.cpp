@@ -1,5 +1,5 @@
 // The command line: every error path gives one line on stderr, nothing on stdout and exit
-// code 2; the JSON contract of `diskcert eval` (keys named by the issue); --only computes
+// code 2; the JSON contract of `diskcert eval` (its keys are a contract); --only computes
 // only what it must.
 #define BOOST_TEST_MODULE cli
 #include <boost/test/unit_test.hpp>

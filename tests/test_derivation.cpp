@@ -1,4 +1,4 @@
-// Issue 5: the jet arithmetic and the derivation of (4.4)-(4.7) from (1.6).
+// The jet arithmetic and the derivation of (4.4)-(4.7) from (1.6).
 //
 // The reference here is independent of src/derivation: Boost.Math's forward-mode autodiff
 // (multivariate, orders 4, 4, 2 in x1, x2, r) over Boost's 50-digit cpp_bin_float, round to nearest, and a

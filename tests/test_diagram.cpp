@@ -1,4 +1,4 @@
-// Issue 6: the box chains of Fig. 3, the centred form of delta in a, the diagram files, the
+// The box chains of Fig. 3, the centred form of delta in a, the diagram files, the
 // report index and `diskcert physical`.
 #define BOOST_TEST_MODULE diagram
 #include <boost/test/unit_test.hpp>

@@ -203,7 +203,7 @@ int bench_error(const std::vector<std::string>& args, std::ostream& out) {
   render_results(points, jobs, results, r);
   svg_axes ax;
   ax.title = "diskcert: certified size against wall time (double, MPFR 64 ... " + std::to_string(ladder.back()) + " bits)";
-  ax.subtitle = std::string("diskcert ") + DISKCERT_VERSION + " (" + DISKCERT_GIT_COMMIT + ", " + DISKCERT_GIT_TREE + "); " + run_text();
+  ax.subtitle = std::string("diskcert ") + DISKCERT_VERSION + " (" + DISKCERT_GIT_COMMIT + ", " + DISKCERT_GIT_TREE + "), bench error, " + run_brief();
   ax.x_label = "median wall time per evaluation or endpoint refinement [s]";
   ax.y_label = "radius of delta, rho / width of the endpoint bracket";
   ax.x_log10 = ax.y_log10 = true;

@@ -73,6 +73,11 @@ json::value run_json() {
                       {"hardware_threads", static_cast<long>(std::thread::hardware_concurrency())}};
 }
 
+std::string run_brief() {
+  const auto p = cpu();
+  return utc_now() + ", " + p.value_or("cpu unknown") + ", " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
+}
+
 std::string run_text() {
   std::optional<std::string> c;
   {
