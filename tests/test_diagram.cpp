@@ -28,12 +28,7 @@ std::string dec(double x) {
 }
 // A random double in [lo, hi] (callers print it with 17 digits and check the decimal is still inside).
 double inside(std::mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+std::string slurp(const fs::path& p) { return testing_support::file_text(p.string()); }
 }  // namespace
 
 // Border and resonance boxes contain the curve at random a of their cells (60-digit reference).

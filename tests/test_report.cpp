@@ -21,12 +21,7 @@ using testing_support::run;
 namespace fs = std::filesystem;
 
 namespace {
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read(const fs::path& p) { return testing_support::file_text(p.string()); }
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(markdown_pages_become_escaped_html) {

@@ -2,6 +2,7 @@
 // Helpers shared by the tests: exact comparisons of enclosures with MPFR numbers.
 #include <mpfr.h>
 
+#include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
@@ -20,6 +21,14 @@ inline std::ostream& operator<<(std::ostream& o, claim_outcome c) { return o << 
 }  // namespace diskcert
 
 namespace testing_support {
+
+// The whole text of a file ("" if it cannot be read).
+inline std::string file_text(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
 
 struct mp {
   explicit mp(mpfr_prec_t p = 256) { mpfr_init2(v, p); }
