@@ -1,6 +1,7 @@
 // diskcert certify: the instability sections of one resonance curve, certified.
 
 #include "cli/cli.hpp"
+#include "report/provenance.hpp"
 #include <algorithm>
 #include <tuple>
 
@@ -52,7 +53,7 @@ int cmd_certify(const std::vector<std::string>& args, std::ostream& out) {
   progress.clear();
   std::string rendered;
   if (format == "json") rendered = certify_json(r).dump() + "\n";
-  else if (format == "md") rendered = certify_markdown(r);
+  else if (format == "md") rendered = certify_markdown(r) + "\n" + provenance_markdown();
   else rendered = certify_text(r);
   out << rendered;
   return 0;

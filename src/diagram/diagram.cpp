@@ -263,9 +263,14 @@ std::string diagram_markdown(const diagram_result& d) {
     for (const auto& p : r.crossings) s << "- b in [" << p.b_lo << ", " << p.b_hi << "], a in [" << p.a_lo << ", " << p.a_hi << "]\n";
     s << "\n";
   }
-  s << "What the picture does not claim: a delta = 0 chain proves that delta = 0 meets every vertical line of each box (delta changes sign "
-       "across every box, on thick edges), not that these zeros form one curve; it does not exclude other zeros of delta in the region, and the pieces between a chain's ends and the "
-       "region border are not certified (the notes say where the chains stop).\n";
+  s << "> **What the picture does not prove**\n>\n"
+       "> - that the zeros in a delta = 0 chain form one curve: a chain proves that delta = 0 meets every vertical line of each box (delta changes "
+       "sign across every box, on thick edges), not d delta / db != 0\n"
+       "> - that delta has no other zeros in the region, or anything between a chain's ends and the region border (the notes say where the chains stop)\n"
+       "> - anything above b = " << d.options.b_max << " or, on the resonance curves, below b = 0.05; the stability at the sections' ends "
+       "(|delta| = rho: higher-order terms decide)\n\n"
+    << "Every box is rechecked from `diagram.json` (exact ends) by `diskcert check diagram.json`.\n\n"
+    << provenance_markdown();
   return s.str();
 }
 

@@ -1,10 +1,8 @@
 #include "report/claim_report.hpp"
 
-#include <mpfr.h>
 
 #include <sstream>
 
-#include "diskcert_version.hpp"
 #include "report/enclosure.hpp"
 #include "report/provenance.hpp"
 
@@ -92,9 +90,7 @@ std::string claim_report_markdown(const claim& c, const claim_verdict& v, const 
   md << "\n\n> **What this does not prove**\n>\n";
   for (const auto& l : claim_limits(c)) md << "> - " << l.text << "\n";
   md << "\nClaim file `" << c.file << "`:\n\n```\n" << c.text << "```\n\n" << demoted(certificate_md);
-  md << "\n## Provenance\n\n- Software: diskcert " << DISKCERT_VERSION << " (commit " << DISKCERT_GIT_COMMIT << ", tree " << DISKCERT_GIT_TREE << "), g++ "
-     << __VERSION__ << ", " << DISKCERT_BUILD_TYPE << " build, flags " << DISKCERT_CXX_FLAGS << ", MPFR " << mpfr_get_version() << "\n- Run: " << run_text()
-     << "\n- Recheck: `diskcert check " << c.name << ".json`\n";
+  md << "\n" << provenance_markdown() << "- Recheck: `diskcert check " << c.name << ".json`\n";
   return md.str();
 }
 

@@ -1,5 +1,6 @@
 #include "report/provenance.hpp"
 
+#include <mpfr.h>
 #include <unistd.h>
 
 #include <ctime>
@@ -7,6 +8,8 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+
+#include "diskcert_version.hpp"
 
 namespace diskcert {
 
@@ -71,6 +74,12 @@ json::value run_json() {
                       {"host", opt(host())},
                       {"cpu", opt(cpu())},
                       {"hardware_threads", static_cast<long>(std::thread::hardware_concurrency())}};
+}
+
+std::string provenance_markdown() {
+  return std::string("## Provenance\n\n- Software: diskcert ") + DISKCERT_VERSION + " (commit " + DISKCERT_GIT_COMMIT + ", tree " + DISKCERT_GIT_TREE +
+         "), g++ " + __VERSION__ + ", " + DISKCERT_BUILD_TYPE + " build, flags " + DISKCERT_CXX_FLAGS + ", MPFR " + mpfr_get_version() + "\n- Run: " +
+         run_text() + "\n";
 }
 
 std::string run_brief() {

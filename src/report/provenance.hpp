@@ -17,6 +17,8 @@ void set_command_line(const std::vector<std::string>& argv);
 json::value run_json();
 // One line for Markdown and text reports: "command `...`, 2026-12-16T10:00:00Z, host h (cpu), n hardware threads".
 std::string run_text();
+// "## Provenance" with the build (software) and the run, for the end of a Markdown certificate.
+std::string provenance_markdown();
 // The short form for a figure's subtitle: "2026-12-16T10:00:00Z, <cpu>, n hardware threads".
 std::string run_brief();
 
