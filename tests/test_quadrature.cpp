@@ -96,3 +96,20 @@ BOOST_AUTO_TEST_CASE(runge_integrand_forces_subdivision) {
   BOOST_TEST(res.stats.panels > 2);
   BOOST_TEST(log2_radius(res.value[0]) < -30);
 }
+
+// The bound |P_m''| <= P_m''(1) on [-1, 1] (Szego, Theorem 7.33.1) that the mean-value form of P_m'
+// rests on: attained at x = 1, never exceeded at 2001 points of [-1, 1], for every order the
+// quadrature uses; and P''(1) = (m-1) m (m+1) (m+2) / 8 by the second-derivative recurrence.
+BOOST_AUTO_TEST_CASE(legendre_second_derivative_bound) {
+  for (int m : {2, 3, 8, 24, 48, 80, 128, 256}) {
+    precision_guard g(200 + 2 * m);  // the interval recurrence widens like 2.4^m: guard bits as the rules use
+    const detail::legendre_recurrence<imp> P(m);
+    const imp at_one = P.second_derivative(imp(1));
+    BOOST_TEST(boost::numeric::subset(at_one, P.second_bound + imp(-1e-30, 1e-30)), "m=" << m);
+    for (int i = 0; i <= 2000; ++i) {
+      const imp x = imp(-1) + imp(i) / imp(1000);
+      const bool within = boost::numeric::abs(P.second_derivative(x)).lower() <= P.second_bound.upper();
+      BOOST_TEST_REQUIRE(within, "m=" << m << " i=" << i);
+    }
+  }
+}

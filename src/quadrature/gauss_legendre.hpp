@@ -5,8 +5,9 @@
 // P_m and enclosures w_i of the weights w_i = 2 / ((1 - x_i^2) P_m'(x_i)^2).
 // Guarantee: each exact node lies in its x_i and each exact weight in its w_i; the node boxes
 // are pairwise disjoint (verify_distinct_nodes), so the m boxes hold the m distinct roots.
-// Method (as Arb's arb_hypgeom_legendre_p_ui_root): a Newton iteration on point
-// intervals gives an approximation t; the interval Newton operator
+// Method (as Arb's arb_hypgeom_legendre_p_ui_root): a Newton iteration in plain MPFR (with
+// the precision doubled at each step, no enclosure: it only chooses where to look) gives an
+// approximation t; the interval Newton operator
 //     N(X) = t - P_m(t) / P_m'(X),   X = [t - r, t + r]
 // is evaluated with P_m, P_m' from the three-term recurrence in interval arithmetic;
 // N(X) inside the interior of X proves that X holds exactly one root (and the root lies
@@ -19,6 +20,7 @@
 // Rules are cached per thread by (m, precision).
 #include <cmath>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -49,6 +51,7 @@ struct legendre_recurrence {
       alpha.push_back(I(2 * k + 1) / I(k + 1));
       beta.push_back(I(k) / I(k + 1));
     }
+    second_bound = I(m - 1) * I(m) * I(m + 1) * I(m + 2) / I(8);
   }
   int degree() const { return static_cast<int>(alpha.size()) + 1; }
   std::pair<I, I> operator()(const I& x) const {
@@ -71,68 +74,123 @@ struct legendre_recurrence {
     }
     return s1;
   }
-  // P_m' over the box X, by the mean-value form P'(c) + P''(X) (X - c), c = mid X: the
-  // direct recurrence over X widens like 3^m * width(X), this form like 3^m * width(X)^2.
+  // P_m' over the box X, by the mean-value form P'(c) + P''(xi) (X - c), c = mid X.  Inside
+  // [-1, 1], |P_m''| <= P_m''(1) = (m-1) m (m+1) (m+2) / 8: P_m'' is 3 times the Gegenbauer
+  // polynomial C_{m-2}^{(5/2)}, and |C_n^(lambda)| attains its maximum on [-1, 1] at x = 1 for
+  // lambda > 0 (Szego, Orthogonal Polynomials, Theorem 7.33.1), so one recurrence at the point c
+  // suffices.  Outside [-1, 1], P''(X) by its own recurrence over X.  The direct recurrence over X
+  // widens like 3^m * width(X); both forms like width(X) times a fixed bound.
   I derivative_over(const I& X) const {
     const I c = midpoint_interval(X);
-    return (*this)(c).second + second_derivative(X) * (X - c);
+    return derivative_near((*this)(c).second, c, X);
   }
+  // The same from P'(c) = dc at a point c, not necessarily inside X (the bound holds on all of
+  // [-1, 1], so the mean-value form needs only X and c in it).
+  I derivative_near(const I& dc, const I& c, const I& X) const {
+    const I H = boost::numeric::hull(X, c);
+    const I second = H.lower() >= -1 && H.upper() <= 1 ? I(-second_bound.upper(), second_bound.upper()) : second_derivative(H);
+    return dc + second * (X - c);
+  }
+  I second_bound = I(0);  // P_m''(1), set by the constructor
 };
 }  // namespace detail
 
+namespace detail {
+
+// The k-th largest root of P_m to about `bits` bits, as a plain MPFR number (not an enclosure: it
+// only chooses where the proof looks).  Tricomi's approximation, Newton in long double, then Newton
+// in MPFR with the precision doubled at each step (quadratic convergence) and two steps at `bits`.
+// Raw MPFR with preallocated variables: no allocation per operation.
+inline void approximate_root(int m, int k, mpfr_prec_t bits, mpfr_ptr out) {
+  long double x = std::cos(M_PI * (k - 0.25) / (m + 0.5));
+  for (int it = 0; it < 100; ++it) {
+    long double p0 = 1, p1 = x;
+    for (int j = 1; j < m; ++j) { const long double p2 = ((2 * j + 1) * x * p1 - j * p0) / (j + 1); p0 = p1; p1 = p2; }
+    const long double dx = (p1 * (x * x - 1)) / (m * (x * p1 - p0));  // P/P' with P' = m (x P - P_{m-1}) / (x^2 - 1)
+    x -= dx;
+    if (std::fabs(dx) < 1e-19L) break;
+  }
+  mpfr_scratch p0(bits), p1(bits), p2(bits), t(bits), u(bits);
+  mpfr_set_prec(out, bits);
+  mpfr_set_ld(out, x, MPFR_RNDN);
+  std::vector<mpfr_prec_t> ladder{bits, bits};
+  for (mpfr_prec_t q = bits; q > 64; q = q / 2 + 1) ladder.push_back(q / 2 + 1);
+  for (auto it = ladder.rbegin(); it != ladder.rend(); ++it) {
+    for (mpfr_ptr v : {p0.v, p1.v, p2.v, t.v, u.v}) mpfr_set_prec(v, *it);
+    mpfr_set_ui(p0.v, 1, MPFR_RNDN);
+    mpfr_set(p1.v, out, MPFR_RNDN);
+    for (int j = 1; j < m; ++j) {  // p2 = ((2j+1) x p1 - j p0) / (j+1)
+      mpfr_mul(t.v, out, p1.v, MPFR_RNDN);
+      mpfr_mul_ui(t.v, t.v, static_cast<unsigned long>(2 * j + 1), MPFR_RNDN);
+      mpfr_mul_ui(u.v, p0.v, static_cast<unsigned long>(j), MPFR_RNDN);
+      mpfr_sub(t.v, t.v, u.v, MPFR_RNDN);
+      mpfr_div_ui(p2.v, t.v, static_cast<unsigned long>(j + 1), MPFR_RNDN);
+      mpfr_swap(p0.v, p1.v);
+      mpfr_swap(p1.v, p2.v);
+    }
+    // dx = P (x^2 - 1) / (m (x P - P_{m-1}))
+    mpfr_sqr(t.v, out, MPFR_RNDN);
+    mpfr_sub_ui(t.v, t.v, 1, MPFR_RNDN);
+    mpfr_mul(t.v, t.v, p1.v, MPFR_RNDN);
+    mpfr_mul(u.v, out, p1.v, MPFR_RNDN);
+    mpfr_sub(u.v, u.v, p0.v, MPFR_RNDN);
+    mpfr_mul_ui(u.v, u.v, static_cast<unsigned long>(m), MPFR_RNDN);
+    mpfr_div(t.v, t.v, u.v, MPFR_RNDN);
+    mpfr_sub(out, out, t.v, MPFR_RNDN);
+  }
+}
+
+// A root of P_m near t proved by interval Newton: N(X) = t - P(t) / P'(X) inside the interior of
+// X = [t - r, t + r] proves that X holds exactly one root, and the root lies in N(X), returned.  The
+// first box is a few Newton steps wide (a wider one would be widened by the recurrence, up to 3^m).
+template <class I>
+std::optional<I> newton_verified_root(const legendre_recurrence<I>& legendre, const I& t, mpfr_prec_t prec) {
+  const auto [pt, dt] = legendre(t);
+  I r = abs(pt) / abs(dt) * I(4) + I(1) / boost::numeric::pow(I(2), static_cast<int>(prec) - 8);
+  for (int attempt = 0; attempt < 60; ++attempt, r = r * I(4)) {
+    const I X = t + I(-r.upper(), r.upper());
+    const auto dX = legendre.derivative_over(X);
+    if (boost::numeric::zero_in(dX)) continue;
+    const I N = t - pt / dX;
+    if (N.lower() > X.lower() && N.upper() < X.upper()) return N;
+  }
+  return std::nullopt;
+}
+
+}  // namespace detail
+
 // Computes the rule in I itself (the caller supplies the guard bits through the precision).
+// Each positive node: an approximation t (detail::approximate_root, plain MPFR), a box around it
+// proved by interval Newton to hold exactly one root (detail::newton_verified_root), then two
+// contractions X <- N(X) ∩ X (each still encloses the root); weights 2 / ((1 - X^2) P'(X)^2) with P'
+// over X in mean-value form.  The roots are symmetric (P_m has the parity of m): the negative nodes
+// are the mirrored boxes, and for odd m the middle node is exactly 0.
 template <class I>
 gl_rule<I> compute_gauss_legendre_direct(int m) {
-  using boost::numeric::median;
   if (m < 1) throw std::invalid_argument("Gauss-Legendre rule needs at least one node");
   const mpfr_prec_t prec = interval_traits<I>::precision();
   std::vector<I> pos_nodes, pos_weights;
   const detail::legendre_recurrence<I> legendre(m);
   const int half = m / 2;
+  mpfr_scratch approx(prec);
   for (int k = 1; k <= half; ++k) {
-    // Tricomi's approximation of the k-th largest root, Newton in long double, then a few
-    // Newton steps on point intervals (quadratic convergence: 64 -> 128 -> 256 ... bits).
-    long double x = std::cos(M_PI * (k - 0.25) / (m + 0.5));
-    for (int it = 0; it < 100; ++it) {
-      long double p0 = 1, p1 = x;
-      for (int j = 1; j < m; ++j) { const long double p2 = ((2 * j + 1) * x * p1 - j * p0) / (j + 1); p0 = p1; p1 = p2; }
-      const long double dx = (p1 * (x * x - 1)) / (m * (x * p1 - p0));  // P/P' with P' = m (x P - P_{m-1}) / (x^2 - 1)
-      x -= dx;
-      if (std::fabs(dx) < 1e-19L) break;
-    }
-    I t(static_cast<double>(x));
-    const int iters = 2 + static_cast<int>(std::ceil(std::log2(static_cast<double>(prec) / 50.0 + 1.0)));
-    for (int it = 0; it < iters; ++it) {
-      auto [p, d] = legendre(t);
-      t = I(median(t - p / d));
-    }
-    // Verification by interval Newton.  The first box is a few Newton steps wide: a wider
-    // box would be widened enormously by the recurrence (up to 3^m).
-    const auto [pt0, dt0] = legendre(t);
-    I r = abs(pt0) / abs(dt0) * I(4) + I(1) / boost::numeric::pow(I(2), static_cast<int>(prec) - 8);
-    bool ok = false;
-    I X = t;
-    for (int attempt = 0; attempt < 60 && !ok; ++attempt, r = r * I(4)) {
-      X = t + I(-r.upper(), r.upper());
-      const auto& pt = pt0;
-      const auto dX = legendre.derivative_over(X);
-      if (boost::numeric::zero_in(dX)) continue;
-      const I N = t - pt / dX;
-      if (N.lower() > X.lower() && N.upper() < X.upper()) { X = N; ok = true; }
-    }
-    if (!ok)
-      throw std::runtime_error("could not verify node " + std::to_string(k) + " of the " + std::to_string(m) +
-                               "-point Gauss-Legendre rule at " + std::to_string(prec) + " bits");
+    detail::approximate_root(m, k, prec, approx.v);
+    const I t = interval_traits<I>::from_mpfr(approx.v, MPFR_RNDN);
+    const auto verified = detail::newton_verified_root(legendre, t, prec);
+    if (!verified)
+      throw std::runtime_error("could not verify node " + std::to_string(k) + " of the " + std::to_string(m) + "-point Gauss-Legendre rule at " +
+                               std::to_string(prec) + " bits");
+    I X = *verified, dX;
     for (int it = 0; it < 2; ++it) {  // N(X) with X = N(X) ∩ X still encloses the root
       const I mt = midpoint_interval(X);
-      const I N = mt - legendre(mt).first / legendre.derivative_over(X);
+      const auto [p, d] = legendre(mt);
+      const I N = mt - p / legendre.derivative_near(d, mt, X);
       if (!boost::numeric::overlap(N, X)) throw std::runtime_error("Gauss-Legendre refinement left the verified box");
       X = boost::numeric::intersect(N, X);
+      dX = legendre.derivative_near(d, mt, X);  // P' over the new X from the same point mt
     }
-    const I dX = legendre.derivative_over(X);
-    const I w = I(2) / ((I(1) - boost::numeric::square(X)) * boost::numeric::square(dX));
     pos_nodes.push_back(X);
-    pos_weights.push_back(w);
+    pos_weights.push_back(I(2) / ((I(1) - boost::numeric::square(X)) * boost::numeric::square(dX)));
   }
   gl_rule<I> rule;
   rule.m = m;

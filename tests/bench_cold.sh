@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Whole-process (cold) times of the commands a user waits for, median of N fresh processes each:
+#   bash tests/bench_cold.sh [--repeat N] [--baseline BIN] [--out FILE]
+# (default 7 repeats, data/benchmarks/cold.md).  With --baseline, another diskcert binary (e.g. a build
+# of an earlier commit) is run interleaved with ./build/diskcert on the same commands, and the ratio
+# of the medians is reported.
+set -euo pipefail
+repeat=7
+baseline=""
+out=data/benchmarks/cold.md
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --repeat) repeat="$2"; shift 2 ;;
+    --baseline) baseline="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    *) echo "usage: bash tests/bench_cold.sh [--repeat N] [--baseline BIN] [--out FILE]" >&2; exit 2 ;;
+  esac
+done
+cd "$(dirname "$0")/.."
+bin=./build/diskcert
+[ -x "$bin" ] || { echo "build first: cmake -S . -B build && cmake --build build -j2" >&2; exit 2; }
+commands=(
+  "eval --region 1 --b 1.18188"
+  "eval --region 1 --b 1.18188 --prec 256"
+  "eval --region 3 --b 0.42 --prec 256"
+  "certify --region 1 --endpoints-only --threads 2"
+  "certify --region 2 --endpoints-only --threads 2"
+  "certify --region 3 --endpoints-only --threads 2"
+)
+seconds() {  # binary, command words...: wall time of one fresh process
+  local t0 t1
+  t0=$(date +%s.%N)
+  "$@" > /dev/null
+  t1=$(date +%s.%N)
+  awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}'
+}
+median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
+rows=""
+for c in "${commands[@]}"; do
+  read -r -a words <<< "$c"
+  new=(); old=()
+  for _ in $(seq "$repeat"); do
+    new+=("$(seconds "$bin" "${words[@]}")")
+    [ -n "$baseline" ] && old+=("$(seconds "$baseline" "${words[@]}")")
+  done
+  m_new=$(printf '%s\n' "${new[@]}" | median)
+  if [ -n "$baseline" ]; then
+    m_old=$(printf '%s\n' "${old[@]}" | median)
+    rows+=$(printf '| `%s` | %.1f | %.1f | %.2f |' "$c" "$(awk -v x="$m_new" 'BEGIN {print x * 1000}')" "$(awk -v x="$m_old" 'BEGIN {print x * 1000}')" \
+      "$(awk -v a="$m_new" -v b="$m_old" 'BEGIN {print a / b}')")$'\n'
+  else
+    rows+=$(printf '| `%s` | %.1f |' "$c" "$(awk -v x="$m_new" 'BEGIN {print x * 1000}')")$'\n'
+  fi
+done
+{
+  echo "# Whole-process times (cold: a fresh process per run)"
+  echo
+  echo "Measured by \`bash tests/bench_cold.sh --repeat $repeat${baseline:+ --baseline ...}\`: median of $repeat fresh processes per command"
+  echo "on $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) hardware threads, $(. /etc/os-release && echo "$PRETTY_NAME"),"
+  echo "$("$bin" --version | head -2 | tr '\n' ' ')$( [ -n "$baseline" ] && echo "; baseline: $("$baseline" --version | sed -n 2p)"), $(date -u +%Y-%m-%d)."
+  echo
+  if [ -n "$baseline" ]; then
+    echo "| command | ms | baseline ms | ratio |"
+    echo "|---|---|---|---|"
+  else
+    echo "| command | ms |"
+    echo "|---|---|"
+  fi
+  printf '%s' "$rows"
+} > "$out"
+cat "$out"
