@@ -8,14 +8,10 @@ set -euo pipefail
 repeat=7
 baseline=""
 out=data/benchmarks/cold.md
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --repeat) repeat="$2"; shift 2 ;;
-    --baseline) baseline="$2"; shift 2 ;;
-    --out) out="$2"; shift 2 ;;
-    *) echo "usage: bash tests/bench_cold.sh [--repeat N] [--baseline BIN] [--out FILE]" >&2; exit 2 ;;
-  esac
-done
+usage="usage: bash tests/bench_cold.sh [--repeat N] [--baseline BIN] [--out FILE]"
+allow_baseline=1
+. "$(dirname "$0")/bench_lib.sh"
+bench_args "$@"
 cd "$(dirname "$0")/.."
 bin=./build/diskcert
 [ -x "$bin" ] || { echo "build first: cmake -S . -B build && cmake --build build -j2" >&2; exit 2; }
@@ -27,21 +23,13 @@ commands=(
   "certify --region 2 --endpoints-only --threads 2"
   "certify --region 3 --endpoints-only --threads 2"
 )
-seconds() {  # binary, command words...: wall time of one fresh process
-  local t0 t1
-  t0=$(date +%s.%N)
-  "$@" > /dev/null
-  t1=$(date +%s.%N)
-  awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}'
-}
-median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 rows=""
 for c in "${commands[@]}"; do
   read -r -a words <<< "$c"
   new=(); old=()
   for _ in $(seq "$repeat"); do
-    new+=("$(seconds "$bin" "${words[@]}")")
-    [ -n "$baseline" ] && old+=("$(seconds "$baseline" "${words[@]}")")
+    new+=("$(wall_seconds "$bin" "${words[@]}")")
+    [ -n "$baseline" ] && old+=("$(wall_seconds "$baseline" "${words[@]}")")
   done
   m_new=$(printf '%s\n' "${new[@]}" | median)
   if [ -n "$baseline" ]; then
@@ -56,8 +44,7 @@ done
   echo "# Whole-process times (cold: a fresh process per run)"
   echo
   echo "Measured by \`bash tests/bench_cold.sh --repeat $repeat${baseline:+ --baseline ...}\`: median of $repeat fresh processes per command"
-  echo "on $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) hardware threads, $(. /etc/os-release && echo "$PRETTY_NAME"),"
-  echo "$("$bin" --version | head -2 | tr '\n' ' ')$( [ -n "$baseline" ] && echo "; baseline: $("$baseline" --version | sed -n 2p)"), $(date -u +%Y-%m-%d)."
+  echo "on $(machine_line "$bin")$( [ -n "$baseline" ] && echo "; baseline: $("$baseline" --version | sed -n 2p)")."
   echo
   if [ -n "$baseline" ]; then
     echo "| command | ms | baseline ms | ratio |"

@@ -6,29 +6,18 @@
 set -euo pipefail
 repeat=1
 out=data/benchmarks/main_job.md
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --repeat) repeat="$2"; shift 2 ;;
-    --out) out="$2"; shift 2 ;;
-    *) echo "usage: bash tests/bench_main_job.sh [--repeat N] [--out FILE]" >&2; exit 2 ;;
-  esac
-done
+usage="usage: bash tests/bench_main_job.sh [--repeat N] [--out FILE]"
+. "$(dirname "$0")/bench_lib.sh"
+bench_args "$@"
 cd "$(dirname "$0")/.."
 bin=./build/diskcert
 [ -x "$bin" ] || { echo "build first: cmake -S . -B build && cmake --build build -j2" >&2; exit 2; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 step() {  # name, command...
   local name="$1"; shift
   local times=()
-  for _ in $(seq "$repeat"); do
-    local t0 t1
-    t0=$(date +%s.%N)
-    "$@" > /dev/null
-    t1=$(date +%s.%N)
-    times+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')")
-  done
+  for _ in $(seq "$repeat"); do times+=("$(wall_seconds "$@")"); done
   printf '| %s | %.3f |\n' "$name" "$(printf '%s\n' "${times[@]}" | median)" >> "$work/rows"
 }
 step "prove proofs (14 claims, certificates rechecked)" "$bin" prove proofs --out "$work/reports" --threads 2
@@ -42,8 +31,7 @@ step "eval --region 1 --b 1.18188 (one point, double intervals)" "$bin" eval --r
   echo "# Whole-process times of the main job"
   echo
   echo "Measured by \`bash tests/bench_main_job.sh --repeat $repeat\` (median of $repeat fresh process(es) per step, 2 threads)"
-  echo "on $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) hardware threads,"
-  echo "$(. /etc/os-release && echo "$PRETTY_NAME"), $("$bin" --version | head -2 | tr '\n' ' '), $(date -u +%Y-%m-%d)."
+  echo "on $(machine_line "$bin")."
   echo
   echo "| step | seconds |"
   echo "|---|---|"
