@@ -23,6 +23,22 @@ find_package(Threads REQUIRED)
 find_path(MPFR_INCLUDE_DIR mpfr.h REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
+# The diskcert program is linked statically where the static archives exist (Debian's libmpfr-dev,
+# libgmp-dev and g++ ship them): a process starts in about half the time (no dynamic loading, no
+# symbol relocation), which is most of a one-point `eval`.  The tests link dynamically.
+option(DISKCERT_STATIC_PROGRAM "link the diskcert program statically" ON)
+find_library(MPFR_STATIC_LIBRARY libmpfr.a)
+find_library(GMP_STATIC_LIBRARY libgmp.a)
+add_library(diskcert_mpfr INTERFACE)
+if(DISKCERT_STATIC_PROGRAM AND MPFR_STATIC_LIBRARY AND GMP_STATIC_LIBRARY)
+  # the archives for a target with the property DISKCERT_STATIC (the program), the shared libraries otherwise
+  target_link_libraries(diskcert_mpfr INTERFACE
+    "$<IF:$<BOOL:$<TARGET_PROPERTY:DISKCERT_STATIC>>,${MPFR_STATIC_LIBRARY};${GMP_STATIC_LIBRARY},${MPFR_LIBRARY};${GMP_LIBRARY}>")
+  set(DISKCERT_LINK_STATIC ON)
+else()
+  target_link_libraries(diskcert_mpfr INTERFACE ${MPFR_LIBRARY} ${GMP_LIBRARY})
+  set(DISKCERT_LINK_STATIC OFF)
+endif()
 
 execute_process(COMMAND git rev-parse --short=12 HEAD
                 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
@@ -76,7 +92,7 @@ add_library(diskcert_core STATIC
   src/diagram/diagram.cpp
   src/util/input.cpp)
 target_include_directories(diskcert_core PUBLIC src ${CMAKE_BINARY_DIR}/generated ${MPFR_INCLUDE_DIR})
-target_link_libraries(diskcert_core PUBLIC Boost::boost Eigen3::Eigen ${MPFR_LIBRARY} ${GMP_LIBRARY} Threads::Threads)
+target_link_libraries(diskcert_core PUBLIC Boost::boost Eigen3::Eigen diskcert_mpfr Threads::Threads)
 target_compile_definitions(diskcert_core PUBLIC EIGEN_MPL2_ONLY DISKCERT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # The command line (one file per command), for the program and the tests that run it in-process.
@@ -97,6 +113,10 @@ target_link_libraries(diskcert_cli PUBLIC diskcert_core)
 
 add_executable(diskcert src/cli/main.cpp)
 target_link_libraries(diskcert PRIVATE diskcert_cli)
+if(DISKCERT_LINK_STATIC)
+  set_target_properties(diskcert PROPERTIES DISKCERT_STATIC ON POSITION_INDEPENDENT_CODE OFF)
+  target_link_options(diskcert PRIVATE -static -no-pie)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

@@ -2,11 +2,11 @@
 # wall_seconds CMD...  : wall time of one run of CMD (stdout discarded), in seconds
 # median               : the median of the numbers on stdin
 # machine_line BIN     : CPU model, hardware threads, OS, the diskcert build and the UTC date, one line
-wall_seconds() {
+wall_seconds() {  # bash's own clock (no process started around the timed one)
   local t0 t1
-  t0=$(date +%s.%N)
+  t0=$EPOCHREALTIME
   "$@" > /dev/null
-  t1=$(date +%s.%N)
+  t1=$EPOCHREALTIME
   awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}'
 }
 median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
