@@ -115,7 +115,9 @@ BOOST_AUTO_TEST_CASE(threads_do_not_change_the_certificate) {
     BOOST_TEST_REQUIRE(r.code == 0);
     std::istringstream in(r.out);
     for (std::string line; std::getline(in, line);)
-      if (line.find("\"seconds\"") == std::string::npos && line.find("\"step\"") == std::string::npos) outs[t - 1] += line + "\n";
+      // all but the timings and the time of writing (the run's "utc")
+      if (line.find("\"seconds\"") == std::string::npos && line.find("\"step\"") == std::string::npos && line.find("\"utc\"") == std::string::npos)
+        outs[t - 1] += line + "\n";
   }
   BOOST_TEST(outs[0] == outs[1]);
 }
