@@ -224,6 +224,9 @@ BOOST_AUTO_TEST_CASE(physical_certificates_are_rechecked) {
   json::value v = json::parse(p.out);
   at(at(v, "inputs"), "radius_m") = std::string("0.051");
   BOOST_TEST(checked(v) == check_item::enclosure);
+  json::value w = json::parse(p.out);
+  at(w, "verdict") = std::string(stability_text(stability::unstable));  // the plain verdict edited, the evaluation kept
+  BOOST_TEST(checked(w) == check_item::verdict);
 }
 
 BOOST_AUTO_TEST_CASE(diagram_chains_are_rechecked_box_by_box) {

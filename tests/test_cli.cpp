@@ -60,6 +60,8 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected_with_exit_code_2) {
       {"eval", "--a", "3.14159265358979323846264338327950288", "--b", "1"},  // a on a line k pi/2 to double precision
       {"eval", "--region", "1", "--b", "1", "--tol", "0"},
       {"eval", "--region", "1", "--b", "1", "--tol", "abc"},
+      {"eval", "--region", "1", "--b", "1", "--digits", "0"},
+      {"certify", "--region", "1", "--digits", "x"},
       {"derive", "--points", "1 x"},               {"derive", "--points", "0 1"},
       {"derive", "--points", ""},                  {"derive", "--prec", "20"},
       {"derive", "--tol", "nan"},                  {"derive", "--tol", "1e-9x"},

@@ -6,11 +6,16 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <random>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
+#include "interval/decimal.hpp"
+#include "report/enclosure.hpp"
 #include "report/json.hpp"
 #include "report/markdown_html.hpp"
 #include "report/report_summary.hpp"
@@ -61,7 +66,7 @@ BOOST_AUTO_TEST_CASE(a_report_folder_stands_on_its_own) {
   BOOST_TEST(fs::exists(d / "rep" / "r1.html"));
   // the summary: both printed ends of region 1 inside the certified section (an inner approximation),
   // neither correctly rounded
-  const report_summary s = read_summary((d / "rep").string());
+  const report_summary s = read_summary((d / "rep").string(), {"r1", "r1r"});
   BOOST_TEST_REQUIRE(s.ends.size() == 2u);
   for (const auto& e : s.ends) {
     BOOST_TEST(e.inside_section == "yes");
@@ -76,5 +81,66 @@ BOOST_AUTO_TEST_CASE(a_report_folder_stands_on_its_own) {
   BOOST_TEST(run_info->find("utc")->as_string()->size() == 20u);
   BOOST_TEST((j.find("does_not_prove") && !j.find("does_not_prove")->as_array()->empty()));
   BOOST_TEST(*j.find("does_not_prove")->as_array()->front().find("kind")->as_string() == "rest_of_curve");
+  fs::remove_all(d);
+}
+
+namespace {
+// "1.18[187, 191]e-1" back to its two ends "1.18187e-1", "1.18191e-1" (the reading the format promises).
+std::pair<std::string, std::string> expand(const std::string& c) {
+  const size_t open = c.find('['), comma = c.find(", "), close = c.find(']');
+  const std::string head = c.substr(0, open), tail = c.substr(close + 1), exp = tail.empty() ? "e0" : tail;
+  return {head + c.substr(open + 1, comma - open - 1) + exp, head + c.substr(comma + 2, close - comma - 2) + exp};
+}
+}  // namespace
+
+// The common-digit form is the same pair of decimals: expanded again it gives the very ends (so a
+// printed enclosure stays the outward one); ends in different decades stay "[lo, hi]".
+BOOST_AUTO_TEST_CASE(common_digits_print_the_same_ends) {
+  std::mt19937_64 rng(testing_support::test_seed() + 77);
+  for (int i = 0; i < 2000; ++i) {
+    const double x = std::uniform_real_distribution<double>(-1e3, 1e3)(rng), w = std::ldexp(1.0, -static_cast<int>(rng() % 50));
+    const idouble v(x, x + w * std::fabs(x));
+    const int digits = 5 + static_cast<int>(rng() % 25);
+    const std::string lo = format_lower(v, digits), hi = format_upper(v, digits), c = common_digits(lo, hi);
+    if (lo == hi) { BOOST_TEST(c == lo); continue; }
+    if (c.front() == '[') { BOOST_TEST(c == "[" + lo + ", " + hi + "]"); continue; }
+    const auto [l, h] = expand(c);
+    testing_support::mp a(300), b(300), la(300), hb(300);
+    mpfr_set_str(a.v, l.c_str(), 10, MPFR_RNDN);
+    mpfr_set_str(la.v, lo.c_str(), 10, MPFR_RNDN);
+    mpfr_set_str(b.v, h.c_str(), 10, MPFR_RNDN);
+    mpfr_set_str(hb.v, hi.c_str(), 10, MPFR_RNDN);
+    BOOST_TEST(mpfr_equal_p(a.v, la.v), c << " vs " << lo);
+    BOOST_TEST(mpfr_equal_p(b.v, hb.v), c << " vs " << hi);
+  }
+  BOOST_TEST(common_digits("-2.5737006e-1", "-2.5737001e-1") == "-2.573700[6, 1]e-1");
+}
+
+// The summary of a folder: a region's "rest of the curve" limit is dropped when a whole-range claim of
+// that region is in the folder, kept otherwise; an endpoint not proved unique is marked.
+BOOST_AUTO_TEST_CASE(the_summary_reads_limits_and_uniqueness) {
+  const fs::path d = fs::temp_directory_path() / ("diskcert-summary-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const auto report = [&](const std::string& name, long region, const std::string& kind, bool unique) {
+    std::ofstream(d / (name + ".json")) << "{\"claim\": \"" << name << "\", \"claim_text\": \"x\", \"statement\": \"s " << name
+                                        << "\", \"verdict\": \"certified\", \"does_not_prove\": [{\"kind\": \"" << kind << "\", \"text\": \"" << kind << " "
+                                        << region << "\"}], \"certificate\": {\"region\": " << region
+                                        << ", \"endpoints\": [{\"b_exact\": {\"lo\": \"0x1p+0\", \"hi\": \"0x1.0000000000001p+0\"}, \"unique\": "
+                                        << (unique ? "true" : "false") << "}], \"published_checks\": [{\"printed\": \"1.0\", \"side\": \"left\", "
+                                        << "\"endpoint_b_exact\": {\"lo\": \"0x1p+0\", \"hi\": \"0x1.0000000000001p+0\"}, \"correctly_rounded\": \"1.0\", "
+                                        << "\"published_correctly_rounded\": true, \"published_inside_section\": true}]}}";
+  };
+  report("a", 1, "rest_of_curve", true);
+  report("b", 1, "beyond_range", true);
+  report("c", 2, "rest_of_curve", false);
+  const report_summary s = read_summary(d.string(), {"a", "b", "c"});
+  const auto has = [&](const std::string& t) { return std::find(s.not_proved.begin(), s.not_proved.end(), t) != s.not_proved.end(); };
+  BOOST_TEST(!has("rest_of_curve 1"));
+  BOOST_TEST(has("rest_of_curve 2"));
+  BOOST_TEST(has("beyond_range 1"));
+  BOOST_TEST_REQUIRE(s.ends.size() == 2u);
+  BOOST_TEST(s.ends[0].certified.find("existence only") == std::string::npos);
+  BOOST_TEST(s.ends[1].certified.find("existence only") != std::string::npos);
   fs::remove_all(d);
 }

@@ -10,14 +10,7 @@ namespace diskcert {
 
 namespace {
 
-// RAII scratch MPFR number.
-struct scratch {
-  explicit scratch(mpfr_prec_t p) { mpfr_init2(v, p); }
-  ~scratch() { mpfr_clear(v); }
-  scratch(const scratch&) = delete;
-  scratch& operator=(const scratch&) = delete;
-  mpfr_t v;
-};
+using scratch = mpfr_scratch;  // interval/mp_real.hpp
 
 std::string trim(std::string_view s) {
   size_t b = 0, e = s.size();

@@ -15,12 +15,9 @@ namespace {
 // shortened for a table, still an enclosure.
 std::string shorter(const std::string& dec, int digits, bool down) {
   if (dec.empty()) return dec;
-  mpfr_t x;
-  mpfr_init2(x, 400);
-  mpfr_set_str(x, dec.c_str(), 10, down ? MPFR_RNDD : MPFR_RNDU);
-  const std::string out = format_mpfr(x, digits, down ? MPFR_RNDD : MPFR_RNDU);
-  mpfr_clear(x);
-  return out;
+  mpfr_scratch x(400);
+  mpfr_set_str(x.v, dec.c_str(), 10, down ? MPFR_RNDD : MPFR_RNDU);
+  return format_mpfr(x.v, digits, down ? MPFR_RNDD : MPFR_RNDU);
 }
 std::string pair_text(const std::string& lo, const std::string& hi, int digits) {
   return "[" + shorter(lo, digits, true) + ", " + shorter(hi, digits, false) + "]";

@@ -52,6 +52,11 @@ std::optional<std::string> cpu() {
   return std::nullopt;
 }
 
+std::optional<std::string> command_line() {
+  std::lock_guard<std::mutex> g(mu);
+  return command;
+}
+
 json::value opt(const std::optional<std::string>& s) { return s ? json::value(*s) : json::value(nullptr); }
 
 }  // namespace
@@ -64,12 +69,7 @@ void set_command_line(const std::vector<std::string>& argv) {
 }
 
 json::value run_json() {
-  std::optional<std::string> c;
-  {
-    std::lock_guard<std::mutex> g(mu);
-    c = command;
-  }
-  return json::object{{"command_line", opt(c)},
+  return json::object{{"command_line", opt(command_line())},
                       {"utc", utc_now()},
                       {"host", opt(host())},
                       {"cpu", opt(cpu())},
@@ -88,11 +88,7 @@ std::string run_brief() {
 }
 
 std::string run_text() {
-  std::optional<std::string> c;
-  {
-    std::lock_guard<std::mutex> g(mu);
-    c = command;
-  }
+  const auto c = command_line();
   const auto h = host(), p = cpu();
   return (c ? "command `" + *c + "`, " : std::string("called from the library, ")) + utc_now() + ", host " + h.value_or("unknown") + " (" +
          p.value_or("cpu unknown") + "), " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads";

@@ -88,7 +88,9 @@ void write_report_index(const std::string& dir_text) {
   md << "# diskcert report\n\nEverything below was computed by " << software
      << ". Each enclosure in the linked files is rigorous unless it is labelled an estimate; every certificate can be rechecked "
         "from its file alone with `diskcert check`.\n\n";
-  md << summary_markdown(read_summary(dir.string()));
+  std::vector<std::string> names;
+  for (const auto& c : claims) names.push_back(c.claim);
+  md << summary_markdown(read_summary(dir.string(), names));
   md << "## Certificates of the published claims\n\n";
   if (claims.empty()) {
     md << "(none in this directory: run `diskcert prove proofs --out " << dir_text << "`)\n\n";

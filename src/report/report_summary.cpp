@@ -58,29 +58,31 @@ void read_one(const json::value& doc, report_summary& s, std::set<std::string>& 
     const json::value* ex = p.find("endpoint_b_exact");
     if (seen.count(key) || !ex || ex->is_null()) continue;
     seen.insert(key);
-    s.ends.push_back({region, str(p, "side"), str(p, "printed"), bracket_of(*ex), str(p, "correctly_rounded"), yes_no(p, "published_correctly_rounded"),
-                      yes_no(p, "published_inside_section")});
+    // the endpoint with these exact ends: is it unique in its bracket, or only known to exist?
+    bool unique = false;
+    if (const json::value* eps = cert->find("endpoints"); eps && eps->as_array())
+      for (const auto& e : *eps->as_array())
+        if (const json::value* be = e.find("b_exact"); be && str(*be, "lo") == str(*ex, "lo") && str(*be, "hi") == str(*ex, "hi"))
+          unique = e.find("unique") && e.find("unique")->as_bool().value_or(false);
+    s.ends.push_back({region, str(p, "side"), str(p, "printed"), bracket_of(*ex) + (unique ? "" : " (existence only)"), str(p, "correctly_rounded"),
+                      yes_no(p, "published_correctly_rounded"), yes_no(p, "published_inside_section")});
   }
 }
 
 }  // namespace
 
-report_summary read_summary(const std::string& dir) {
+report_summary read_summary(const std::string& dir, const std::vector<std::string>& claims) {
   report_summary s;
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".json") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
   std::set<std::string> seen;
-  for (const auto& f : files) {
-    std::ifstream in(f);
+  for (const auto& name : claims) {
+    std::ifstream in(fs::path(dir) / (name + ".json"));
     std::stringstream text;
     text << in.rdbuf();
     try {
       const json::value doc = json::parse(text.str());
       if (doc.find("claim_text")) read_one(doc, s, seen);
     } catch (const std::exception&) {
-      continue;  // not a claim report
+      continue;  // missing or not a claim report
     }
   }
   std::sort(s.ends.begin(), s.ends.end(), [](const summary_end& a, const summary_end& b) { return std::tie(a.region, a.side) < std::tie(b.region, b.side); });
@@ -98,7 +100,7 @@ std::string summary_markdown(const report_summary& s) {
   std::ostringstream md;
   md << "## Summary\n\n";
   if (!s.ends.empty()) {
-    md << "| region | end | printed | certified (existence and uniqueness proved) | certified, rounded to the printed digits | printed correctly rounded? | printed value inside the certified section? |\n"
+    md << "| region | end | printed | certified (existence and uniqueness proved unless marked) | certified, rounded to the printed digits | printed correctly rounded? | printed value inside the certified section? |\n"
           "|---|---|---|---|---|---|---|\n";
     for (const auto& e : s.ends)
       md << "| " << e.region << " | " << e.side << " | " << e.printed << " | " << e.certified << " | " << e.rounded << " | " << e.correctly_rounded << " | "

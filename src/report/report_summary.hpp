@@ -29,8 +29,9 @@ struct report_summary {
   std::set<long> whole_range_regions;
 };
 
-// Reads every claim report (*.json with a claim_text) in dir; files that are not are skipped.
-report_summary read_summary(const std::string& dir);
+// Reads the claim reports dir/<claim>.json of the claims named (claims.tsv's first column); a
+// missing file or one that is not a claim report is skipped.
+report_summary read_summary(const std::string& dir, const std::vector<std::string>& claims);
 std::string summary_markdown(const report_summary& s);
 
 }  // namespace diskcert

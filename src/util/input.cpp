@@ -1,5 +1,7 @@
 #include "util/input.hpp"
 
+#include "interval/mp_real.hpp"
+
 #include <mpfr.h>
 
 #include <cerrno>
@@ -28,12 +30,10 @@ double parse_decimal(const std::string& text, double lo, double hi, const std::s
   range << "(" << lo << ", " << hi << ")";
   const auto bad = [&] { return input_error(what + " must be a decimal in " + range.str() + ", got '" + text + "'"); };
   if (!is_decimal_literal(text)) throw bad();
-  mpfr_t x;
-  mpfr_init2(x, 53);
-  mpfr_strtofr(x, text.c_str(), nullptr, 10, MPFR_RNDN);
-  const bool zero = mpfr_zero_p(x) != 0;
-  const double v = mpfr_get_d(x, MPFR_RNDN);
-  mpfr_clear(x);
+  mpfr_scratch x(53);
+  mpfr_strtofr(x.v, text.c_str(), nullptr, 10, MPFR_RNDN);
+  const bool zero = mpfr_zero_p(x.v) != 0;
+  const double v = mpfr_get_d(x.v, MPFR_RNDN);
   if (!std::isfinite(v) || (!zero && std::fabs(v) < DBL_MIN) || !(v > lo && v < hi)) throw bad();
   return v;
 }
