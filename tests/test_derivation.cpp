@@ -84,23 +84,23 @@ BOOST_AUTO_TEST_CASE(jet_product_matches_integer_polynomial_product) {
   std::uniform_int_distribution<int> coef(-50, 50);
   using J = jet<idouble>;
   for (int trial = 0; trial < 50; ++trial) {
-    J x, y;
-    std::vector<long long> xs(J::size), ys(J::size);
-    for (int m = 0; m < J::size; ++m) {
+    J x(hamiltonian_space()), y(hamiltonian_space());
+    std::vector<long long> xs(hamiltonian_space().size()), ys(hamiltonian_space().size());
+    for (int m = 0; m < hamiltonian_space().size(); ++m) {
       xs[m] = coef(rng);
       ys[m] = coef(rng);
       x[m] = idouble(static_cast<double>(xs[m]));
       y[m] = idouble(static_cast<double>(ys[m]));
     }
     const J z = x * y;
-    std::vector<long long> expect(J::size, 0);
-    const auto& mons = J::monomials();
-    for (int p = 0; p < J::size; ++p)
-      for (int q = 0; q < J::size; ++q) {
-        const int m = J::index(mons[p].i + mons[q].i, mons[p].j + mons[q].j, mons[p].k + mons[q].k);
+    std::vector<long long> expect(hamiltonian_space().size(), 0);
+    const jet_space& S = hamiltonian_space();
+    for (int p = 0; p < hamiltonian_space().size(); ++p)
+      for (int q = 0; q < hamiltonian_space().size(); ++q) {
+        const int m = S.index({S.exponent(p, 0) + S.exponent(q, 0), S.exponent(p, 1) + S.exponent(q, 1), S.exponent(p, 2) + S.exponent(q, 2)});
         if (m >= 0) expect[m] += xs[p] * ys[q];
       }
-    for (int m = 0; m < J::size; ++m) {
+    for (int m = 0; m < hamiltonian_space().size(); ++m) {
       BOOST_TEST(z[m].lower() == static_cast<double>(expect[m]));
       BOOST_TEST(z[m].upper() == static_cast<double>(expect[m]));
     }
@@ -113,13 +113,13 @@ void check_identities(std::mt19937_64& rng, double tol) {
   using J = jet<I>;
   std::uniform_real_distribution<double> u(-1, 1);
   for (int trial = 0; trial < 30; ++trial) {
-    J x;
+    J x(hamiltonian_space());
     x[0] = from_decimal<I>(testing_support::random_decimal(rng, 0.3, 2.0));
-    for (int m = 1; m < J::size; ++m) x[m] = from_decimal<I>(testing_support::random_decimal(rng, -1, 1));
+    for (int m = 1; m < hamiltonian_space().size(); ++m) x[m] = from_decimal<I>(testing_support::random_decimal(rng, -1, 1));
     const J h = x.nilpotent_part();
     const J one(I(1));
     const auto all_zero = [&](const J& d, const char* what) {
-      for (int m = 0; m < J::size; ++m) {
+      for (int m = 0; m < hamiltonian_space().size(); ++m) {
         mp zero(64);
         mpfr_set_zero(zero.v, 1);
         BOOST_TEST(contains(d[m], zero.v, tol), what << ": coefficient " << m);
@@ -137,11 +137,11 @@ void check_identities(std::mt19937_64& rng, double tol) {
     all_zero(half_tan_over_x_nilpotent(h) * h * cos(h / I(2)) - sin(h / I(2)), "tan(h/2) = (tan(h/2)/h) h");
     // a mutated identity must fail: x^(1/3) cubed is not x + 1e-6 x1^2
     J wrong = x;
-    wrong[J::index(2, 0, 0)] = wrong[J::index(2, 0, 0)] + I(1e-6);
+    wrong[hamiltonian_space().index({2, 0, 0})] = wrong[hamiltonian_space().index({2, 0, 0})] + I(1e-6);
     const J d = c * c * c - wrong;
     mp zero(64);
     mpfr_set_zero(zero.v, 1);
-    BOOST_TEST(!contains(d[J::index(2, 0, 0)], zero.v, tol));
+    BOOST_TEST(!contains(d[hamiltonian_space().index({2, 0, 0})], zero.v, tol));
   }
 }
 
@@ -154,10 +154,10 @@ BOOST_AUTO_TEST_CASE(jet_elementary_function_identities) {
 
 BOOST_AUTO_TEST_CASE(jet_rejects_singular_arguments) {
   using J = jet<idouble>;
-  BOOST_CHECK_THROW(reciprocal(J::variable(0)), std::domain_error);
-  BOOST_CHECK_THROW(rational_power(J(idouble(-1)) + J::variable(0), 1, 3), std::domain_error);
+  BOOST_CHECK_THROW(reciprocal(J::variable(hamiltonian_space(), 0)), std::domain_error);
+  BOOST_CHECK_THROW(rational_power(J(idouble(-1)) + J::variable(hamiltonian_space(), 0), 1, 3), std::domain_error);
   BOOST_CHECK_THROW(sinc_nilpotent(J(idouble(1))), std::domain_error);
-  BOOST_CHECK_THROW(J(idouble(1)).coefficient(5, 0, 0), std::out_of_range);
+  BOOST_CHECK_THROW(J(idouble(1)).coefficient({5, 0, 0}), std::out_of_range);
 }
 
 // The derived K against the independent autodiff reference at random (a, b, t), both arithmetics.
@@ -172,7 +172,7 @@ void compare_with_reference(std::mt19937_64& rng, int points, double rel) {
       const auto& e = ref.monomials[m];
       mp r(256);
       to_mpfr(r, ref.coefficients[m]);
-      BOOST_TEST(contains(K.coefficient(e[0], e[1], e[2]), r.v, rel),
+      BOOST_TEST(contains(K.coefficient({e[0], e[1], e[2]}), r.v, rel),
                  "a = " << as << " b = " << bs << " t = " << ts << " x1^" << e[0] << " x2^" << e[1] << " r^" << e[2]);
     }
   }
@@ -200,14 +200,14 @@ BOOST_AUTO_TEST_CASE(printed_coefficients_inside_derived_and_mutation_detected) 
     const flight_functions<I> ff = flight(p, t * constant_pi<I>());
     const hamiltonian_coefficients<I> h = hamiltonian(p, ff);
     const auto agree = [](const I& x, const I& y) { return !(x.upper() < y.lower() || y.upper() < x.lower()); };
-    BOOST_TEST(agree(K.coefficient(4, 0, 0), h.h40));
-    BOOST_TEST(agree(K.coefficient(2, 2, 0), h.h22));
-    BOOST_TEST(agree(K.coefficient(2, 0, 1), h.h20));
-    BOOST_TEST(agree(K.coefficient(0, 2, 1), h.h02));
-    BOOST_TEST(agree(K.coefficient(0, 0, 2), p.c20));
+    BOOST_TEST(agree(K.coefficient({4, 0, 0}), h.h40));
+    BOOST_TEST(agree(K.coefficient({2, 2, 0}), h.h22));
+    BOOST_TEST(agree(K.coefficient({2, 0, 1}), h.h20));
+    BOOST_TEST(agree(K.coefficient({0, 2, 1}), h.h02));
+    BOOST_TEST(agree(K.coefficient({0, 0, 2}), p.c20));
     const I f1sq = ff.f1 * ff.f1;
     const I mutated = ff.f3 * ((I(50) - ff.f3 * I(42)) + f1sq * p.a2b2 * (I(50) - ff.f3 * I(54)) - (I(50) - ff.f3 * I(50)) * p.b) / I(24);
-    BOOST_TEST(!agree(K.coefficient(4, 0, 0), mutated));
+    BOOST_TEST(!agree(K.coefficient({4, 0, 0}), mutated));
   }
 }
 

@@ -72,7 +72,10 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  --only LIST         compute only these quantities (comma-separated names above) and what they need\n"
        "  --format text|json  default text\n"
        "  --digits N          significant digits of enclosures in text and Markdown, 1..1000, rounded outward\n"
-       "                      (default: every digit the precision carries; JSON always keeps the full ends)\n"},
+       "                      (default: every digit the precision carries; JSON always keeps the full ends)\n"
+       "  --route R           paper (default): the paper's reduction and quadrature; map: the exact impact map of\n"
+       "                      (1.6)-(1.7) and its normal form (a, A, |A|, lambda, delta, rho); both: both, with\n"
+       "                      routes_agree (disjoint enclosures are a defect: exit 4)\n"},
       {"certify",
        "diskcert certify --region L [options]\n"
        "  certified ends of the instability sections of the resonance curve of region L (1..100000)\n"

@@ -9,7 +9,9 @@
 #include "certify/point_eval.hpp"
 #include "cli/cli.hpp"
 #include "model/first_approximation.hpp"
+#include "map/map_route.hpp"
 #include "report/evaluation_report.hpp"
+#include "report/map_report.hpp"
 #include "util/progress.hpp"
 #include "interval/decimal.hpp"
 #include "model/evaluate.hpp"
@@ -44,14 +46,19 @@ struct eval_run {
   double seconds = 0;
 };
 
-template <class I>
-eval_run<I> compute_eval(const option_map& o, unsigned want) {
-  const auto t0 = std::chrono::steady_clock::now();
+point_request request_of(const option_map& o, unsigned want) {
   point_request req;
   req.b_text = *o.get("b");
   req.want = want;
   if (o.has("region")) req.region = static_cast<int>(parse_integer(*o.get("region"), 1, max_region, "--region"));
   else req.a_text = *o.get("a");
+  return req;
+}
+
+template <class I>
+eval_run<I> compute_eval(const option_map& o, unsigned want) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const point_request req = request_of(o, want);
   eval_run<I> r;
   r.ev = evaluate_request<I>(req);
   r.a_text = req.a_text;
@@ -98,18 +105,69 @@ std::string render_eval(const eval_run<I>& r, const option_map& o, unsigned want
   return evaluation_text(r.ev, want, r.seconds) + tolerance_text(json::value(tol_info));
 }
 
+// The quantities the map route gives.
+constexpr unsigned map_quantities = q_a | q_A | q_abs_A | q_lambda | q_delta | q_rho;
+
+// --route map or both: the map route alone, or beside the paper route with routes_agree.
+template <class I>
+std::string render_routes(const option_map& o, unsigned want, const std::string& format, bool both, bool& agree) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const point_request req = request_of(o, want);
+  const map_evaluation<I> m = evaluate_map_request<I>(req);
+  const double map_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  agree = true;
+  if (!both) {
+    if (format == "json")
+      return evaluation_json(m.ev, want & map_quantities, req.b_text, req.a_text, map_seconds, {}, json::object{{"route", "map"}, {"map", map_json(m)}}).dump() + "\n";
+    return evaluation_text(m.ev, want & map_quantities, map_seconds) + map_text(m);
+  }
+  const eval_run<I> p = compute_eval<I>(o, want);
+  agree = routes_agree(p.ev, m.ev);
+  if (format == "json")
+    return evaluation_json(p.ev, want, req.b_text, req.a_text, p.seconds, {},
+                           json::object{{"route", "both"}, {"map", map_json(m)}, {"map_seconds", map_seconds}, {"routes_agree", agree}})
+               .dump() +
+           "\n";
+  std::ostringstream s;
+  s << evaluation_text(p.ev, want, p.seconds) << "the same invariants by the map route:\n";
+  for (const auto& [name, x, y] : route_pairs(p.ev, m.ev)) {
+    std::string pad = name;
+    pad.resize(8, ' ');
+    s << "  " << pad << enclosure_display(y) << (boost::numeric::overlap(x, y) ? "" : "   DISJOINT from the paper route") << "\n";
+  }
+  s << "  verdict " << stability_text(m.ev.verdict) << "\n" << map_text(m) << "routes agree: " << (agree ? "yes" : "NO") << " (" << map_seconds << " s)\n";
+  return s.str();
+}
+
 }  // namespace
 
 int cmd_eval(const std::vector<std::string>& args, std::ostream& out) {
-  const option_map o(args, {{"region", true}, {"a", true}, {"b", true}, {"prec", true}, {"format", true}, {"only", true}, {"tol", true}, {"digits", true}});
+  const option_map o(args, {{"region", true}, {"a", true}, {"b", true}, {"prec", true}, {"format", true}, {"only", true}, {"tol", true}, {"digits", true}, {"route", true}});
   apply_digits(o);
   if (!o.has("b")) throw usage_error("--b is required");
   if (o.has("region") == o.has("a")) throw usage_error("give exactly one of --region L (a point of the resonance curve) or --a A");
   const std::string format = o.get("format").value_or("text");
   if (format != "json" && format != "text") throw usage_error("--format must be json or text, got '" + format + "'");
-  const unsigned want = o.has("only") ? parse_only(*o.get("only")) : static_cast<unsigned>(q_all);
+  const bool map_only = o.get("route").value_or("paper") == "map";
+  const unsigned want = o.has("only") ? parse_only(*o.get("only")) : (map_only ? map_quantities : static_cast<unsigned>(q_all));
   const long start_bits = o.has("prec") ? parse_integer(*o.get("prec"), 64, 4096, "--prec") : 53;
+  const std::string route = o.get("route").value_or("paper");
+  if (route != "paper" && route != "map" && route != "both") throw usage_error("--route must be paper, map or both, got '" + route + "'");
   std::string rendered;
+  if (route != "paper") {
+    if (o.has("tol")) throw usage_error("--tol applies to the paper route only; give --prec with --route " + route);
+    if (route == "map" && (want & ~map_quantities)) throw usage_error("--route map gives a, A, abs_A, lambda, delta and rho only");
+    bool agree = true;
+    if (start_bits > 53) {
+      precision_guard g(start_bits);
+      rendered = render_routes<imp>(o, want, format, route == "both", agree);
+    } else {
+      rendered = render_routes<idouble>(o, want, format, route == "both", agree);
+    }
+    out << rendered;
+    if (!agree) throw std::runtime_error("the paper route and the map route give disjoint enclosures (a defect in one of them)");
+    return 0;
+  }
   if (!o.has("tol")) {
     if (start_bits > 53) {
       precision_guard g(start_bits);

@@ -21,7 +21,7 @@ namespace diskcert {
 
 namespace {
 
-std::string monomial_name(const jet_monomial& m) {
+std::string monomial_name(const std::vector<int>& e) {
   std::string s;
   const auto put = [&](const char* v, int e) {
     if (e == 0) return;
@@ -29,9 +29,9 @@ std::string monomial_name(const jet_monomial& m) {
     s += v;
     if (e > 1) s += "^" + std::to_string(e);
   };
-  put("x1", m.i);
-  put("x2", m.j);
-  put("r", m.k);
+  put("x1", e[0]);
+  put("x2", e[1]);
+  put("r", e[2]);
   return s;
 }
 
@@ -85,14 +85,14 @@ std::map<int, I> printed_hamiltonian(const I& a, const I& b, const I& t) {
   const flight_functions<I> ff = flight(p, t * pi);
   const hamiltonian_coefficients<I> h = hamiltonian(p, ff);
   using J = jet<I>;
-  return {{J::index(0, 0, 1), pi / a},
-          {J::index(2, 0, 0), ff.f3 * ff.f4 / I(2)},
-          {J::index(0, 2, 0), I(1) / (I(2) * ff.f3)},
-          {J::index(0, 0, 2), p.c20},
-          {J::index(2, 0, 1), h.h20},
-          {J::index(0, 2, 1), h.h02},
-          {J::index(2, 2, 0), h.h22},
-          {J::index(4, 0, 0), h.h40}};
+  return {{hamiltonian_space().index({0, 0, 1}), pi / a},
+          {hamiltonian_space().index({2, 0, 0}), ff.f3 * ff.f4 / I(2)},
+          {hamiltonian_space().index({0, 2, 0}), I(1) / (I(2) * ff.f3)},
+          {hamiltonian_space().index({0, 0, 2}), p.c20},
+          {hamiltonian_space().index({2, 0, 1}), h.h20},
+          {hamiltonian_space().index({0, 2, 1}), h.h02},
+          {hamiltonian_space().index({2, 2, 0}), h.h22},
+          {hamiltonian_space().index({4, 0, 0}), h.h40}};
 }
 
 const std::map<std::string, std::string>& printed_formula_names() {
@@ -125,7 +125,7 @@ struct derivation_run {
   std::vector<accumulator<I>> ham, s3, lin;
   accumulator<I> canon, energy;
   size_t f_q1, f_q3, f_q3_printed, p_eta, p_xi2eta, p_xi2eta_q, pz_xieta, pz_xi3eta, df_dzeta, df_dq, pde, impact, x_res, x_init, x_det, x_tr, n_res, n_det, n_per = 0;
-  J x1 = J::variable(0), x2 = J::variable(1), one{I(1)};
+  J x1 = J::variable(hamiltonian_space(), 0), x2 = J::variable(hamiltonian_space(), 1), one{I(1)};
   I pi = constant_pi<I>();
 
   explicit derivation_run(double tolerance)
@@ -133,8 +133,8 @@ struct derivation_run {
         canon(derivation_group::canonical, "{Q, P} of (4.1) in (v, J)", "1 (canonical)", "1", tolerance),
         energy(derivation_group::canonical, "P^2/2 + g Q along the flight", "Gamma(J) = (9 pi^2 g^2 / 8)^(1/3) J^(2/3) (2.9)", "max(1, Gamma)", tolerance) {
     // Hamiltonian checks, one accumulator per monomial of weight 1..4.
-    for (int m = 1; m < J::size; ++m) {
-      const std::string name = monomial_name(J::monomials()[m]);
+    for (int m = 1; m < hamiltonian_space().size(); ++m) {
+      const std::string name = monomial_name(hamiltonian_space().exponents(m));
       const auto& pf = printed_formula_names();
       const bool listed = pf.count(name) != 0;
       ham.emplace_back(derivation_group::hamiltonian, name, listed ? pf.at(name) : "0 (absent from (4.4)-(4.6))",
@@ -179,7 +179,7 @@ struct derivation_run {
     const auto printed = printed_hamiltonian(a, b, t);
     double big = 1;
     for (const auto& [m, v] : printed) big = std::max(big, magnitude_upper(v));
-    for (int m = 1; m < J::size; ++m) {
+    for (int m = 1; m < hamiltonian_space().size(); ++m) {
       const auto it = printed.find(m);
       const I pv = it == printed.end() ? I(0) : it->second;
       ham[m - 1].add(K[m], pv, it == printed.end() ? big : scale_of(pv), where);
@@ -194,33 +194,33 @@ struct derivation_run {
       const J u = solve_implicit_relation(J(-zeta), x1);  // f = q u, q = x1
       const J f = x1 * u;
       const I e4 = exp(I(-4) * zeta), e8 = exp(I(-8) * zeta);
-      s3[f_q1].add(f.coefficient(1, 0, 0), e4, 1, where);
-      s3[f_q3].add(f.coefficient(3, 0, 0), I(25) / I(12) * e4 * (I(1) - e8), 1, where);
-      s3[f_q3_printed].add(f.coefficient(3, 0, 0), I(25) / I(12) * e4 * (I(1) - exp(I(8) * zeta)), 1, where);
+      s3[f_q1].add(f.coefficient({1, 0, 0}), e4, 1, where);
+      s3[f_q3].add(f.coefficient({3, 0, 0}), I(25) / I(12) * e4 * (I(1) - e8), 1, where);
+      s3[f_q3_printed].add(f.coefficient({3, 0, 0}), I(25) / I(12) * e4 * (I(1) - exp(I(8) * zeta)), 1, where);
       const J w = solve_implicit_relation(J(zeta), x1);  // xi = x1, eta = x2
       const section3_momenta<I> m = section3_change(x1, x2, w);
-      s3[p_eta].add(m.p.coefficient(0, 1, 0), e4, 1, where);
+      s3[p_eta].add(m.p.coefficient({0, 1, 0}), e4, 1, where);
       const I pr = I(25) / I(4) * e4 * (I(1) - e8);
-      s3[p_xi2eta].add(m.p.coefficient(2, 1, 0), pr, scale_of(m.p.coefficient(2, 1, 0)), where);
+      s3[p_xi2eta].add(m.p.coefficient({2, 1, 0}), pr, scale_of(m.p.coefficient({2, 1, 0})), where);
       const I prq = pr * exp(I(8) * zeta);
-      s3[p_xi2eta_q].add(m.p.coefficient(2, 1, 0), prq, scale_of(prq), where);
-      s3[pz_xieta].add(m.pzeta_minus_P.coefficient(1, 1, 0), I(-4), 1, where);
-      s3[pz_xi3eta].add(m.pzeta_minus_P.coefficient(3, 1, 0), I(50) / I(3), 1, where);
+      s3[p_xi2eta_q].add(m.p.coefficient({2, 1, 0}), prq, scale_of(prq), where);
+      s3[pz_xieta].add(m.pzeta_minus_P.coefficient({1, 1, 0}), I(-4), 1, where);
+      s3[pz_xi3eta].add(m.pzeta_minus_P.coefficient({3, 1, 0}), I(50) / I(3), 1, where);
       // f as a jet in (q, dzeta) = (x1, x2): its partial derivatives against the closed forms
       const J uz = solve_implicit_relation(J(-zeta) - x2, x1);
       const J fz = x1 * uz;
-      const J xi = fz.x1_part(), u0 = uz.x1_part();
+      const J xi = fz.part_in(0), u0 = uz.part_in(0);
       const J sxi = sin(xi), sq = sin(x1);
       const J closed_dz = sxi * I(-4) / (one + sxi * sxi * I(4));
       const J closed_dq = (one + sq * sq * I(4)) * u0 * sinc_nilpotent(xi) / (sinc_nilpotent(x1) * (one + sxi * sxi * I(4)));
-      const J jet_dq = fz.x1_derivative();
-      J jet_dz;  // d f / d zeta: the x2-linear part, as a series in q (x1^0..x1^3)
-      for (int i = 0; i <= 3; ++i) jet_dz[J::index(i, 0, 0)] = fz.coefficient(i, 1, 0);
+      const J jet_dq = fz.derivative_in(0);
+      J jet_dz(hamiltonian_space());  // d f / d zeta: the x2-linear part, as a series in q (x1^0..x1^3)
+      for (int i = 0; i <= 3; ++i) jet_dz[hamiltonian_space().index({i, 0, 0})] = fz.coefficient({i, 1, 0});
       const J pde_res = jet_dz + sq * I(4) / (one + sq * sq * I(4)) * jet_dq;
       for (int i = 0; i <= 3; ++i) {
-        s3[df_dzeta].add(jet_dz.coefficient(i, 0, 0), closed_dz.coefficient(i, 0, 0), 1, where + ", q^" + std::to_string(i));
-        s3[df_dq].add(jet_dq.coefficient(i, 0, 0), closed_dq.coefficient(i, 0, 0), 1, where + ", q^" + std::to_string(i));
-        s3[pde].add(pde_res.coefficient(i, 0, 0), I(0), 1, where + ", q^" + std::to_string(i));
+        s3[df_dzeta].add(jet_dz.coefficient({i, 0, 0}), closed_dz.coefficient({i, 0, 0}), 1, where + ", q^" + std::to_string(i));
+        s3[df_dq].add(jet_dq.coefficient({i, 0, 0}), closed_dq.coefficient({i, 0, 0}), 1, where + ", q^" + std::to_string(i));
+        s3[pde].add(pde_res.coefficient({i, 0, 0}), I(0), 1, where + ", q^" + std::to_string(i));
       }
     }
   }
@@ -233,11 +233,11 @@ struct derivation_run {
       const J f1 = one - tj, f2 = tj * (J(I(2)) - tj);
       const J P = rational_power(Jj, 1, 3) * dc.cP * f1;
       const J Q = rational_power(Jj, 2, 3) * dc.cQ * f2;
-      const I bracket = Q.coefficient(1, 0, 0) * P.coefficient(0, 1, 0) - Q.coefficient(0, 1, 0) * P.coefficient(1, 0, 0);
+      const I bracket = Q.coefficient({1, 0, 0}) * P.coefficient({0, 1, 0}) - Q.coefficient({0, 1, 0}) * P.coefficient({1, 0, 0});
       canon.add(bracket, I(1), 1, where);
       const J E = P * P / I(2) + Q * dc.g;
       const J Gamma = rational_power(Jj, 2, 3) * exp(log(I(9) * pi * pi * dc.g * dc.g / I(8)) / I(3));
-      for (int i = 0; i <= 1; ++i) energy.add(E.coefficient(0, i, 0), Gamma.coefficient(0, i, 0), scale_of(Gamma.constant()), where + (i ? ", d/dJ" : ""));
+      for (int i = 0; i <= 1; ++i) energy.add(E.coefficient({0, i, 0}), Gamma.coefficient({0, i, 0}), scale_of(Gamma.constant()), where + (i ? ", d/dJ" : ""));
     }
   }
 
@@ -246,9 +246,9 @@ struct derivation_run {
               const std::string& where) {
     const auto X_at = [&](const I& v) { return fundamental_matrix(mp, flight(mp, D(v, I(1)))); };
     {
-      const I Kr = K.coefficient(0, 0, 1);
+      const I Kr = K.coefficient({0, 0, 1});
       mat<I> M;
-      M << I(0), I(2) * K.coefficient(0, 2, 0) / Kr, -(I(2) * K.coefficient(2, 0, 0) / Kr), I(0);
+      M << I(0), I(2) * K.coefficient({0, 2, 0}) / Kr, -(I(2) * K.coefficient({2, 0, 0}) / Kr), I(0);
       const I v = pi * t;
       const mat2<D> Xd = X_at(v);
       mat<I> X, Xp;

@@ -28,10 +28,14 @@
 #include <string>
 #include <vector>
 
-#include "derivation/jet.hpp"
+#include "autodiff/jet.hpp"
 #include "interval/interval.hpp"
 
 namespace diskcert {
+
+// The space of the perturbed Hamiltonian's jets: (x1, x2, r), weights 1, 1, 2, weighted degree <= 4
+// (22 monomials), the grading of (4.4) in which H2 + H4 is exactly the truncation.
+inline const jet_space& hamiltonian_space() { return jet_space::get({1, 1, 2}, 4); }
 
 // The v-independent constants of the chain.
 template <class I>
@@ -89,7 +93,7 @@ section3_momenta<I> section3_change(const jet<I>& xi, const jet<I>& eta, const j
 template <class I>
 jet<I> derived_hamiltonian(const I& a, const I& b, const I& t) {
   const derivation_constants<I> c = derivation_constants<I>::make(a, b);
-  const jet<I> x1 = jet<I>::variable(0), x2 = jet<I>::variable(1), r = jet<I>::variable(2);
+  const jet<I> x1 = jet<I>::variable(hamiltonian_space(), 0), x2 = jet<I>::variable(hamiltonian_space(), 1), r = jet<I>::variable(hamiltonian_space(), 2);
   const jet<I> J = jet<I>(c.action) + r / I(4);
   const I f1 = I(1) - t, f2 = t * (I(2) - t);
   const jet<I> P = rational_power(J, 1, 3) * (c.cP * f1);

@@ -7,6 +7,10 @@
 // compute values, so tightness matters little and simplicity much.
 #include <boost/numeric/interval.hpp>
 
+#include <stdexcept>
+
+#include "interval/interval.hpp"
+
 namespace diskcert {
 
 template <class I>
@@ -29,6 +33,16 @@ template <class I> cinterval<I> operator-(const cinterval<I>& x, const I& y) { r
 template <class I> cinterval<I> operator-(const I& y, const cinterval<I>& x) { return {y - x.re, -x.im}; }
 template <class I> cinterval<I> operator*(const cinterval<I>& x, const I& y) { return {x.re * y, x.im * y}; }
 template <class I> cinterval<I> operator*(const I& y, const cinterval<I>& x) { return {y * x.re, y * x.im}; }
+template <class I> cinterval<I> operator/(const cinterval<I>& x, const I& y) { return {x.re / y, x.im / y}; }
+template <class I> cinterval<I> conj(const cinterval<I>& z) { return {z.re, -z.im}; }
+// x / y = x conj(y) / |y|^2, for y whose rectangle excludes 0 (|y|^2 > 0 certified, else domain_error).
+template <class I> cinterval<I> operator/(const cinterval<I>& x, const cinterval<I>& y) {
+  const I n = square(y.re) + square(y.im);
+  if (!(n.lower() > 0)) throw std::domain_error("complex interval division: the divisor may be 0");
+  return (x * conj(y)) / n;
+}
+// Exactly 0 (both ends of both parts): a fact of the construction, not of an enclosure.
+template <class I> bool exactly_zero(const cinterval<I>& z) { return exactly_zero(z.re) && exactly_zero(z.im); }
 
 // exp(x + iy) = e^x (cos y + i sin y)
 template <class I> cinterval<I> exp(const cinterval<I>& z) {

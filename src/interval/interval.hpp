@@ -75,6 +75,10 @@ bool is_valid_enclosure(const I& x) {
   return x.lower() <= x.upper();  // false when either end is NaN
 }
 
+// Both ends exactly 0.
+template <class I>
+bool exactly_zero(const I& x) { return x.lower() == 0 && x.upper() == 0; }
+
 // Point interval at the (rounded-to-nearest) midpoint: a place to evaluate, not a bound.
 template <class I>
 I midpoint_interval(const I& x) { return I(boost::numeric::median(x)); }

@@ -1,4 +1,5 @@
 #include "model/evaluate.hpp"
+#include "model/stopwatch.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -34,19 +35,6 @@ unsigned quantity_closure(unsigned w) {
 }
 
 namespace {
-
-class stopwatch {
-public:
-  explicit stopwatch(std::vector<step_time>& log) : log_(log), t0_(std::chrono::steady_clock::now()) {}
-  void lap(const std::string& step) {
-    const auto t = std::chrono::steady_clock::now();
-    log_.push_back({step, std::chrono::duration<double>(t - t0_).count()});
-    t0_ = t;
-  }
-private:
-  std::vector<step_time>& log_;
-  std::chrono::steady_clock::time_point t0_;
-};
 
 // c11, c02, d, e by validated quadrature over one flight [0, 2 pi].
 template <class I>
@@ -116,6 +104,30 @@ evaluation<I> evaluate_resonant(int l, const I& b, unsigned want) {
 }
 
 template <class I>
+void set_point_verdict(evaluation<I>& ev, const std::vector<int>& candidates) {
+  if (!ev.delta) return;
+  const bool delta_nonzero = !boost::numeric::zero_in(*ev.delta);
+  if (candidates.empty()) {
+    ev.verdict = delta_nonzero ? stability::stable : stability::undecided;
+    ev.verdict_reason = delta_nonzero ? "4 lambda is not an integer and delta != 0 certified (6.8)"
+                                      : "the enclosure of delta contains 0 (6.8): fourth-order terms do not decide";
+  } else if (candidates.size() == 1 && ev.rho) {
+    ev.stability_margin = abs(*ev.delta) - *ev.rho;
+    if (delta_nonzero && ev.stability_margin->lower() > 0) {
+      ev.verdict = stability::stable;
+      ev.verdict_reason = "4 lambda may be the integer n; both delta != 0 (6.8) and |delta| > rho (6.9) certified";
+    } else {
+      ev.verdict = stability::undecided;
+      ev.verdict_reason = "4 lambda may equal " + std::to_string(candidates[0]) +
+                          " (resonance not excluded) and the tests (6.8), (6.9) do not agree on stability";
+    }
+  } else {
+    ev.verdict = stability::undecided;
+    ev.verdict_reason = candidates.size() > 1 ? "the enclosure of 4 lambda contains several integers" : "resonance possible; rho not computed";
+  }
+}
+
+template <class I>
 evaluation<I> evaluate_point(const I& a, const I& b, unsigned want) {
   if (!(a.lower() > 0)) throw std::invalid_argument("a must be > 0");
   if (!(b.lower() > 0)) throw std::invalid_argument("b must be > 0");
@@ -166,26 +178,7 @@ evaluation<I> evaluate_point(const I& a, const I& b, unsigned want) {
   sw.lap("lambda, kappa");
   const unsigned want_nl = ev.n ? want : (want & ~(q_d | q_e | q_rho));
   finish_nonlinear(ev, p, want_nl, sw);
-  if (!ev.delta) return ev;
-  const bool delta_nonzero = !boost::numeric::zero_in(*ev.delta);
-  if (candidates.empty()) {
-    ev.verdict = delta_nonzero ? stability::stable : stability::undecided;
-    ev.verdict_reason = delta_nonzero ? "4 lambda is not an integer and delta != 0 certified (6.8)"
-                                      : "the enclosure of delta contains 0 (6.8): fourth-order terms do not decide";
-  } else if (candidates.size() == 1 && ev.rho) {
-    ev.stability_margin = abs(*ev.delta) - *ev.rho;
-    if (delta_nonzero && ev.stability_margin->lower() > 0) {
-      ev.verdict = stability::stable;
-      ev.verdict_reason = "4 lambda may be the integer n; both delta != 0 (6.8) and |delta| > rho (6.9) certified";
-    } else {
-      ev.verdict = stability::undecided;
-      ev.verdict_reason = "4 lambda may equal " + std::to_string(candidates[0]) +
-                          " (resonance not excluded) and the tests (6.8), (6.9) do not agree on stability";
-    }
-  } else {
-    ev.verdict = stability::undecided;
-    ev.verdict_reason = candidates.size() > 1 ? "the enclosure of 4 lambda contains several integers" : "resonance possible; rho not computed";
-  }
+  set_point_verdict(ev, candidates);
   return ev;
 }
 
@@ -272,6 +265,8 @@ evaluation<imp> evaluate_resonant_text<imp>(int l, const std::string& b_text, un
 template evaluation<idouble> evaluate_resonant<idouble>(int, const idouble&, unsigned);
 template evaluation<imp> evaluate_resonant<imp>(int, const imp&, unsigned);
 template evaluation<idouble> evaluate_point<idouble>(const idouble&, const idouble&, unsigned);
+template void set_point_verdict<idouble>(evaluation<idouble>&, const std::vector<int>&);
+template void set_point_verdict<imp>(evaluation<imp>&, const std::vector<int>&);
 template evaluation<imp> evaluate_point<imp>(const imp&, const imp&, unsigned);
 
 }  // namespace diskcert

@@ -100,6 +100,11 @@ void set_resonant_verdict(evaluation<I>& ev, const I& margin, const std::string&
   }
 }
 
+// The verdict off the resonance curve from ev.delta (and ev.rho, ev.n), given the integers n the
+// enclosure of 4 lambda may equal: (6.8) when there are none, both (6.8) and (6.9) when there is one.
+template <class I>
+void set_point_verdict(evaluation<I>& ev, const std::vector<int>& candidates);
+
 template <class I>
 evaluation<I> evaluate_resonant(int l, const I& b, unsigned want);
 template <class I>

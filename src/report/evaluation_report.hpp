@@ -33,7 +33,8 @@ inline const std::optional<I>* field(const evaluation<I>& ev, quantity q) {
 
 template <class I>
 inline json::value evaluation_json(const evaluation<I>& ev, unsigned want, const std::string& b_text,
-                            const std::optional<std::string>& a_text, double seconds, const json::object& tolerance = {}) {
+                            const std::optional<std::string>& a_text, double seconds, const json::object& tolerance = {},
+                            const json::object& extra = {}) {
   json::object o;
   o.emplace_back("mode", ev.on_resonance_curve ? "resonance_curve" : "point");
   json::object inputs{{"b", b_text}};
@@ -79,6 +80,7 @@ inline json::value evaluation_json(const evaluation<I>& ev, unsigned want, const
   for (const auto& t : ev.timings) timings.push_back(json::object{{"step", t.step}, {"seconds", t.seconds}});
   o.emplace_back("timings", timings);
   if (!tolerance.empty()) o.emplace_back("tolerance", tolerance);
+  for (const auto& kv : extra) o.push_back(kv);
   o.emplace_back("software", software_json());
   o.emplace_back("run", run_json());
   o.emplace_back("seconds", seconds);

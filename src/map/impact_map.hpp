@@ -1,0 +1,127 @@
+#pragma once
+// The exact impact-to-impact map of the physical model, (1.6)-(1.7) alone, as Taylor jets.
+//
+// Units m = R = omega2 = 1 (alpha = 1, beta = 0): g = b/4, h = a^2 b/8 (4.8).  Free flight, in the
+// height z of the centre and the tilt q (theta = pi/2 + q), velocities from (1.4)-(1.5):
+//   z(t) = z0 + zd0 t - g t^2/2                       (the centre is ballistic)
+//   s(t) = sin q(t) = s0 cos(W t) + (sd0 / W) sin(W t),   W^2 = qd^2 + 1/cos^2 q  (constant)
+// (with beta = 0 the disk's angular velocity is perpendicular to its axis, so the axis turns
+// uniformly about the fixed angular momentum at rate W; equivalently, d^2/dt^2 sin q = -W^2 sin q
+// with W^2 = 8 x (the energy of the tilt) constant: doc/map-route.md derives it line by line).
+// The section is "just after an impact": zeta = z - cos q = 0 and zeta' > 0.  Its coordinates are
+// (q, p), p = qd/4 - sin q zd the momentum (1.4); P is the map (q0, p0) -> (q1, p1) to the next impact
+// on the energy level of the periodic bounce, E = g h + 1/8 + g.  Given (q0, p0):
+//   zd0 : the root with zeta' = (1 + 4 s0^2) zd0 + 4 s0 p0 > 0 of
+//         (1/2 + 2 s0^2) zd0^2 + 4 p0 s0 zd0 + 2 p0^2 + (1/(8 c0^2) - 1/8) + g (c0 - 1) - g h = 0
+//   qd0 = 4 (p0 + s0 zd0),  sd0 = c0 qd0,  W = (qd0^2 + 1/c0^2)^(1/2)
+//   T   : the next impact, z(T)^2 + s(T)^2 - 1 = 0 near the unperturbed flight time tau = 2a,
+//         solved by Newton's method in jets from T = tau (below);
+//   q1 = arcsin s(T),  qd1 = s'(T) / cos q1,  zd1 = zd0 - g T,  p1 = qd1/4 - s1 zd1.
+// The impact (1.7) changes p_zeta only and keeps q, p: it is the other root of the energy in
+// p_zeta, so the post-impact point of the next step is (q1, p1) itself.
+//
+// Area.  P preserves dq ^ dp: it is the return map of a Hamiltonian flow to the section zeta = 0 on an
+// energy level (the restriction of dq ^ dp + dzeta ^ dp_zeta to zeta = 0 is dq ^ dp), and the impact is
+// the identity on (q, p).  At v = 0 the paper's variables are x1 = q, x2 = 4 p (Section 3 with zeta = 0
+// and (4.3)): area in (x1, x2) is 4 times area in (q, p), the valency 4/(m R^2 omega2).
+//
+// Newton in jets.  With F(T) = z(T)^2 + s(T)^2 - 1 and T_{k+1} = T_k - F(T_k)/F'(T_k) evaluated in the
+// truncated ring, the error e_k = T_k - T satisfies e_{k+1} = O(e_k^2) (F' has constant term
+// -2 zd* = -ab/2 != 0).  e_0 = tau - T has no constant term (T = tau at (q0, p0) = 0), so e_k has
+// order >= 2^k and after ceil(log2(D + 1)) steps e_k = 0 in the ring of degree D: the iteration is
+// exact after finitely many steps, and each step, evaluated in intervals on an enclosure of the exact
+// iterate, encloses the next exact iterate.  The constant term of every iterate is exactly tau (F(tau)
+// = 0 at the fixed point), so it is reset to the enclosure of 2a after each step.
+//
+// Guarantee: impact_map<I>(a, b, D) returns jets (q1, p1) in (q0, p0), weights 1, 1, degree D, whose
+// coefficients enclose the exact Taylor coefficients of P at the fixed point (0, 0) for every (a, b)
+// in the boxes (a > 0, b > 0); the constant terms are exactly 0 (the periodic bounce is a fixed point).
+#include <stdexcept>
+
+#include "autodiff/jet.hpp"
+#include "interval/interval.hpp"
+
+namespace diskcert {
+
+// The (q0, p0) jet space of degree D.
+inline const jet_space& map_space(int degree) { return jet_space::get({1, 1}, degree); }
+
+template <class I>
+struct impact_map_jets {
+  jet<I> q1, p1;     // P(q0, p0)
+  jet<I> T;          // the flight time to the next impact
+  int newton_steps;  // ceil(log2(D + 1))
+};
+
+namespace detail {
+// The flight from (q0, p0): everything T-independent.
+template <class I>
+struct flight_start {
+  jet<I> s0, c0, zd0, sd0, W;
+  I g;
+};
+
+template <class I>
+flight_start<I> start_of_flight(const I& g, const I& h, const jet<I>& q0, const jet<I>& p0) {
+  flight_start<I> f;
+  f.g = g;
+  const I gh = g * h;
+  f.s0 = sin(q0);
+  f.c0 = cos(q0);
+  const jet<I> A2 = I(1) / I(2) + f.s0 * f.s0 * I(2), B = p0 * f.s0 * I(4);
+  const jet<I> C = p0 * p0 * I(2) + (reciprocal(f.c0 * f.c0 * I(8)) - I(1) / I(8)) + (f.c0 - I(1)) * f.g - gh;
+  f.zd0 = (sqrt(B * B - A2 * C * I(4)) - B) / (A2 * I(2));
+  const jet<I> qd0 = (p0 + f.s0 * f.zd0) * I(4);
+  f.sd0 = f.c0 * qd0;
+  f.W = sqrt(qd0 * qd0 + reciprocal(f.c0 * f.c0));
+  return f;
+}
+
+// z(T), s(T) and their T-derivatives.
+template <class I>
+struct flight_at {
+  jet<I> z, zd, s, sd;
+};
+template <class I>
+flight_at<I> flight_state(const flight_start<I>& f, const jet<I>& T) {
+  const jet<I> WT = f.W * T, cw = cos(WT), sw = sin(WT);
+  flight_at<I> r;
+  r.z = f.c0 + f.zd0 * T - T * T * (f.g / I(2));
+  r.zd = f.zd0 - T * f.g;
+  r.s = f.s0 * cw + f.sd0 * sw / f.W;
+  r.sd = f.sd0 * cw - f.s0 * f.W * sw;
+  return r;
+}
+}  // namespace detail
+
+// `gravity` replaces g = b/4 (with h = a^2 b/8 kept): a deliberately wrong model, for tests only.
+template <class I>
+impact_map_jets<I> impact_map(const I& a, const I& b, int degree, const I* gravity = nullptr) {
+  if (!(a.lower() > 0 && b.lower() > 0)) throw std::invalid_argument("impact_map: a and b must be > 0");
+  const jet_space& S = map_space(degree);
+  const jet<I> q0 = jet<I>::variable(S, 0), p0 = jet<I>::variable(S, 1);
+  const I g = gravity ? *gravity : b / I(4), h = a * a * b / I(8);
+  const detail::flight_start<I> f = detail::start_of_flight(g, h, q0, p0);
+  // tau = 2 (2h/g)^(1/2) = 2a exactly in the model's units
+  const I tau = gravity ? I(2) * sqrt(I(2) * h / g) : I(2) * a;
+  impact_map_jets<I> m;
+  m.newton_steps = 0;
+  while ((1 << m.newton_steps) < degree + 1) ++m.newton_steps;
+  jet<I> T(S, tau);
+  for (int k = 0; k < m.newton_steps; ++k) {
+    const detail::flight_at<I> x = detail::flight_state(f, T);
+    const jet<I> F = x.z * x.z + x.s * x.s - I(1), dF = (x.z * x.zd + x.s * x.sd) * I(2);
+    T = T - F / dF;
+    T[0] = tau;
+  }
+  const detail::flight_at<I> x = detail::flight_state(f, T);
+  m.T = T;
+  m.q1 = asin(x.s);
+  const jet<I> qd1 = x.sd / sqrt(jet<I>(S, I(1)) - x.s * x.s);
+  m.p1 = qd1 / I(4) - x.s * x.zd;
+  m.q1[0] = I(0);  // the fixed point: exactly 0
+  m.p1[0] = I(0);
+  return m;
+}
+
+}  // namespace diskcert

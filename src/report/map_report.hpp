@@ -1,0 +1,67 @@
+#pragma once
+// The map route in reports: the "map" object of eval's JSON and its text lines.  Keys are a
+// contract (README "JSON of eval"): add, never rename.
+#include <sstream>
+#include <string>
+
+#include "map/map_route.hpp"
+#include "report/enclosure.hpp"
+#include "report/json.hpp"
+
+namespace diskcert {
+
+template <class I>
+json::value complex_enclosure_json(const cinterval<I>& z) {
+  return json::object{{"re", enclosure_json(z.re)}, {"im", enclosure_json(z.im)}};
+}
+
+inline const char* map_route_method() {
+  return "the impact-to-impact map of (1.6)-(1.7) (section zeta = 0 after an impact, energy of the periodic bounce) as Taylor jets "
+         "in (q0, p0) with interval coefficients, the impact time by Newton's method in jets; linear normalisation with the rotation "
+         "sign(DP_12) arccos A; Birkhoff normal form by polynomial conjugacies degree by degree (resonant terms kept: j - k = 1, and "
+         "j - k = 1 mod 4 where 4 lambda may be an integer); delta = Im c21 / (8a), rho = |c03| / (8a)";
+}
+
+// The "map" object: the map route's own enclosures and normal form.
+template <class I>
+json::value map_json(const map_evaluation<I>& m) {
+  json::object o;
+  o.emplace_back("method", map_route_method());
+  o.emplace_back("degree", m.degree);
+  o.emplace_back("newton_steps", m.newton_steps);
+  const auto put = [&](const char* key, const std::optional<I>& x) {
+    if (x) o.emplace_back(key, enclosure_json(*x));
+  };
+  put("A", m.ev.A);
+  put("lambda", m.ev.lambda);
+  put("lambda_mod_1", m.lambda_mod_1);
+  put("delta", m.ev.delta);
+  put("rho", m.ev.rho);
+  if (m.nf) {
+    o.emplace_back("resonance", m.nf->resonance == 0 ? json::value(nullptr) : json::value("1:" + std::to_string(m.nf->resonance)));
+    json::array terms;
+    for (const auto& t : m.nf->terms)
+      terms.push_back(json::object{{"j", t.j}, {"k", t.k}, {"c", complex_enclosure_json(t.c)}});
+    o.emplace_back("normal_form", json::object{{"form", "G(w) = mu (w + sum c_jk w^j conj(w)^k), mu = e^(i theta)"},
+                                               {"mu", complex_enclosure_json(m.nf->mu)}, {"terms", terms}});
+  }
+  const bool decided = m.ev.verdict != stability::not_asked;
+  o.emplace_back("verdict", decided ? json::value(stability_text(m.ev.verdict)) : json::value(nullptr));
+  o.emplace_back("verdict_reason", m.ev.verdict_reason);
+  return o;
+}
+
+// The text lines of the map route (after the quantities): its normal form coefficients.
+template <class I>
+std::string map_text(const map_evaluation<I>& m) {
+  std::ostringstream s;
+  s << "map route: impact map jets of degree " << m.degree << " (" << m.newton_steps << " Newton steps for the impact time), "
+    << "Birkhoff normal form" << (m.nf && m.nf->resonance ? " at 1:" + std::to_string(m.nf->resonance) : std::string()) << "\n";
+  if (m.nf)
+    for (const auto& t : m.nf->terms)
+      s << "  c" << t.j << t.k << "     re " << enclosure_display(t.c.re) << "\n           im " << enclosure_display(t.c.im) << "\n";
+  s << "  delta = Im c21 / (8a)" << (m.ev.rho ? ", rho = |c03| / (8a)" : "") << "\n";
+  return s.str();
+}
+
+}  // namespace diskcert

@@ -1,0 +1,208 @@
+// The second route: the exact impact map, its jets and its normal form, against the paper's
+// formulas, synthetic maps with known normal forms, and the paper route at random points.
+#define BOOST_TEST_MODULE map_route
+#include <boost/test/unit_test.hpp>
+
+#include <random>
+
+#include "interval/decimal.hpp"
+#include "map/impact_map.hpp"
+#include "map/map_normal_form.hpp"
+#include "map/map_route.hpp"
+#include "model/first_approximation.hpp"
+#include "test_support.hpp"
+
+using namespace diskcert;
+using testing_support::overlap;
+
+namespace {
+
+template <class I>
+I dec(const std::string& s) { return parse_interval<I>(s); }
+
+// A random point of region l (0.05 .. 0.95 of its strip, b below the border), as decimal texts.
+struct sample_point { std::string a, b; int l; };
+sample_point random_point(std::mt19937_64& rng, int l) {
+  std::uniform_real_distribution<double> u(0.05, 0.95), v(0.02, 0.97);
+  const double pi = 3.14159265358979;
+  const double a = (l - 1 + u(rng)) * pi / 2;
+  const double border = (l % 2 == 1) ? std::tan(a) / a : -1 / (std::tan(a) * a);
+  const double b = v(rng) * std::min(border, 20.0);
+  char as[40], bs[40];
+  std::snprintf(as, sizeof as, "%.10g", a);
+  std::snprintf(bs, sizeof bs, "%.10g", b);
+  return {as, bs, l};
+}
+
+// The monodromy of the map against (5.2) and (5.3) at v = 2 pi, where f1 = -1, f2 = 0, f3 = 1:
+// DP = diag(1, 1/4) X(2 pi) diag(1, 4), since x1 = q, x2 = 4p at v = 0.
+template <class I>
+void check_monodromy(const I& a, const I& b, const std::string& where) {
+  const impact_map_jets<I> P = impact_map(a, b, 3);
+  const I m11 = P.q1.coefficient({1, 0}), m12 = P.q1.coefficient({0, 1}), m21 = P.p1.coefficient({1, 0}), m22 = P.p1.coefficient({0, 1});
+  const I s = sin(I(2) * a), c = cos(I(2) * a), ab = a * b;
+  BOOST_TEST(overlap(m11 + m22, I(2) * monodromy_half_trace(a, b)), where << ": trace is 2A (5.3)");
+  BOOST_TEST(boost::numeric::zero_in(m11 * m22 - m12 * m21 - I(1)), where << ": det is 1");
+  BOOST_TEST(overlap(m11, c + ab * s), where << ": x11(2 pi)");
+  BOOST_TEST(overlap(m12, I(4) * s), where << ": 4 x12(2 pi)");
+  BOOST_TEST(overlap(m21, (I(2) * ab * c - (I(1) - ab * ab) * s) / I(4)), where << ": x21(2 pi) / 4");
+  BOOST_TEST(overlap(m22, c + ab * s), where << ": x22(2 pi)");
+  BOOST_TEST(radius_upper(m21) < 1e-6 * std::max(1.0, magnitude_upper(m21)), where << ": too wide");
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(monodromy_of_the_map_is_the_papers) {
+  std::mt19937_64 rng(testing_support::test_seed() + 31);
+  for (int l = 1; l <= 5; ++l)
+    for (int k = 0; k < 20; ++k) {
+      const sample_point s = random_point(rng, l);
+      check_monodromy(dec<idouble>(s.a), dec<idouble>(s.b), "a = " + s.a + " b = " + s.b);
+    }
+  precision_guard g(128);
+  const sample_point s = random_point(rng, 2);
+  check_monodromy(dec<imp>(s.a), dec<imp>(s.b), "128 bits, a = " + s.a + " b = " + s.b);
+}
+
+// The map is odd: (q, p) -> (-q, -p) is a symmetry of (1.6) and (1.7), so every even-degree
+// coefficient of P is 0 and its enclosure must contain 0 (and be narrow).
+BOOST_AUTO_TEST_CASE(the_map_is_odd) {
+  const impact_map_jets<idouble> P = impact_map(dec<idouble>("1.1"), dec<idouble>("0.7"), 7);
+  const jet_space& S = *P.q1.space();
+  int even = 0;
+  for (int m = 0; m < S.size(); ++m)
+    if (S.weight(m) % 2 == 0) {
+      ++even;
+      for (const jet<idouble>* f : {&P.q1, &P.p1}) {
+        BOOST_TEST(boost::numeric::zero_in((*f)[m]), "monomial " << m << " of weight " << S.weight(m));
+        BOOST_TEST(radius_upper((*f)[m]) < 1e-6);
+      }
+    } else {
+      BOOST_TEST(!boost::numeric::zero_in(P.q1[m] * P.q1[m] + P.p1[m] * P.p1[m]), "odd monomial " << m << " vanishes in both components");
+    }
+  BOOST_TEST(even == 1 + 3 + 5 + 7);
+  BOOST_TEST(P.newton_steps == 3);  // 2^3 > 7
+}
+
+// Synthetic maps with known normal forms: F = R_theta o K, K(x, y) = (x, y - 4 c x^3) the exact
+// time-one map of V = c x^4.  In the normal coordinate, e^(-i theta) F(w) = w + X_V(w), so
+// c21 = 3 i c / 2 and |c03| = |c| / 2 with nothing to normalise.  Conjugated by a shear
+// (x, y) -> (x, y + k x^2) (symplectic, creating degree-2 terms) and a linear map of determinant 1,
+// the invariants must not change.
+namespace {
+template <class I>
+std::pair<jet<I>, jet<I>> kicked_rotation(const I& cos_t, const I& sin_t, const I& c, int degree, bool conjugated) {
+  const jet_space& S = map_space(degree);
+  jet<I> x = jet<I>::variable(S, 0), y = jet<I>::variable(S, 1);
+  const auto F = [&](const jet<I>& X, const jet<I>& Y) {
+    const jet<I> Yk = Y - X * X * X * (I(4) * c);
+    return std::make_pair(X * cos_t + Yk * sin_t, -(X * sin_t) + Yk * cos_t);
+  };
+  if (!conjugated) return F(x, y);
+  // C = L o Sh: Sh(x, y) = (x, y + k x^2), L = [[2, 1], [1, 1]]; F' = C^-1 o F o C.
+  const I k(0.75);
+  const jet<I> sx = x, sy = y + x * x * k;
+  const jet<I> cx = sx * I(2) + sy, cy = sx + sy;
+  const auto Fc = F(cx, cy);
+  const jet<I> lx = Fc.first - Fc.second, ly = -Fc.first + Fc.second * I(2);  // L^-1 = [[1, -1], [-1, 2]]
+  return {lx, ly - lx * lx * k};
+}
+template <class I>
+void check_known_normal_form(const I& cos_t, const I& sin_t, int resonance, bool conjugated) {
+  const I c(0.3125);
+  const auto F = kicked_rotation(cos_t, sin_t, c, 5, conjugated);
+  const map_normal_form<I> nf = normalise_map(F.first, F.second, resonance);
+  const cinterval<I>& c21 = nf.c(2, 1);
+  BOOST_TEST(boost::numeric::zero_in(c21.re));
+  BOOST_TEST(overlap(c21.im, I(3) * c / I(2)), "Im c21 = 3c/2, conjugated = " << conjugated);
+  BOOST_TEST(!overlap(c21.im, I(3) * c / I(2) * I(1.001)));
+  BOOST_TEST(radius_upper(c21.im) < 1e-9);
+  if (resonance == 4) {
+    const cinterval<I>& c03 = nf.c(0, 3);
+    BOOST_TEST(overlap(sqrt(square(c03.re) + square(c03.im)), c / I(2)), "|c03| = |c|/2, conjugated = " << conjugated);
+  } else {
+    BOOST_CHECK_THROW(nf.c(0, 3), std::out_of_range);
+  }
+  BOOST_TEST(overlap(nf.A, cos_t));
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(synthetic_maps_give_their_known_normal_forms) {
+  for (bool conjugated : {false, true}) {
+    const idouble ct(0.3), st = sqrt(idouble(1) - idouble(0.3) * idouble(0.3));
+    check_known_normal_form(ct, st, 0, conjugated);
+    check_known_normal_form(ct, -st, 0, conjugated);          // the other orientation
+    check_known_normal_form(idouble(0), idouble(1), 4, conjugated);  // 1:4, theta = pi/2
+    check_known_normal_form(idouble(0), idouble(-1), 4, conjugated);
+  }
+  precision_guard g(200);
+  check_known_normal_form(imp(0), imp(1), 4, true);
+  // a small divisor is refused, never divided through: theta = pi/2 without asking for 1:4
+  const auto F = kicked_rotation(idouble(0), idouble(1), idouble(0.3125), 4, true);
+  BOOST_CHECK_THROW(normalise_map(F.first, F.second, 0), small_divisor);
+}
+
+// The two routes at random points of regions 1-5, off and on the resonance curves.
+namespace {
+template <class I>
+void compare_routes(const point_request& r, const std::string& where, int& compared) {
+  evaluation<I> paper;
+  try {
+    paper = evaluate_request<I>(r);
+  } catch (const std::exception&) {
+    return;  // e.g. too close to a border to place
+  }
+  if (!paper.delta) return;
+  const map_evaluation<I> m = evaluate_map_request<I>(r);
+  BOOST_TEST_REQUIRE(m.ev.delta.has_value(), where << ": the map route gave no delta (" << m.ev.verdict_reason << ")");
+  BOOST_TEST(overlap(*paper.A, *m.ev.A), where << ": A");
+  BOOST_TEST(overlap(*paper.lambda, *m.ev.lambda), where << ": lambda");
+  BOOST_TEST(overlap(*paper.delta, *m.ev.delta), where << ": delta " << mid_estimate(*paper.delta) << " vs " << mid_estimate(*m.ev.delta));
+  if (paper.rho && m.ev.rho) BOOST_TEST(overlap(*paper.rho, *m.ev.rho), where << ": rho");
+  if (r.region) BOOST_TEST(m.ev.rho.has_value());
+  if (paper.verdict == stability::stable || paper.verdict == stability::unstable)
+    if (m.ev.verdict == stability::stable || m.ev.verdict == stability::unstable) BOOST_TEST((paper.verdict == m.ev.verdict), where << ": verdicts");
+  ++compared;
+}
+template <class I>
+int compare_at_random_points(std::mt19937_64& rng, int per_region) {
+  int compared = 0;
+  for (int l = 1; l <= 5; ++l)
+    for (int k = 0; k < per_region; ++k) {
+      const sample_point s = random_point(rng, l);
+      point_request off;
+      off.a_text = s.a;
+      off.b_text = s.b;
+      compare_routes<I>(off, "a = " + s.a + " b = " + s.b, compared);
+      point_request on;
+      on.region = l;
+      on.b_text = s.b;
+      compare_routes<I>(on, "curve of region " + std::to_string(l) + " at b = " + s.b, compared);
+    }
+  return compared;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_routes_agree_in_double_intervals) {
+  std::mt19937_64 rng(testing_support::test_seed() + 32);
+  BOOST_TEST(compare_at_random_points<idouble>(rng, 110) >= 1000);
+}
+
+BOOST_AUTO_TEST_CASE(the_routes_agree_at_128_bits) {
+  std::mt19937_64 rng(testing_support::test_seed() + 33);
+  precision_guard g(128);
+  BOOST_TEST(compare_at_random_points<imp>(rng, 21) >= 200);
+}
+
+// A deliberately wrong potential: with g 1% too large in the flight, the routes must disagree.
+BOOST_AUTO_TEST_CASE(a_wrong_gravity_makes_the_routes_disagree) {
+  point_request r;
+  r.region = 1;
+  r.b_text = "1.2";
+  const evaluation<idouble> paper = evaluate_request<idouble>(r);
+  const idouble a = *paper.a, b = dec<idouble>("1.2");
+  const idouble wrong_g = b / idouble(4) * dec<idouble>("1.01");
+  const impact_map_jets<idouble> P = impact_map(a, b, 3, &wrong_g);
+  const map_normal_form<idouble> nf = normalise_map(P.q1, P.p1, 4);
+  BOOST_TEST(!overlap(nf.c(2, 1).im / (idouble(8) * a), *paper.delta));
+}
