@@ -217,6 +217,31 @@ BOOST_AUTO_TEST_CASE(eval_certificates_are_rechecked_and_tampering_refused) {
   BOOST_TEST(checked(y) == check_item::enclosure);
 }
 
+// Map-route certificates: rechecked by the map route; a narrowed map enclosure, a changed routes_agree
+// or a changed map verdict is refused.
+BOOST_AUTO_TEST_CASE(map_route_certificates_are_rechecked) {
+  const auto both = run({"eval", "--region", "1", "--b", "1.18188", "--route", "both", "--format", "json"});
+  const auto map = run({"eval", "--a", "0.8", "--b", "1.0", "--route", "map", "--prec", "128", "--format", "json"});
+  BOOST_TEST_REQUIRE(both.code == 0);
+  BOOST_TEST_REQUIRE(map.code == 0);
+  for (const auto* r : {&both, &map}) {
+    const check_result c = check_document(json::parse(r->out));
+    BOOST_TEST(c.ok(), c.detail);
+  }
+  json::value v = json::parse(both.out);
+  at(v, "routes_agree") = false;
+  BOOST_TEST(checked(v) == check_item::verdict);
+  json::value w = json::parse(both.out);
+  at(at(at(w, "map"), "rho"), "lo") = *at(at(at(w, "map"), "rho"), "hi").as_string();
+  BOOST_TEST(checked(w) == check_item::enclosure);
+  json::value x = json::parse(both.out);
+  at(at(x, "map"), "verdict") = std::string("stable");
+  BOOST_TEST(checked(x) == check_item::verdict);
+  json::value y = json::parse(map.out);
+  at(at(y, "delta"), "hi") = *at(at(y, "delta"), "lo").as_string();
+  BOOST_TEST(checked(y) == check_item::enclosure);
+}
+
 BOOST_AUTO_TEST_CASE(physical_certificates_are_rechecked) {
   const auto p = run({"physical", "--radius", "0.05", "--spin", "20", "--axis", "vertical", "--height", "0.01", "--format", "json"});
   BOOST_TEST_REQUIRE(p.code == 0, p.err);

@@ -48,6 +48,9 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected_with_exit_code_2) {
       {"eval", "--region", "1", "--b", "1", "--prec", "32"},
       {"eval", "--region", "1", "--b", "1", "--prec", "5000"},
       {"eval", "--region", "1", "--b", "1", "--prec", "abc"},
+      {"eval", "--region", "1", "--b", "1", "--route", "maps"},
+      {"eval", "--region", "1", "--b", "1", "--route", "map", "--only", "c11"},
+      {"eval", "--region", "1", "--b", "1", "--route", "both", "--tol", "1e-20"},
       {"eval", "--region", "1", "--b", "1", "--format", "xml"},
       {"eval", "--region", "1", "--b", "1", "--only", "delta,foo"},
       {"eval", "--region", "1", "--b", "1", "--only", ""},
@@ -99,6 +102,28 @@ BOOST_AUTO_TEST_CASE(eval_json_contract_on_the_resonance_curve) {
   BOOST_TEST(mpfr_cmp_d(x.v, ev.delta->lower()) <= 0);
   BOOST_TEST(mpfr_cmp_d(y.v, ev.delta->upper()) >= 0);
   BOOST_TEST(lo.size() >= 17u);
+}
+
+// --route both: the paper route's keys, the map route under "map", routes_agree; --route map: the map's own.
+BOOST_AUTO_TEST_CASE(eval_routes_json_contract) {
+  const auto r = run({"eval", "--region", "2", "--b", "0.62", "--route", "both", "--format", "json"});
+  BOOST_TEST_REQUIRE(r.code == 0);
+  const json::value j = out_json(r);
+  for (const char* k : {"delta", "rho", "c11", "route", "map", "map_seconds", "routes_agree"}) BOOST_TEST(has_key(j, k), "missing key " << k);
+  BOOST_TEST(j.find("routes_agree")->as_bool().value_or(false));
+  BOOST_TEST(text_of(j, "route") == "both");
+  const json::value& m = *j.find("map");
+  for (const char* k : {"method", "degree", "newton_steps", "A", "lambda", "lambda_mod_1", "delta", "rho", "resonance", "normal_form", "verdict"})
+    BOOST_TEST(has_key(m, k), "missing map key " << k);
+  BOOST_TEST(text_of(m, "verdict") == text_of(j, "verdict"));
+  const auto rm = run({"eval", "--a", "0.8", "--b", "1.0", "--route", "map", "--prec", "128", "--format", "json"});
+  BOOST_TEST_REQUIRE(rm.code == 0);
+  const json::value jm = out_json(rm);
+  BOOST_TEST(text_of(jm, "route") == "map");
+  BOOST_TEST(has_key(jm, "delta"));
+  BOOST_TEST(!has_key(jm, "c11"));
+  BOOST_TEST(!has_key(jm, "rho"));  // off resonance: no resonant term
+  BOOST_TEST(text_of(jm, "verdict") == stability_text(stability::stable));
 }
 
 BOOST_AUTO_TEST_CASE(eval_json_at_high_precision_prints_more_digits) {

@@ -67,7 +67,7 @@ BOOST_AUTO_TEST_CASE(monodromy_of_the_map_is_the_papers) {
 // The map is odd: (q, p) -> (-q, -p) is a symmetry of (1.6) and (1.7), so every even-degree
 // coefficient of P is 0 and its enclosure must contain 0 (and be narrow).
 BOOST_AUTO_TEST_CASE(the_map_is_odd) {
-  const impact_map_jets<idouble> P = impact_map(dec<idouble>("1.1"), dec<idouble>("0.7"), 7);
+  const impact_map_jets<idouble> P = impact_map(dec<idouble>("1.1"), dec<idouble>("0.7"), 7, static_cast<const idouble*>(nullptr), false);
   const jet_space& S = *P.q1.space();
   int even = 0;
   for (int m = 0; m < S.size(); ++m)

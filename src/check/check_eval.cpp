@@ -5,6 +5,7 @@
 #include "check/parts.hpp"
 
 #include "certify/point_eval.hpp"
+#include "map/map_route.hpp"
 #include "check/reading.hpp"
 #include "interval/decimal.hpp"
 #include "model/physical.hpp"
@@ -81,14 +82,25 @@ void check_evaluation(const json::value& doc, int& items) {
   else if (mode == "point") req.a_text = need_string(in, "a");
   else fail(check_item::format, "unknown mode '" + mode + "'");
   req.want = recorded_want(doc);
+  // route: absent or "paper" (the paper route), "map" (the map route's enclosures at the top level),
+  // "both" (the paper route at the top level, the map route under "map", and routes_agree)
+  const json::value* route_key = doc.find("route");
+  const std::string route = route_key ? need_string(doc, "route") : "paper";
+  if (route != "paper" && route != "map" && route != "both") fail(check_item::format, "unknown route '" + route + "'");
   in_recorded_arithmetic(doc, [&]<class I>() {
-    evaluation<I> ev;
     try {
-      ev = evaluate_request<I>(req);
-    } catch (const std::exception& e) {
+      if (route != "map") compare(doc, evaluate_request<I>(req), items);
+      if (route == "paper") return;
+      const map_evaluation<I> m = evaluate_map_request<I>(req);
+      compare(route == "map" ? doc : need(doc, "map"), m.ev, items);
+      if (route == "both") {
+        const bool agree = routes_agree(evaluate_request<I>(req), m.ev);
+        if (need(doc, "routes_agree").as_bool() != std::optional<bool>(agree)) fail(check_item::verdict, "routes_agree differs from the recomputed one");
+        ++items;
+      }
+    } catch (const std::exception& e) {  // a failure{} of a comparison is no std::exception and passes through
       fail(check_item::enclosure, std::string("the point cannot be evaluated again: ") + e.what());
     }
-    compare(doc, ev, items);
   });
 }
 

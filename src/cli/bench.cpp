@@ -9,6 +9,7 @@
 #include "certify/certify.hpp"
 #include "cli/cli.hpp"
 #include "interval/decimal.hpp"
+#include "map/map_route.hpp"
 #include "model/evaluate.hpp"
 
 namespace diskcert {
@@ -16,7 +17,7 @@ namespace diskcert {
 namespace {
 
 struct bench_row {
-  std::string arithmetic;
+  std::string route, arithmetic;
   int region;
   double median_ms, min_ms, radius_delta, radius_rho;
   int evaluations;
@@ -32,7 +33,23 @@ bench_row bench_one(const std::string& name, int l, const std::string& b_text, i
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(ms.begin(), ms.end());
-  return {name, l, ms[ms.size() / 2], ms.front(), radius_upper(*ev.delta), radius_upper(*ev.rho), ev.quad.evaluations};
+  return {"paper", name, l, ms[ms.size() / 2], ms.front(), radius_upper(*ev.delta), radius_upper(*ev.rho), ev.quad.evaluations};
+}
+
+// The map route at the same point: a enclosed once (resonance.hpp), then the impact map's jets and
+// normal form timed.
+template <class I>
+bench_row bench_one_map(const std::string& name, int l, const std::string& b_text, int repeat) {
+  const evaluation<I> where = evaluate_resonant_text<I>(l, b_text, q_a);
+  std::vector<double> ms;
+  map_evaluation<I> m;
+  for (int r = 0; r < repeat; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    m = evaluate_map<I>(*where.a, *where.b, l, true, 3);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return {"map", name, l, ms[ms.size() / 2], ms.front(), radius_upper(*m.ev.delta), radius_upper(*m.ev.rho), 0};
 }
 
 }  // namespace
@@ -88,22 +105,29 @@ int cmd_bench(const std::vector<std::string>& args, std::ostream& out) {
   const std::vector<std::pair<int, std::string>> points = {{1, "1.22"}, {2, "0.626"}, {3, "0.42"}};
   std::vector<bench_row> rows;
   for (const auto& [l, b] : points) {
-    if (arith != "mpfr") rows.push_back(bench_one<idouble>("double", l, b, repeat));
+    if (arith != "mpfr") {
+      rows.push_back(bench_one<idouble>("double", l, b, repeat));
+      rows.push_back(bench_one_map<idouble>("double", l, b, repeat));
+    }
     if (arith != "double") for (int bits : {128, 256}) {
       precision_guard g(bits);
       rows.push_back(bench_one<imp>("mpfr-" + std::to_string(bits), l, b, repeat));
+      rows.push_back(bench_one_map<imp>("mpfr-" + std::to_string(bits), l, b, repeat));
     }
   }
   std::ostringstream s;
   s << "diskcert bench: one evaluation of (delta, rho) on the resonance curve, " << repeat << " runs each, one thread\n";
-  s << "region  b      arithmetic   median_ms   min_ms  node_evals  radius(delta)  radius(rho)  ratio_to_double\n";
-  double base = 0;
+  s << "route: paper = reduction (4.5)-(4.7) and validated quadrature; map = the impact map's degree-3 jets and normal form\n";
+  s << "region  b      route  arithmetic   median_ms   min_ms  node_evals  radius(delta)  radius(rho)  ratio_to_double  map/paper\n";
+  double base = 0, paper = 0;
   for (const auto& r : rows) {
-    if (r.arithmetic == "double") base = r.median_ms;
+    if (r.arithmetic == "double" && r.route == "paper") base = r.median_ms;
+    if (r.route == "paper") paper = r.median_ms;
     char line[256];
-    std::snprintf(line, sizeof line, "%-7d %-6s %-12s %9.3f %8.3f %11d %14.3e %12.3e %10.1f\n", r.region,
-                  points[static_cast<size_t>(r.region - 1)].second.c_str(), r.arithmetic.c_str(), r.median_ms, r.min_ms,
-                  r.evaluations, r.radius_delta, r.radius_rho, base > 0 ? r.median_ms / base : 0.0);
+    std::snprintf(line, sizeof line, "%-7d %-6s %-6s %-12s %9.3f %8.3f %11d %14.3e %12.3e %16.1f %10s\n", r.region,
+                  points[static_cast<size_t>(r.region - 1)].second.c_str(), r.route.c_str(), r.arithmetic.c_str(), r.median_ms, r.min_ms,
+                  r.evaluations, r.radius_delta, r.radius_rho, base > 0 ? r.median_ms / base : 0.0,
+                  r.route == "map" && paper > 0 ? std::to_string(r.median_ms / paper).substr(0, 5).c_str() : "");
     s << line;
   }
   out << s.str();

@@ -33,6 +33,11 @@
 // iterate, encloses the next exact iterate.  The constant term of every iterate is exactly tau (F(tau)
 // = 0 at the fixed point), so it is reset to the enclosure of 2a after each step.
 //
+// Symmetry.  (q, p, zeta, p_zeta) -> (-q, -p, zeta, p_zeta) maps solutions of (1.6) to solutions (sin q p,
+// sin^2 q, cos q are invariant) and keeps the impact law (1.7) and the section: P(-q, -p) = -P(q, p), so
+// every coefficient of even degree is exactly 0.  With odd = true (the default) they are set to 0
+// exactly; with odd = false they are computed (tests check that their enclosures contain 0).
+//
 // Guarantee: impact_map<I>(a, b, D) returns jets (q1, p1) in (q0, p0), weights 1, 1, degree D, whose
 // coefficients enclose the exact Taylor coefficients of P at the fixed point (0, 0) for every (a, b)
 // in the boxes (a > 0, b > 0); the constant terms are exactly 0 (the periodic bounce is a fixed point).
@@ -96,7 +101,7 @@ flight_at<I> flight_state(const flight_start<I>& f, const jet<I>& T) {
 
 // `gravity` replaces g = b/4 (with h = a^2 b/8 kept): a deliberately wrong model, for tests only.
 template <class I>
-impact_map_jets<I> impact_map(const I& a, const I& b, int degree, const I* gravity = nullptr) {
+impact_map_jets<I> impact_map(const I& a, const I& b, int degree, const I* gravity = nullptr, bool odd = true) {
   if (!(a.lower() > 0 && b.lower() > 0)) throw std::invalid_argument("impact_map: a and b must be > 0");
   const jet_space& S = map_space(degree);
   const jet<I> q0 = jet<I>::variable(S, 0), p0 = jet<I>::variable(S, 1);
@@ -121,6 +126,9 @@ impact_map_jets<I> impact_map(const I& a, const I& b, int degree, const I* gravi
   m.p1 = qd1 / I(4) - x.s * x.zd;
   m.q1[0] = I(0);  // the fixed point: exactly 0
   m.p1[0] = I(0);
+  if (odd)
+    for (int k = 0; k < S.size(); ++k)
+      if (S.weight(k) % 2 == 0) m.q1[k] = m.p1[k] = I(0);
   return m;
 }
 

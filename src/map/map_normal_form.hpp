@@ -20,7 +20,8 @@
 //    taken as exact because the point is certified to lie on the resonance curve, which enclosures
 //    cannot show).  A divisor whose enclosure contains 0 throws small_divisor.  The conjugation
 //    G = Phi^-1 o F o Phi is computed in jets, Phi^-1 by the fixed point Psi = w - phi(Psi), which
-//    gains d - 1 degrees per step.  At degree D the non-resonant terms are dropped, which is what
+//    gains d - 1 degrees per step (skipped when every phi_jk is exactly 0, as at even degrees of an odd
+//    map).  At degree D the non-resonant terms are dropped, which is what
 //    removing them would do at that degree.
 // 3. Output: G(w) = mu (w + sum c_jk w^j conj(w)^k) over the resonant (j, k), each c_jk enclosed.
 //
@@ -130,6 +131,9 @@ cjet<I> normalise_degree(const cjet<I>& F, int d, const cinterval<I>& mu, int or
                           std::to_string(std::abs(j - k - 1)) + " resonance)");
     }
   }
+  bool nothing = true;
+  for (int m = 0; m < S.size(); ++m) nothing = nothing && exactly_zero(phi[m]);
+  if (nothing) return F;  // Phi is the identity
   const cjet<I> w = cjet<I>::variable(S, 0);
   const cjet<I> Phi = w + phi;
   const cjet<I> FPhi = compose(F, std::vector<cjet<I>>{Phi, conjugate_jet<I>(Phi)});
