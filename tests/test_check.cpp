@@ -242,6 +242,24 @@ BOOST_AUTO_TEST_CASE(map_route_certificates_are_rechecked) {
   BOOST_TEST(checked(y) == check_item::enclosure);
 }
 
+// certify --witness both: the map route's witness of each zero is rechecked; a narrowed value, a
+// sign change claimed where the map route has none, or a missing witness is refused.
+BOOST_AUTO_TEST_CASE(map_witnesses_of_zeros_are_rechecked) {
+  const auto r = run({"certify", "--region", "2", "--endpoints-only", "--witness", "both", "--format", "json"});
+  BOOST_TEST_REQUIRE(r.code == 0);
+  const json::value genuine = json::parse(r.out);
+  const check_result c = check_document(genuine);
+  BOOST_TEST(c.ok(), c.detail);
+  json::value v = json::parse(r.out);  // (a copy of a value would share its objects)
+  json::value& w = at(first(v, "endpoints"), "map_witness");
+  at(at(w, "value_at_hi"), "lo") = *at(at(w, "value_at_hi"), "hi").as_string();
+  BOOST_TEST(checked(v) == check_item::enclosure);
+  json::value x = json::parse(r.out);
+  json::object& z = *first(x, "endpoints").edit_object();
+  z.erase(std::remove_if(z.begin(), z.end(), [](const auto& kv) { return kv.first == "map_witness"; }), z.end());
+  BOOST_TEST(checked(x) == check_item::zero_existence);
+}
+
 BOOST_AUTO_TEST_CASE(physical_certificates_are_rechecked) {
   const auto p = run({"physical", "--radius", "0.05", "--spin", "20", "--axis", "vertical", "--height", "0.01", "--format", "json"});
   BOOST_TEST_REQUIRE(p.code == 0, p.err);

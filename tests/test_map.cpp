@@ -5,6 +5,8 @@
 
 #include <random>
 
+#include "certify/certify.hpp"
+#include "certify/curve_functions.hpp"
 #include "interval/decimal.hpp"
 #include "map/impact_map.hpp"
 #include "map/map_normal_form.hpp"
@@ -82,6 +84,38 @@ BOOST_AUTO_TEST_CASE(the_map_is_odd) {
     }
   BOOST_TEST(even == 1 + 3 + 5 + 7);
   BOOST_TEST(P.newton_steps == 3);  // 2^3 > 7
+}
+
+// Area preservation of the whole jet: det DP(q0, p0) = 1 as a polynomial up to degree D - 2 (its
+// coefficients of degree <= D - 2 are exact), at degree 9 in both arithmetics.
+template <class I>
+void check_area_preserving(const I& a, const I& b, double tol) {
+  const impact_map_jets<I> P = impact_map(a, b, 9, static_cast<const I*>(nullptr), false);
+  const jet<I> det = P.q1.partial(0) * P.p1.partial(1) - P.q1.partial(1) * P.p1.partial(0) - I(1);
+  const jet_space& S = *det.space();
+  // the scale of each coefficient: the same products of the coefficients' magnitudes
+  const auto mag = [&](const jet<I>& f) { jet<I> r = f; for (int m = 0; m < S.size(); ++m) r[m] = I(magnitude_upper(f[m])); return r; };
+  const jet<I> scale = mag(P.q1.partial(0)) * mag(P.p1.partial(1)) + mag(P.q1.partial(1)) * mag(P.p1.partial(0));
+  int checked = 0;
+  for (int m = 0; m < S.size(); ++m)
+    if (S.weight(m) <= 7) {
+      BOOST_TEST(boost::numeric::zero_in(det[m]), "det DP - 1, monomial " << m << " of degree " << S.weight(m));
+      // even degrees carry the cancellation (odd ones are products with the even-degree coefficients, 0 up to rounding)
+      if (S.weight(m) % 2 == 0) BOOST_TEST(radius_upper(det[m]) < tol * (1 + magnitude_upper(scale[m])));
+      ++checked;
+    }
+  BOOST_TEST(checked == 36);
+  // and a mutated coefficient of degree 5 breaks it
+  jet<I> q = P.q1;
+  q[S.index({5, 0})] = q[S.index({5, 0})] + I(1e-3);
+  const jet<I> bad = q.partial(0) * P.p1.partial(1) - q.partial(1) * P.p1.partial(0) - I(1);
+  BOOST_TEST((!boost::numeric::zero_in(bad[S.index({4, 0})]) || !boost::numeric::zero_in(bad[S.index({3, 1})])));
+}
+
+BOOST_AUTO_TEST_CASE(the_degree_9_map_preserves_area) {
+  check_area_preserving(dec<idouble>("1.278"), dec<idouble>("1.18"), 1e-9);
+  precision_guard g(160);
+  check_area_preserving(dec<imp>("2.3"), dec<imp>("0.6"), 1e-30);
 }
 
 // Synthetic maps with known normal forms: F = R_theta o K, K(x, y) = (x, y - 4 c x^3) the exact
@@ -205,4 +239,30 @@ BOOST_AUTO_TEST_CASE(a_wrong_gravity_makes_the_routes_disagree) {
   const impact_map_jets<idouble> P = impact_map(a, b, 3, &wrong_g);
   const map_normal_form<idouble> nf = normalise_map(P.q1, P.p1, 4);
   BOOST_TEST(!overlap(nf.c(2, 1).im / (idouble(8) * a), *paper.delta));
+}
+
+// certify --witness both: every zero's sign change proved by the map route too, at the same exact ends,
+// its values overlapping the paper route's; a whole curve's delta = 0 crossing included.
+BOOST_AUTO_TEST_CASE(certify_with_both_witnesses) {
+  certify_options o;
+  o.region = 1;
+  o.range_lo = "1.1";
+  o.range_hi = "1.3";
+  o.width = 1e-20;
+  o.witnesses = witness::both;
+  o.published = read_published(default_published_path());
+  const certify_result r = certify_region(o);
+  BOOST_TEST_REQUIRE(r.roots.size() == 3u);  // left end, delta = 0, right end
+  for (const auto& c : r.roots) {
+    BOOST_TEST_REQUIRE(c.map.has_value());
+    BOOST_TEST((c.exists && c.paper_sign_change && c.map->sign_change), curve_fn_name(c.kind) << ": " << c.map->note);
+    precision_guard g(c.map->precision_bits);
+    const imp paper_lo = curve_point(1, imp(c.lo)).g[static_cast<size_t>(c.kind)];
+    BOOST_TEST(overlap(paper_lo, parse_interval<imp>("[" + c.map->g_at_lo_lo + "," + c.map->g_at_lo_hi + "]")));
+  }
+  // the map's witness fails where there is no zero: both ends on the same side of the left end
+  const mp_real lo(1.15), hi(1.16);  // doubles: exact at 128 bits
+  const route_witness w = map_witness(1, curve_fn::left, lo, hi, 128, 128);
+  BOOST_TEST(!w.sign_change);
+  BOOST_TEST(w.note == "no sign change");
 }

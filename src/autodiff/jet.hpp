@@ -202,6 +202,21 @@ public:
     return h;
   }
 
+  // d/dx_v.  Coefficients of weight <= D - w_v are exact; the ones above would need terms beyond the
+  // truncation: they are set to 0 and must not be read.
+  jet partial(int v) const {
+    if (!s_) return jet();
+    jet h(*s_);
+    for (int m = 0; m < size(); ++m) {
+      const int e = s_->exponent(m, v);
+      if (e == 0) continue;
+      std::vector<int> lower = s_->exponents(m);
+      --lower[static_cast<std::size_t>(v)];
+      h.c_[s_->index(lower)] = c_[m] * T(e);
+    }
+    return h;
+  }
+
   jet operator-() const { jet r = *this; for (auto& v : r.c_) v = -v; return r; }
   jet& operator+=(const jet& y) { return add(y, false); }
   jet& operator-=(const jet& y) { return add(y, true); }

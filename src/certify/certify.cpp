@@ -9,6 +9,7 @@
 
 #include "certify/branch_and_bound.hpp"
 #include "certify/root_refine.hpp"
+#include "map/map_route.hpp"
 #include "util/parallel.hpp"
 #include "interval/decimal.hpp"
 
@@ -253,7 +254,19 @@ certify_result certify_region(const certify_options& opts) {
   res.start_bits = std::max(128, static_cast<int>(std::ceil(-log2_w)) + 28);
   res.cap_bits = 4 * res.start_bits;
   res.roots.resize(boxes.size());
-  parallel_for(boxes.size(), opts.threads, [&](size_t bi) { res.roots[bi] = refine_zero(l, boxes[bi], opts, res.start_bits, res.cap_bits, say); });
+  res.witnesses = opts.witnesses;
+  parallel_for(boxes.size(), opts.threads, [&](size_t bi) {
+    certified_root& cr = res.roots[bi];
+    cr = refine_zero(l, boxes[bi], opts, res.start_bits, res.cap_bits, say);
+    cr.paper_sign_change = cr.exists;
+    if (!needs_map(opts.witnesses) || !cr.exists) return;
+    say("region " + std::to_string(l) + ": the map route's sign change of " + curve_fn_formula(cr.kind) + " near " + decimal_down(cr.lo, 8));
+    const auto t0 = clock_type::now();
+    cr.map = map_witness(l, cr.kind, cr.lo, cr.hi, cr.precision_bits, res.cap_bits);
+    cr.seconds += since(t0);
+    cr.exists = (!needs_paper(opts.witnesses) || cr.paper_sign_change) && cr.map->sign_change;
+    if (!cr.map->sign_change) cr.note = "the map route does not certify the sign change: " + cr.map->note;
+  });
   std::sort(res.roots.begin(), res.roots.end(), [](const certified_root& x, const certified_root& y) { return x.lo < y.lo; });
   double t_refine = 0;
   for (const auto& r : res.roots) t_refine += r.seconds;

@@ -40,6 +40,20 @@ struct published_endpoint {
 std::vector<published_endpoint> read_published(const std::string& path);
 std::string default_published_path();
 
+// Which route's sign change proves that a zero exists: the paper's (reduction and quadrature), the
+// exact impact map's (map/map_route.hpp), or both.  The search and the uniqueness proof (a derivative
+// over the bracket) are the paper route's in every case.
+enum class witness { paper, map, both };
+inline const char* witness_text(witness w) { return w == witness::paper ? "paper" : (w == witness::map ? "map" : "both"); }
+inline std::optional<witness> witness_of(const std::string& s) {
+  if (s == "paper") return witness::paper;
+  if (s == "map") return witness::map;
+  if (s == "both") return witness::both;
+  return std::nullopt;
+}
+inline bool needs_paper(witness w) { return w != witness::map; }
+inline bool needs_map(witness w) { return w != witness::paper; }
+
 struct certify_options {
   int region = 1;
   std::string range_lo = "0.05", range_hi = "20";
@@ -52,6 +66,15 @@ struct certify_options {
   std::vector<published_endpoint> published;  // those of this region are used
   std::function<void(const std::string&)> progress;  // may be empty
   int threads = 1;  // the result does not depend on it
+  witness witnesses = witness::paper;
+};
+
+// The map route's sign change at a zero's exact bracket ends.
+struct route_witness {
+  bool sign_change = false;
+  int precision_bits = 0;
+  std::string g_at_lo_lo, g_at_lo_hi, g_at_hi_lo, g_at_hi_hi;  // outward decimals
+  std::string note;
 };
 
 struct certified_root {
@@ -65,6 +88,8 @@ struct certified_root {
   std::string g_at_lo_lo, g_at_lo_hi, g_at_hi_lo, g_at_hi_hi, derivative_lo, derivative_hi;
   std::string note;
   std::string stopped_because;  // why the refinement of this zero ended
+  bool paper_sign_change = false;      // the paper route's sign change at lo, hi
+  std::optional<route_witness> map;    // the map route's, when asked for
 };
 
 struct published_check {
@@ -116,6 +141,7 @@ struct section {
 
 struct certify_result {
   int region = 0, n = 0;
+  witness witnesses = witness::paper;
   std::string range_lo, range_hi;
   bool whole_curve = false;
   bool whole_curve_certified = false;

@@ -12,6 +12,7 @@
 #include "certify/certify.hpp"
 #include "certify/curve_functions.hpp"
 #include "certify/root_refine.hpp"
+#include "map/map_route.hpp"
 #include "derivation/check_derivation.hpp"
 #include "interval/decimal.hpp"
 #include "model/first_approximation.hpp"
@@ -45,7 +46,27 @@ curve_fn function_of(const std::string& formula) {
 // ---- zeros -----------------------------------------------------------------------------------
 
 // One bracket: decimal ends, representability, existence, uniqueness, width.
-certified_root check_zero(int l, const json::value& z, double width, int& items) {
+// The map route's witness of one bracket, recomputed at the recorded precision: the recorded values
+// must contain the recomputed ones and the sign change must be the recomputed one.
+route_witness check_map_witness(int l, curve_fn kind, const mp_real& lo, const mp_real& hi, const json::value& m, const std::string& name, int& items) {
+  route_witness w;
+  w.precision_bits = static_cast<int>(need_integer(m, "precision_bits"));
+  w.sign_change = need_bool(m, "sign_change");
+  if (w.precision_bits < 2 || w.precision_bits > 1 << 16 || mpfr_min_prec(lo.get()) > w.precision_bits || mpfr_min_prec(hi.get()) > w.precision_bits)
+    fail(check_item::zero_precision, name + ": the map witness's precision cannot hold the exact ends");
+  const route_witness again = map_witness(l, kind, lo, hi, w.precision_bits, w.precision_bits);
+  if (again.sign_change != w.sign_change)
+    fail(check_item::zero_existence, name + ": the map route's sign change computed again is " + (again.sign_change ? "certified" : "not certified"));
+  precision_guard g(w.precision_bits);
+  const auto k = static_cast<size_t>(kind);
+  const imp at_lo = map_curve_point(l, imp(lo)).g[k], at_hi = map_curve_point(l, imp(hi)).g[k];
+  if (!recorded_contains(need(m, "value_at_lo"), at_lo) || !recorded_contains(need(m, "value_at_hi"), at_hi))
+    fail(check_item::enclosure, name + ": a recorded map-route value does not contain the recomputed one");
+  ++items;
+  return w;
+}
+
+certified_root check_zero(int l, const json::value& z, double width, witness wit, int& items) {
   certified_root cr;
   cr.kind = function_of(need_string(z, "function"));
   const std::string name = std::string(curve_fn_name(cr.kind)) + " zero";
@@ -62,7 +83,10 @@ certified_root check_zero(int l, const json::value& z, double width, int& items)
   cr.unique = need_bool(z, "unique");
   const json::value& proof = need(z, "proof");
   cr.precision_bits = static_cast<int>(need_integer(proof, "precision_bits"));
-  if (!cr.exists) return cr;  // nothing is claimed for this bracket
+  if (const json::value* m = z.find("map_witness")) cr.map = check_map_witness(l, cr.kind, cr.lo, cr.hi, *m, name, items);
+  if (needs_map(wit) && cr.exists && !(cr.map && cr.map->sign_change))
+    fail(check_item::zero_existence, name + ": the witness '" + witness_text(wit) + "' needs the map route's sign change, which is not recorded");
+  if (!cr.exists || !needs_paper(wit)) return cr;  // nothing (more) is claimed for this bracket
   if (cr.precision_bits < 2 || cr.precision_bits > 1 << 16 || mpfr_min_prec(cr.lo.get()) > cr.precision_bits ||
       mpfr_min_prec(cr.hi.get()) > cr.precision_bits)
     fail(check_item::zero_precision, name + " near " + dlo + ": the exact ends are not representable at the recorded " +
@@ -245,8 +269,13 @@ certify_result check_detail::check_certify(const json::value& c, const check_opt
   ++items;
   r.whole_curve = need_bool(c, "whole_curve_checked");
   r.width = mpfr_get_d(exact_of(need_string(c, "width_exact"), "width_exact").get(), MPFR_RNDN);
+  const json::value* wit = c.find("witness");
+  const std::string wtext = wit ? need_string(c, "witness") : "paper";
+  const auto w = witness_of(wtext);
+  if (!w) fail(check_item::format, "unknown witness '" + wtext + "'");
+  r.witnesses = *w;
   for (const char* key : {"endpoints", "delta_zero"})
-    for (const auto& z : need_array(c, key)) r.roots.push_back(check_zero(r.region, z, r.width, items));
+    for (const auto& z : need_array(c, key)) r.roots.push_back(check_zero(r.region, z, r.width, r.witnesses, items));
   std::sort(r.roots.begin(), r.roots.end(), [](const certified_root& x, const certified_root& y) { return x.lo < y.lo; });
   if (r.whole_curve) {
     check_range(r.region, c, r, items);

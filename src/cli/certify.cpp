@@ -29,6 +29,11 @@ certify_options parse_certify_options(const option_map& o) {
     std::tie(c.range_lo, c.range_hi) = parse_b_range(r.substr(0, comma), r.substr(comma + 1), "--range");
   }
   if (o.has("endpoints-only")) c.whole_curve = false;
+  if (o.has("witness")) {
+    const auto w = witness_of(*o.get("witness"));
+    if (!w) throw usage_error("--witness must be paper, map or both, got '" + *o.get("witness") + "'");
+    c.witnesses = *w;
+  }
   try {
     c.published = read_published(o.get("published").value_or(default_published_path()));
   } catch (const std::invalid_argument& e) {
@@ -41,7 +46,7 @@ certify_options parse_certify_options(const option_map& o) {
 }
 
 int cmd_certify(const std::vector<std::string>& args, std::ostream& out) {
-  const option_map o(args, {{"region", true}, {"width", true}, {"format", true}, {"range", true}, {"endpoints-only", false}, {"published", true}, {"threads", true}, {"tol", true}, {"digits", true}});
+  const option_map o(args, {{"region", true}, {"width", true}, {"format", true}, {"range", true}, {"endpoints-only", false}, {"published", true}, {"threads", true}, {"tol", true}, {"digits", true}, {"witness", true}});
   apply_digits(o);
   const std::string format = o.get("format").value_or("text");
   if (format != "json" && format != "md" && format != "text") throw usage_error("--format must be json, md or text, got '" + format + "'");

@@ -83,6 +83,8 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  --width W           width of every certified zero's bracket, 1e-300 < W < 1 (default 1e-30)\n"
        "  --tol T             the same as --width 2T\n"
        "  --endpoints-only    only brackets around the published values (no whole-curve check)\n"
+       "  --witness W         whose sign change proves each zero exists: paper (default), map (the exact impact\n"
+       "                      map's normal form) or both; the search and uniqueness are the paper route's\n"
        "  --published FILE    published values (default data/published_sections.csv)\n"
        "  --threads N         1..256 (default: every core; the result does not depend on it)\n"
        "  --format text|md|json  default text\n"

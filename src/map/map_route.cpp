@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "certify/branch_and_bound.hpp"
 #include "interval/decimal.hpp"
 #include "interval/integers.hpp"
 #include "map/impact_map.hpp"
@@ -105,6 +106,41 @@ map_evaluation<I> evaluate_map_request(const point_request& r, int degree) {
   }
 }
 
+template <class I>
+curve_values<I> map_curve_point(int l, const I& b) {
+  const evaluation<I> where = evaluate_resonant<I>(l, b, q_a);
+  const map_evaluation<I> m = evaluate_map<I>(*where.a, b, l, true, 3);
+  if (!m.ev.delta || !m.ev.rho) throw std::domain_error("map route: no delta, rho at this point of the curve (" + m.ev.verdict_reason + ")");
+  return make_values(*m.ev.delta, *m.ev.rho);
+}
+
+route_witness map_witness(int l, curve_fn kind, const mp_real& lo, const mp_real& hi, int bits, int cap_bits) {
+  route_witness w;
+  const auto k = static_cast<size_t>(kind);
+  for (int p = bits; p <= cap_bits; p *= 2) {
+    precision_guard g(p);
+    w.precision_bits = p;
+    try {
+      const imp at_lo = map_curve_point(l, imp(lo)).g[k], at_hi = map_curve_point(l, imp(hi)).g[k];
+      const int digits = output_digits(p);
+      w.g_at_lo_lo = format_lower(at_lo, digits);
+      w.g_at_lo_hi = format_upper(at_lo, digits);
+      w.g_at_hi_lo = format_lower(at_hi, digits);
+      w.g_at_hi_hi = format_upper(at_hi, digits);
+      const int s_lo = certain_sign(at_lo), s_hi = certain_sign(at_hi);
+      const bool decided = s_lo != 0 && s_hi != 0;
+      w.sign_change = decided && s_lo != s_hi;
+      w.note = w.sign_change ? "" : (decided ? "no sign change" : "a sign is not decided");
+      if (decided) break;  // more precision cannot change certain signs
+    } catch (const std::exception& e) {
+      w.note = e.what();
+    }
+  }
+  return w;
+}
+
+template curve_values<idouble> map_curve_point<idouble>(int, const idouble&);
+template curve_values<imp> map_curve_point<imp>(int, const imp&);
 template map_evaluation<idouble> evaluate_map<idouble>(const idouble&, const idouble&, int, bool, int);
 template map_evaluation<imp> evaluate_map<imp>(const imp&, const imp&, int, bool, int);
 template map_evaluation<idouble> evaluate_map_request<idouble>(const point_request&, int);

@@ -24,6 +24,8 @@
 #include <utility>
 #include <vector>
 
+#include "certify/certify.hpp"
+#include "certify/curve_functions.hpp"
 #include "certify/point_eval.hpp"
 #include "map/map_normal_form.hpp"
 #include "model/evaluate.hpp"
@@ -47,6 +49,17 @@ map_evaluation<I> evaluate_map(const I& a, const I& b, int l, bool on_curve, int
 // paper route encloses it).
 template <class I>
 map_evaluation<I> evaluate_map_request(const point_request& r, int degree = 3);
+
+// delta + rho, delta - rho and delta at the point b of the resonance curve of region l by the map
+// route (a from resonance.hpp), for the map's witness of the zeros that certify finds.
+template <class I>
+curve_values<I> map_curve_point(int l, const I& b);
+
+// The map route's sign change of the function of `kind` (delta + rho, delta - rho, delta) at the
+// exact ends lo < hi of a zero's bracket on the curve of region l, in MPFR intervals from `bits`,
+// doubling up to cap_bits, until both signs are certain and opposite (sign_change) or the cap is
+// reached (sign_change false, note says why).
+route_witness map_witness(int l, curve_fn kind, const mp_real& lo, const mp_real& hi, int bits, int cap_bits);
 
 // The quantities both routes give (A, lambda, delta, rho), as (name, paper, map) where both have them.
 template <class I>

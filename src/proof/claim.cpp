@@ -103,6 +103,10 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
       try { c.width = parse_decimal(val, 1e-300, 1, "width"); } catch (const input_error& e) { throw bad(e.what()); }
     } else if (key == "source") {
       c.source = val;
+    } else if (key == "witness") {
+      const auto w = witness_of(val);
+      if (!w) throw bad("witness must be paper, map or both");
+      c.witnesses = *w;
     } else if (key == "points") {
       try { c.derivation.points = parse_derivation_points(val); } catch (const std::invalid_argument& e) { throw bad(e.what()); }
     } else if (key == "v_samples") {
@@ -120,7 +124,8 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
   if (c.is_derivation()) {
     const std::string kind = claim_kind_text(c.kind);
     if (c.derivation.points.empty()) throw bad("a " + kind + " claim needs 'points:'");
-    if (c.region != 0 || !c.range_lo.empty() || !c.published.empty() || seen.count("side")) throw bad("a " + kind + " claim takes no region, range, published or side");
+    if (c.region != 0 || !c.range_lo.empty() || !c.published.empty() || seen.count("side") || seen.count("witness"))
+      throw bad("a " + kind + " claim takes no region, range, published, side or witness");
     return c;
   }
   for (const char* k : {"points", "v_samples", "precision", "tolerance"})
@@ -135,7 +140,7 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
 // One certify run per distinct (region, range or endpoints-only, width, published values).
 std::string certify_job_key(const claim& c) {
   std::ostringstream k;
-  k << c.region << "|" << (c.range_lo.empty() ? "endpoints" : c.range_lo + "," + c.range_hi) << "|" << c.width;
+  k << c.region << "|" << (c.range_lo.empty() ? "endpoints" : c.range_lo + "," + c.range_hi) << "|" << c.width << "|" << witness_text(c.witnesses);
   return k.str();
 }
 
@@ -228,7 +233,9 @@ claim_verdict judge(const claim& c, const certify_result& r) {
       v.reasons.push_back("no certified unique " + side + " end near " + c.published[0]);
       return v;
     }
-    check(std::string("a zero of ") + curve_fn_formula(root->kind) + " exists in the bracket (certified sign change)", "yes");
+    if (needs_paper(r.witnesses)) check(std::string("a zero of ") + curve_fn_formula(root->kind) + " exists in the bracket (certified sign change, paper route)", "yes");
+    if (needs_map(r.witnesses))
+      check(std::string("a zero of ") + curve_fn_formula(root->kind) + " exists in the same bracket by the map route (certified sign change of the exact impact map's normal form)", "yes");
     check("it is unique in the bracket (derivative enclosure excludes 0)", "yes");
     if (!pc->correctly_rounded) {
       v.outcome = claim_outcome::undecided;
@@ -326,6 +333,7 @@ certify_options certify_job(const claim& c, const std::vector<published_endpoint
   co.region = c.region;
   co.width = c.width;
   co.published = published;
+  co.witnesses = c.witnesses;
   if (c.range_lo.empty()) co.whole_curve = false;
   else { co.range_lo = c.range_lo; co.range_hi = c.range_hi; }
   return co;

@@ -38,6 +38,7 @@ struct claim {
   std::vector<std::string> published;
   std::string range_lo, range_hi;  // empty: endpoints only
   double width = 1e-30;
+  witness witnesses = witness::paper;  // 'witness:' paper | map | both: whose sign change proves the zeros
   derivation_options derivation;  // the derivation claims
   bool is_derivation() const { return kind == claim_kind::perturbed_hamiltonian || kind == claim_kind::series_3_4; }
 };

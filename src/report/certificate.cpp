@@ -59,7 +59,16 @@ json::value root_json(const certify_result& r, size_t i, bool with_published) {
                      {"refinement_steps", c.steps},
                      {"seconds", c.seconds}};
   if (!c.note.empty()) proof.emplace_back("note", c.note);
+  proof.emplace_back("paper_sign_change", c.paper_sign_change);
   o.emplace_back("proof", proof);
+  if (c.map)
+    o.emplace_back("map_witness", json::object{{"existence", std::string("certified opposite signs of ") + curve_fn_formula(c.kind) +
+                                                                 " at the same exact ends by the map route (the impact map's jets and normal form, no quadrature)"},
+                                               {"sign_change", c.map->sign_change},
+                                               {"value_at_lo", json::object{{"lo", c.map->g_at_lo_lo}, {"hi", c.map->g_at_lo_hi}}},
+                                               {"value_at_hi", json::object{{"lo", c.map->g_at_hi_lo}, {"hi", c.map->g_at_hi_hi}}},
+                                               {"precision_bits", c.map->precision_bits},
+                                               {"note", c.map->note}});
   return o;
 }
 
@@ -177,6 +186,7 @@ json::value tolerance_json(const certify_result& r) {
 json::value certify_json(const certify_result& r) {
   json::object o;
   o.emplace_back("region", r.region);
+  o.emplace_back("witness", witness_text(r.witnesses));
   o.emplace_back("n", r.n);
   json::array endpoints, dzero;
   for (size_t i = 0; i < r.roots.size(); ++i) {
@@ -280,6 +290,14 @@ std::string certify_markdown(const certify_result& r) {
       << bracket_display(c, 40) << " | " << (c.exists ? "yes" : "**no**") << " | " << (c.unique ? "yes" : "**no**") << " | "
       << pair_text(c.g_at_lo_lo, c.g_at_lo_hi, 6) << " | " << pair_text(c.g_at_hi_lo, c.g_at_hi_hi, 6) << " | "
       << pair_text(c.derivative_lo, c.derivative_hi, 6) << " | " << c.precision_bits << " |\n";
+  }
+  if (needs_map(r.witnesses)) {
+    s << "\nThe same brackets by the map route (witness `" << witness_text(r.witnesses) << "`: the exact impact map of (1.6)-(1.7), its jets "
+      << "and normal form, delta = Im c21/(8a), rho = |c03|/(8a); no quadrature):\n\n| what | value at lower end | value at upper end | sign change | bits |\n|---|---|---|---|---|\n";
+    for (const auto& c : r.roots)
+      if (c.map)
+        s << "| " << curve_fn_name(c.kind) << " near " << decimal_down(c.lo, 10) << " | " << pair_text(c.map->g_at_lo_lo, c.map->g_at_lo_hi, 6) << " | "
+          << pair_text(c.map->g_at_hi_lo, c.map->g_at_hi_hi, 6) << " | " << (c.map->sign_change ? "yes" : "**no**") << " | " << c.map->precision_bits << " |\n";
   }
   s << "\nExact bracket ends (hexadecimal, for rechecking): \n\n";
   for (const auto& c : r.roots) s << "- " << curve_fn_name(c.kind) << ": `" << exact_hex(c.lo) << "` .. `" << exact_hex(c.hi) << "`\n";

@@ -40,9 +40,14 @@ std::vector<claim_limit> claim_limits(const claim& c) {
                                          "higher-order normal forms are needed"});
   v.push_back({limit_kind::off_curve, "anything off the resonance curves: the verdicts elsewhere in the stability regions ((6.8): delta != 0) "
                                       "are not part of this certificate"});
-  v.push_back({limit_kind::model, "the model: every number rests on the paper's reduction (4.4)-(4.7), which agrees with a derivation from the "
-                                  "Hamiltonian (1.6) at sample points (claim perturbed_hamiltonian) but is not proved symbolically; a second route "
-                                  "through the exact impact map of the physical model is not part of this certificate"});
+  if (needs_map(c.witnesses))
+    v.push_back({limit_kind::model, "the model, in part: the existence of each zero is certified by both routes (the paper's reduction (4.4)-(4.7) "
+                                    "and the exact impact map of (1.6)-(1.7)); the search, the uniqueness of each zero and the rounding of its "
+                                    "bracket rest on the paper route alone"});
+  else
+    v.push_back({limit_kind::model, "the model: every number rests on the paper's reduction (4.4)-(4.7), which agrees with a derivation from the "
+                                    "Hamiltonian (1.6) at sample points (claim perturbed_hamiltonian) but is not proved symbolically; the second "
+                                    "route through the exact impact map (witness: both) was not asked for"});
   v.push_back({limit_kind::framework, "stability of the full nonlinear motion beyond the paper's framework (first approximation, fourth-order "
                                       "normal form (6.1), the Arnold-Moser theorem as the paper applies it)"});
   return v;
