@@ -255,10 +255,17 @@ certify_result certify_region(const certify_options& opts) {
   res.cap_bits = 4 * res.start_bits;
   res.roots.resize(boxes.size());
   res.witnesses = opts.witnesses;
+  res.higher_order = opts.higher_order;
   parallel_for(boxes.size(), opts.threads, [&](size_t bi) {
     certified_root& cr = res.roots[bi];
     cr = refine_zero(l, boxes[bi], opts, res.start_bits, res.cap_bits, say);
     cr.paper_sign_change = cr.exists;
+    if (opts.higher_order && cr.exists && cr.kind != curve_fn::delta) {
+      say("region " + std::to_string(l) + ": the sixth-order test at the end near " + decimal_down(cr.lo, 8));
+      const auto t0 = clock_type::now();
+      cr.higher_order = higher_order_at_end(l, cr.lo, cr.hi, cr.precision_bits);
+      cr.seconds += since(t0);
+    }
     if (!needs_map(opts.witnesses) || !cr.exists) return;
     say("region " + std::to_string(l) + ": the map route's sign change of " + curve_fn_formula(cr.kind) + " near " + decimal_down(cr.lo, 8));
     const auto t0 = clock_type::now();

@@ -67,6 +67,7 @@ struct certify_options {
   std::function<void(const std::string&)> progress;  // may be empty
   int threads = 1;  // the result does not depend on it
   witness witnesses = witness::paper;
+  bool higher_order = false;  // decide each end by the sixth-order test
 };
 
 // The map route's sign change at a zero's exact bracket ends.
@@ -74,6 +75,18 @@ struct route_witness {
   bool sign_change = false;
   int precision_bits = 0;
   std::string g_at_lo_lo, g_at_lo_hi, g_at_hi_lo, g_at_hi_hi;  // outward decimals
+  std::string note;
+};
+
+// The sixth-order test at an end of a section (|delta| = rho on the resonance curve), enclosed over the
+// whole bracket: Delta6 of the map's Lie normal form (map/lie_normal_form.hpp, doc/higher-order.md).
+struct higher_order_result {
+  std::string criterion = "Delta6";
+  int order = 6;
+  std::string value_lo, value_hi;  // outward decimals; empty when not computed
+  std::optional<imp> value;        // the enclosure itself (at the precision it was computed in)
+  std::string beta1_sign;          // "+" or "-": the sign of h22 = 2 a delta
+  stability verdict = stability::undecided;
   std::string note;
 };
 
@@ -90,6 +103,7 @@ struct certified_root {
   std::string stopped_because;  // why the refinement of this zero ended
   bool paper_sign_change = false;      // the paper route's sign change at lo, hi
   std::optional<route_witness> map;    // the map route's, when asked for
+  std::optional<higher_order_result> higher_order;  // ends only, when asked for
 };
 
 struct published_check {
@@ -142,6 +156,7 @@ struct section {
 struct certify_result {
   int region = 0, n = 0;
   witness witnesses = witness::paper;
+  bool higher_order = false;
   std::string range_lo, range_hi;
   bool whole_curve = false;
   bool whole_curve_certified = false;

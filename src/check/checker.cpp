@@ -84,6 +84,15 @@ certified_root check_zero(int l, const json::value& z, double width, witness wit
   const json::value& proof = need(z, "proof");
   cr.precision_bits = static_cast<int>(need_integer(proof, "precision_bits"));
   if (const json::value* m = z.find("map_witness")) cr.map = check_map_witness(l, cr.kind, cr.lo, cr.hi, *m, name, items);
+  if (const json::value* h = z.find("higher_order")) {  // the sixth-order test, computed again over the bracket
+    const higher_order_result again = higher_order_at_end(l, cr.lo, cr.hi, cr.precision_bits);
+    if (need_string(*h, "verdict") != stability_text(again.verdict))
+      fail(check_item::verdict, name + ": the sixth-order verdict computed again is '" + std::string(stability_text(again.verdict)) + "'");
+    const json::value& v = need(*h, "value");
+    if (!v.is_null() && (!again.value || !recorded_contains(v, *again.value)))
+      fail(check_item::enclosure, name + ": the recorded Delta6 does not contain the recomputed one");
+    ++items;
+  }
   if (needs_map(wit) && cr.exists && !(cr.map && cr.map->sign_change))
     fail(check_item::zero_existence, name + ": the witness '" + witness_text(wit) + "' needs the map route's sign change, which is not recorded");
   if (!cr.exists || !needs_paper(wit)) return cr;  // nothing (more) is claimed for this bracket

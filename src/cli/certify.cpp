@@ -29,6 +29,7 @@ certify_options parse_certify_options(const option_map& o) {
     std::tie(c.range_lo, c.range_hi) = parse_b_range(r.substr(0, comma), r.substr(comma + 1), "--range");
   }
   if (o.has("endpoints-only")) c.whole_curve = false;
+  c.higher_order = o.has("higher-order");
   if (o.has("witness")) {
     const auto w = witness_of(*o.get("witness"));
     if (!w) throw usage_error("--witness must be paper, map or both, got '" + *o.get("witness") + "'");
@@ -46,7 +47,7 @@ certify_options parse_certify_options(const option_map& o) {
 }
 
 int cmd_certify(const std::vector<std::string>& args, std::ostream& out) {
-  const option_map o(args, {{"region", true}, {"width", true}, {"format", true}, {"range", true}, {"endpoints-only", false}, {"published", true}, {"threads", true}, {"tol", true}, {"digits", true}, {"witness", true}});
+  const option_map o(args, {{"region", true}, {"width", true}, {"format", true}, {"range", true}, {"endpoints-only", false}, {"published", true}, {"threads", true}, {"tol", true}, {"digits", true}, {"witness", true}, {"higher-order", false}});
   apply_digits(o);
   const std::string format = o.get("format").value_or("text");
   if (format != "json" && format != "md" && format != "text") throw usage_error("--format must be json, md or text, got '" + format + "'");

@@ -85,6 +85,7 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  --endpoints-only    only brackets around the published values (no whole-curve check)\n"
        "  --witness W         whose sign change proves each zero exists: paper (default), map (the exact impact\n"
        "                      map's normal form) or both; the search and uniqueness are the paper route's\n"
+       "  --higher-order      decide each section end by the sixth-order test (Delta6 of the map's Lie normal form)\n"
        "  --published FILE    published values (default data/published_sections.csv)\n"
        "  --threads N         1..256 (default: every core; the result does not depend on it)\n"
        "  --format text|md|json  default text\n"

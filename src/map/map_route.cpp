@@ -8,6 +8,7 @@
 #include "interval/decimal.hpp"
 #include "interval/integers.hpp"
 #include "map/impact_map.hpp"
+#include "map/lie_normal_form.hpp"
 #include "model/first_approximation.hpp"
 #include "util/input.hpp"
 #include "model/stopwatch.hpp"
@@ -137,6 +138,30 @@ route_witness map_witness(int l, curve_fn kind, const mp_real& lo, const mp_real
     }
   }
   return w;
+}
+
+higher_order_result higher_order_at_end(int l, const mp_real& lo, const mp_real& hi, int bits) {
+  higher_order_result h;
+  precision_guard g(bits);
+  try {
+    const imp b = imp_box(lo, hi);
+    const evaluation<imp> where = evaluate_resonant<imp>(l, b, q_a);
+    const impact_map_jets<imp> P = impact_map(*where.a, b, 5);
+    const lie_normal_form<imp> nf = lie_normalise_map(P.q1, P.p1, 4);
+    const imp d6 = delta6(nf);
+    const bool positive = nf.h(2, 2).re.lower() > 0;
+    const int digits = output_digits(bits);
+    h.value = d6;
+    h.value_lo = format_lower(d6, digits);
+    h.value_hi = format_upper(d6, digits);
+    h.beta1_sign = positive ? "+" : "-";
+    const imp s = positive ? d6 : -d6;
+    h.verdict = s.lower() > 0 ? stability::stable : (s.upper() < 0 ? stability::unstable : stability::undecided);
+    if (h.verdict == stability::undecided) h.note = "the enclosure of Delta6 contains 0: order 8 is needed";
+  } catch (const std::exception& e) {
+    h.note = e.what();
+  }
+  return h;
 }
 
 template curve_values<idouble> map_curve_point<idouble>(int, const idouble&);

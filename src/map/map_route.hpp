@@ -61,6 +61,13 @@ curve_values<I> map_curve_point(int l, const I& b);
 // reached (sign_change false, note says why).
 route_witness map_witness(int l, curve_fn kind, const mp_real& lo, const mp_real& hi, int bits, int cap_bits);
 
+// The sixth-order test at an end of a section of the curve of region l, over the whole bracket
+// [lo, hi] (exact ends) at `bits`: a over the bracket (resonance.hpp), the impact map's jets of degree 5,
+// the Lie normal form at 1:4 and Delta6 (lie_normal_form.hpp).  sgn(beta1) Delta6 > 0: stable (the
+// normal form of the fourth iterate is sign-definite to order 6), < 0: unstable, else undecided; the
+// criteria and their sources are in doc/higher-order.md.
+higher_order_result higher_order_at_end(int l, const mp_real& lo, const mp_real& hi, int bits);
+
 // The quantities both routes give (A, lambda, delta, rho), as (name, paper, map) where both have them.
 template <class I>
 std::vector<std::tuple<const char*, I, I>> route_pairs(const evaluation<I>& paper, const evaluation<I>& map) {

@@ -61,6 +61,15 @@ json::value root_json(const certify_result& r, size_t i, bool with_published) {
   if (!c.note.empty()) proof.emplace_back("note", c.note);
   proof.emplace_back("paper_sign_change", c.paper_sign_change);
   o.emplace_back("proof", proof);
+  if (c.higher_order)
+    o.emplace_back("higher_order", json::object{{"criterion", c.higher_order->criterion},
+                                                {"value", c.higher_order->value_lo.empty() ? json::value(nullptr)
+                                                                                           : json::value(json::object{{"lo", c.higher_order->value_lo}, {"hi", c.higher_order->value_hi}})},
+                                                {"order", c.higher_order->order},
+                                                {"beta1_sign", c.higher_order->beta1_sign},
+                                                {"verdict", stability_text(c.higher_order->verdict)},
+                                                {"note", c.higher_order->note},
+                                                {"over", "the whole bracket [b_exact.lo, b_exact.hi]"}});
   if (c.map)
     o.emplace_back("map_witness", json::object{{"existence", std::string("certified opposite signs of ") + curve_fn_formula(c.kind) +
                                                                  " at the same exact ends by the map route (the impact map's jets and normal form, no quadrature)"},
@@ -146,6 +155,14 @@ json::array sections_json(const certify_result& r) {
   return sections;
 }
 
+// The sixth-order criterion at an end, in words (doc/higher-order.md).
+std::string end_criterion_text(const higher_order_result& h) {
+  return "Delta6 = h33 - 2 sgn(h22) Re(h51 conj h40)/|h40| of the impact map's Lie normal form at 1:4, enclosed over the bracket in [" +
+         h.value_lo + ", " + h.value_hi + "], sgn(beta1) = " + h.beta1_sign +
+         (h.verdict == stability::stable ? ": sgn(beta1) Delta6 > 0, the normal form of the fourth iterate is sign-definite to order 6 (stable)"
+                                         : ": sgn(beta1) Delta6 < 0, it changes sign on the directions where the fourth-order part vanishes (unstable)");
+}
+
 // The flagged points (the sections' ends: fourth order does not decide) and the decided ones.
 // Only the ends of the sections need higher-order terms: a crossing of delta = 0 lies on the
 // resonance curve, where (6.9) applies and gives |delta| = 0 < rho, unstable at fourth order.
@@ -160,12 +177,19 @@ std::pair<json::array, json::array> flagged_and_decided_json(const certify_resul
           {"why", "delta = 0 (a dashed curve of Fig. 3 crosses the resonance curve); on the curve the resonant test (6.9) applies"},
           {"verdict", "unstable"},
           {"criterion", "(6.9): |delta| < rho, certified on every box around the crossing (it lies inside an instability section)"}});
+    else if (c.higher_order && c.higher_order->verdict != stability::undecided)
+      decided_points.push_back(json::object{
+          {"b", b},
+          {"why", "|delta| = rho (an end of an instability section): decided at sixth order"},
+          {"verdict", stability_text(c.higher_order->verdict)},
+          {"criterion", end_criterion_text(*c.higher_order)}});
     else
       flagged.push_back(json::object{
           {"b", b},
-          {"why", "|delta| = rho (an end of an instability section): the resonant fourth-order test (6.9) does not decide"},
+          {"why", "|delta| = rho (an end of an instability section): the resonant fourth-order test (6.9) does not decide" +
+                      std::string(c.higher_order ? "; the sixth-order test does not either (" + c.higher_order->note + ")" : "")},
           {"higher_order_terms_needed", true},
-          {"next_order", 6}});
+          {"next_order", c.higher_order ? 8 : 6}});
   }
   return {flagged, decided_points};
 }
@@ -307,10 +331,20 @@ std::string certify_markdown(const certify_result& r) {
       << (p.published_correctly_rounded ? (*p.published_correctly_rounded ? "yes" : "**no**") : "undecided") << " | "
       << (p.inside_section ? (*p.inside_section ? "yes" : "no") : "undecided") << " | " << pair_text(p.distance_lo, p.distance_hi, 8) << " |\n";
   }
-  s << "\n## Flagged points: the fourth-order test cannot decide, higher-order terms (sixth order next) are needed\n\n";
-  for (const auto& c : r.roots) {
-    if (c.kind != curve_fn::delta) s << "- b in " << bracket_display(c, 25) << ": |delta| = rho (end of an instability section)\n";
+  if (r.higher_order) {
+    s << "\n## Section ends decided at sixth order (map route, doc/higher-order.md)\n\n";
+    for (const auto& c : r.roots)
+      if (c.kind != curve_fn::delta && c.higher_order && c.higher_order->verdict != stability::undecided)
+        s << "- " << curve_fn_name(c.kind) << " end, b in " << bracket_display(c, 25) << ": **" << stability_text(c.higher_order->verdict) << "**, so the section is "
+          << (c.higher_order->verdict == stability::stable ? "open" : "closed") << " at this end. " << end_criterion_text(*c.higher_order) << ".\n";
   }
+  s << "\n## Flagged points: the fourth-order test cannot decide, higher-order terms (sixth order next) are needed\n\n";
+ bool none = true;
+  for (const auto& c : r.roots) {
+    if (c.kind != curve_fn::delta && !(c.higher_order && c.higher_order->verdict != stability::undecided) && !(none = false))
+      s << "- b in " << bracket_display(c, 25) << ": |delta| = rho (end of an instability section)" << (c.higher_order ? "; Delta6 does not decide (order 8 next)" : "") << "\n";
+  }
+  if (none) s << "None: every end is decided at sixth order.\n";
   s << "\nThe crossings of delta = 0 with the curve are decided at fourth order: on the resonance curve (6.9) applies, and there "
        "|delta| = 0 < rho (certified on the boxes around them, inside an instability section), so the motion is unstable.\n";
   if (!r.undecided.empty()) {

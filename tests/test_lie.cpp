@@ -1,0 +1,186 @@
+// The symplectic (Lie-series) normal form: the map logarithm of a known flow, invariance of the
+// normal form under symplectic conjugacy, agreement with the polynomial normal form at degree 3 and with
+// the paper's delta and rho, and Delta6 under the free resonant generator.
+#define BOOST_TEST_MODULE lie_normal_form
+#include <boost/test/unit_test.hpp>
+
+#include "certify/certify.hpp"
+#include "interval/decimal.hpp"
+#include "map/impact_map.hpp"
+#include "map/lie_normal_form.hpp"
+#include "map/map_route.hpp"
+#include "test_support.hpp"
+
+using namespace diskcert;
+using testing_support::overlap;
+using C = cinterval<idouble>;
+
+namespace {
+
+bool c_overlap(const C& x, const C& y) { return overlap(x.re, y.re) && overlap(x.im, y.im); }
+
+// F = R_theta o K, K(x, y) = (x, y - V'(x)) with V = c x^4 + e x^6: K is exactly exp(X_V) (V depends on x
+// only), and the map is odd.  Optionally conjugated by the odd symplectic C = L o Sh, Sh(x, y) =
+// (x, y + k x^3), L = [[2, 1], [1, 1]].
+std::pair<jet<idouble>, jet<idouble>> kicked(const idouble& ct, const idouble& st, int degree, bool conjugated) {
+  const idouble c(0.3125), e(-0.21875);
+  const jet_space& S = map_space(degree);
+  const jet<idouble> x = jet<idouble>::variable(S, 0), y = jet<idouble>::variable(S, 1);
+  const auto F = [&](const jet<idouble>& X, const jet<idouble>& Y) {
+    const jet<idouble> X2 = X * X, Yk = Y - X2 * X * (idouble(4) * c) - X2 * X2 * X * (idouble(6) * e);
+    return std::make_pair(X * ct + Yk * st, -(X * st) + Yk * ct);
+  };
+  if (!conjugated) return F(x, y);
+  const idouble k(0.375);
+  const jet<idouble> sx = x, sy = y + x * x * x * k;
+  const auto Fc = F(sx * idouble(2) + sy, sx + sy);
+  const jet<idouble> lx = Fc.first - Fc.second, ly = -Fc.first + Fc.second * idouble(2);
+  return {lx, ly - lx * lx * lx * k};
+}
+
+}  // namespace
+
+// The logarithm of mu^-1 F = K in the normal coordinate is V itself, to every degree of the jet.
+BOOST_AUTO_TEST_CASE(the_map_logarithm_of_a_kick_is_its_potential) {
+  const idouble ct(0.3), st = sqrt(idouble(1) - ct * ct);
+  const auto F = kicked(ct, st, 7, false);
+  map_normal_form<idouble> linear;
+  const detail::cjet<idouble> P = detail::map_in_w(F.first, F.second, linear);
+  const jet_space& SH = jet_space::get({1, 1}, 8);
+  const detail::cjet<idouble> H = detail::map_log(P * conj(linear.mu), SH);
+  // x in terms of w: x = (conj(u2) w - u2 conj(w)) / (2i) with u = (mu - cos, sin) / sin = (i, 1)
+  const detail::cjet<idouble> w = detail::cjet<idouble>::variable(SH, 0), wb = detail::cjet<idouble>::variable(SH, 1);
+  const detail::cjet<idouble> x = (w - wb) * C(idouble(0), idouble(-0.5));
+  const detail::cjet<idouble> x2 = x * x, V = x2 * x2 * C(idouble(0.3125)) + x2 * x2 * x2 * C(idouble(-0.21875));
+  for (int m = 0; m < SH.size(); ++m) BOOST_TEST(c_overlap(H[m], V[m]), "monomial " << SH.exponent(m, 0) << "," << SH.exponent(m, 1));
+  BOOST_TEST(!c_overlap(H[SH.index({2, 2})], V[SH.index({2, 2})] * C(idouble(1.001))));
+}
+
+// Non-resonant Birkhoff normal forms are unique under symplectic conjugacy: h22 and h33 (and h44)
+// unchanged by the shear and the linear map.  (A polynomial, non-symplectic normalisation would change h33.)
+BOOST_AUTO_TEST_CASE(the_non_resonant_normal_form_is_invariant) {
+  const idouble ct(0.3), st = sqrt(idouble(1) - ct * ct);
+  const auto F = kicked(ct, st, 7, false), G = kicked(ct, st, 7, true);
+  const lie_normal_form<idouble> a = lie_normalise_map(F.first, F.second, 0), b = lie_normalise_map(G.first, G.second, 0);
+  for (int k = 2; k <= 4; ++k) {
+    BOOST_TEST(c_overlap(a.h(k, k), b.h(k, k)), "h" << k << k);
+    BOOST_TEST(radius_upper(b.h(k, k).re) < 1e-6 * (1 + magnitude_upper(b.h(k, k).re)));
+    BOOST_TEST(boost::numeric::zero_in(a.h(k, k).im));
+  }
+  BOOST_TEST(overlap(a.h(2, 2).re, idouble(3) * idouble(0.3125) / idouble(8)));  // the average of c x^4: 3c/8
+  BOOST_TEST(!overlap(a.h(3, 3).re, b.h(3, 3).re * idouble(1.0001)));
+  // the non-resonant terms are gone
+  BOOST_TEST(boost::numeric::zero_in(b.h(4, 0).re));
+  BOOST_TEST(boost::numeric::zero_in(b.h(5, 1).im));
+}
+
+// At 1:4 the fourth-order part H4 = I^2 f(phi), f = beta1 + 2|g40| cos(4 phi + arg g40).  A resonant
+// generator chi4 = I^2 k(phi) changes H6 by {chi4, H4} = 2 I^3 (k' f - k f'), which vanishes where f = f' = 0:
+// at the end of a section (|beta1| = 2|g40|), and only there, Delta6 = I^-3 H6 at those directions is
+// invariant.  Built here: P = R o exp(X_H), mu = i, H = 0.5 I^2 + 0.25 (w^4 + conj) + 0.3 I^3 +
+// ((0.1 + 0.05i) w^5 conj(w) + conj), so Delta6 = 0.3 - 2 x 0.1 = 0.1.
+namespace {
+detail::cjet<idouble> resonant_map(const jet_space& S, const jet_space& SH, double beta1) {
+  detail::cjet<idouble> H(SH);
+  H[SH.index({2, 2})] = C(idouble(beta1));
+  H[SH.index({4, 0})] = H[SH.index({0, 4})] = C(idouble(0.25));
+  H[SH.index({3, 3})] = C(idouble(0.3));
+  H[SH.index({5, 1})] = C(idouble(0.1), idouble(0.05));
+  H[SH.index({1, 5})] = conj(H[SH.index({5, 1})]);
+  return detail::lie_exp(H, S) * C(idouble(0), idouble(1));
+}
+detail::cjet<idouble> resonant_generator(const jet_space& SH) {
+  detail::cjet<idouble> chi(SH);
+  chi[SH.index({2, 2})] = C(idouble(0.7));
+  chi[SH.index({4, 0})] = C(idouble(0.2), idouble(-0.1));
+  chi[SH.index({0, 4})] = conj(chi[SH.index({4, 0})]);
+  return chi;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(delta6_at_a_section_end_is_invariant) {
+  const jet_space& S = jet_space::get({1, 1}, 7);
+  const jet_space& SH = jet_space::get({1, 1}, 8);
+  const C mu(idouble(0), idouble(1));
+  const detail::cjet<idouble> P = resonant_map(S, SH, 0.5);
+  const lie_normal_form<idouble> a = lie_normalise_w(P, mu, 4);
+  BOOST_TEST(overlap(a.h(3, 3).re, idouble(0.3)));  // already in normal form: recovered
+  BOOST_TEST(overlap(delta6(a), idouble(0.1)));
+  // a non-resonant symplectic change (chi = w^3 conj(w) + conj, degree 4; and a degree-6 one) is undone
+  detail::cjet<idouble> nonres(SH);
+  nonres[SH.index({3, 1})] = C(idouble(0.4), idouble(0.3));
+  nonres[SH.index({1, 3})] = conj(nonres[SH.index({3, 1})]);
+  nonres[SH.index({6, 0})] = C(idouble(-0.2));
+  nonres[SH.index({0, 6})] = C(idouble(-0.2));
+  const lie_normal_form<idouble> b = lie_normalise_w(conjugate_by_flow(P, nonres), mu, 4);
+  BOOST_TEST(overlap(delta6(b), idouble(0.1)));
+  BOOST_TEST(c_overlap(b.h(2, 2), a.h(2, 2)));
+  // the free resonant generator: h33 moves, Delta6 does not
+  const lie_normal_form<idouble> c = lie_normalise_w(conjugate_by_flow(P, resonant_generator(SH)), mu, 4);
+  BOOST_TEST(overlap(delta6(c), idouble(0.1)), "Delta6 " << mid_estimate(delta6(c)));
+  BOOST_TEST(!overlap(c.h(3, 3).re, idouble(0.3)), "h33 alone depends on the generator");
+  BOOST_TEST(radius_upper(delta6(c)) < 1e-9);
+  // away from an end (beta1 = 0.7 > 2|g40|) the same generator does move it: the invariance is the end's
+  const detail::cjet<idouble> Q = resonant_map(S, SH, 0.7);
+  const idouble d_q = delta6(lie_normalise_w(Q, mu, 4)), d_qc = delta6(lie_normalise_w(conjugate_by_flow(Q, resonant_generator(SH)), mu, 4));
+  BOOST_TEST(!overlap(d_q, d_qc));
+  // symplectic conjugacy of the real map keeps it too (the kicked rotation, shear and linear map)
+  const auto F = kicked(idouble(0), idouble(1), 7, false), G = kicked(idouble(0), idouble(1), 7, true);
+  const lie_normal_form<idouble> f = lie_normalise_map(F.first, F.second, 4), g = lie_normalise_map(G.first, G.second, 4);
+  BOOST_TEST(c_overlap(f.h(2, 2), g.h(2, 2)));
+  BOOST_TEST(overlap(delta6(f), delta6(g)));
+}
+
+// On the disk map: the Lie normal form's h22 and |h40| are the polynomial normal form's Im c21 / 4 and
+// |c03| / 8, i.e. 2a delta and a rho of the paper route.
+BOOST_AUTO_TEST_CASE(the_disk_maps_lie_normal_form_gives_delta_and_rho) {
+  point_request r;
+  r.region = 1;
+  r.b_text = "1.2";
+  const evaluation<idouble> paper = evaluate_request<idouble>(r);
+  const idouble a = *paper.a, b = parse_interval<idouble>("1.2");
+  const impact_map_jets<idouble> P = impact_map(a, b, 5);
+  const lie_normal_form<idouble> nf = lie_normalise_map(P.q1, P.p1, 4);
+  BOOST_TEST(overlap(nf.h(2, 2).re, idouble(2) * a * *paper.delta));
+  BOOST_TEST(overlap(sqrt(square(nf.h(4, 0).re) + square(nf.h(4, 0).im)), a * *paper.rho));
+  BOOST_TEST(boost::numeric::zero_in(nf.h(2, 2).im));
+}
+
+// certify --higher-order: every end of regions 1-3 decided at sixth order over its whole bracket (the
+// enclosure of sgn(beta1) Delta6 excludes 0), the verdict read from the enclosure; and a mutated
+// sixth-order coefficient (h33 shifted past -sgn(beta1) Delta6) flips it.
+BOOST_AUTO_TEST_CASE(the_six_ends_are_decided_at_sixth_order) {
+  int decided = 0;
+  for (int l = 1; l <= 3; ++l) {
+    certify_options o;
+    o.region = l;
+    o.whole_curve = false;
+    o.higher_order = true;
+    o.published = read_published(default_published_path());
+    const certify_result r = certify_region(o);
+    for (const auto& c : r.roots) {
+      BOOST_TEST_REQUIRE(c.higher_order.has_value());
+      const higher_order_result& h = *c.higher_order;
+      BOOST_TEST_REQUIRE(h.value.has_value(), h.note);
+      const imp s = h.beta1_sign == "+" ? *h.value : -*h.value;
+      const stability expect = s.lower() > 0 ? stability::stable : (s.upper() < 0 ? stability::unstable : stability::undecided);
+      BOOST_TEST((h.verdict == expect));
+      BOOST_TEST((h.verdict != stability::undecided), "region " << l << " " << curve_fn_name(c.kind));
+      // beta1 = h22 = 2 a delta: negative at a left end (delta = -rho), positive at a right end (delta = rho)
+      BOOST_TEST(h.beta1_sign == (c.kind == curve_fn::left ? "-" : "+"));
+      ++decided;
+    }
+  }
+  BOOST_TEST(decided == 6);
+  // the mutation: the same normal form with h33 moved by 2 |Delta6| in the direction that flips the sign
+  point_request r;
+  r.region = 1;
+  r.b_text = "1.18187440408633227774952492695";
+  const evaluation<idouble> at = evaluate_request<idouble>(r);
+  const impact_map_jets<idouble> P = impact_map(*at.a, parse_interval<idouble>(r.b_text), 5);
+  lie_normal_form<idouble> nf = lie_normalise_map(P.q1, P.p1, 4);
+  const idouble d = delta6(nf);
+  BOOST_TEST(d.upper() < 0);
+  nf.H[nf.H.space()->index({3, 3})] = nf.H[nf.H.space()->index({3, 3})] + C(idouble(-2) * d);
+  BOOST_TEST(delta6(nf).lower() > 0);
+}
