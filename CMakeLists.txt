@@ -76,6 +76,7 @@ add_library(diskcert_core STATIC
   src/certify/structure.cpp
   src/certify/point_eval.cpp
   src/map/map_route.cpp
+  src/map/simulate.cpp
   src/proof/claim.cpp
   src/check/checker.cpp
   src/check/check_eval.cpp
@@ -107,6 +108,7 @@ add_library(diskcert_cli STATIC
   src/cli/derive.cpp
   src/cli/diagram.cpp
   src/cli/physical.cpp
+  src/cli/simulate.cpp
   src/cli/bench.cpp
   src/cli/bench_error.cpp
   src/cli/bench_extremes.cpp)

@@ -9,6 +9,8 @@
 #include "map/impact_map.hpp"
 #include "map/lie_normal_form.hpp"
 #include "map/map_route.hpp"
+#include "map/simulate.hpp"
+#include "report/json.hpp"
 #include "test_support.hpp"
 
 using namespace diskcert;
@@ -183,4 +185,26 @@ BOOST_AUTO_TEST_CASE(the_six_ends_are_decided_at_sixth_order) {
   BOOST_TEST(d.upper() < 0);
   nf.H[nf.H.space()->index({3, 3})] = nf.H[nf.H.space()->index({3, 3})] + C(idouble(-2) * d);
   BOOST_TEST(delta6(nf).lower() > 0);
+}
+
+// The simulation (numerical evidence) agrees with the sixth-order verdicts at the ends of region 1:
+// from amplitude 0.01, orbits at the right end (unstable) reach amplitudes of order 0.5, at the left end
+// (stable) they stay within a few times the start.  And the command's contract.
+BOOST_AUTO_TEST_CASE(simulation_agrees_with_the_end_verdicts) {
+  simulation_options o;
+  o.region = 1;
+  o.amplitude = 0.01;
+  o.iterates = 15000;
+  o.b = 1.267588455313856;
+  const simulation_result right = simulate_map(o);
+  o.b = 1.181874404086332;
+  const simulation_result left = simulate_map(o);
+  BOOST_TEST(right.growth_factor > 20);
+  BOOST_TEST(left.growth_factor < 10);
+  const auto r = testing_support::run({"simulate", "--region", "1", "--b", "1.2", "--iterates", "200", "--format", "json"});
+  BOOST_TEST_REQUIRE(r.code == 0);
+  const json::value j = json::parse(r.out);
+  for (const char* k : {"evidence", "a", "b", "amplitude", "iterates", "growth_factor", "orbits", "seconds"}) BOOST_TEST(j.find(k) != nullptr, k);
+  BOOST_TEST(testing_support::run({"simulate", "--region", "1", "--b", "-1"}).code == 2);
+  BOOST_TEST(testing_support::run({"simulate", "--region", "1", "--b", "1.2", "--amplitude", "2"}).code == 2);
 }

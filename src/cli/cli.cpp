@@ -105,6 +105,15 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  recheck certificates from their JSON alone (claim reports; certify, derive, eval, physical JSON; diagram.json);\n"
        "  DIR: every *.json but index.json\n"
        "  exit 0 every item holds, 7 an item fails (named), 2 a file that cannot be read or is not a certificate\n"},
+      {"simulate",
+       "diskcert simulate --region L --b B [options]\n"
+       "  numerical evidence, not a proof: the exact impact map iterated in double precision from small tilts\n"
+       "  --a A               the point (a, b) (default: the resonance curve of region L at b)\n"
+       "  --amplitude E       initial |(x1, x2)|, 1e-12..0.5 (default 0.01)\n"
+       "  --iterates N        bounces per orbit, 1..1e8 (default 10000)\n"
+       "  --directions K      initial directions, 1..1000 (default 24)\n"
+       "  --out DIR           also write simulation.csv, simulation.svg, simulation.json\n"
+       "  --format text|json  default text\n"},
       {"table",
        "diskcert table --region L [options]\n"
        "  CSV of enclosures of a, |A|, lambda, delta, rho along the resonance curve of region L\n"
@@ -216,6 +225,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     if (cmd == "diagram") return cmd_diagram(rest, out);
     if (cmd == "physical") return cmd_physical(rest, out);
     if (cmd == "check") return cmd_check(rest, out);
+    if (cmd == "simulate") return cmd_simulate(rest, out);
     std::vector<std::string> names;
     for (const auto& h : command_help()) names.push_back(h.first);
     const std::string near = nearest_name(cmd, names);

@@ -41,7 +41,10 @@
 // Guarantee: impact_map<I>(a, b, D) returns jets (q1, p1) in (q0, p0), weights 1, 1, degree D, whose
 // coefficients enclose the exact Taylor coefficients of P at the fixed point (0, 0) for every (a, b)
 // in the boxes (a > 0, b > 0); the constant terms are exactly 0 (the periodic bounce is a fixed point).
+#include <cmath>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 #include "autodiff/jet.hpp"
 #include "interval/interval.hpp"
@@ -59,43 +62,64 @@ struct impact_map_jets {
 };
 
 namespace detail {
+// The formulas of the flight, once, for J = jet<I> (coefficients enclosed) and J = double (a point of
+// the map, numerical: map/simulate.hpp), with S the scalar type (I or double).
+inline double reciprocal(double x) { return 1 / x; }
+using std::asin;
+using std::cos;
+using std::sin;
+using std::sqrt;
+
 // The flight from (q0, p0): everything T-independent.
-template <class I>
+template <class J, class S>
 struct flight_start {
-  jet<I> s0, c0, zd0, sd0, W;
-  I g;
+  J s0, c0, zd0, sd0, W;
+  S g;
 };
 
-template <class I>
-flight_start<I> start_of_flight(const I& g, const I& h, const jet<I>& q0, const jet<I>& p0) {
-  flight_start<I> f;
+template <class J, class S>
+flight_start<J, S> start_of_flight(const S& g, const S& h, const J& q0, const J& p0) {
+  flight_start<J, S> f;
   f.g = g;
-  const I gh = g * h;
+  const S gh = g * h;
   f.s0 = sin(q0);
   f.c0 = cos(q0);
-  const jet<I> A2 = I(1) / I(2) + f.s0 * f.s0 * I(2), B = p0 * f.s0 * I(4);
-  const jet<I> C = p0 * p0 * I(2) + (reciprocal(f.c0 * f.c0 * I(8)) - I(1) / I(8)) + (f.c0 - I(1)) * f.g - gh;
-  f.zd0 = (sqrt(B * B - A2 * C * I(4)) - B) / (A2 * I(2));
-  const jet<I> qd0 = (p0 + f.s0 * f.zd0) * I(4);
+  const J A2 = S(1) / S(2) + f.s0 * f.s0 * S(2), B = p0 * f.s0 * S(4);
+  const J C = p0 * p0 * S(2) + (reciprocal(f.c0 * f.c0 * S(8)) - S(1) / S(8)) + (f.c0 - S(1)) * f.g - gh;
+  f.zd0 = (sqrt(B * B - A2 * C * S(4)) - B) / (A2 * S(2));
+  const J qd0 = (p0 + f.s0 * f.zd0) * S(4);
   f.sd0 = f.c0 * qd0;
   f.W = sqrt(qd0 * qd0 + reciprocal(f.c0 * f.c0));
   return f;
 }
 
 // z(T), s(T) and their T-derivatives.
-template <class I>
+template <class J>
 struct flight_at {
-  jet<I> z, zd, s, sd;
+  J z, zd, s, sd;
 };
-template <class I>
-flight_at<I> flight_state(const flight_start<I>& f, const jet<I>& T) {
-  const jet<I> WT = f.W * T, cw = cos(WT), sw = sin(WT);
-  flight_at<I> r;
-  r.z = f.c0 + f.zd0 * T - T * T * (f.g / I(2));
+template <class J, class S>
+flight_at<J> flight_state(const flight_start<J, S>& f, const J& T) {
+  const J WT = f.W * T, cw = cos(WT), sw = sin(WT);
+  flight_at<J> r;
+  r.z = f.c0 + f.zd0 * T - T * T * (f.g / S(2));
   r.zd = f.zd0 - T * f.g;
   r.s = f.s0 * cw + f.sd0 * sw / f.W;
   r.sd = f.sd0 * cw - f.s0 * f.W * sw;
   return r;
+}
+
+// One Newton step for the impact time, F(T) = z^2 + s^2 - 1.
+template <class J, class S>
+J newton_step(const flight_start<J, S>& f, const J& T) {
+  const flight_at<J> x = flight_state(f, T);
+  return T - (x.z * x.z + x.s * x.s - S(1)) / ((x.z * x.zd + x.s * x.sd) * S(2));
+}
+
+// (q1, p1) at the impact: q1 = arcsin s, p1 = s'/(4 cos q1) - s z'.
+template <class J, class S>
+std::pair<J, J> end_of_flight(const flight_at<J>& x) {
+  return {asin(x.s), x.sd / sqrt(S(1) - x.s * x.s) / S(4) - x.s * x.zd};
 }
 }  // namespace detail
 
@@ -106,7 +130,7 @@ impact_map_jets<I> impact_map(const I& a, const I& b, int degree, const I* gravi
   const jet_space& S = map_space(degree);
   const jet<I> q0 = jet<I>::variable(S, 0), p0 = jet<I>::variable(S, 1);
   const I g = gravity ? *gravity : b / I(4), h = a * a * b / I(8);
-  const detail::flight_start<I> f = detail::start_of_flight(g, h, q0, p0);
+  const detail::flight_start<jet<I>, I> f = detail::start_of_flight(g, h, q0, p0);
   // tau = 2 (2h/g)^(1/2) = 2a exactly in the model's units
   const I tau = gravity ? I(2) * sqrt(I(2) * h / g) : I(2) * a;
   impact_map_jets<I> m;
@@ -114,22 +138,35 @@ impact_map_jets<I> impact_map(const I& a, const I& b, int degree, const I* gravi
   while ((1 << m.newton_steps) < degree + 1) ++m.newton_steps;
   jet<I> T(S, tau);
   for (int k = 0; k < m.newton_steps; ++k) {
-    const detail::flight_at<I> x = detail::flight_state(f, T);
-    const jet<I> F = x.z * x.z + x.s * x.s - I(1), dF = (x.z * x.zd + x.s * x.sd) * I(2);
-    T = T - F / dF;
+    T = detail::newton_step(f, T);
     T[0] = tau;
   }
-  const detail::flight_at<I> x = detail::flight_state(f, T);
   m.T = T;
-  m.q1 = asin(x.s);
-  const jet<I> qd1 = x.sd / sqrt(jet<I>(S, I(1)) - x.s * x.s);
-  m.p1 = qd1 / I(4) - x.s * x.zd;
+  std::tie(m.q1, m.p1) = detail::end_of_flight<jet<I>, I>(detail::flight_state(f, T));
   m.q1[0] = I(0);  // the fixed point: exactly 0
   m.p1[0] = I(0);
   if (odd)
     for (int k = 0; k < S.size(); ++k)
       if (S.weight(k) % 2 == 0) m.q1[k] = m.p1[k] = I(0);
   return m;
+}
+
+// One point of the map in double precision, round to nearest: numerical, not an enclosure (for
+// simulations labelled as evidence).  The impact time by Newton's method from 2a until the step is
+// below 1e-15 T (at most 60 steps; std::runtime_error if it does not settle, or if the disk cannot leave
+// the plane from (q0, p0) on this energy level).
+inline std::pair<double, double> impact_map_point(double a, double b, double q0, double p0) {
+  const detail::flight_start<double, double> f = detail::start_of_flight(b / 4, a * a * b / 8, q0, p0);
+  if (!std::isfinite(f.zd0)) throw std::runtime_error("impact_map_point: no post-impact velocity on this energy level");
+  double T = 2 * a;
+  for (int k = 0;; ++k) {
+    const double next = detail::newton_step(f, T);
+    if (!std::isfinite(next) || k > 60) throw std::runtime_error("impact_map_point: the impact time does not settle");
+    const bool done = std::fabs(next - T) <= 1e-15 * std::fabs(T);
+    T = next;
+    if (done) break;
+  }
+  return detail::end_of_flight<double, double>(detail::flight_state(f, T));
 }
 
 }  // namespace diskcert
