@@ -108,6 +108,9 @@ BOOST_AUTO_TEST_CASE(delta6_at_a_section_end_is_invariant) {
   const lie_normal_form<idouble> a = lie_normalise_w(P, mu, 4);
   BOOST_TEST(overlap(a.h(3, 3).re, idouble(0.3)));  // already in normal form: recovered
   BOOST_TEST(overlap(delta6(a), idouble(0.1)));
+  // the other kind of end, beta1 = -2|g40| < 0: the directions are where cos(4 phi + arg g40) = 1, and
+  // Delta6 = 0.3 + 2 x 0.1 = 0.5
+  BOOST_TEST(overlap(delta6(lie_normalise_w(resonant_map(S, SH, -0.5), mu, 4)), idouble(0.5)));
   // a non-resonant symplectic change (chi = w^3 conj(w) + conj, degree 4; and a degree-6 one) is undone
   detail::cjet<idouble> nonres(SH);
   nonres[SH.index({3, 1})] = C(idouble(0.4), idouble(0.3));
@@ -136,10 +139,7 @@ BOOST_AUTO_TEST_CASE(delta6_at_a_section_end_is_invariant) {
 // On the disk map: the Lie normal form's h22 and |h40| are the polynomial normal form's Im c21 / 4 and
 // |c03| / 8, i.e. 2a delta and a rho of the paper route.
 BOOST_AUTO_TEST_CASE(the_disk_maps_lie_normal_form_gives_delta_and_rho) {
-  point_request r;
-  r.region = 1;
-  r.b_text = "1.2";
-  const evaluation<idouble> paper = evaluate_request<idouble>(r);
+  const evaluation<idouble> paper = testing_support::paper_on_curve(1, "1.2");
   const idouble a = *paper.a, b = parse_interval<idouble>("1.2");
   const impact_map_jets<idouble> P = impact_map(a, b, 5);
   const lie_normal_form<idouble> nf = lie_normalise_map(P.q1, P.p1, 4);
@@ -175,11 +175,9 @@ BOOST_AUTO_TEST_CASE(the_six_ends_are_decided_at_sixth_order) {
   }
   BOOST_TEST(decided == 6);
   // the mutation: the same normal form with h33 moved by 2 |Delta6| in the direction that flips the sign
-  point_request r;
-  r.region = 1;
-  r.b_text = "1.18187440408633227774952492695";
-  const evaluation<idouble> at = evaluate_request<idouble>(r);
-  const impact_map_jets<idouble> P = impact_map(*at.a, parse_interval<idouble>(r.b_text), 5);
+  const std::string end = "1.18187440408633227774952492695";
+  const evaluation<idouble> at = testing_support::paper_on_curve(1, end);
+  const impact_map_jets<idouble> P = impact_map(*at.a, parse_interval<idouble>(end), 5);
   lie_normal_form<idouble> nf = lie_normalise_map(P.q1, P.p1, 4);
   const idouble d = delta6(nf);
   BOOST_TEST(d.upper() < 0);
@@ -201,6 +199,16 @@ BOOST_AUTO_TEST_CASE(simulation_agrees_with_the_end_verdicts) {
   const simulation_result left = simulate_map(o);
   BOOST_TEST(right.growth_factor > 20);
   BOOST_TEST(left.growth_factor < 10);
+  // the certified sixth-order verdicts at the same ends agree with what the orbits do
+  certify_options c;
+  c.region = 1;
+  c.whole_curve = false;
+  c.higher_order = true;
+  c.published = read_published(default_published_path());
+  for (const auto& root : certify_region(c).roots) {
+    const bool escapes = (root.kind == curve_fn::right ? right : left).growth_factor > 20;
+    BOOST_TEST((root.higher_order->verdict == (escapes ? stability::unstable : stability::stable)), curve_fn_name(root.kind) << " end");
+  }
   const auto r = testing_support::run({"simulate", "--region", "1", "--b", "1.2", "--iterates", "200", "--format", "json"});
   BOOST_TEST_REQUIRE(r.code == 0);
   const json::value j = json::parse(r.out);

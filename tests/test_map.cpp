@@ -230,11 +230,8 @@ BOOST_AUTO_TEST_CASE(the_routes_agree_at_128_bits) {
 
 // A deliberately wrong potential: with g 1% too large in the flight, the routes must disagree.
 BOOST_AUTO_TEST_CASE(a_wrong_gravity_makes_the_routes_disagree) {
-  point_request r;
-  r.region = 1;
-  r.b_text = "1.2";
-  const evaluation<idouble> paper = evaluate_request<idouble>(r);
-  const idouble a = *paper.a, b = dec<idouble>("1.2");
+  const evaluation<idouble> paper = testing_support::paper_on_curve(1, "1.2");
+  const idouble a = *paper.a, b = parse_interval<idouble>("1.2");
   const idouble wrong_g = b / idouble(4) * dec<idouble>("1.01");
   const impact_map_jets<idouble> P = impact_map(a, b, 3, &wrong_g);
   const map_normal_form<idouble> nf = normalise_map(P.q1, P.p1, 4);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "certify/certify.hpp"
+#include "certify/point_eval.hpp"
 #include "cli/cli.hpp"
 #include "interval/interval.hpp"
 #include "model/evaluate.hpp"
@@ -88,6 +89,14 @@ inline diskcert::certify_result certify_region_1(const char* lo = "1.0", const c
   o.width = 1e-20;
   o.published = diskcert::read_published(diskcert::default_published_path());
   return diskcert::certify_region(o);
+}
+
+// The paper route at the point of the resonance curve of region l at the decimal b, in double intervals.
+inline diskcert::evaluation<diskcert::idouble> paper_on_curve(int l, const std::string& b) {
+  diskcert::point_request r;
+  r.region = l;
+  r.b_text = b;
+  return diskcert::evaluate_request<diskcert::idouble>(r);
 }
 
 // Runs the command line in-process.
