@@ -284,6 +284,10 @@ std::string certify_text(const certify_result& r) {
     if (!r.tolerance.empty()) s << " (--tol " << r.tolerance << ")";
     s << "\n";
     for (const auto& c : r.roots) s << "  " << curve_fn_name(c.kind) << " near " << decimal_down(c.lo, 10) << ": " << c.stopped_because << "\n";
+    for (const auto& c : r.roots)
+      if (c.higher_order)
+        s << "sixth-order test at the " << curve_fn_name(c.kind) << " end near " << decimal_down(c.lo, 10) << ": " << stability_text(c.higher_order->verdict)
+          << " (Delta6 in [" << c.higher_order->value_lo << ", " << c.higher_order->value_hi << "], sgn beta1 " << c.higher_order->beta1_sign << ")\n";
   }
   s << "time: " << r.seconds << " s\n";
   return s.str();
@@ -339,12 +343,13 @@ std::string certify_markdown(const certify_result& r) {
           << (c.higher_order->verdict == stability::stable ? "open" : "closed") << " at this end. " << end_criterion_text(*c.higher_order) << ".\n";
   }
   s << "\n## Flagged points: the fourth-order test cannot decide, higher-order terms (sixth order next) are needed\n\n";
- bool none = true;
+  bool any_flagged = false;
   for (const auto& c : r.roots) {
-    if (c.kind != curve_fn::delta && !(c.higher_order && c.higher_order->verdict != stability::undecided) && !(none = false))
-      s << "- b in " << bracket_display(c, 25) << ": |delta| = rho (end of an instability section)" << (c.higher_order ? "; Delta6 does not decide (order 8 next)" : "") << "\n";
+    if (c.kind == curve_fn::delta || (c.higher_order && c.higher_order->verdict != stability::undecided)) continue;
+    any_flagged = true;
+    s << "- b in " << bracket_display(c, 25) << ": |delta| = rho (end of an instability section)" << (c.higher_order ? "; Delta6 does not decide (order 8 next)" : "") << "\n";
   }
-  if (none) s << "None: every end is decided at sixth order.\n";
+  if (!any_flagged && r.higher_order) s << "None: every end is decided at sixth order.\n";
   s << "\nThe crossings of delta = 0 with the curve are decided at fourth order: on the resonance curve (6.9) applies, and there "
        "|delta| = 0 < rho (certified on the boxes around them, inside an instability section), so the motion is unstable.\n";
   if (!r.undecided.empty()) {
