@@ -260,6 +260,22 @@ BOOST_AUTO_TEST_CASE(map_witnesses_of_zeros_are_rechecked) {
   BOOST_TEST(checked(x) == check_item::zero_existence);
 }
 
+// certify --higher-order: each end's sixth-order test is computed again; a changed verdict or a
+// narrowed Delta6 is refused.
+BOOST_AUTO_TEST_CASE(sixth_order_tests_are_rechecked) {
+  const auto r = run({"certify", "--region", "1", "--endpoints-only", "--higher-order", "--format", "json"});
+  BOOST_TEST_REQUIRE(r.code == 0);
+  const check_result c = check_document(json::parse(r.out));
+  BOOST_TEST(c.ok(), c.detail);
+  json::value v = json::parse(r.out);
+  at(at(first(v, "endpoints"), "higher_order"), "verdict") = std::string("unstable");  // the left end is stable
+  BOOST_TEST(checked(v) == check_item::verdict);
+  json::value w = json::parse(r.out);
+  json::value& value = at(at(first(w, "endpoints"), "higher_order"), "value");
+  at(value, "hi") = *at(value, "lo").as_string();
+  BOOST_TEST(checked(w) == check_item::enclosure);
+}
+
 BOOST_AUTO_TEST_CASE(physical_certificates_are_rechecked) {
   const auto p = run({"physical", "--radius", "0.05", "--spin", "20", "--axis", "vertical", "--height", "0.01", "--format", "json"});
   BOOST_TEST_REQUIRE(p.code == 0, p.err);

@@ -216,3 +216,26 @@ BOOST_AUTO_TEST_CASE(simulation_agrees_with_the_end_verdicts) {
   BOOST_TEST(testing_support::run({"simulate", "--region", "1", "--b", "-1"}).code == 2);
   BOOST_TEST(testing_support::run({"simulate", "--region", "1", "--b", "1.2", "--amplitude", "2"}).code == 2);
 }
+
+// What the normal form and the jets refuse: a map that does not preserve area (Re c21 would be
+// != 0), composition at a point that is not the expansion point, jets of different spaces, a bad
+// witness in a claim file or on the command line.
+BOOST_AUTO_TEST_CASE(refused_inputs) {
+  const auto F = kicked(idouble(0.3), sqrt(idouble(1) - idouble(0.09)), 5, false);
+  const idouble shrink(0.999);  // det DF = 0.998: not area-preserving
+  BOOST_CHECK_THROW(normalise_map(F.first * shrink, F.second * shrink, 0), std::domain_error);
+  BOOST_CHECK_NO_THROW(normalise_map(F.first, F.second, 0));
+  // area lost at third order only: x -> x + 0.05 x^3 before the map (det = 1 + 0.15 x^2): Re c21 != 0
+  const jet_space& S5 = map_space(5);
+  const jet<idouble> x5 = jet<idouble>::variable(S5, 0), y5 = jet<idouble>::variable(S5, 1);
+  const std::vector<jet<idouble>> stretched{x5 + x5 * x5 * x5 * idouble(0.05), y5};
+  BOOST_CHECK_THROW(normalise_map(compose(F.first, stretched), compose(F.second, stretched), 0), std::domain_error);
+  const jet_space& S = map_space(3);
+  const jet<idouble> x = jet<idouble>::variable(S, 0), y = jet<idouble>::variable(S, 1);
+  BOOST_CHECK_THROW(compose(x * x, std::vector<jet<idouble>>{x + idouble(0.5), y}), std::domain_error);
+  BOOST_CHECK_THROW(x * jet<idouble>::variable(map_space(4), 0), std::logic_error);
+  BOOST_CHECK_THROW(parse_claim_text("claim: endpoint\nregion: 1\nside: left\npublished: 1.18188\nwitness: maybe\n", "t.claim"), input_error);
+  BOOST_CHECK_THROW(parse_claim_text("claim: series_3_4\npoints: 1.2 1.2\nwitness: both\n", "t.claim"), input_error);
+  BOOST_TEST((parse_claim_text("claim: endpoint\nregion: 1\nside: left\npublished: 1.18188\nwitness: both\n", "t.claim").witnesses == witness::both));
+  BOOST_TEST(testing_support::run({"certify", "--region", "1", "--endpoints-only", "--witness", "maps"}).code == 2);
+}

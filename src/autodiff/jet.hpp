@@ -188,19 +188,7 @@ public:
   }
   // d/dx_v of the part in x_v alone.  The coefficient of x_v^k of the result needs x_v^(k+1),
   // so the top one (weight D - w_v + 1 .. D) is unknown: it is set to 0 and must not be read.
-  jet derivative_in(int v) const {
-    jet h = s_ ? jet(*s_) : jet();
-    if (!s_) return h;
-    std::vector<int> e(static_cast<std::size_t>(s_->variables()), 0);
-    for (int k = 1;; ++k) {
-      e[static_cast<std::size_t>(v)] = k;
-      const int from = s_->index(e);
-      if (from < 0) break;
-      e[static_cast<std::size_t>(v)] = k - 1;
-      h.c_[s_->index(e)] = c_[from] * T(k);
-    }
-    return h;
-  }
+  jet derivative_in(int v) const { return part_in(v).partial(v); }
 
   // d/dx_v.  Coefficients of weight <= D - w_v are exact; the ones above would need terms beyond the
   // truncation: they are set to 0 and must not be read.

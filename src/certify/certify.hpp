@@ -75,6 +75,7 @@ struct route_witness {
   bool sign_change = false;
   int precision_bits = 0;
   std::string g_at_lo_lo, g_at_lo_hi, g_at_hi_lo, g_at_hi_hi;  // outward decimals
+  std::optional<imp> at_lo, at_hi;  // the enclosures themselves (at precision_bits)
   std::string note;
 };
 

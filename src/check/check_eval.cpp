@@ -89,12 +89,16 @@ void check_evaluation(const json::value& doc, int& items) {
   if (route != "paper" && route != "map" && route != "both") fail(check_item::format, "unknown route '" + route + "'");
   in_recorded_arithmetic(doc, [&]<class I>() {
     try {
-      if (route != "map") compare(doc, evaluate_request<I>(req), items);
+      std::optional<evaluation<I>> paper;
+      if (route != "map") {
+        paper = evaluate_request<I>(req);
+        compare(doc, *paper, items);
+      }
       if (route == "paper") return;
       const map_evaluation<I> m = evaluate_map_request<I>(req);
       compare(route == "map" ? doc : need(doc, "map"), m.ev, items);
       if (route == "both") {
-        const bool agree = routes_agree(evaluate_request<I>(req), m.ev);
+        const bool agree = routes_agree(*paper, m.ev);
         if (need(doc, "routes_agree").as_bool() != std::optional<bool>(agree)) fail(check_item::verdict, "routes_agree differs from the recomputed one");
         ++items;
       }

@@ -57,10 +57,7 @@ route_witness check_map_witness(int l, curve_fn kind, const mp_real& lo, const m
   const route_witness again = map_witness(l, kind, lo, hi, w.precision_bits, w.precision_bits);
   if (again.sign_change != w.sign_change)
     fail(check_item::zero_existence, name + ": the map route's sign change computed again is " + (again.sign_change ? "certified" : "not certified"));
-  precision_guard g(w.precision_bits);
-  const auto k = static_cast<size_t>(kind);
-  const imp at_lo = map_curve_point(l, imp(lo)).g[k], at_hi = map_curve_point(l, imp(hi)).g[k];
-  if (!recorded_contains(need(m, "value_at_lo"), at_lo) || !recorded_contains(need(m, "value_at_hi"), at_hi))
+  if (!again.at_lo || !again.at_hi || !recorded_contains(need(m, "value_at_lo"), *again.at_lo) || !recorded_contains(need(m, "value_at_hi"), *again.at_hi))
     fail(check_item::enclosure, name + ": a recorded map-route value does not contain the recomputed one");
   ++items;
   return w;

@@ -123,11 +123,12 @@ int cmd_bench(const std::vector<std::string>& args, std::ostream& out) {
   for (const auto& r : rows) {
     if (r.arithmetic == "double" && r.route == "paper") base = r.median_ms;
     if (r.route == "paper") paper = r.median_ms;
+    char ratio[32] = "";
+    if (r.route == "map" && paper > 0) std::snprintf(ratio, sizeof ratio, "%.3f", r.median_ms / paper);
     char line[256];
     std::snprintf(line, sizeof line, "%-7d %-6s %-6s %-12s %9.3f %8.3f %11d %14.3e %12.3e %16.1f %10s\n", r.region,
                   points[static_cast<size_t>(r.region - 1)].second.c_str(), r.route.c_str(), r.arithmetic.c_str(), r.median_ms, r.min_ms,
-                  r.evaluations, r.radius_delta, r.radius_rho, base > 0 ? r.median_ms / base : 0.0,
-                  r.route == "map" && paper > 0 ? std::to_string(r.median_ms / paper).substr(0, 5).c_str() : "");
+                  r.evaluations, r.radius_delta, r.radius_rho, base > 0 ? r.median_ms / base : 0.0, ratio);
     s << line;
   }
   out << s.str();

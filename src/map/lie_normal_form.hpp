@@ -125,8 +125,8 @@ lie_normal_form<I> lie_normalise_w(detail::cjet<I> P, const cinterval<I>& mu, in
   nf.mu = mu;
   nf.resonance = order;
   const C mu_inverse = conj(mu);
+  detail::cjet<I> H = detail::map_log(P * mu_inverse, SH);  // recomputed only when P changes
   for (int d = 4; d <= SH.max_weight(); ++d) {
-    const detail::cjet<I> H = detail::map_log(P * mu_inverse, SH);
     detail::cjet<I> chi(SH);
     bool any = false;
     for (int m = 0; m < SH.size(); ++m) {
@@ -140,9 +140,11 @@ lie_normal_form<I> lie_normalise_w(detail::cjet<I> P, const cinterval<I>& mu, in
       }
       any = true;
     }
-    if (any) P = conjugate_by_flow(P, chi);
+    if (!any) continue;
+    P = conjugate_by_flow(P, chi);
+    H = detail::map_log(P * mu_inverse, SH);
   }
-  nf.H = detail::map_log(P * mu_inverse, SH);
+  nf.H = H;
   return nf;
 }
 

@@ -28,7 +28,7 @@
 // Invariance.  c21 and (at 1:4) c03 are the coefficients of the lowest nonlinear resonant degree:
 // every near-identity conjugacy that normalises degree 2 gives the same ones, since the resonant
 // part of phi at degree 3 does not change degree-3 resonant terms.  Re c21 = 0 for an area-
-// preserving F (checked by the caller).  Beyond degree 3 the conjugacy used here is polynomial,
+// preserving F (checked: std::domain_error otherwise).  Beyond degree 3 the conjugacy used here is polynomial,
 // not symplectic, so higher coefficients depend on the free choices and are reported as computed,
 // not as invariants.
 #include <stdexcept>
@@ -78,8 +78,7 @@ cjet<I> conjugate_jet(const cjet<I>& f) {
   return r;
 }
 
-template <class I>
-bool resonant(int j, int k, int order) {
+inline bool resonant(int j, int k, int order) {
   const int r = j - k - 1;
   return r == 0 || (order > 0 && r % order == 0);
 }
@@ -96,6 +95,8 @@ cinterval<I> power_of(const cinterval<I>& mu, int n) {
 template <class I>
 cjet<I> map_in_w(const jet<I>& X1, const jet<I>& X2, map_normal_form<I>& nf) {
   const I m11 = X1.coefficient({1, 0}), m12 = X1.coefficient({0, 1}), m21 = X2.coefficient({1, 0}), m22 = X2.coefficient({0, 1});
+  // the construction of u below uses det DF = 1 (area preservation at the linear level): checked
+  if (!boost::numeric::zero_in(m11 * m22 - m12 * m21 - I(1))) throw std::domain_error("map normal form: det DF excludes 1 (the map does not preserve area)");
   nf.A = (m11 + m22) / I(2);
   if (!(nf.A.lower() > -1 && nf.A.upper() < 1)) throw std::domain_error("map normal form: |tr DF / 2| < 1 is not certified (not elliptic)");
   if (!(m12.lower() > 0 || m12.upper() < 0)) throw std::domain_error("map normal form: the sign of DF_12 is not certified");
@@ -122,7 +123,7 @@ cjet<I> normalise_degree(const cjet<I>& F, int d, const cinterval<I>& mu, int or
   for (int m = 0; m < S.size(); ++m) {
     if (S.weight(m) != d) continue;
     const int j = S.exponent(m, 0), k = S.exponent(m, 1);
-    if (resonant<I>(j, k, order)) continue;
+    if (resonant(j, k, order)) continue;
     const cinterval<I> divisor = power_of(mu, j - k) - mu;
     try {
       phi[m] = F[m] / divisor;
@@ -155,8 +156,10 @@ map_normal_form<I> normalise_map(const jet<I>& X1, const jet<I>& X2, int order) 
   for (int d = 2; d < S.max_weight(); ++d) G = detail::normalise_degree(G, d, nf.mu, order);
   for (int m = 0; m < S.size(); ++m) {
     const int j = S.exponent(m, 0), k = S.exponent(m, 1);
-    if (S.weight(m) >= 2 && detail::resonant<I>(j, k, order)) nf.terms.push_back({j, k, G[m] / nf.mu});
+    if (S.weight(m) >= 2 && detail::resonant(j, k, order)) nf.terms.push_back({j, k, G[m] / nf.mu});
   }
+  // an area-preserving F has Re c21 = 0: an enclosure excluding 0 means the input is not one
+  if (!boost::numeric::zero_in(nf.c(2, 1).re)) throw std::domain_error("map normal form: Re c21 excludes 0 (the map does not preserve area)");
   return nf;
 }
 

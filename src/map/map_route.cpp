@@ -31,11 +31,10 @@ void set_lambda(map_evaluation<I>& m, int l) {
   m.ev.lambda = lam;
 }
 
-// delta and rho from the normal form; Re c21 must contain 0 (area preservation).
+// delta and rho from the normal form (whose Re c21 contains 0: normalise_map checks area preservation).
 template <class I>
 void set_invariants(map_evaluation<I>& m, const I& a) {
   const cinterval<I>& c21 = m.nf->c(2, 1);
-  if (!boost::numeric::zero_in(c21.re)) throw std::logic_error("map route: Re c21 excludes 0 (the map is not area-preserving: a defect)");
   const I scale = I(8) * a;
   m.ev.delta = c21.im / scale;
   if (m.nf->resonance == 4) {
@@ -123,6 +122,8 @@ route_witness map_witness(int l, curve_fn kind, const mp_real& lo, const mp_real
     w.precision_bits = p;
     try {
       const imp at_lo = map_curve_point(l, imp(lo)).g[k], at_hi = map_curve_point(l, imp(hi)).g[k];
+      w.at_lo = at_lo;
+      w.at_hi = at_hi;
       const int digits = output_digits(p);
       w.g_at_lo_lo = format_lower(at_lo, digits);
       w.g_at_lo_hi = format_upper(at_lo, digits);

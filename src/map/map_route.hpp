@@ -15,8 +15,8 @@
 // normal form of (6.8) turns the angle by 2 pi lambda + 4 a delta mu2 (doc/map-route.md).
 // Verdicts are read from these by the same tests (6.8), (6.9) as the paper route.
 //
-// Guarantee: every enclosure holds for all (a, b) in the boxes; Re c21 is checked to contain 0
-// (area preservation) and lambda to lie in region l's range, else std::logic_error (a defect).
+// Guarantee: every enclosure holds for all (a, b) in the boxes; lambda is checked to lie in region l's
+// range, else std::logic_error (a defect); Re c21 = 0 (area preservation) is checked by normalise_map.
 // The normal form throws small_divisor near a resonance it was not asked to keep.
 #include <optional>
 #include <string>
