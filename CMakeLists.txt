@@ -74,6 +74,7 @@ add_library(diskcert_core STATIC
   src/model/evaluate.cpp
   src/certify/certify.cpp
   src/certify/structure.cpp
+  src/certify/small_b_tail.cpp
   src/certify/point_eval.cpp
   src/map/map_route.cpp
   src/map/simulate.cpp

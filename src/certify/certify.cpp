@@ -238,13 +238,23 @@ certify_result certify_region(const certify_options& opts) {
 
   std::vector<root_box> boxes;
   if (opts.whole_curve) {
+    for (const std::string& end : {opts.range_lo, opts.range_hi})
+      if (end == "inf" || end == "infinity")
+        throw std::invalid_argument("the range end 'inf' needs a large-b tail certificate, which this release does not have; give a finite end");
     const idouble range = parse_interval<idouble>("[" + opts.range_lo + "," + opts.range_hi + "]");
-    if (!(range.lower() > 0)) throw std::invalid_argument("the range of b must be > 0");
+    if (!(range.lower() >= 0)) throw std::invalid_argument("the range of b must be >= 0");
     res.range_lo_exact = to_mp<idouble>(range.lower());
     res.range_hi_exact = to_mp<idouble>(range.upper());
-    whole_curve_boxes(opts, range, res, boxes, say);
+    idouble computed = range;
+    if (range.lower() == 0) {  // b = 0 is not a point of the model: the tail (0, b1] by its Taylor form
+      say("region " + std::to_string(l) + ": the small-b tail by the Taylor form at b = 0");
+      res.tail = certify_small_b_tail(l, range.upper());
+      res.timings.push_back({"small-b tail (Taylor form at b = 0)", res.tail->seconds});
+      computed = idouble(res.tail->b1, range.upper());
+    }
+    if (computed.lower() < computed.upper()) whole_curve_boxes(opts, computed, res, boxes, say);
     res.cover = cover_of(res);
-    res.at_range_lo = motion_at(l, res.range_lo_exact);
+    res.at_range_lo = motion_at_range_lo(res);
     res.at_range_hi = motion_at(l, res.range_hi_exact);
   } else {
     endpoint_boxes(l, pubs, opts.bracket_units, res, boxes);

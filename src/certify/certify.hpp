@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "certify/curve_functions.hpp"
+#include "certify/small_b_tail.hpp"
 #include "interval/mp_real.hpp"
 
 namespace diskcert {
@@ -53,6 +54,13 @@ inline std::optional<witness> witness_of(const std::string& s) {
 }
 inline bool needs_paper(witness w) { return w != witness::map; }
 inline bool needs_map(witness w) { return w != witness::paper; }
+
+// A range of b as text: "[lo, hi]", or "(0, hi]" when it starts at 0 (b = 0 is not a point of the
+// model; such a range's small-b tail is certified on (0, b1]).
+inline bool range_starts_at_zero(const std::string& lo) { return !lo.empty() && lo.find_first_not_of("0.+") == std::string::npos; }
+inline std::string b_range_text(const std::string& lo, const std::string& hi) {
+  return (range_starts_at_zero(lo) ? "(" : "[") + lo + ", " + hi + "]";
+}
 
 struct certify_options {
   int region = 1;
@@ -168,6 +176,8 @@ struct certify_result {
   std::vector<section> sections;                   // in order of b
   range_end_state at_range_lo = range_end_state::undecided, at_range_hi = range_end_state::undecided;  // whole curve only
   mp_real range_lo_exact, range_hi_exact;          // the range covered (outward enclosure of the decimals)
+  // A range starting at 0: the small-b tail (0, b1] (small_b_tail.hpp); the boxes then tile [b1, hi].
+  std::optional<small_b_tail> tail;
   cover_check cover;                               // the decided and undecided boxes tile the range
   std::vector<published_check> published;
   std::vector<std::pair<std::string, double>> timings;
@@ -184,6 +194,9 @@ certify_result certify_region(const certify_options& opts);
 // The motion at the exact point b of the curve of region l (double intervals if b is a double, then
 // MPFR at >= 128 bits).
 range_end_state motion_at(int l, const mp_real& b);
+// The motion at the range's lower end: motion_at there, or, for a range starting at 0, the small-b
+// tail's verdict on (0, b1] (stable when certified, else undecided).
+range_end_state motion_at_range_lo(const certify_result& res);
 // Step 3 of certify_region: res.sections from res.roots (sorted) and, for a whole curve, the states at
 // the range's ends; returns a note if the zeros and those states do not fit together (empty if they do).
 std::string pair_sections(certify_result& res, bool whole_curve);

@@ -122,6 +122,7 @@ cover_check cover_of(const certify_result& res) {
   std::vector<std::pair<mp_real, mp_real>> all;
   for (const auto& d : res.decided) all.push_back({d.b_lo, d.b_hi});
   for (const auto& u : res.undecided) all.push_back({u.b_lo, u.b_hi});
+  if (res.tail) all.push_back({mp_real(0.0), mp_real(res.tail->b1)});
   std::stable_sort(all.begin(), all.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   return check_cover(all, res.range_lo_exact, res.range_hi_exact);
 }
@@ -146,6 +147,11 @@ range_end_state motion_at(int l, const mp_real& b) {
   } catch (const std::exception&) {
     return range_end_state::undecided;
   }
+}
+
+range_end_state motion_at_range_lo(const certify_result& res) {
+  if (res.tail) return res.tail->certified() ? range_end_state::stable : range_end_state::undecided;
+  return motion_at(res.region, res.range_lo_exact);
 }
 
 std::string pair_sections(certify_result& res, bool whole_curve) {

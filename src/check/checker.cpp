@@ -200,6 +200,20 @@ void check_boxes(int l, const json::value& c, certify_result& r, const check_opt
   ++items;
 }
 
+// The small-b tail: its Taylor form on (0, b1] computed again (from the exact value -2, whatever the
+// file says), with the recorded status.
+small_b_tail check_tail(int l, const json::value& t, const certify_result& r, int& items) {
+  const mp_real b1 = exact_of(need_string(t, "b1_exact"), "small_b_tail.b1_exact");
+  const double b1d = mpfr_get_d(b1.get(), MPFR_RNDN);
+  if (!(r.range_lo_exact == mp_real(0.0)) || mpfr_cmp_d(b1.get(), b1d) != 0 || !(b1d > 0) || !(b1 <= r.range_hi_exact))
+    fail(check_item::tail, "the tail (0, b1] does not start the range, or b1 is not a double inside it");
+  const small_b_tail again = small_b_tail_on(l, b1d);
+  if (need_string(t, "status") != tail_status_text(again.status))
+    fail(check_item::tail, std::string("the small-b tail recomputes to '") + tail_status_text(again.status) + "', the certificate says '" + need_string(t, "status") + "'");
+  ++items;
+  return again;
+}
+
 void check_range(int l, const json::value& c, certify_result& r, int& items) {
   const json::value& range = need(c, "range");
   r.range_lo = need_string(range, "lo");
@@ -212,7 +226,8 @@ void check_range(int l, const json::value& c, certify_result& r, int& items) {
   if (!(r.range_lo_exact <= lo.lower() && hi.upper() <= r.range_hi_exact && r.range_lo_exact < r.range_hi_exact))
     fail(check_item::range, "the exact range does not contain the decimal range [" + r.range_lo + ", " + r.range_hi + "]");
   ++items;
-  r.at_range_lo = motion_at(l, r.range_lo_exact);
+  if (const json::value* t = c.find("small_b_tail")) r.tail = check_tail(l, *t, r, items);
+  r.at_range_lo = motion_at_range_lo(r);
   r.at_range_hi = motion_at(l, r.range_hi_exact);
   if (need_string(c, "state_at_range_lo") != range_end_state_text(r.at_range_lo) || need_string(c, "state_at_range_hi") != range_end_state_text(r.at_range_hi))
     fail(check_item::range_state, "the motion at an end of the range is not the recorded one");
@@ -379,6 +394,7 @@ const char* check_item_text(check_item i) {
     case check_item::box: return "box";
     case check_item::cover: return "cover";
     case check_item::range_state: return "state at the range's ends";
+    case check_item::tail: return "small-b tail";
     case check_item::structure: return "sections";
     case check_item::published: return "published value";
     case check_item::derivation: return "derivation";

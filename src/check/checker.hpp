@@ -59,6 +59,7 @@ enum class check_item {
   box,           // a decided box does not give its recorded signs
   cover,
   range_state,
+  tail,          // the small-b tail does not give its recorded status when recomputed
   structure,     // sections or whole_curve_certified differ
   published,
   derivation,

@@ -1,8 +1,9 @@
 #pragma once
 // delta(b) and rho(b) along a resonance curve, with their b-derivatives, over a b-box.
 //
-// resonance_curve_jet<I>(l, B, order) returns, for the resonance curve of region l and every
-// b in the box B (B > 0; a point box gives derivatives at that point):
+// resonance_curve_jet<I>(l, B, order, quad_bits, scale) returns, for the resonance curve of region l
+// and every b in the box B (B > 0; B >= 0 with scale = ab_squared, where delta, d, e are (ab)^2 times
+// theirs, normal_form.hpp; a point box gives derivatives at that point):
 //   a                 : enclosure of a(b) (resonance.hpp, interval Newton with a thick b),
 //   delta, d, e       : [0] naive enclosures over B (every quantity evaluated on the box),
 //                       [1] (and [2] for order 2) enclosures of their b-derivatives over B,
@@ -46,7 +47,8 @@ void store_jet(const P& x, std::array<I, 3>& out) {
 //   a' = -a / phi_a,  a'' = -(phi_aa a'^2 + 2 a') / phi_a,
 //   phi_a = b - 2/sin^2 2a,  phi_aa = 8 cos 2a / sin^3 2a   (phi = ab + cot 2a, phi_b = a, phi_ab = 1).
 template <class I>
-curve_jet<I> resonance_curve_jet(int l, const I& B, int order = 1, int quad_bits = 0) {
+curve_jet<I> resonance_curve_jet(int l, const I& B, int order = 1, int quad_bits = 0,
+                                 coefficient_scale scale = coefficient_scale::none) {
   const resonance_root<I> root = resonance_abscissa<I>(l, B);
   const I& a = root.a;
   const I phi_a = resonance_phi_derivative(a, B);
@@ -63,7 +65,7 @@ curve_jet<I> resonance_curve_jet(int l, const I& B, int order = 1, int quad_bits
     p.b = seed_b;
     p.lambda = P(I(2 * l - 1) / I(4));
     p.kappa = resonant_kappa(p.a, l);
-    p.finish();
+    p.finish(scale);
     const auto c = coefficients_from_integrals(flight_integrals(p, want_c11 | want_c02 | want_de, out.quad, quad_bits));
     detail::store_jet(delta_of(p.c20, c.c11, c.c02, p.lambda), out.delta);
     detail::store_jet(c.d, out.d);

@@ -33,6 +33,17 @@ I c20_of(const I& a, const I& b) {
   return -(I(2) * sq(constant_pi<I>())) / (sq(sq(a)) * sq(b));
 }
 
+// Which multiple of the Hamiltonian's nonlinear coefficients finish() stores.
+//   none       : c20, h20, h02, h22, h40 as (4.7) prints them;
+//   ab_squared : each of them times (a b)^2, formed without dividing by b:
+//                c20 (ab)^2 = -2 pi^2 / a^2,  h20c (ab)^2 = 4 pi ab,  h02c (ab)^2 = -4 pi ab,
+//                and the constants of h22, h40 times (ab)^2.
+// K2, K4 (6.6), hence every integrand here and c11, c02, d, e, delta (6.8), are linear in these
+// coefficients, so with ab_squared they come out exactly (ab)^2 times the unscaled ones for b > 0,
+// and every formula stays analytic at b = 0 (no 1/b left): that is what lets the small-b tail be
+// enclosed over a box [0, b0] (certify/small_b_tail.hpp).
+enum class coefficient_scale { none, ab_squared };
+
 // The v-independent quantities of one parameter point, as enclosures.
 template <class I>
 struct model_params {
@@ -43,7 +54,7 @@ struct model_params {
   // derived, computed once by finish()
   I ab, a2b2, a2b, half_a2b, inv_kappa, inv_pi, a_over_2pi, c20, h20c, h02c, half_lambda, inv24, c17_4, c25_4;
 
-  void finish() {
+  void finish(coefficient_scale scale = coefficient_scale::none) {
     const I pi = constant_pi<I>();
     ab = a * b;
     a2b2 = sq(ab);
@@ -52,13 +63,22 @@ struct model_params {
     inv_kappa = I(1) / kappa;
     inv_pi = I(1) / pi;
     a_over_2pi = a / (I(2) * pi);
-    c20 = c20_of(a, b);
-    h20c = I(4) * pi / ab;
-    h02c = -(I(4) * pi / ab);
     half_lambda = lambda / I(2);
-    inv24 = I(1) / I(24);
-    c17_4 = I(17) / I(4);
-    c25_4 = I(25) / I(4);
+    if (scale == coefficient_scale::none) {
+      c20 = c20_of(a, b);
+      h20c = I(4) * pi / ab;
+      h02c = -(I(4) * pi / ab);
+      inv24 = I(1) / I(24);
+      c17_4 = I(17) / I(4);
+      c25_4 = I(25) / I(4);
+    } else {
+      c20 = -(I(2) * sq(pi)) / sq(a);
+      h20c = I(4) * pi * ab;
+      h02c = -(I(4) * pi * ab);
+      inv24 = a2b2 / I(24);
+      c17_4 = I(17) * a2b2 / I(4);
+      c25_4 = I(25) * a2b2 / I(4);
+    }
   }
 };
 

@@ -4,7 +4,8 @@
 // on which A = 0, lambda = (2l-1)/4 and n = 2l-1.
 //
 // resonance_abscissa<I>(l, b) returns an enclosure of the a of that branch for every b
-// in the box b (b > 0), together with the proof data.
+// in the box b (b >= 0; at b = 0 the root is a = (2l-1) pi/4, the branch's closed left end, where
+// the small-b tail starts), together with the proof data.
 // Existence and uniqueness in the returned box: the interval Newton operator
 //     N(X) = m - phi(m) / phi'(X),   phi'(a) = b - 2 / sin^2 2a,
 // satisfies N(X0) inside the interior of X0 for the first box X0 (so X0 holds exactly
@@ -12,7 +13,10 @@
 // Uniqueness on the whole branch (the reason no other root is searched for): on the
 // branch -cot 2a is convex and increasing from 0 to +inf while a b is linear and
 // positive, so phi is concave, positive at the left end and -> -inf at the right end,
-// hence has exactly one zero.  Errors (b not > 0, l < 1, verification failure) throw
+// hence has exactly one zero.  The Newton boxes are kept inside the strip ((l-1) pi/2, l pi/2),
+// not the branch: for b >= 0, phi = ab + cot 2a > 0 on the strip's first half (cot 2a > 0 there,
+// and ab > 0 at its end a = (2l-1) pi/4 unless b = 0), so a root in the strip is the branch's root
+// (or, for b = 0, its end).  Errors (b not > 0, l < 1, verification failure) throw
 // std::invalid_argument / std::runtime_error.
 #include <cmath>
 #include <stdexcept>
@@ -66,9 +70,9 @@ inline long double resonance_guess(int l, long double b) {
 template <class I>
 resonance_root<I> resonance_abscissa(int l, const I& b) {
   if (l < 1) throw std::invalid_argument("region must be an integer >= 1");
-  if (!(b.lower() > 0)) throw std::invalid_argument("b must be > 0");
+  if (!(b.lower() >= 0)) throw std::invalid_argument("b must be >= 0");
   const I pi = constant_pi<I>();
-  const I branch_lo = I(2 * l - 1) * pi / I(4), branch_hi = I(l) * pi / I(2);
+  const I strip_lo = I(l - 1) * pi / I(2), branch_hi = I(l) * pi / I(2);
   const long double guess = detail::resonance_guess(l, static_cast<long double>(mid_estimate(b)));
   const I m0(static_cast<double>(guess));
   resonance_root<I> out;
@@ -80,9 +84,9 @@ resonance_root<I> resonance_abscissa(int l, const I& b) {
   bool ok = false;
   for (int attempt = 0; attempt < 60 && !ok; ++attempt, r *= 4) {
     X = m0 + I(-r, r);
-    if (!(X.lower() > branch_lo.upper() && X.upper() < branch_hi.lower())) {
-      // keep the box inside the open branch
-      X = I(std::max(X.lower(), branch_lo.upper()), std::min(X.upper(), branch_hi.lower()));
+    if (!(X.lower() > strip_lo.upper() && X.upper() < branch_hi.lower())) {
+      // keep the box inside the open strip
+      X = I(std::max(X.lower(), strip_lo.upper()), std::min(X.upper(), branch_hi.lower()));
     }
     // the theorem's preconditions: the expansion point m0 inside X (the mean value theorem links
     // phi(m0) to a root in X only then), X non-degenerate

@@ -98,7 +98,7 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
       c.published = words;
     } else if (key == "range") {
       if (words.size() != 2) throw bad("range must be two decimals LO HI");
-      try { std::tie(c.range_lo, c.range_hi) = parse_b_range(words[0], words[1], "range"); } catch (const input_error& e) { throw bad(e.what()); }
+      try { std::tie(c.range_lo, c.range_hi) = parse_b_range(words[0], words[1], "range", 1e300, true); } catch (const input_error& e) { throw bad(e.what()); }
     } else if (key == "width") {
       try { c.width = parse_decimal(val, 1e-300, 1, "width"); } catch (const input_error& e) { throw bad(e.what()); }
     } else if (key == "source") {
@@ -320,10 +320,10 @@ std::string claim_statement(const claim& c) {
     case claim_kind::series_3_4: return "the series (3.4) for f, p and p_zeta, as printed";
     case claim_kind::endpoint: return std::string("the ") + curve_fn_name(c.side) + " end of the instability section of region " + l + " is " + c.published[0];
     case claim_kind::section:
-      return "on the resonance curve of region " + l + ", b in [" + c.range_lo + ", " + c.range_hi + "], the motion is unstable exactly on " + c.published[0] +
+      return "on the resonance curve of region " + l + ", b in " + b_range_text(c.range_lo, c.range_hi) + ", the motion is unstable exactly on " + c.published[0] +
              " < b < " + c.published[1];
     case claim_kind::delta_zero_inside_section:
-      return "the delta = 0 curves cross the resonance curve of region " + l + " (b in [" + c.range_lo + ", " + c.range_hi + "]) inside the instability section";
+      return "the delta = 0 curves cross the resonance curve of region " + l + " (b in " + b_range_text(c.range_lo, c.range_hi) + ") inside the instability section";
   }
   return "";
 }

@@ -205,6 +205,26 @@ json::value tolerance_json(const certify_result& r) {
                       {"note", "each zero is refined in MPFR from start_bits, doubling up to cap_bits, until its bracket is <= width; roots[].stopped_because says what ended it"}};
 }
 
+json::value tail_json(const small_b_tail& t) {
+  return json::object{
+      {"range", json::object{{"lo", "0"}, {"hi", decimal_up(mp_real(t.b1), 17)}}},
+      {"b1_exact", exact_hex(mp_real(t.b1))},
+      {"open_at", "0"},
+      {"quantities", "Dl = (ab)^2 delta, Dd = (ab)^2 d, De = (ab)^2 e along the curve, from the coefficients times (ab)^2 (no division by b; analytic at b = 0)"},
+      {"form", "Taylor form at b = 0: for 0 < b <= b1, Dl(b) in Dl(0) + b Dl'([0, b1]), |Dd(b)| <= b max|Dd'([0, b1])|, |De(b)| likewise"},
+      {"leading", json::object{{"delta_scaled", t.leading_delta}, {"d_scaled", 0}, {"e_scaled", 0}}},
+      {"leading_note", "exact values at b = 0 (S = dS1/dv = 0 there, h20, h02, h22, h40 carry a factor ab): Dl(0) = -2 pi^2 lambda^2 / a^2 = -2"},
+      {"at_zero", json::object{{"delta_scaled", enclosure_json(t.at_zero_delta)}, {"d_scaled", enclosure_json(t.at_zero_d)}, {"e_scaled", enclosure_json(t.at_zero_e)}}},
+      {"slope_over_box", json::object{{"delta_scaled", enclosure_json(t.slope_delta)}, {"d_scaled", enclosure_json(t.slope_d)}, {"e_scaled", enclosure_json(t.slope_e)}}},
+      {"inequality", "margin = -Dl(0) - b1 max(0, Dl'.hi + R) > 0, R = (max|Dd'|^2 + max|De'|^2)^(1/2): then -Dl > (Dd^2 + De^2)^(1/2), i.e. delta < 0 and |delta| > rho, on all of (0, b1]"},
+      {"margin", enclosure_json(t.margin)},
+      {"arithmetic", "53 bits (double intervals)"},
+      {"status", tail_status_text(t.status)},
+      {"verdict", t.certified() ? "stable" : "undecided"},
+      {"note", t.note},
+      {"seconds", t.seconds}};
+}
+
 }  // namespace
 
 json::value certify_json(const certify_result& r) {
@@ -231,6 +251,7 @@ json::value certify_json(const certify_result& r) {
     o.emplace_back("state_at_range_lo", range_end_state_text(r.at_range_lo));
     o.emplace_back("state_at_range_hi", range_end_state_text(r.at_range_hi));
     o.emplace_back("boxes_tile_range", r.cover.ok());
+    if (r.tail) o.emplace_back("small_b_tail", tail_json(*r.tail));
   }
   o.emplace_back("whole_curve_certified", r.whole_curve_certified);
   o.emplace_back("undecided_boxes", static_cast<int>(r.undecided.size()));
@@ -257,9 +278,12 @@ std::string certify_text(const certify_result& r) {
   std::ostringstream s;
   s << "diskcert certify: resonance curve of region " << r.region << " (n = " << r.n << ")\n";
   if (r.whole_curve)
-    s << "whole curve on b in [" << r.range_lo << ", " << r.range_hi << "]: " << (r.whole_curve_certified ? "certified" : "NOT certified") << " ("
+    s << "whole curve on b in " << b_range_text(r.range_lo, r.range_hi) << ": " << (r.whole_curve_certified ? "certified" : "NOT certified") << " ("
       << r.boxes << " boxes, " << r.undecided.size() << " undecided)\n";
-  else
+  if (r.tail)
+    s << "  small-b tail (0, " << decimal_up(mp_real(r.tail->b1), 17) << "]: " << (r.tail->certified() ? "stable" : "not certified") << " (Taylor form at b = 0, (ab)^2 delta in " << r.tail->leading_delta << " + b "
+      << enclosure_text(r.tail->slope_delta) << ", margin " << enclosure_text(r.tail->margin) << ")\n";
+  if (!r.whole_curve)
     s << "endpoints only (brackets around the published values); the rest of the curve is not checked\n";
   for (size_t i = 0; i < r.roots.size(); ++i) {
     const auto& c = r.roots[i];
@@ -293,18 +317,33 @@ std::string certify_text(const certify_result& r) {
   return s.str();
 }
 
+std::string tail_markdown(const small_b_tail& t) {
+  std::ostringstream s;
+  const std::string b1 = decimal_up(mp_real(t.b1), 17);
+  s << "**Small-b tail, b in (0, " << b1 << "]: " << (t.certified() ? "stable (certified)" : "not certified") << "**. b = 0 is not a point of the "
+    << "model, so the tail is proved in scaled form: Dl = (ab)^2 delta, Dd = (ab)^2 d, De = (ab)^2 e along the curve are analytic at b = 0, "
+    << "with the exact values Dl(0) = " << t.leading_delta << ", Dd(0) = De(0) = 0 (the computed enclosures at b = 0, " << enclosure_text(t.at_zero_delta)
+    << ", " << enclosure_text(t.at_zero_d) << ", " << enclosure_text(t.at_zero_e) << ", contain them). Over the whole box [0, " << b1
+    << "]: Dl' in " << enclosure_text(t.slope_delta) << ", Dd' in " << enclosure_text(t.slope_d) << ", De' in " << enclosure_text(t.slope_e)
+    << "; by the mean value theorem -Dl - (Dd^2 + De^2)^(1/2) >= 2 - b1 max(0, Dl'.hi + R) in " << enclosure_text(t.margin)
+    << (t.certified() ? " > 0, so delta < 0 and |delta| > rho for every b in the tail" : "") << "."
+    << (t.note.empty() ? "" : " (" + t.note + ")") << " The rest of the range is certified box by box.\n\n";
+  return s.str();
+}
+
 std::string certify_markdown(const certify_result& r) {
   std::ostringstream s;
   s << "# Certificate: instability sections of the resonance curve of region " << r.region << "\n\n";
   s << "Curve: `a b + cot 2a = 0`, branch `(" << 2 * r.region - 1 << ") pi/4 < a < " << r.region << " pi/2`; on it A = 0, lambda = "
     << 2 * r.region - 1 << "/4, n = " << r.n << ". Unstable exactly where |delta| < rho (6.9).\n\n";
   if (r.whole_curve) {
-    s << "**Whole curve, b in [" << r.range_lo << ", " << r.range_hi << "]: " << (r.whole_curve_certified ? "certified" : "not certified")
+    s << "**Whole curve, b in " << b_range_text(r.range_lo, r.range_hi) << ": " << (r.whole_curve_certified ? "certified" : "not certified")
       << "**: " << r.boxes << " boxes on each of which delta + rho, delta - rho and delta have a certified sign or one simple zero; "
       << r.undecided.size() << " undecided. Outside this range nothing is claimed. Every decided box, with the enclosures that decide it, "
       << "is listed in the JSON certificate (`certificate.boxes.list`); together with the undecided ones they "
-      << (r.cover.ok() ? "tile the range exactly (checked on the exact ends)" : "do **not** tile the range") << ". At b = " << r.range_lo << ": "
+      << (r.cover.ok() ? "tile the range exactly (checked on the exact ends)" : "do **not** tile the range") << ". " << (r.tail ? "On the small-b tail" : "At b = " + r.range_lo) << ": "
       << range_end_state_text(r.at_range_lo) << "; at b = " << r.range_hi << ": " << range_end_state_text(r.at_range_hi) << ".\n\n";
+    if (r.tail) s << tail_markdown(*r.tail);
     for (const auto& sec : r.sections)
       if (sec.cut()) s << "An instability section is **cut by the range**: the range " << (!sec.left ? "starts" : "ends")
                        << " inside it, so its " << (!sec.left ? "left" : "right") << " end lies outside the range and is not certified here.\n\n";

@@ -35,7 +35,10 @@ std::vector<claim_limit> claim_limits(const claim& c) {
                                                 ": only brackets around the printed ends were refined; that these are the only ends, and the motion "
                                                 "between and beyond them, are not checked by this run"});
   else
-    v.push_back({limit_kind::beyond_range, "b outside [" + c.range_lo + ", " + c.range_hi + "]: nothing is claimed beyond the range (the paper's claim is for every b > 0)"});
+    v.push_back({limit_kind::beyond_range,
+                 range_starts_at_zero(c.range_lo)
+                     ? "b > " + c.range_hi + ": nothing is claimed beyond the range (the paper's claim is for every b > 0; the large-b tail is not certified by this release)"
+                     : "b outside [" + c.range_lo + ", " + c.range_hi + "]: nothing is claimed beyond the range (the paper's claim is for every b > 0)"});
   v.push_back({limit_kind::section_ends, "stability at the section ends themselves: there |delta| = rho and the fourth-order test (6.9) does not decide; "
                                          "higher-order normal forms are needed"});
   v.push_back({limit_kind::off_curve, "anything off the resonance curves: the verdicts elsewhere in the stability regions ((6.8): delta != 0) "

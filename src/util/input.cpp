@@ -38,8 +38,12 @@ double parse_decimal(const std::string& text, double lo, double hi, const std::s
   return v;
 }
 
-std::pair<std::string, std::string> parse_b_range(const std::string& lo, const std::string& hi, const std::string& what, double max_b) {
-  parse_decimal(lo, 0, max_b, what + " lower end");
+std::pair<std::string, std::string> parse_b_range(const std::string& lo, const std::string& hi, const std::string& what, double max_b,
+                                                  bool zero_start) {
+  if (hi == "inf" || hi == "infinity")
+    throw input_error(what + " upper end 'inf' needs a certificate of the large-b tail, which this release does not have; give a finite end");
+  const bool zero = zero_start && is_decimal_literal(lo) && parse_interval<idouble>(lo).upper() == 0;
+  if (!zero) parse_decimal(lo, 0, max_b, what + " lower end" + (zero_start ? " (0, or a decimal > 0)" : ""));
   parse_decimal(hi, 0, max_b, what + " upper end");
   const idouble l = parse_interval<idouble>(lo), h = parse_interval<idouble>(hi);
   if (!(h.lower() > l.upper())) throw input_error(what + " needs LO < HI, got " + lo + ", " + hi);

@@ -25,7 +25,10 @@ long parse_integer(const std::string& text, long lo, long hi, const std::string&
 // naming `what` (e.g. "--tol must be a decimal in (0, 0.5), got '1e-400'").
 double parse_decimal(const std::string& text, double lo, double hi, const std::string& what);
 
-// Two decimal strings with 0 < LO < HI < max_b, each parsed as above.
-std::pair<std::string, std::string> parse_b_range(const std::string& lo, const std::string& hi, const std::string& what, double max_b = 1e300);
+// Two decimal strings with 0 < LO < HI < max_b, each parsed as above; with zero_start, LO may also be
+// exactly 0 (a resonance curve's range, whose small-b tail is then certified).  HI = inf is refused with
+// its own message (no large-b tail certificate exists).
+std::pair<std::string, std::string> parse_b_range(const std::string& lo, const std::string& hi, const std::string& what, double max_b = 1e300,
+                                                  bool zero_start = false);
 
 }  // namespace diskcert
