@@ -10,6 +10,7 @@
 #include "map/lie_normal_form.hpp"
 #include "map/map_route.hpp"
 #include "map/simulate.hpp"
+#include "proof/claim.hpp"
 #include "report/json.hpp"
 #include "test_support.hpp"
 
@@ -238,4 +239,27 @@ BOOST_AUTO_TEST_CASE(refused_inputs) {
   BOOST_CHECK_THROW(parse_claim_text("claim: series_3_4\npoints: 1.2 1.2\nwitness: both\n", "t.claim"), input_error);
   BOOST_TEST((parse_claim_text("claim: endpoint\nregion: 1\nside: left\npublished: 1.18188\nwitness: both\n", "t.claim").witnesses == witness::both));
   BOOST_TEST(testing_support::run({"certify", "--region", "1", "--endpoints-only", "--witness", "maps"}).code == 2);
+}
+
+// end_stability claims: the stated verdict at an end against the certified sixth-order verdict (certified
+// when they agree, refuted when the test gives the other one), and what the claim parser refuses.
+BOOST_AUTO_TEST_CASE(end_stability_claims_are_judged_by_the_sixth_order_test) {
+  const std::string head = "claim: end_stability\nregion: 1\nside: right\npublished: 1.26758\n";
+  const claim right_unstable = parse_claim_text(head + "verdict: unstable\n", "t.claim");
+  const claim right_stable = parse_claim_text(head + "verdict: stable\n", "t.claim");
+  BOOST_TEST(certify_job_key(right_unstable) == certify_job_key(right_stable));
+  const certify_options o = certify_job(right_unstable, read_published(default_published_path()));
+  BOOST_TEST(o.higher_order);
+  BOOST_TEST(!o.whole_curve);
+  const certify_result r = certify_region(o);
+  BOOST_TEST((judge(right_unstable, r).outcome == claim_outcome::certified));
+  BOOST_TEST((judge(right_stable, r).outcome == claim_outcome::refuted));
+  // without the sixth-order test the same certificate decides nothing about the end's stability
+  certify_result bare = r;
+  for (auto& root : bare.roots) root.higher_order.reset();
+  BOOST_TEST((judge(right_unstable, bare).outcome == claim_outcome::undecided));
+  BOOST_CHECK_THROW(parse_claim_text(head, "t.claim"), input_error);                            // no verdict
+  BOOST_CHECK_THROW(parse_claim_text(head + "verdict: maybe\n", "t.claim"), input_error);       // not a verdict
+  BOOST_CHECK_THROW(parse_claim_text(head + "verdict: stable\nrange: 0 20\n", "t.claim"), input_error);
+  BOOST_CHECK_THROW(parse_claim_text("claim: endpoint\nregion: 1\nside: left\npublished: 1.18188\nverdict: stable\n", "t.claim"), input_error);
 }

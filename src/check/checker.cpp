@@ -88,6 +88,7 @@ certified_root check_zero(int l, const json::value& z, double width, witness wit
     const json::value& v = need(*h, "value");
     if (!v.is_null() && (!again.value || !recorded_contains(v, *again.value)))
       fail(check_item::enclosure, name + ": the recorded Delta6 does not contain the recomputed one");
+    cr.higher_order = again;  // what a claim on this end is judged on again
     ++items;
   }
   if (needs_map(wit) && cr.exists && !(cr.map && cr.map->sign_change))

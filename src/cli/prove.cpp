@@ -59,7 +59,7 @@ std::vector<published_endpoint> published_values(const std::vector<claim>& claim
       const std::string& v = c.published[i];
       const bool known = std::any_of(published.begin(), published.end(), [&](const published_endpoint& p) { return p.region == c.region && p.printed == v; });
       if (known) continue;
-      const curve_fn side = c.kind == claim_kind::endpoint ? c.side : (i == 0 ? curve_fn::left : curve_fn::right);
+      const curve_fn side = (c.kind == claim_kind::endpoint || c.kind == claim_kind::end_stability) ? c.side : (i == 0 ? curve_fn::left : curve_fn::right);
       published.push_back({c.region, side, v, "stated by " + c.file + " (not in " + path + ")"});
     }
   return published;

@@ -16,8 +16,8 @@ namespace diskcert {
 namespace {
 
 std::optional<claim_kind> claim_kind_of(const std::string& s) {
-  for (claim_kind k : {claim_kind::endpoint, claim_kind::section, claim_kind::delta_zero_inside_section, claim_kind::perturbed_hamiltonian,
-                       claim_kind::series_3_4})
+  for (claim_kind k : {claim_kind::endpoint, claim_kind::section, claim_kind::delta_zero_inside_section, claim_kind::end_stability,
+                       claim_kind::perturbed_hamiltonian, claim_kind::series_3_4})
     if (s == claim_kind_text(k)) return k;
   return std::nullopt;
 }
@@ -29,6 +29,7 @@ const char* claim_kind_text(claim_kind k) {
     case claim_kind::endpoint: return "endpoint";
     case claim_kind::section: return "section";
     case claim_kind::delta_zero_inside_section: return "delta_zero_inside_section";
+    case claim_kind::end_stability: return "end_stability";
     case claim_kind::perturbed_hamiltonian: return "perturbed_hamiltonian";
     case claim_kind::series_3_4: return "series_3_4";
   }
@@ -84,7 +85,7 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
     for (std::string w; vs >> w;) words.push_back(w);
     if (key == "claim") {
       const auto k = claim_kind_of(val);
-      if (!k) throw bad("claim must be endpoint, section, delta_zero_inside_section, perturbed_hamiltonian or series_3_4");
+      if (!k) throw bad("claim must be endpoint, section, delta_zero_inside_section, end_stability, perturbed_hamiltonian or series_3_4");
       c.kind = *k;
       have_kind = true;
     } else if (key == "region") {
@@ -101,6 +102,9 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
       try { std::tie(c.range_lo, c.range_hi) = parse_b_range(words[0], words[1], "range", 1e300, true); } catch (const input_error& e) { throw bad(e.what()); }
     } else if (key == "width") {
       try { c.width = parse_decimal(val, 1e-300, 1, "width"); } catch (const input_error& e) { throw bad(e.what()); }
+    } else if (key == "verdict") {
+      if (val != "stable" && val != "unstable") throw bad("verdict must be stable or unstable");
+      c.verdict = val;
     } else if (key == "source") {
       c.source = val;
     } else if (key == "witness") {
@@ -132,6 +136,9 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
     if (seen.count(k)) throw bad(std::string("'") + k + ":' belongs to the derivation claims only");
   if (c.region == 0) throw bad("missing 'region:'");
   if (c.kind == claim_kind::endpoint && (!seen.count("side") || c.published.size() != 1)) throw bad("an endpoint claim needs 'side:' and one 'published:' value");
+  if (c.kind == claim_kind::end_stability && (!seen.count("side") || c.published.size() != 1 || c.verdict.empty() || !c.range_lo.empty()))
+    throw bad("an end_stability claim needs 'side:', one 'published:' value and 'verdict:', and takes no range");
+  if (c.kind != claim_kind::end_stability && seen.count("verdict")) throw bad("'verdict:' belongs to end_stability claims only");
   if (c.kind == claim_kind::section && (c.published.size() != 2 || c.range_lo.empty())) throw bad("a section claim needs two 'published:' values and 'range:'");
   if (c.kind == claim_kind::delta_zero_inside_section && c.range_lo.empty()) throw bad("a delta_zero_inside_section claim needs 'range:'");
   return c;
@@ -140,7 +147,8 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
 // One certify run per distinct (region, range or endpoints-only, width, published values).
 std::string certify_job_key(const claim& c) {
   std::ostringstream k;
-  k << c.region << "|" << (c.range_lo.empty() ? "endpoints" : c.range_lo + "," + c.range_hi) << "|" << c.width << "|" << witness_text(c.witnesses);
+  k << c.region << "|" << (c.range_lo.empty() ? "endpoints" : c.range_lo + "," + c.range_hi) << "|" << c.width << "|" << witness_text(c.witnesses)
+    << (c.kind == claim_kind::end_stability ? "|higher-order" : "");
   return k.str();
 }
 
@@ -221,7 +229,40 @@ claim_verdict judge_section(const claim& c, const certify_result& r, claim_verdi
 
 }  // namespace
 
+namespace {
+// end_stability: the sixth-order verdict at the certified end against the one stated.
+claim_verdict judge_end_stability(const claim& c, const certify_result& r) {
+  claim_verdict v;
+  const auto check = [&](const std::string& what, const std::string& result) { v.checks.push_back({what, result}); };
+  const published_check* pc = nullptr;
+  const certified_root* root = root_of(r, c.side, c.published[0], &pc);
+  const std::string side = curve_fn_name(c.side);
+  if (!root || !root->exists || !root->unique || !root->higher_order) {
+    v.outcome = claim_outcome::undecided;
+    v.reasons.push_back("no certified unique " + side + " end near " + c.published[0] + " with a sixth-order test");
+    return v;
+  }
+  const higher_order_result& h = *root->higher_order;
+  check(std::string("a unique zero of ") + curve_fn_formula(root->kind) + " in the bracket [" + decimal_down(root->lo, 20) + ", " + decimal_up(root->hi, 20) + "]", "yes");
+  check(h.criterion + " over the whole bracket (order " + std::to_string(h.order) + ")", "[" + h.value_lo + ", " + h.value_hi + "]");
+  check("sign of beta1 (h22 = 2 a delta)", h.beta1_sign);
+  check("sgn(beta1) Delta6 > 0: stable; < 0: unstable", stability_text(h.verdict));
+  if (h.verdict != stability::stable && h.verdict != stability::unstable) {
+    v.outcome = claim_outcome::undecided;
+    v.reasons.push_back("the sixth-order test does not decide at this end" + (h.note.empty() ? "" : ": " + h.note));
+  } else if ((h.verdict == stability::stable) == (c.verdict == "stable")) {
+    v.outcome = claim_outcome::certified;
+    v.reasons.push_back(std::string("the sixth-order test gives ") + stability_text(h.verdict) + " over the whole bracket of the end");
+  } else {
+    v.outcome = claim_outcome::refuted;
+    v.reasons.push_back(std::string("the sixth-order test gives ") + stability_text(h.verdict) + ", not " + c.verdict);
+  }
+  return v;
+}
+}  // namespace
+
 claim_verdict judge(const claim& c, const certify_result& r) {
+  if (c.kind == claim_kind::end_stability) return judge_end_stability(c, r);
   claim_verdict v;
   const auto check = [&](const std::string& what, const std::string& result) { v.checks.push_back({what, result}); };
   if (c.kind == claim_kind::endpoint) {
@@ -322,6 +363,9 @@ std::string claim_statement(const claim& c) {
     case claim_kind::section:
       return "on the resonance curve of region " + l + ", b in " + b_range_text(c.range_lo, c.range_hi) + ", the motion is unstable exactly on " + c.published[0] +
              " < b < " + c.published[1];
+    case claim_kind::end_stability:
+      return std::string("at the ") + curve_fn_name(c.side) + " end of the instability section of region " + l + " (the end printed as " + c.published[0] +
+             ") the motion is " + c.verdict + " (the paper is silent there: |delta| = rho and the fourth-order test (6.9) does not decide)";
     case claim_kind::delta_zero_inside_section:
       return "the delta = 0 curves cross the resonance curve of region " + l + " (b in " + b_range_text(c.range_lo, c.range_hi) + ") inside the instability section";
   }
@@ -334,6 +378,7 @@ certify_options certify_job(const claim& c, const std::vector<published_endpoint
   co.width = c.width;
   co.published = published;
   co.witnesses = c.witnesses;
+  co.higher_order = c.kind == claim_kind::end_stability;
   if (c.range_lo.empty()) co.whole_curve = false;
   else { co.range_lo = c.range_lo; co.range_hi = c.range_hi; }
   return co;

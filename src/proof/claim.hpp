@@ -2,10 +2,13 @@
 // Claims of the paper as files, and the judgement of a claim against a certificate.
 //
 // Claim files (one claim each, "key: value" lines, '#' comments):
-//   claim: endpoint | section | delta_zero_inside_section | perturbed_hamiltonian | series_3_4
-//   region: L                          (endpoint, section, delta_zero_inside_section)
-//   side: left | right                 (endpoint)
-//   published: 1.18188 [1.26758]       (endpoint: one value; section: left and right, as printed)
+//   claim: endpoint | section | delta_zero_inside_section | end_stability | perturbed_hamiltonian | series_3_4
+//   region: L                          (endpoint, section, delta_zero_inside_section, end_stability)
+//   side: left | right                 (endpoint, end_stability)
+//   published: 1.18188 [1.26758]       (endpoint, end_stability: one value, the printed end that locates the
+//                                       bracket; section: left and right, as printed)
+//   verdict: stable | unstable         (end_stability: the motion at the end itself, which the paper leaves
+//                                       open; decided by the sixth-order test, doc/higher-order.md)
 //   range: LO HI                       (section, delta_zero_inside_section: the b-range checked)
 //   width: 1e-30                       (optional)
 //   source: where the paper prints it  (optional, free text)
@@ -27,7 +30,7 @@
 
 namespace diskcert {
 
-enum class claim_kind { endpoint, section, delta_zero_inside_section, perturbed_hamiltonian, series_3_4 };
+enum class claim_kind { endpoint, section, delta_zero_inside_section, end_stability, perturbed_hamiltonian, series_3_4 };
 const char* claim_kind_text(claim_kind k);
 
 struct claim {
@@ -36,6 +39,7 @@ struct claim {
   int region = 0;
   curve_fn side = curve_fn::left;  // endpoint claims: left or right
   std::vector<std::string> published;
+  std::string verdict;             // end_stability: "stable" or "unstable"
   std::string range_lo, range_hi;  // empty: endpoints only
   double width = 1e-30;
   witness witnesses = witness::paper;  // 'witness:' paper | map | both: whose sign change proves the zeros
@@ -71,7 +75,7 @@ struct claim_verdict {
   std::string said() const { return std::string(claim_outcome_text(outcome)) + (scope.empty() ? "" : " " + scope); }
 };
 
-// The judgement of an endpoint, section or delta_zero_inside_section claim on a certify_result
+// The judgement of an endpoint, section, delta_zero_inside_section or end_stability claim on a certify_result
 // made by certify_job(c, ...).
 claim_verdict judge(const claim& c, const certify_result& r);
 // perturbed_hamiltonian: every check the chain rests on agrees; series_3_4: the printed (3.4) agrees.

@@ -39,11 +39,20 @@ std::vector<claim_limit> claim_limits(const claim& c) {
                  range_starts_at_zero(c.range_lo)
                      ? "b > " + c.range_hi + ": nothing is claimed beyond the range (the paper's claim is for every b > 0; the large-b tail is not certified by this release)"
                      : "b outside [" + c.range_lo + ", " + c.range_hi + "]: nothing is claimed beyond the range (the paper's claim is for every b > 0)"});
-  v.push_back({limit_kind::section_ends, "stability at the section ends themselves: there |delta| = rho and the fourth-order test (6.9) does not decide; "
-                                         "higher-order normal forms are needed"});
+  if (c.kind == claim_kind::end_stability)
+    v.push_back({limit_kind::section_ends, "the criterion itself: the sixth-order test (Delta6 of the impact map's symplectic normal form, "
+                                           "doc/higher-order.md) is derived there with a proof sketch and checked on synthetic maps with known "
+                                           "answers and by simulation; the published sources it should be compared with (Markeev 2017, Siegel and "
+                                           "Moser, Meyer and Schmidt) were not available to this check"});
+  else
+    v.push_back({limit_kind::section_ends, "stability at the section ends themselves: there |delta| = rho and the fourth-order test (6.9) does not decide; "
+                                           "the sixth-order test decides them (claims end_stability, certify --higher-order)"});
   v.push_back({limit_kind::off_curve, "anything off the resonance curves: the verdicts elsewhere in the stability regions ((6.8): delta != 0) "
                                       "are not part of this certificate"});
-  if (needs_map(c.witnesses))
+  if (c.kind == claim_kind::end_stability)
+    v.push_back({limit_kind::model, "the model, in part: the sixth-order verdict rests on the exact impact map of (1.6)-(1.7) alone; the bracket it is "
+                                    "computed over is found and proved unique by the paper route (its existence by both routes)"});
+  else if (needs_map(c.witnesses))
     v.push_back({limit_kind::model, "the model, in part: the existence of each zero is certified by both routes (the paper's reduction (4.4)-(4.7) "
                                     "and the exact impact map of (1.6)-(1.7)); the search, the uniqueness of each zero and the rounding of its "
                                     "bracket rest on the paper route alone"});
@@ -91,7 +100,8 @@ std::string demoted(const std::string& md) {
 
 std::string claim_report_markdown(const claim& c, const claim_verdict& v, const std::string& certificate_md) {
   std::ostringstream md;
-  md << "# Claim `" << c.name << "`: " << v.said() << "\n\n**Statement (as printed):** " << claim_statement(c) << ".\n\n";
+  md << "# Claim `" << c.name << "`: " << v.said() << "\n\n**Statement (" << (c.kind == claim_kind::end_stability ? "diskcert's, where the paper is silent" : "as printed")
+     << "):** " << claim_statement(c) << ".\n\n";
   if (!c.source.empty()) md << "**Source:** " << c.source << "\n\n";
   md << "**Verdict:** " << v.said() << ": ";
   for (const auto& s : v.reasons) md << s << ". ";
