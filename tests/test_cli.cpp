@@ -65,6 +65,8 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected_with_exit_code_2) {
       {"eval", "--region", "1", "--b", "1", "--tol", "abc"},
       {"eval", "--region", "1", "--b", "1", "--digits", "0"},
       {"certify", "--region", "1", "--digits", "x"},
+      {"certify", "--region", "1", "--range", "0,inf"},  {"certify", "--region", "1", "--range", "-0,1"},
+      {"certify", "--region", "1", "--range", "-1,1"},
       {"derive", "--points", "1 x"},               {"derive", "--points", "0 1"},
       {"derive", "--points", ""},                  {"derive", "--prec", "20"},
       {"derive", "--tol", "nan"},                  {"derive", "--tol", "1e-9x"},

@@ -57,7 +57,9 @@ inline bool needs_map(witness w) { return w != witness::paper; }
 
 // A range of b as text: "[lo, hi]", or "(0, hi]" when it starts at 0 (b = 0 is not a point of the
 // model; such a range's small-b tail is certified on (0, b1]).
-inline bool range_starts_at_zero(const std::string& lo) { return !lo.empty() && lo.find_first_not_of("0.+") == std::string::npos; }
+inline bool range_starts_at_zero(const std::string& lo) {
+  return !lo.empty() && lo.substr(0, lo.find_first_of("eE")).find_first_not_of("+0.") == std::string::npos;
+}
 inline std::string b_range_text(const std::string& lo, const std::string& hi) {
   return (range_starts_at_zero(lo) ? "(" : "[") + lo + ", " + hi + "]";
 }

@@ -107,7 +107,7 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
   std::ostringstream index_md;
   index_md << "# diskcert certificates\n\nClaims rerun by `diskcert prove`. Software: diskcert " << DISKCERT_VERSION << " (" << DISKCERT_GIT_COMMIT
            << "), g++ " << __VERSION__ << ", MPFR " << mpfr_get_version() << ".\n\n"
-           << "| claim | statement as printed | verdict | why |\n|---|---|---|---|\n";
+           << "| claim | statement (as printed; diskcert's own where the paper is silent) | verdict | why |\n|---|---|---|---|\n";
   int undecided = 0;
   for (const auto& c : claims) {
     const bool d = c.is_derivation();

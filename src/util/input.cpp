@@ -42,8 +42,18 @@ std::pair<std::string, std::string> parse_b_range(const std::string& lo, const s
                                                   bool zero_start) {
   if (hi == "inf" || hi == "infinity")
     throw input_error(what + " upper end 'inf' needs a certificate of the large-b tail, which this release does not have; give a finite end");
-  const bool zero = zero_start && is_decimal_literal(lo) && parse_interval<idouble>(lo).upper() == 0;
-  if (!zero) parse_decimal(lo, 0, max_b, what + " lower end" + (zero_start ? " (0, or a decimal > 0)" : ""));
+  // a decimal literal whose digits before the exponent are all 0 is exactly 0
+  const bool zero = zero_start && is_decimal_literal(lo) && lo.substr(0, lo.find_first_of("eE")).find_first_not_of("+0.") == std::string::npos;
+  if (!zero && !zero_start) parse_decimal(lo, 0, max_b, what + " lower end");
+  if (!zero && zero_start) {
+    try {
+      parse_decimal(lo, 0, max_b, what + " lower end");
+    } catch (const input_error&) {
+      std::ostringstream m;
+      m << what << " lower end must be 0 or a decimal in (0, " << max_b << "), got '" << lo << "'";
+      throw input_error(m.str());
+    }
+  }
   parse_decimal(hi, 0, max_b, what + " upper end");
   const idouble l = parse_interval<idouble>(lo), h = parse_interval<idouble>(hi);
   if (!(h.lower() > l.upper())) throw input_error(what + " needs LO < HI, got " + lo + ", " + hi);
