@@ -74,6 +74,31 @@ BOOST_AUTO_TEST_CASE(centred_form_of_delta_contains_reference) {
   BOOST_TEST(tighter >= 10);
 }
 
+// The mean value form in both a and b contains delta at random points of the (a, b) box (independent
+// reference) and is far tighter than either naive enclosure.
+BOOST_AUTO_TEST_CASE(two_parameter_form_of_delta_contains_reference) {
+  std::mt19937_64 rng(testing_support::test_seed() + 13);
+  int tighter = 0;
+  for (int k = 0; k < 9; ++k) {
+    const int l = 1 + k % 3;
+    const double lo = (l - 1) * M_PI / 2 + 0.4 + 0.5 * std::uniform_real_distribution<double>(0, 1)(rng), w = 0.005;
+    const double bmax = l % 2 ? std::tan(lo + w) / (lo + w) : -1 / (std::tan(lo + w) * (lo + w));
+    const double blo = std::uniform_real_distribution<double>(0.2, 0.7)(rng) * std::min(bmax, 2.0), bw = 0.01 * blo;
+    const idouble box(lo, lo + w), bb(blo, blo + bw);
+    const idouble both = delta_on_box(box, bb);
+    const idouble naive = delta_and_derivative(box, bb, parameter::b).delta;
+    if (both.upper() - both.lower() < 0.2 * (naive.upper() - naive.lower())) ++tighter;
+    for (int j = 0; j < 3; ++j) {
+      const std::string as = dec(inside(rng, lo, lo + w)), bs = dec(inside(rng, blo, blo + bw));
+      const reference::values r = reference::at_point(as, bs, l);
+      testing_support::mp ref(256);
+      mpfr_set_str(ref.v, r.delta.str(50).c_str(), 10, MPFR_RNDN);
+      BOOST_TEST(testing_support::contains(both, ref.v, 1e-25), "a = " << as << " b = " << bs);
+    }
+  }
+  BOOST_TEST(tighter >= 7);
+}
+
 // The delta = 0 chain: delta changes sign across random boxes (MPFR, at random edge points), no gaps.
 BOOST_AUTO_TEST_CASE(delta_zero_chain_changes_sign_across_each_box) {
   std::mt19937_64 rng(testing_support::test_seed() + 12);

@@ -5,6 +5,8 @@
 //   boxes, by forward differentiation in a (autodiff/dual.hpp) through (5.3), (5.5), kappa (6.3),
 //   c20 and the flight integrals (differentiated under the integral sign).  The boxes must lie in
 //   one stability region, |A| < 1 certified (std::domain_error otherwise).
+// delta_and_derivative<I>(a, b, parameter::b): the same with d delta / db.
+// delta_on_box<I>(a, b): the mean value form in both a and b (below).
 // delta_on_a_box<I>(a, b): delta over the box by the centred form
 //   delta(a, b) in delta(m, b) + delta_a(box) (a - m),   m the midpoint of the a-box,
 //   intersected with the naive enclosure.  The naive one widens linearly with the box (every
@@ -23,14 +25,18 @@ struct delta_slope {
   I delta, derivative;
 };
 
+// The direction of the derivative: d/da or d/db.
+enum class parameter { a, b };
+
 template <class I>
-delta_slope<I> delta_and_a_derivative(const I& a, const I& b) {
+delta_slope<I> delta_and_derivative(const I& a, const I& b, parameter along) {
   const auto l = strip_of(a);
-  if (!l) throw std::domain_error("delta_and_a_derivative: a box meets a line a = k pi/2");
+  if (!l) throw std::domain_error("delta_and_derivative: a box meets a line a = k pi/2");
   using D = dual<I>;
-  const D ad(a, I(1)), bd(b, I(0));
+  const bool in_a = along == parameter::a;
+  const D ad(a, I(in_a ? 1 : 0)), bd(b, I(in_a ? 0 : 1));
   const D A = monodromy_half_trace(ad, bd);
-  if (!(A.v.lower() > -1 && A.v.upper() < 1)) throw std::domain_error("delta_and_a_derivative: |A| < 1 is not certain on the box");
+  if (!(A.v.lower() > -1 && A.v.upper() < 1)) throw std::domain_error("delta_and_derivative: |A| < 1 is not certain on the box");
   model_params<D> p;
   p.region = *l;
   p.a = ad;
@@ -45,11 +51,30 @@ delta_slope<I> delta_and_a_derivative(const I& a, const I& b) {
 }
 
 template <class I>
+delta_slope<I> delta_and_a_derivative(const I& a, const I& b) {
+  return delta_and_derivative(a, b, parameter::a);
+}
+
+template <class I>
 I delta_on_a_box(const I& a, const I& b) {
   const I m = midpoint_interval(a);
   const delta_slope<I> at_m = delta_and_a_derivative(m, b);
   const delta_slope<I> on_box = delta_and_a_derivative(a, b);
   return boost::numeric::intersect(on_box.delta, at_m.delta + on_box.derivative * (a - m));
+}
+
+// delta over the box a x b by the mean value form in both parameters,
+//   delta(a, b) in delta(m) + delta_a(box) (a - m_a) + delta_b(box) (b - m_b),   m the box's midpoint,
+// intersected with the naive enclosures of both derivative runs.  Valid for every (a, b) in the box
+// (mean value theorem along the segment from m, which stays in the box); throws std::domain_error as
+// delta_and_derivative does.
+template <class I>
+I delta_on_box(const I& a, const I& b) {
+  const I ma = midpoint_interval(a), mb = midpoint_interval(b);
+  const I at_m = delta_and_derivative(ma, mb, parameter::a).delta;
+  const delta_slope<I> da = delta_and_derivative(a, b, parameter::a), db = delta_and_derivative(a, b, parameter::b);
+  const I naive = boost::numeric::intersect(da.delta, db.delta);
+  return boost::numeric::intersect(naive, at_m + da.derivative * (a - ma) + db.derivative * (b - mb));
 }
 
 }  // namespace diskcert
