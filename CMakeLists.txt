@@ -75,6 +75,7 @@ add_library(diskcert_core STATIC
   src/certify/certify.cpp
   src/certify/structure.cpp
   src/certify/small_b_tail.cpp
+  src/plane/plane.cpp
   src/certify/point_eval.cpp
   src/map/map_route.cpp
   src/map/simulate.cpp

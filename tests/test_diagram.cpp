@@ -85,7 +85,7 @@ BOOST_AUTO_TEST_CASE(two_parameter_form_of_delta_contains_reference) {
     const double bmax = l % 2 ? std::tan(lo + w) / (lo + w) : -1 / (std::tan(lo + w) * (lo + w));
     const double blo = std::uniform_real_distribution<double>(0.2, 0.7)(rng) * std::min(bmax, 2.0), bw = 0.01 * blo;
     const idouble box(lo, lo + w), bb(blo, blo + bw);
-    const idouble both = delta_on_box(box, bb);
+    const idouble both = delta_on_box(box, bb).value;
     const idouble naive = delta_and_derivative(box, bb, parameter::b).delta;
     if (both.upper() - both.lower() < 0.2 * (naive.upper() - naive.lower())) ++tighter;
     for (int j = 0; j < 3; ++j) {

@@ -6,7 +6,7 @@
 //   c20 and the flight integrals (differentiated under the integral sign).  The boxes must lie in
 //   one stability region, |A| < 1 certified (std::domain_error otherwise).
 // delta_and_derivative<I>(a, b, parameter::b): the same with d delta / db.
-// delta_on_box<I>(a, b): the mean value form in both a and b (below).
+// delta_on_box<I>(a, b): the mean value form in both a and b (below), with both derivative enclosures.
 // delta_on_a_box<I>(a, b): delta over the box by the centred form
 //   delta(a, b) in delta(m, b) + delta_a(box) (a - m),   m the midpoint of the a-box,
 //   intersected with the naive enclosure.  The naive one widens linearly with the box (every
@@ -69,12 +69,17 @@ I delta_on_a_box(const I& a, const I& b) {
 // (mean value theorem along the segment from m, which stays in the box); throws std::domain_error as
 // delta_and_derivative does.
 template <class I>
-I delta_on_box(const I& a, const I& b) {
+struct delta_box {
+  I value, da, db;  // delta, d delta/da, d delta/db over the whole box
+};
+
+template <class I>
+delta_box<I> delta_on_box(const I& a, const I& b) {
   const I ma = midpoint_interval(a), mb = midpoint_interval(b);
   const I at_m = delta_and_derivative(ma, mb, parameter::a).delta;
   const delta_slope<I> da = delta_and_derivative(a, b, parameter::a), db = delta_and_derivative(a, b, parameter::b);
   const I naive = boost::numeric::intersect(da.delta, db.delta);
-  return boost::numeric::intersect(naive, at_m + da.derivative * (a - ma) + db.derivative * (b - mb));
+  return {boost::numeric::intersect(naive, at_m + da.derivative * (a - ma) + db.derivative * (b - mb)), da.derivative, db.derivative};
 }
 
 }  // namespace diskcert

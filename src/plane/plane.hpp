@@ -1,0 +1,53 @@
+#pragma once
+// The plane of one stability region (the paper's last sentence: "orbitally stable for the remaining
+// values of the parameters a and b"), certified box by box on the set
+//     S = {(a, b) in region l : |A(a, b)| <= 1 - eta, b_min <= b <= b_max}
+// by plane_branch_and_bound (plane_bnb.hpp) with the disk's functions: A (5.3) over the box, delta by
+// the mean value form in both parameters (model/delta_slope.hpp), delta on thick-a edges by the centred
+// form in a.  Double intervals throughout.
+//
+// plane_certify(opts): the boxes of the strip's rectangle [(l-1) pi/2, l pi/2] x [b_min, b_max] (ends
+// rounded inward in a, outward in b), each classified (plane_bnb.hpp), with counts and areas by kind
+// (rounded outward) and the chains of zero_curve boxes.  verdict certified iff no box is undecided.
+// What lies between the rectangle's a-ends (doubles) and the lines a = k pi/2 is outside S: |A| = 1
+// on those lines and |dA/da| <= 2 + 2 b_max + 2 a b_max there, so |A| > 1 - eta within one ulp of them.
+#include <string>
+#include <vector>
+
+#include "plane/plane_bnb.hpp"
+
+namespace diskcert {
+
+struct plane_options {
+  int region = 1;
+  double eta = 1e-3, b_min = 1e-3, b_max = 20;
+  int threads = 1;
+  plane_bnb_options bnb;
+};
+
+// A maximal run of zero_curve boxes that touch: its boxes, the a-range covered, and whether distinct
+// boxes of it overlap in a (if not, each vertical line meets its zero set exactly once: a graph).
+struct plane_chain {
+  size_t boxes = 0;
+  double a_lo = 0, a_hi = 0;
+  bool graph = true;
+};
+
+struct plane_result {
+  plane_options options;
+  idouble a_range{0}, b_range{0};
+  std::vector<plane_box<idouble>> boxes;  // in order of a, then b
+  long evaluated = 0;
+  std::array<long, 6> count{};            // by plane_kind
+  std::array<double, 6> area{};           // by plane_kind, rounded up
+  std::vector<plane_chain> chains;
+  bool certified = false;
+  double seconds = 0;
+};
+
+plane_result plane_certify(const plane_options& opts);
+
+// The zero_curve chains of a finished cover (shared with the tests).
+std::vector<plane_chain> zero_curve_chains(const std::vector<plane_box<idouble>>& boxes);
+
+}  // namespace diskcert
