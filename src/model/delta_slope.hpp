@@ -28,26 +28,47 @@ struct delta_slope {
 // The direction of the derivative: d/da or d/db.
 enum class parameter { a, b };
 
-template <class I>
-delta_slope<I> delta_and_derivative(const I& a, const I& b, parameter along) {
-  const auto l = strip_of(a);
-  if (!l) throw std::domain_error("delta_and_derivative: a box meets a line a = k pi/2");
-  using D = dual<I>;
-  const bool in_a = along == parameter::a;
-  const D ad(a, I(in_a ? 1 : 0)), bd(b, I(in_a ? 0 : 1));
-  const D A = monodromy_half_trace(ad, bd);
-  if (!(A.v.lower() > -1 && A.v.upper() < 1)) throw std::domain_error("delta_and_derivative: |A| < 1 is not certain on the box");
-  model_params<D> p;
-  p.region = *l;
-  p.a = ad;
-  p.b = bd;
-  p.lambda = characteristic_exponent(A, *l);
-  p.kappa = kappa_of(sin_two_pi_lambda(A, *l), ad);
+namespace detail {
+// delta (6.8) for parameters of type P (intervals, or duals seeded in a or b) in region l; quad_bits as
+// in flight_integrals (0: the working precision; > 0: a truncation error ~2^-quad_bits relative, still
+// rigorous).
+template <class P>
+P delta_for(const P& a, const P& b, int l, int quad_bits) {
+  const P A = monodromy_half_trace(a, b);
+  const auto& Av = [&]() -> const auto& { if constexpr (is_dual<P>::value) return A.v; else return A; }();
+  if (!(Av.lower() > -1 && Av.upper() < 1)) throw std::domain_error("delta: |A| < 1 is not certain on the box");
+  model_params<P> p;
+  p.region = l;
+  p.a = a;
+  p.b = b;
+  p.lambda = characteristic_exponent(A, l);
+  p.kappa = kappa_of(sin_two_pi_lambda(A, l), a);
   p.finish();
   quadrature_stats stats;
-  const auto c = coefficients_from_integrals(flight_integrals(p, want_c11 | want_c02, stats));
-  const D delta = delta_of(p.c20, c.c11, c.c02, p.lambda);
+  const auto c = coefficients_from_integrals(flight_integrals(p, want_c11 | want_c02, stats, quad_bits));
+  return delta_of(p.c20, c.c11, c.c02, p.lambda);
+}
+template <class I>
+int strip_or_throw(const I& a) {
+  const auto l = strip_of(a);
+  if (!l) throw std::domain_error("delta: a box meets a line a = k pi/2");
+  return *l;
+}
+}  // namespace detail
+
+template <class I>
+delta_slope<I> delta_and_derivative(const I& a, const I& b, parameter along, int quad_bits = 0) {
+  const int l = detail::strip_or_throw(a);
+  using D = dual<I>;
+  const bool in_a = along == parameter::a;
+  const D delta = detail::delta_for(D(a, I(in_a ? 1 : 0)), D(b, I(in_a ? 0 : 1)), l, quad_bits);
   return {delta.v, delta.d};
+}
+
+// delta alone over the box (no derivative: half the work of delta_and_derivative).
+template <class I>
+I delta_only(const I& a, const I& b, int quad_bits = 0) {
+  return detail::delta_for(a, b, detail::strip_or_throw(a), quad_bits);
 }
 
 template <class I>
@@ -74,10 +95,10 @@ struct delta_box {
 };
 
 template <class I>
-delta_box<I> delta_on_box(const I& a, const I& b) {
+delta_box<I> delta_on_box(const I& a, const I& b, int quad_bits = 0) {
   const I ma = midpoint_interval(a), mb = midpoint_interval(b);
-  const I at_m = delta_and_derivative(ma, mb, parameter::a).delta;
-  const delta_slope<I> da = delta_and_derivative(a, b, parameter::a), db = delta_and_derivative(a, b, parameter::b);
+  const I at_m = delta_only(ma, mb, quad_bits);
+  const delta_slope<I> da = delta_and_derivative(a, b, parameter::a, quad_bits), db = delta_and_derivative(a, b, parameter::b, quad_bits);
   const I naive = boost::numeric::intersect(da.delta, db.delta);
   return {boost::numeric::intersect(naive, at_m + da.derivative * (a - ma) + db.derivative * (b - mb)), da.derivative, db.derivative};
 }

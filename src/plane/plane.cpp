@@ -23,10 +23,12 @@ struct disk_plane_functions {
     return boost::numeric::intersect(monodromy_half_trace(a, b), monodromy_half_trace(ma, mb) + Aa * (a - ma) + Ab * (b - mb));
   }
   plane_enclosure<idouble> delta(const idouble& a, const idouble& b) const {
-    const delta_box<idouble> d = delta_on_box(a, b);
+    const delta_box<idouble> d = delta_on_box(a, b, quad_bits);
     return {d.value, d.da, d.db};
   }
   idouble delta_edge(const idouble& a, const idouble& b) const { return delta_on_a_box(a, b); }
+  // quadrature accuracy of the box enclosures: 2^-24 relative (cost, not validity: the bound is added)
+  static constexpr int quad_bits = 24;
 };
 
 bool touch(const plane_box<idouble>& x, const plane_box<idouble>& y) {
