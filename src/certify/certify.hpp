@@ -26,6 +26,7 @@
 #include "certify/curve_functions.hpp"
 #include "certify/small_b_tail.hpp"
 #include "interval/mp_real.hpp"
+#include "util/input.hpp"
 
 namespace diskcert {
 
@@ -57,9 +58,7 @@ inline bool needs_map(witness w) { return w != witness::paper; }
 
 // A range of b as text: "[lo, hi]", or "(0, hi]" when it starts at 0 (b = 0 is not a point of the
 // model; such a range's small-b tail is certified on (0, b1]).
-inline bool range_starts_at_zero(const std::string& lo) {
-  return !lo.empty() && lo.substr(0, lo.find_first_of("eE")).find_first_not_of("+0.") == std::string::npos;
-}
+inline bool range_starts_at_zero(const std::string& lo) { return decimal_is_zero(lo); }
 inline std::string b_range_text(const std::string& lo, const std::string& hi) {
   return (range_starts_at_zero(lo) ? "(" : "[") + lo + ", " + hi + "]";
 }

@@ -38,12 +38,15 @@ double parse_decimal(const std::string& text, double lo, double hi, const std::s
   return v;
 }
 
+bool decimal_is_zero(const std::string& text) {
+  return is_decimal_literal(text) && text.substr(0, text.find_first_of("eE")).find_first_not_of("+0.") == std::string::npos;
+}
+
 std::pair<std::string, std::string> parse_b_range(const std::string& lo, const std::string& hi, const std::string& what, double max_b,
                                                   bool zero_start) {
   if (hi == "inf" || hi == "infinity")
     throw input_error(what + " upper end 'inf' needs a certificate of the large-b tail, which this release does not have; give a finite end");
-  // a decimal literal whose digits before the exponent are all 0 is exactly 0
-  const bool zero = zero_start && is_decimal_literal(lo) && lo.substr(0, lo.find_first_of("eE")).find_first_not_of("+0.") == std::string::npos;
+  const bool zero = zero_start && decimal_is_zero(lo);
   if (!zero && !zero_start) parse_decimal(lo, 0, max_b, what + " lower end");
   if (!zero && zero_start) {
     try {

@@ -25,6 +25,9 @@ long parse_integer(const std::string& text, long lo, long hi, const std::string&
 // naming `what` (e.g. "--tol must be a decimal in (0, 0.5), got '1e-400'").
 double parse_decimal(const std::string& text, double lo, double hi, const std::string& what);
 
+// Whether a decimal literal is exactly 0: its digits before any exponent are all 0 ("0", "0.00", "+0e5").
+bool decimal_is_zero(const std::string& text);
+
 // Two decimal strings with 0 < LO < HI < max_b, each parsed as above; with zero_start, LO may also be
 // exactly 0 (a resonance curve's range, whose small-b tail is then certified).  HI = inf is refused with
 // its own message (no large-b tail certificate exists).
