@@ -91,6 +91,7 @@ add_library(diskcert_core STATIC
   src/report/markdown_html.cpp
   src/report/report_summary.cpp
   src/report/svg_plot.cpp
+  src/report/plane_report.cpp
   src/derivation/check_derivation.cpp
   src/diagram/trace.cpp
   src/diagram/diagram.cpp
@@ -111,6 +112,7 @@ add_library(diskcert_cli STATIC
   src/cli/diagram.cpp
   src/cli/physical.cpp
   src/cli/simulate.cpp
+  src/cli/plane.cpp
   src/cli/bench.cpp
   src/cli/bench_error.cpp
   src/cli/bench_extremes.cpp)

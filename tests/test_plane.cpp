@@ -9,6 +9,8 @@
 #include <functional>
 
 #include "plane/plane.hpp"
+#include "report/json.hpp"
+#include "test_support.hpp"
 
 using namespace diskcert;
 
@@ -144,4 +146,19 @@ BOOST_AUTO_TEST_CASE(a_box_with_equal_edge_signs_is_not_a_zero_curve_box) {
   const plane_box<I> x = detail::classify(loose_box_function{}, I(0.45, 0.55), I(0.33, 0.37), plane_bnb_options{}, false);
   BOOST_TEST((x.kind == plane_kind::undecided));
   BOOST_TEST(x.narrow);
+}
+
+// The command: its JSON keys (a contract), exit 0 on a certified set, 2 on bad input; and on the disk's
+// own functions a small set is certified with no undecided box.
+BOOST_AUTO_TEST_CASE(the_plane_command) {
+  const auto r = testing_support::run({"plane", "--region", "1", "--b-min", "0.3", "--b-max", "0.31", "--format", "json"});
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  const json::value j = json::parse(r.out);
+  for (const char* k : {"region", "set", "boxes", "undecided_boxes", "chains", "area", "verdict", "seconds"}) BOOST_TEST(j.find(k) != nullptr, k);
+  BOOST_TEST(*j.find("verdict")->as_string() == "certified");
+  for (const char* k : {"stable", "zero_curve", "resonance", "excluded", "outside", "undecided"}) BOOST_TEST(j.find("area")->find(k) != nullptr, k);
+  for (const auto& bad : std::vector<std::vector<std::string>>{{"plane"}, {"plane", "--region", "0"}, {"plane", "--region", "1", "--eta", "2"},
+                                                                {"plane", "--region", "1", "--b-min", "5", "--b-max", "1"},
+                                                                {"plane", "--region", "1", "--format", "xml"}})
+    BOOST_TEST(testing_support::run(bad).code == 2, bad.back());
 }

@@ -115,6 +115,18 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  --directions K      initial directions, 1..1000 (default 24)\n"
        "  --out DIR           also write simulation.csv, simulation.svg, simulation.json\n"
        "  --format text|json  default text\n"},
+      {"plane",
+       "diskcert plane --region L [options]\n"
+       "  the plane of region L certified box by box on S = {|A| <= 1 - eta, b_min <= b <= b_max}: each box outside S,\n"
+       "  stable (delta != 0), resonance (delta != 0, A = 0 may meet it), zero_curve (one zero of delta on each vertical\n"
+       "  line), excluded (meets the boundary of S) or undecided; double intervals\n"
+       "  --eta E             default 1e-3\n"
+       "  --b-min B, --b-max B  default 1e-3 and 20\n"
+       "  --max-boxes N       work limit, boxes evaluated per initial part (default 4000000)\n"
+       "  --threads N         1..256 (default: every core; the boxes do not depend on it)\n"
+       "  --out DIR           also write DIR/plane_regionL.json with every box and the enclosures that decide it\n"
+       "  --format text|json  default text\n"
+       "  exit 0 certified (no box undecided), 5 some box undecided, 2 bad input\n"},
       {"table",
        "diskcert table --region L [options]\n"
        "  CSV of enclosures of a, |A|, lambda, delta, rho along the resonance curve of region L\n"
@@ -227,6 +239,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     if (cmd == "physical") return cmd_physical(rest, out);
     if (cmd == "check") return cmd_check(rest, out);
     if (cmd == "simulate") return cmd_simulate(rest, out);
+    if (cmd == "plane") return cmd_plane(rest, out);
     std::vector<std::string> names;
     for (const auto& h : command_help()) names.push_back(h.first);
     const std::string near = nearest_name(cmd, names);

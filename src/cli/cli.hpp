@@ -53,6 +53,7 @@ int cmd_physical(const std::vector<std::string>& args, std::ostream& out);
 int cmd_table(const std::vector<std::string>& args, std::ostream& out);
 int cmd_check(const std::vector<std::string>& args, std::ostream& out);
 int cmd_simulate(const std::vector<std::string>& args, std::ostream& out);
+int cmd_plane(const std::vector<std::string>& args, std::ostream& out);
 // The certificate files named (files, or folders of *.json but index.json), and their check:
 // 0 if every item holds, 7 at the first that fails (named on out).
 std::vector<std::string> certificate_files(const std::vector<std::string>& names);

@@ -144,7 +144,13 @@ std::vector<plane_box<I>> plane_branch_and_bound(const F& f, const I& a, const I
       continue;
     }
     bool split_a = can_a;
-    if (can_a && can_b) split_a = x.narrow || !(x.share_b > x.share_a);  // NaN shares (a failed evaluation): split a
+    if (can_a && can_b) {
+      if (!detail::certainly_inside(x.A, o.eta)) {  // a box meeting the boundary of S: split until it is fine
+        split_a = !(wb > o.boundary_b_rel_width * xb.upper()) || (wa > o.boundary_a_width && wa / o.boundary_a_width > wb / (o.boundary_b_rel_width * xb.upper()));
+      } else {
+        split_a = x.narrow || !(x.share_b > x.share_a);  // NaN shares (a failed evaluation): split a
+      }
+    }
     const I& side = split_a ? xa : xb;
     const double m = boost::numeric::median(side);
     if (!(side.lower() < m && m < side.upper())) { done.push_back(x); continue; }

@@ -1,0 +1,17 @@
+#pragma once
+// The certificate of diskcert plane as JSON and text (numbers from plane/plane.hpp, words here).
+#include <string>
+
+#include "plane/plane.hpp"
+#include "report/json.hpp"
+
+namespace diskcert {
+
+// JSON keys: region, set {eta, b_min, b_max, definition}, rectangle, boxes (counts by kind),
+// undecided_boxes, chains (each: boxes, a {lo, hi}, graph), area (by kind, rounded up), verdict
+// (certified | undecided), evaluated, method, software, seconds; with_list adds box_list (each box: exact
+// ends, kind, the enclosures that decide it).
+json::value plane_json(const plane_result& r, bool with_list);
+std::string plane_text(const plane_result& r);
+
+}  // namespace diskcert
