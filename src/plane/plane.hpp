@@ -9,8 +9,9 @@
 // plane_certify(opts): the boxes of the strip's rectangle [(l-1) pi/2, l pi/2] x [b_min, b_max] (ends
 // rounded inward in a, outward in b), each classified (plane_bnb.hpp), with counts and areas by kind
 // (rounded outward) and the chains of zero_curve boxes.  verdict certified iff no box is undecided.
-// What lies between the rectangle's a-ends (doubles) and the lines a = k pi/2 is outside S: |A| = 1
-// on those lines and |dA/da| <= 2 + 2 b_max + 2 a b_max there, so |A| > 1 - eta within one ulp of them.
+// What lies between the rectangle's a-ends and the strip's ends is outside S: for region 1 the sliver
+// (0, 2^-40), where A >= cos 2a >= 1 - 2a^2 > 1 - 2^-79; otherwise less than one ulp next to a line
+// a = k pi/2, where |A| = 1 and |dA/da| <= 2 + 2 b_max + 2 a b_max, so |A| > 1 - eta there.
 #include <string>
 #include <vector>
 

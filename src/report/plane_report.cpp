@@ -37,7 +37,8 @@ json::value plane_json(const plane_result& r, bool with_list) {
       {"set", json::object{{"eta", o.eta}, {"b_min", o.b_min}, {"b_max", o.b_max},
                            {"definition", "S = {(a, b) in region l : |A| <= 1 - eta, b_min <= b <= b_max}"}}},
       {"rectangle", json::object{{"a", exact_pair(r.a_range)}, {"b", exact_pair(r.b_range)},
-                                 {"note", "the boxes tile this rectangle exactly; between its a-ends and the lines a = k pi/2 lies less than one ulp, outside S"}}},
+                                 {"note", "the boxes tile this rectangle exactly; the slivers between its a-ends and the strip's ends (a < 2^-40 in region 1, "
+                                          "otherwise less than one ulp) lie outside S"}}},
       {"boxes", counts},
       {"undecided_boxes", r.count[static_cast<size_t>(plane_kind::undecided)]},
       {"chains", chains},
