@@ -157,6 +157,12 @@ BOOST_AUTO_TEST_CASE(the_plane_command) {
   for (const char* k : {"region", "set", "boxes", "undecided_boxes", "chains", "area", "verdict", "seconds"}) BOOST_TEST(j.find(k) != nullptr, k);
   BOOST_TEST(*j.find("verdict")->as_string() == "certified");
   for (const char* k : {"stable", "zero_curve", "resonance", "excluded", "outside", "undecided"}) BOOST_TEST(j.find("area")->find(k) != nullptr, k);
+  // the decimal inputs are enclosed from their strings so that S only grows: b_min = 0.1 (whose nearest
+  // double lies above 0.1) starts the rectangle at or below 0.1
+  const auto r2 = testing_support::run({"plane", "--region", "1", "--b-min", "0.1", "--b-max", "0.101", "--format", "json"});
+  BOOST_TEST_REQUIRE(r2.code == 0, r2.err);
+  const std::string lo = *json::parse(r2.out).find("rectangle")->find("b")->find("lo")->as_string();
+  BOOST_TEST(std::strtod(lo.c_str(), nullptr) < 0.1);
   for (const auto& bad : std::vector<std::vector<std::string>>{{"plane"}, {"plane", "--region", "0"}, {"plane", "--region", "1", "--eta", "2"},
                                                                 {"plane", "--region", "1", "--b-min", "5", "--b-max", "1"},
                                                                 {"plane", "--region", "1", "--format", "xml"}})

@@ -2,6 +2,7 @@
 #include <filesystem>
 
 #include "cli/cli.hpp"
+#include "interval/decimal.hpp"
 #include "model/first_approximation.hpp"
 #include "report/plane_report.hpp"
 #include "report/svg_plot.hpp"
@@ -15,9 +16,16 @@ int cmd_plane(const std::vector<std::string>& args, std::ostream& out) {
   if (!o.has("region")) throw usage_error("--region L is required");
   plane_options po;
   po.region = static_cast<int>(parse_integer(*o.get("region"), 1, 1000, "--region"));
-  po.eta = parse_decimal(o.get("eta").value_or("1e-3"), 0x1p-40, 0.5, "--eta");
-  po.b_min = parse_decimal(o.get("b-min").value_or("1e-3"), 1e-12, 1e6, "--b-min");
-  po.b_max = parse_decimal(o.get("b-max").value_or("20"), 1e-12, 1e6, "--b-max");
+  // each decimal checked, then enclosed from its string and rounded so that S only grows (eta and b_min
+  // down, b_max up): the certified set contains the one asked for
+  const auto enclosed = [&](const char* key, const char* fallback, double lo, double hi) {
+    const std::string text = o.get(key).value_or(fallback);
+    parse_decimal(text, lo, hi, std::string("--") + key);
+    return parse_interval<idouble>(text);
+  };
+  po.eta = enclosed("eta", "1e-3", 0x1p-40, 0.5).lower();
+  po.b_min = enclosed("b-min", "1e-3", 1e-12, 1e6).lower();
+  po.b_max = enclosed("b-max", "20", 1e-12, 1e6).upper();
   if (!(po.b_min < po.b_max)) throw usage_error("--b-min must be below --b-max");
   po.threads = parse_threads(o);
   po.bnb.max_boxes = parse_integer(o.get("max-boxes").value_or("4000000"), 1, 1000000000, "--max-boxes");

@@ -23,7 +23,7 @@
 //
 // Invariance.  The normal form to degree 4 (h22, h40) is unique; at degree 6 (h33, h51) it depends on
 // the resonant part of chi at degree 4, which this algorithm sets to 0; combinations invariant under
-// that freedom (Delta6 at the ends of a section, higher_order.hpp) are what verdicts use.
+// that freedom (Delta6 at the ends of a section, doc/higher-order.md) are what verdicts use.
 #include <stdexcept>
 #include <vector>
 

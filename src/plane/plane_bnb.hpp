@@ -71,6 +71,9 @@ struct plane_bnb_options {
 
 namespace detail {
 
+// 1 - eta is rounded (to nearest, or faithfully in any mode): still the strict comparisons of a double
+// end with it are exact decisions, since a double below fl(1 - eta) is at most fl(1 - eta) - ulp <
+// 1 - eta, and a double above it is > 1 - eta likewise.
 template <class I>
 bool certainly_outside(const I& A, double eta) { return A.lower() > 1 - eta || A.upper() < -(1 - eta); }
 template <class I>
