@@ -75,6 +75,8 @@ add_library(diskcert_core STATIC
   src/certify/certify.cpp
   src/certify/structure.cpp
   src/certify/small_b_tail.cpp
+  src/plane/chains.cpp
+  src/plane/merge.cpp
   src/plane/plane.cpp
   src/certify/point_eval.cpp
   src/map/map_route.cpp
@@ -82,6 +84,7 @@ add_library(diskcert_core STATIC
   src/proof/claim.cpp
   src/check/checker.cpp
   src/check/check_eval.cpp
+  src/check/check_plane.cpp
   src/check/check_diagram.cpp
   src/report/json.cpp
   src/report/certificate.cpp

@@ -2,6 +2,9 @@
 // Helpers shared by the tests: exact comparisons of enclosures with MPFR numbers.
 #include <mpfr.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -22,6 +25,14 @@ inline std::ostream& operator<<(std::ostream& o, claim_outcome c) { return o << 
 }  // namespace diskcert
 
 namespace testing_support {
+
+// A fresh empty directory under the system's temporary directory, named after the test and the process.
+inline std::string temp_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("diskcert-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d.string();
+}
 
 // The whole text of a file ("" if it cannot be read).
 inline std::string file_text(const std::string& path) {

@@ -33,6 +33,13 @@ struct dual {
 template <class T> struct is_dual : std::false_type {};
 template <class T> struct is_dual<dual<T>> : std::true_type {};
 
+// The value part under any nesting of duals (the number itself, all derivatives dropped).
+template <class T>
+const auto& value_part(const T& x) {
+  if constexpr (is_dual<T>::value) return value_part(x.v);
+  else return x;
+}
+
 template <class T, class U> auto operator+(const dual<T>& x, const dual<U>& y) { return dual<decltype(x.v + y.v)>{x.v + y.v, x.d + y.d}; }
 template <class T, class U> auto operator-(const dual<T>& x, const dual<U>& y) { return dual<decltype(x.v - y.v)>{x.v - y.v, x.d - y.d}; }
 template <class T, class U> auto operator*(const dual<T>& x, const dual<U>& y) {

@@ -3,6 +3,7 @@
 #include <mpfr.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -356,7 +357,9 @@ void check_claim_report(const json::value& doc, const check_options& opts, int& 
   }
   const json::value& cert = need(doc, "certificate");
   claim_verdict v;
-  if (cl.is_derivation()) {
+  if (cl.kind == claim_kind::plane) {
+    v = judge_plane(cl, check_plane(read_box_list_file(cert, opts), opts, items));
+  } else if (cl.is_derivation()) {
     if (!is_derivation_certificate(cert)) fail(check_item::format, "a derivation claim needs a derivation certificate");
     v = judge_derivation(cl, check_derivation_doc(cert, &cl.derivation, items));
   } else {
@@ -402,6 +405,8 @@ const char* check_item_text(check_item i) {
     case check_item::enclosure: return "enclosure";
     case check_item::chain_box: return "diagram box";
     case check_item::chain_cover: return "diagram chain";
+    case check_item::plane_box: return "plane box";
+    case check_item::plane_cover: return "plane cover";
     case check_item::verdict: return "verdict";
   }
   return "";
@@ -415,9 +420,10 @@ check_result check_document(const json::value& doc, const check_options& opts) {
     else if (is_derivation_certificate(doc)) check_derivation_doc(doc, nullptr, res.items);
     else if (doc.find("endpoints") && doc.find("region")) check_certify(doc, opts, res.items);
     else if (is_diagram_certificate(doc)) check_diagram(doc, opts, res.items);
+    else if (is_plane_certificate(doc)) check_plane(doc, opts, res.items);
     else if (is_physical_certificate(doc)) check_physical(doc, res.items);
     else if (is_evaluation_certificate(doc)) check_evaluation(doc, res.items);
-    else fail(check_item::format, "not a certificate diskcert writes (a claim report, certify, derive, eval, physical or diagram JSON)");
+    else fail(check_item::format, "not a certificate diskcert writes (a claim report, certify, derive, eval, physical, diagram or plane JSON)");
   } catch (const failure& f) {
     res.failed = f.item;
     res.detail = f.detail;
@@ -430,7 +436,10 @@ check_result check_file(const std::string& path, const check_options& opts) {
   if (!f) throw std::invalid_argument("cannot read " + path);
   std::stringstream text;
   text << f.rdbuf();
-  return check_document(json::parse(text.str()), opts);
+  check_options o = opts;
+  o.directory = std::filesystem::path(path).parent_path().string();
+  if (o.directory.empty()) o.directory = ".";
+  return check_document(json::parse(text.str()), o);
 }
 
 }  // namespace diskcert

@@ -66,6 +66,8 @@ enum class check_item {
   enclosure,     // a recorded enclosure of eval / physical does not contain the recomputed one
   chain_box,     // a diagram box does not have its guarantee
   chain_cover,   // a diagram chain's boxes are not consecutive in a (beyond its recorded gaps)
+  plane_box,     // a plane box does not have the guarantee of its recorded kind
+  plane_cover,   // the plane boxes do not tile their rectangle exactly
   verdict        // the claim's recomputed verdict differs from the recorded one
 };
 const char* check_item_text(check_item i);
@@ -85,6 +87,9 @@ struct check_options {
   // Certificates already rechecked in this run, by their text (claims sharing one certify run carry
   // the same certificate: it is rechecked once).  May be null.
   std::map<std::string, std::shared_ptr<const certify_result>>* cache = nullptr;
+  // The directory of the document (check_file sets it): files a certificate names (a plane claim's
+  // box list) are read from there.
+  std::string directory = ".";
 };
 
 check_result check_document(const json::value& doc, const check_options& opts = {});

@@ -1,5 +1,6 @@
 // diskcert check FILE.json... | DIR: re-verify certificates from their JSON alone (check/checker.hpp).
-// A folder is checked file by file: every claim report (*.json but index.json) in it.
+// A folder is checked file by file: every claim report (*.json but index.json) in it; a plane claim's
+// box list (*.boxes.json) is checked through its claim report, not again on its own.
 // Exit codes: 0 every item of every certificate holds; 7 an item fails (the first one is named);
 // 2 a file that cannot be read or is not a certificate.
 #include <algorithm>
@@ -19,7 +20,9 @@ std::vector<std::string> certificate_files(const std::vector<std::string>& names
     if (fs::is_directory(n)) {
       std::vector<std::string> in;
       for (const auto& e : fs::directory_iterator(n))
-        if (e.path().extension() == ".json" && e.path().filename() != "index.json") in.push_back(e.path().string());
+        if (const std::string name = e.path().filename().string();
+            e.path().extension() == ".json" && name != "index.json" && !(name.size() > 11 && name.ends_with(".boxes.json")))
+          in.push_back(e.path().string());
       std::sort(in.begin(), in.end());
       if (in.empty()) throw usage_error("no certificates (*.json) in " + n);
       files.insert(files.end(), in.begin(), in.end());

@@ -104,7 +104,7 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
       {"check",
        "diskcert check FILE.json...|DIR [--threads N]\n"
        "  recheck certificates from their JSON alone (claim reports; certify, derive, eval, physical JSON; diagram.json);\n"
-       "  DIR: every *.json but index.json\n"
+       "  DIR: every *.json but index.json (a plane claim's *.boxes.json is checked through its claim report)\n"
        "  exit 0 every item holds, 7 an item fails (named), 2 a file that cannot be read or is not a certificate\n"},
       {"simulate",
        "diskcert simulate --region L --b B [options]\n"
@@ -116,17 +116,20 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  --out DIR           also write simulation.csv, simulation.svg, simulation.json\n"
        "  --format text|json  default text\n"},
       {"plane",
-       "diskcert plane --region L [options]\n"
+       "diskcert plane --region L [options] | diskcert plane merge DIR [--out FILE] [--format text|json]\n"
        "  the plane of region L certified box by box on S = {|A| <= 1 - eta, b_min <= b <= b_max}: each box outside S,\n"
        "  stable (delta != 0), resonance (delta != 0, A = 0 may meet it), zero_curve (one zero of delta on each vertical\n"
        "  line), excluded (meets the boundary of S) or undecided; double intervals\n"
        "  --eta E             default 1e-3\n"
        "  --b-min B, --b-max B  default 1e-3 and 20\n"
-       "  --max-boxes N       work limit, boxes evaluated per initial part (default 4000000)\n"
+       "  --max-boxes N       work limit, boxes evaluated per column (default 4000000)\n"
        "  --threads N         1..256 (default: every core; the boxes do not depend on it)\n"
+       "  --tiles N --tile I  compute tile I (0..N-1) of N alone, into DIR/plane_regionL_tileIofN.json (needs --out)\n"
        "  --out DIR           also write DIR/plane_regionL.json with every box and the enclosures that decide it\n"
        "  --format text|json  default text\n"
-       "  exit 0 certified (no box undecided), 5 some box undecided, 2 bad input\n"},
+       "  exit 0 certified (no box undecided, every delta = 0 chain a graph), 5 undecided, 2 bad input\n"
+       "  merge DIR: the tile certificates in DIR checked to be one complete tile set whose boxes tile the rectangle\n"
+       "  exactly, chains joined across tiles; writes DIR/plane_regionL.json (or FILE); exit 7 when refused\n"},
       {"table",
        "diskcert table --region L [options]\n"
        "  CSV of enclosures of a, |A|, lambda, delta, rho along the resonance curve of region L\n"

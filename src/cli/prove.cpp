@@ -17,6 +17,7 @@
 #include "report/certificate.hpp"
 #include "report/claim_report.hpp"
 #include "report/enclosure.hpp"
+#include "report/plane_report.hpp"
 #include "report/report_index.hpp"
 #include "report/svg_plot.hpp"
 #include "util/progress.hpp"
@@ -86,12 +87,20 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
   // distinct certify jobs one after the other, each using the threads (the reports do not depend on their number)
   std::map<std::string, certify_result> results;
   std::map<std::string, derivation_result> derivations;
+  std::map<std::string, plane_result> planes;  // by claim name
   progress_line progress("diskcert prove");
   for (const auto& c : claims) {
     if (c.is_derivation()) {
       if (derivations.count(derivation_job_key(c))) continue;
       progress(c.name + ": deriving (4.4)-(4.7) from (1.6)");
       derivations.emplace(derivation_job_key(c), check_derivation(c.derivation));
+      continue;
+    }
+    if (c.kind == claim_kind::plane) {
+      progress(c.name + ": the plane of region " + std::to_string(c.region) + " box by box");
+      plane_options po = plane_job(c);
+      po.threads = threads;
+      planes.emplace(c.name, plane_certify(po));
       continue;
     }
     if (results.count(certify_job_key(c))) continue;
@@ -110,11 +119,19 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
            << "| claim | statement (as printed; diskcert's own where the paper is silent) | verdict | why |\n|---|---|---|---|\n";
   int undecided = 0;
   for (const auto& c : claims) {
-    const bool d = c.is_derivation();
-    const claim_verdict v = d ? judge_derivation(c, derivations.at(derivation_job_key(c))) : judge(c, results.at(certify_job_key(c)));
+    const bool d = c.is_derivation(), p = c.kind == claim_kind::plane;
+    const claim_verdict v = d ? judge_derivation(c, derivations.at(derivation_job_key(c)))
+                              : p ? judge_plane(c, planes.at(c.name)) : judge(c, results.at(certify_job_key(c)));
     if (v.outcome == claim_outcome::undecided) ++undecided;
-    const json::value cert = d ? derivation_json(derivations.at(derivation_job_key(c))) : certify_json(results.at(certify_job_key(c)));
-    const std::string cert_md = d ? derivation_markdown(derivations.at(derivation_job_key(c))) : certify_markdown(results.at(certify_job_key(c)));
+    json::value cert = d ? derivation_json(derivations.at(derivation_job_key(c))) : p ? plane_json(planes.at(c.name), false) : certify_json(results.at(certify_job_key(c)));
+    const std::string cert_md = d ? derivation_markdown(derivations.at(derivation_job_key(c)))
+                                  : p ? "## The plane certificate\n\n```\n" + plane_text(planes.at(c.name)) + "```\n\nEvery box, with the enclosures that decide it: `" +
+                                            c.name + ".boxes.json`.\n"
+                                      : certify_markdown(results.at(certify_job_key(c)));
+    if (p) {  // the box list beside the report (it can be large); the checker reads it from there
+      write_atomically(outdir / (c.name + ".boxes.json"), plane_json(planes.at(c.name), true).dump() + "\n");
+      cert.edit_object()->emplace_back("box_list_file", c.name + ".boxes.json");
+    }
     write_atomically(outdir / (c.name + ".json"), claim_report_json(c, v, cert).dump() + "\n");
     write_atomically(outdir / (c.name + ".md"), claim_report_markdown(c, v, cert_md));
     const std::string why = v.reasons.empty() ? "" : v.reasons[0];

@@ -35,7 +35,7 @@ namespace detail {
 template <class P>
 P delta_for(const P& a, const P& b, int l, int quad_bits) {
   const P A = monodromy_half_trace(a, b);
-  const auto& Av = [&]() -> const auto& { if constexpr (is_dual<P>::value) return A.v; else return A; }();
+  const auto& Av = value_part(A);
   if (!(Av.lower() > -1 && Av.upper() < 1)) throw std::domain_error("delta: |A| < 1 is not certain on the box");
   model_params<P> p;
   p.region = l;
@@ -92,6 +92,7 @@ I delta_on_a_box(const I& a, const I& b) {
 template <class I>
 struct delta_box {
   I value, da, db;  // delta, d delta/da, d delta/db over the whole box
+  I at_mid;         // delta at the box's midpoint
 };
 
 template <class I>
@@ -100,7 +101,65 @@ delta_box<I> delta_on_box(const I& a, const I& b, int quad_bits = 0) {
   const I at_m = delta_only(ma, mb, quad_bits);
   const delta_slope<I> da = delta_and_derivative(a, b, parameter::a, quad_bits), db = delta_and_derivative(a, b, parameter::b, quad_bits);
   const I naive = boost::numeric::intersect(da.delta, db.delta);
-  return {boost::numeric::intersect(naive, at_m + da.derivative * (a - ma) + db.derivative * (b - mb)), da.derivative, db.derivative};
+  return {boost::numeric::intersect(naive, at_m + da.derivative * (a - ma) + db.derivative * (b - mb)), da.derivative, db.derivative, at_m};
+}
+
+// Second order: delta, its gradient and its Hessian over the box a x b (one run of second-order
+// forward differentiation per Hessian entry: seeds (a, a), (a, b), (b, b)).
+template <class I>
+struct delta_hessian {
+  I value, da, db, daa, dab, dbb;
+};
+
+namespace detail {
+// One run of dual<dual<I>> seeded in `first` (inner) and `second` (outer): value, both first
+// derivatives and the mixed second one, over the box.
+template <class I>
+dual<dual<I>> delta_second_run(const I& a, const I& b, parameter first, parameter second, int quad_bits) {
+  using D = dual<I>;
+  using DD = dual<D>;
+  const auto seed = [](parameter p, parameter q) { return I(p == q ? 1 : 0); };
+  const DD A(D(a, seed(first, parameter::a)), D(seed(second, parameter::a), I(0)));
+  const DD B(D(b, seed(first, parameter::b)), D(seed(second, parameter::b), I(0)));
+  return delta_for(A, B, strip_or_throw(a), quad_bits);
+}
+}  // namespace detail
+
+template <class I>
+delta_hessian<I> delta_hessian_on(const I& a, const I& b, int quad_bits = 0) {
+  const auto aa = detail::delta_second_run(a, b, parameter::a, parameter::a, quad_bits);
+  const auto ab = detail::delta_second_run(a, b, parameter::a, parameter::b, quad_bits);
+  const auto bb = detail::delta_second_run(a, b, parameter::b, parameter::b, quad_bits);
+  using boost::numeric::intersect;
+  return {intersect(intersect(aa.v.v, ab.v.v), bb.v.v), intersect(aa.v.d, ab.v.d), intersect(ab.d.v, bb.v.d), aa.d.d, ab.d.d, bb.d.d};
+}
+
+// delta over the box a x b by Taylor's theorem to second order with the Lagrange remainder,
+//   delta(x) = delta(m) + grad delta(m) . h + h^T H(xi) h / 2,   h = x - m, xi on the segment [m, x],
+// with the gradient at the midpoint m (a thin run) and the Hessian H enclosed over the whole box, so
+// that the overestimation of the box runs enters only through h^2.  The gradient over the box is the
+// same form one order down, grad(m) + H(box) h, intersected with its direct enclosure.  Valid for every
+// point of the box; throws std::domain_error as delta_and_derivative does.
+template <class I>
+delta_box<I> delta_on_box_second_order(const I& a, const I& b, int quad_bits = 0) {
+  using boost::numeric::intersect;
+  const I ma = midpoint_interval(a), mb = midpoint_interval(b), ha = a - ma, hb = b - mb;
+  const auto m = detail::delta_second_run(ma, mb, parameter::a, parameter::b, quad_bits);
+  const delta_hessian<I> H = delta_hessian_on(a, b, quad_bits);
+  const I f0 = m.v.v, ga = m.v.d, gb = m.d.v;
+  const I quad = H.daa * sq(ha) / I(2) + H.dab * ha * hb + H.dbb * sq(hb) / I(2);
+  const I value = intersect(H.value, f0 + ga * ha + gb * hb + quad);
+  const I da = intersect(H.da, ga + H.daa * ha + H.dab * hb), db = intersect(H.db, gb + H.dab * ha + H.dbb * hb);
+  return {value, da, db, f0};
+}
+
+// delta over a thick-a, thin-b edge by Taylor's theorem to second order in a (as above, in one variable).
+template <class I>
+I delta_on_a_edge_second_order(const I& a, const I& b, int quad_bits = 0) {
+  const I ma = midpoint_interval(a), ha = a - ma;
+  const delta_slope<I> m = delta_and_derivative(ma, b, parameter::a, quad_bits);
+  const auto box = detail::delta_second_run(a, b, parameter::a, parameter::a, quad_bits);
+  return boost::numeric::intersect(box.v.v, m.delta + m.derivative * ha + box.d.d * sq(ha) / I(2));
 }
 
 }  // namespace diskcert

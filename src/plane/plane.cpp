@@ -3,72 +3,87 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
+#include "interval/decimal.hpp"
 #include "model/delta_slope.hpp"
 #include "model/first_approximation.hpp"
+#include "util/input.hpp"
 #include "util/parallel.hpp"
 
 namespace diskcert {
 
 namespace {
 
-// The disk's functions for plane_branch_and_bound.
-struct disk_plane_functions {
-  // A (5.3) by the mean value form, A_a = (b - 2) sin 2a + 2ab cos 2a, A_b = a sin 2a, with the naive form
-  idouble first_approximation(const idouble& a, const idouble& b) const {
-    const idouble ma(boost::numeric::median(a)), mb(boost::numeric::median(b));
-    const idouble s = sin(idouble(2) * a), c = cos(idouble(2) * a);
-    const idouble Aa = (b - idouble(2)) * s + idouble(2) * a * b * c, Ab = a * s;
-    return boost::numeric::intersect(monodromy_half_trace(a, b), monodromy_half_trace(ma, mb) + Aa * (a - ma) + Ab * (b - mb));
-  }
-  plane_enclosure<idouble> delta(const idouble& a, const idouble& b) const {
-    const delta_box<idouble> d = delta_on_box(a, b, quad_bits);
-    return {d.value, d.da, d.db};
-  }
-  idouble delta_edge(const idouble& a, const idouble& b) const { return delta_on_a_box(a, b); }
-  // quadrature accuracy of the box enclosures: 2^-24 relative (cost, not validity: the bound is added)
-  static constexpr int quad_bits = 24;
-};
-
-bool touch(const plane_box<idouble>& x, const plane_box<idouble>& y) {
-  return x.a.lower() <= y.a.upper() && y.a.lower() <= x.a.upper() && x.b.lower() <= y.b.upper() && y.b.lower() <= x.b.upper();
-}
-
 }  // namespace
 
-std::vector<plane_chain> zero_curve_chains(const std::vector<plane_box<idouble>>& boxes) {
-  std::vector<size_t> z;
-  for (size_t i = 0; i < boxes.size(); ++i)
-    if (boxes[i].kind == plane_kind::zero_curve) z.push_back(i);
-  std::vector<int> comp(z.size(), -1);
-  std::vector<plane_chain> chains;
-  for (size_t s = 0; s < z.size(); ++s) {
-    if (comp[s] >= 0) continue;
-    const int c = static_cast<int>(chains.size());
-    plane_chain ch;
-    ch.a_lo = boxes[z[s]].a.lower();
-    ch.a_hi = boxes[z[s]].a.upper();
-    std::vector<size_t> stack = {s}, members;
-    comp[s] = c;
-    while (!stack.empty()) {
-      const size_t k = stack.back();
-      stack.pop_back();
-      members.push_back(k);
-      for (size_t j = 0; j < z.size(); ++j)
-        if (comp[j] < 0 && touch(boxes[z[k]], boxes[z[j]])) { comp[j] = c; stack.push_back(j); }
-    }
-    for (size_t k : members) {
-      const auto& x = boxes[z[k]];
-      ch.a_lo = std::min(ch.a_lo, x.a.lower());
-      ch.a_hi = std::max(ch.a_hi, x.a.upper());
-      for (size_t j : members)
-        if (j != k && x.a.lower() < boxes[z[j]].a.upper() && boxes[z[j]].a.lower() < x.a.upper()) ch.graph = false;
-    }
-    ch.boxes = members.size();
-    chains.push_back(ch);
+// A (5.3) by the mean value form, A_a = (b - 2) sin 2a + 2ab cos 2a, A_b = a sin 2a, with the naive form
+idouble disk_plane_functions::first_approximation(const idouble& a, const idouble& b) const {
+  const idouble ma(boost::numeric::median(a)), mb(boost::numeric::median(b));
+  const idouble s = sin(idouble(2) * a), c = cos(idouble(2) * a);
+  const idouble Aa = (b - idouble(2)) * s + idouble(2) * a * b * c, Ab = a * s;
+  return boost::numeric::intersect(monodromy_half_trace(a, b), monodromy_half_trace(ma, mb) + Aa * (a - ma) + Ab * (b - mb));
+}
+plane_enclosure<idouble> disk_plane_functions::delta(const idouble& a, const idouble& b) const {
+  const delta_box<idouble> d = delta_on_box_second_order(a, b, quad_bits);
+  return {d.value, d.da, d.db, d.at_mid};
+}
+idouble disk_plane_functions::delta_edge(const idouble& a, const idouble& b) const { return delta_on_a_edge_second_order(a, b, quad_bits); }
+
+void set_plane_set(plane_options& o, const std::string& eta, const std::string& b_min, const std::string& b_max) {
+  const auto enclosed = [](const std::string& text, const char* what, double lo, double hi) {
+    parse_decimal(text, lo, hi, what);
+    return parse_interval<idouble>(text);
+  };
+  o.eta = enclosed(eta, "eta", 0x1p-40, 0.5).lower();
+  o.b_min = enclosed(b_min, "b_min", 1e-12, 1e6).lower();
+  o.b_max = enclosed(b_max, "b_max", 1e-12, 1e6).upper();
+}
+
+plane_rectangle plane_rectangle_of(int region, double b_min, double b_max) {
+  const idouble pi = constant_pi<idouble>();
+  const idouble strip_lo = idouble(region - 1) * pi / idouble(2), strip_hi = idouble(region) * pi / idouble(2);
+  return {idouble(region == 1 ? 0x1p-40 : strip_lo.upper(), strip_hi.lower()), idouble(b_min, b_max)};
+}
+
+std::vector<idouble> plane_columns(const plane_rectangle& R, int tiles) {
+  const int n = tiles <= 32 ? 32 : tiles;
+  const double lo = R.a.lower(), hi = R.a.upper();
+  std::vector<double> ae(n + 1);
+  for (int i = 0; i <= n; ++i) ae[i] = i == 0 ? lo : (i == n ? hi : boost::numeric::median(idouble(lo) + idouble(hi - lo) * idouble(i) / idouble(n)));
+  std::vector<idouble> cols;
+  for (int i = 0; i < n; ++i) cols.emplace_back(ae[i], ae[i + 1]);
+  return cols;
+}
+
+std::pair<size_t, size_t> tile_columns(size_t columns, int tiles, int tile) {
+  const size_t t = static_cast<size_t>(tiles), i = static_cast<size_t>(tile);
+  return {i * columns / t, (i + 1) * columns / t};
+}
+
+void plane_tally(plane_result& r) {
+  r.count.fill(0);
+  r.area.fill(0);
+  for (const auto& x : r.boxes) {
+    const size_t kind = static_cast<size_t>(x.kind);
+    ++r.count[kind];
+    r.area[kind] = (idouble(r.area[kind]) + (idouble(x.a.upper()) - idouble(x.a.lower())) * (idouble(x.b.upper()) - idouble(x.b.lower()))).upper();
   }
-  return chains;
+  std::stable_sort(r.boxes.begin(), r.boxes.end(), [](const auto& x, const auto& y) {
+    return x.a.lower() < y.a.lower() || (x.a.lower() == y.a.lower() && x.b.lower() < y.b.lower());
+  });
+  r.chains = zero_curve_chains(r.boxes);
+  r.certified = plane_verdict(r.count, r.chains);
+}
+
+std::optional<size_t> first_unproved_box(const plane_result& r, int threads) {
+  const disk_plane_functions f;
+  std::vector<char> ok(r.boxes.size(), 0);
+  parallel_for(r.boxes.size(), threads, [&](size_t k) { ok[k] = detail::verify_plane_box(f, r.boxes[k], r.options.eta); });
+  for (size_t k = 0; k < ok.size(); ++k)
+    if (!ok[k]) return k;
+  return std::nullopt;
 }
 
 plane_result plane_certify(const plane_options& o) {
@@ -76,40 +91,26 @@ plane_result plane_certify(const plane_options& o) {
   if (o.region < 1 || o.region > 1000) throw std::invalid_argument("plane: region must be in 1..1000");
   if (!(o.eta > 0 && o.eta < 1) || !(o.b_min > 0 && o.b_min < o.b_max) || !std::isfinite(o.b_max))
     throw std::invalid_argument("plane: need 0 < eta < 1 and 0 < b_min < b_max");
+  if (!(o.tiles >= 1 && o.tiles <= 100000 && o.tile >= 0 && o.tile < o.tiles)) throw std::invalid_argument("plane: need 1 <= tiles <= 100000 and 0 <= tile < tiles");
   plane_result r;
   r.options = o;
-  const idouble pi = constant_pi<idouble>();
-  const idouble strip_lo = idouble(o.region - 1) * pi / idouble(2), strip_hi = idouble(o.region) * pi / idouble(2);
-  r.a_range = idouble(o.region == 1 ? 0x1p-40 : strip_lo.upper(), strip_hi.lower());
-  r.b_range = idouble(o.b_min, o.b_max);
-  // the initial grid: 16 equal a-parts times 16 geometric b-parts, ends exactly representable
-  constexpr int n = 16;
-  std::vector<std::array<idouble, 2>> parts;
-  std::vector<double> ae(n + 1), be(n + 1);
-  for (int i = 0; i <= n; ++i) {
-    ae[i] = i == 0 ? r.a_range.lower() : (i == n ? r.a_range.upper() : boost::numeric::median(idouble(r.a_range.lower()) + idouble(r.a_range.upper() - r.a_range.lower()) * idouble(i) / idouble(n)));
-    be[i] = i == 0 ? o.b_min : (i == n ? o.b_max : o.b_min * std::pow(o.b_max / o.b_min, static_cast<double>(i) / n));
-  }
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) parts.push_back({idouble(ae[i], ae[i + 1]), idouble(be[j], be[j + 1])});
-  std::vector<std::vector<plane_box<idouble>>> out(parts.size());
-  std::vector<long> evaluated(parts.size(), 0);
+  const plane_rectangle R = plane_rectangle_of(o.region, o.b_min, o.b_max);
+  r.a_range = R.a;
+  r.b_range = R.b;
+  // the columns: equal a-parts over the whole b-range (b is cut only inside a column, where the cuts
+  // can avoid the zero curve), ends exactly representable; this tile's share of them
+  const std::vector<idouble> cols = plane_columns(R, o.tiles);
+  const auto [first, last] = tile_columns(cols.size(), o.tiles, o.tile);
+  r.tile_a = idouble(cols[first].lower(), cols[last - 1].upper());
+  std::vector<std::vector<plane_box<idouble>>> out(last - first);
+  std::vector<long> evaluated(last - first, 0);
   const disk_plane_functions f;
-  parallel_for(parts.size(), o.threads, [&](size_t k) { out[k] = plane_branch_and_bound(f, parts[k][0], parts[k][1], o.bnb, evaluated[k]); });
-  for (size_t k = 0; k < parts.size(); ++k) {
+  parallel_for(last - first, o.threads, [&](size_t k) { out[k] = plane_branch_and_bound(f, cols[first + k], R.b, o.bnb, evaluated[k]); });
+  for (size_t k = 0; k < out.size(); ++k) {
     r.evaluated += evaluated[k];
-    for (auto& x : out[k]) {
-      const size_t kind = static_cast<size_t>(x.kind);
-      ++r.count[kind];
-      r.area[kind] = (idouble(r.area[kind]) + (idouble(x.a.upper()) - idouble(x.a.lower())) * (idouble(x.b.upper()) - idouble(x.b.lower()))).upper();
-      r.boxes.push_back(std::move(x));
-    }
+    for (auto& x : out[k]) r.boxes.push_back(std::move(x));
   }
-  std::stable_sort(r.boxes.begin(), r.boxes.end(), [](const auto& x, const auto& y) {
-    return x.a.lower() < y.a.lower() || (x.a.lower() == y.a.lower() && x.b.lower() < y.b.lower());
-  });
-  r.chains = zero_curve_chains(r.boxes);
-  r.certified = r.count[static_cast<size_t>(plane_kind::undecided)] == 0;
+  plane_tally(r);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

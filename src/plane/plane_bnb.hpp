@@ -3,7 +3,10 @@
 // on (in the manner of arb_calc, in two variables): it covers the rectangle R = [a0, a1] x [b0, b1]
 // (exact double ends) by boxes, each proved to be one of
 //   outside    : the box lies outside the set S = {|A| <= 1 - eta} (|A| > 1 - eta certified on it);
-//   stable     : the box lies in S, A = 0 does not meet it, and delta != 0 on the whole box;
+//   stable     : the box lies in S, A = 0 does not meet it, and delta != 0 on the whole box (its
+//                enclosure `value` excludes 0: by the mean value form, or, where d delta/db != 0 on the
+//                box, by the hull of the enclosures on its bottom and top edges: delta is monotone on
+//                each vertical line, so it lies between its values on the two edges);
 //   resonance  : the box lies in S, A = 0 may meet it, and delta != 0 on the whole box (its points off
 //                A = 0 are stable by (6.8), those on it are decided by the resonance curve's certificate);
 //   zero_curve : the box lies in S, d delta / db != 0 on the whole box and delta has certified opposite
@@ -12,9 +15,14 @@
 //   excluded   : the box meets the boundary of S (one corner certified inside S, another certified
 //                outside), at the smallest width;
 //   undecided  : none of these at the smallest width (or the work limit reached).
-// Boxes are bisected at exactly representable midpoints, along the side whose share of the enclosure's
-// width is larger, so the boxes tile R exactly, with no gaps and no overlaps.  A box whose evaluation
-// throws is bisected too.
+// Boxes are cut at representable points strictly inside them, so the boxes tile R exactly, with no gaps
+// and no overlaps.  a is bisected.  A box in S is cut in b only along segments on which delta has a
+// certified sign (the enclosure is kept: both boxes next to the cut inherit it as an edge, and boxes cut
+// from them in a inherit it on their part), tried at the middle (the geometric mean when b1 > 2 b0) and
+// away from where delta = 0 is estimated to pass; a box with d delta/db != 0 is cut into three, the
+// middle one a band around the zero curve's estimated span over its a-range.  So the zero curve never
+// runs along a cut, and a box it crosses is crossed from bottom to top.  Where a cut goes only changes
+// how many boxes are needed, never what a box proves.  A box whose evaluation throws is bisected too.
 //
 // Boxes that meet the boundary of S are split only down to boundary_a_width x boundary_b_rel_width;
 // then they are excluded (when the corners prove that they meet it) or undecided.
@@ -26,6 +34,7 @@
 #include <array>
 #include <cmath>
 #include <deque>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +58,7 @@ inline const char* plane_kind_text(plane_kind k) {
 template <class I>
 struct plane_enclosure {
   I value, da, db;  // delta and its partial derivatives, each over the whole box
+  I at_mid;         // delta at the box's midpoint (only to estimate where delta = 0 passes)
 };
 
 template <class I>
@@ -56,16 +66,21 @@ struct plane_box {
   I a, b;
   plane_kind kind = plane_kind::undecided;
   I A{0}, value{0};      // the enclosures that decide it (A; delta or, for zero_curve, d delta / db)
+  I bottom{0}, top{0};   // delta on the bottom and top edges, where they were needed (d delta/db != 0)
+  bool by_edges = false; // stable/resonance: value is the hull of the edge enclosures (monotone in b)
   int bottom_sign = 0;   // zero_curve: the sign of delta on the bottom edge (the top has the other)
   bool meets_resonance = false;
   double share_a = 1, share_b = 1;  // |d delta/da| width(a), |d delta/db| width(b): which side to split
-  bool narrow = false;  // d delta/db != 0 but the curve leaves through a side: split a, so it crosses bottom to top
+  // an estimate of where delta = 0 passes: at height curve_b on the middle vertical, within curve_span
+  // of it over the box's a-range (NaN: no estimate); monotone: d delta/db != 0 certified on the box
+  double curve_b = std::nan(""), curve_span = std::nan("");
+  bool monotone = false;
 };
 
 struct plane_bnb_options {
   double eta = 1e-3;
   double min_a_width = 1e-7, min_b_rel_width = 1e-7;  // below these a box is not split further
-  double boundary_a_width = 0x1p-9, boundary_b_rel_width = 0x1p-8;  // boxes meeting the boundary of S
+  double boundary_a_width = 0x1p-9, boundary_b_rel_width = 0x1p-6;  // boxes meeting the boundary of S
   long max_boxes = 4000000;
 };
 
@@ -78,53 +93,234 @@ template <class I>
 bool certainly_outside(const I& A, double eta) { return A.lower() > 1 - eta || A.upper() < -(1 - eta); }
 template <class I>
 bool certainly_inside(const I& A, double eta) { return A.upper() < 1 - eta && A.lower() > -(1 - eta); }
+template <class I>
+int sign_of(const I& x) { return x.lower() > 0 ? 1 : (x.upper() < 0 ? -1 : 0); }
+template <class I>
+double magnitude(const I& x) { return std::max(-x.lower(), x.upper()); }
+
+// A box not certainly inside S: outside, excluded (at the boundary resolution, or the smallest width)
+// or left undecided to be split.
+template <class I, class F>
+void classify_at_boundary(const F& f, plane_box<I>& x, const plane_bnb_options& o, bool smallest) {
+  const I &a = x.a, &b = x.b;
+  const bool fine = a.upper() - a.lower() <= o.boundary_a_width && b.upper() - b.lower() <= o.boundary_b_rel_width * b.upper();
+  if (!fine && !smallest) return;
+  int in = 0, out = 0;
+  for (double ca : {a.lower(), a.upper()})
+    for (double cb : {b.lower(), b.upper()}) {
+      const I c = f.first_approximation(I(ca), I(cb));
+      in += certainly_inside(c, o.eta);
+      out += certainly_outside(c, o.eta);
+    }
+  if (in > 0 && out > 0) x.kind = plane_kind::excluded;
+}
+
+// Where delta = 0 is estimated to pass (linearised at the midpoint; an estimate only, for the cuts).
+template <class I>
+void estimate_curve(plane_box<I>& x, const plane_enclosure<I>& e) {
+  const double gb = boost::numeric::median(e.db), d0 = boost::numeric::median(e.at_mid);
+  if (!(std::isfinite(gb) && std::isfinite(d0)) || gb == 0) return;
+  const double half_a = (x.a.upper() - x.a.lower()) / 2;
+  const double slope = x.monotone ? magnitude(e.da) / std::min(std::fabs(e.db.lower()), std::fabs(e.db.upper()))
+                                  : std::fabs(boost::numeric::median(e.da) / gb);
+  x.curve_b = boost::numeric::median(x.b) - d0 / gb;
+  x.curve_span = slope * half_a;
+}
+
+// A box in S whose delta enclosure meets 0 but d delta/db != 0 on it: zero_curve (opposite edge signs),
+// stable or resonance (equal edge signs: monotone on every vertical line), or undecided.  Edge
+// enclosures inherited from the cuts are used where they have a sign; the others are computed.
+template <class I, class F>
+void classify_monotone(const F& f, plane_box<I>& x, bool may_resonate) {
+  const auto edge = [&](I& e, double b) {
+    if (sign_of(e) != 0) return;
+    try { e = f.delta_edge(x.a, I(b)); } catch (const std::exception&) { e = I(-1, 1); }
+  };
+  edge(x.bottom, x.b.lower());
+  edge(x.top, x.b.upper());
+  const int sb = sign_of(x.bottom), st = sign_of(x.top);
+  if (sb != 0 && st == -sb) {
+    x.kind = plane_kind::zero_curve;
+    x.bottom_sign = sb;
+    x.meets_resonance = may_resonate;
+  } else if (sb != 0 && st == sb) {
+    x.value = boost::numeric::intersect(x.value, boost::numeric::hull(x.bottom, x.top));
+    x.by_edges = true;
+    x.kind = may_resonate ? plane_kind::resonance : plane_kind::stable;
+  }
+}
+
+// A box to be classified, with the enclosures of delta on its bottom and top edges where a cut gave
+// them ([-1, 1] standing for none: it has no sign).
+template <class I>
+struct plane_pending {
+  I a, b, bottom{-1, 1}, top{-1, 1};
+};
 
 // One box: its kind if decided at this size, else undecided (the caller splits it).
 template <class I, class F>
-plane_box<I> classify(const F& f, const I& a, const I& b, const plane_bnb_options& o, bool smallest) {
-  plane_box<I> x{a, b};
-  x.A = f.first_approximation(a, b);
+plane_box<I> classify(const F& f, const plane_pending<I>& p, const plane_bnb_options& o, bool smallest) {
+  plane_box<I> x{p.a, p.b};
+  x.bottom = p.bottom;
+  x.top = p.top;
+  x.A = f.first_approximation(p.a, p.b);
   if (certainly_outside(x.A, o.eta)) { x.kind = plane_kind::outside; return x; }
   // 1 - eta <= 1 - 2^-60 is required so that |A| < 1 holds wherever |A| <= 1 - eta (delta exists there)
-  if (!certainly_inside(x.A, o.eta)) {
-    const bool fine = a.upper() - a.lower() <= o.boundary_a_width && b.upper() - b.lower() <= o.boundary_b_rel_width * b.upper();
-    if (!fine && !smallest) return x;
-    int in = 0, out = 0;
-    for (double ca : {a.lower(), a.upper()})
-      for (double cb : {b.lower(), b.upper()}) {
-        const I c = f.first_approximation(I(ca), I(cb));
-        in += certainly_inside(c, o.eta);
-        out += certainly_outside(c, o.eta);
-      }
-    if (in > 0 && out > 0) x.kind = plane_kind::excluded;
-    return x;
-  }
+  if (!certainly_inside(x.A, o.eta)) { classify_at_boundary(f, x, o, smallest); return x; }
   const bool may_resonate = boost::numeric::zero_in(x.A);
   try {
-    const plane_enclosure<I> e = f.delta(a, b);
+    const plane_enclosure<I> e = f.delta(p.a, p.b);
     x.value = e.value;
-    const auto mag = [](const I& y) { return std::max(-y.lower(), y.upper()); };
-    x.share_a = mag(e.da) * (a.upper() - a.lower());
-    x.share_b = mag(e.db) * (b.upper() - b.lower());
-    if (x.value.lower() > 0 || x.value.upper() < 0) {
+    x.share_a = magnitude(e.da) * (p.a.upper() - p.a.lower());
+    x.share_b = magnitude(e.db) * (p.b.upper() - p.b.lower());
+    if (sign_of(x.value) != 0) {
       x.kind = may_resonate ? plane_kind::resonance : plane_kind::stable;
       return x;
     }
-    const I slope = e.db;
-    if (boost::numeric::zero_in(slope)) return x;
-    const I bottom = f.delta_edge(a, I(b.lower())), top = f.delta_edge(a, I(b.upper()));
-    const int sb = bottom.lower() > 0 ? 1 : (bottom.upper() < 0 ? -1 : 0), st = top.lower() > 0 ? 1 : (top.upper() < 0 ? -1 : 0);
-    if (sb != 0 && st == -sb) {
-      x.kind = plane_kind::zero_curve;
-      x.value = slope;
-      x.bottom_sign = sb;
-      x.meets_resonance = may_resonate;
-    } else {
-      x.narrow = true;
-    }
+    x.monotone = !boost::numeric::zero_in(e.db);
+    estimate_curve(x, e);
+    if (!x.monotone) return x;
+    classify_monotone(f, x, may_resonate);
+    if (x.kind == plane_kind::zero_curve) x.value = e.db;
   } catch (const std::exception&) {
   }
   return x;
+}
+template <class I, class F>
+plane_box<I> classify(const F& f, const I& a, const I& b, const plane_bnb_options& o, bool smallest) {
+  return classify(f, plane_pending<I>{a, b}, o, smallest);
+}
+
+// delta on the segment a x {b} if it has a certified sign there, else nullopt.
+template <class I, class F>
+std::optional<I> signed_edge(const F& f, const I& a, double b) {
+  try {
+    const I e = f.delta_edge(a, I(b));
+    if (sign_of(e) != 0) return e;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+// The b-cuts of an undecided box in S, each with delta's enclosure on it (certified sign), increasing
+// and strictly inside; empty: split a instead.
+template <class I, class F>
+std::vector<std::pair<double, I>> safe_b_cuts(const F& f, const plane_box<I>& x, bool prefer_b) {
+  const double b0 = x.b.lower(), b1 = x.b.upper(), wb = b1 - b0;
+  const bool estimated = std::isfinite(x.curve_b) && std::isfinite(x.curve_span);
+  const double reach = estimated ? 1.5 * x.curve_span + wb / 64 : 0;
+  const double lo = x.curve_b - reach, hi = x.curve_b + reach, keep = wb / 32;
+  if (x.monotone && estimated) {  // a band around the curve, when it is thin and well inside; else split a
+    if (!(2 * reach < wb / 2 && b0 + keep < lo && hi < b1 - keep)) return {};
+    const auto elo = signed_edge(f, x.a, lo), ehi = signed_edge(f, x.a, hi);
+    if (elo && ehi) return {{lo, *elo}, {hi, *ehi}};
+    return {};
+  }
+  if (!prefer_b) return {};
+  std::vector<double> tries = {b1 > 2 * b0 ? std::sqrt(b0) * std::sqrt(b1) : boost::numeric::median(x.b)};
+  if (estimated) tries.insert(tries[0] < lo || tries[0] > hi ? tries.end() : tries.begin(), {lo, hi});
+  for (double m : tries)
+    if (b0 + keep < m && m < b1 - keep)
+      if (const auto e = signed_edge(f, x.a, m)) return {{m, *e}};
+  return {};
+}
+
+// A box at the boundary of S (or one that cannot be cut in a) is cut in b at the middle (the geometric
+// mean when b1 > 2 b0), or a little off it, where delta has a certified sign on the cut (so that the
+// zero curve does not run along it inside S); where delta is not defined or has no sign there, plainly
+// at the middle, with no edge enclosure.
+template <class I, class F>
+std::vector<std::pair<double, I>> boundary_b_cut(const F& f, const plane_box<I>& x) {
+  const double b0 = x.b.lower(), b1 = x.b.upper(), wb = b1 - b0, m = b1 > 2 * b0 ? std::sqrt(b0) * std::sqrt(b1) : boost::numeric::median(x.b);
+  if (!(b0 < m && m < b1)) return {};
+  for (double t : {m, m - wb / 8, m + wb / 8})
+    if (b0 < t && t < b1)
+      if (const auto e = signed_edge(f, x.a, t)) return {{t, *e}};
+  return {{m, I(-1, 1)}};
+}
+
+// The boxes an undecided box is cut into (empty: it cannot be cut; it stays undecided).
+template <class I, class F>
+std::vector<plane_pending<I>> cut(const F& f, const plane_box<I>& x, const plane_bnb_options& o) {
+  const double wa = x.a.upper() - x.a.lower(), wb = x.b.upper() - x.b.lower();
+  const bool can_a = wa > o.min_a_width, can_b = wb > o.min_b_rel_width * x.b.upper();
+  const bool inside = certainly_inside(x.A, o.eta);
+  bool prefer_b = can_b && !can_a;
+  if (can_a && can_b) {
+    if (!inside)  // a box meeting the boundary of S: split until it is fine
+      prefer_b = (wb > o.boundary_b_rel_width * x.b.upper()) && !(wa > o.boundary_a_width && wa / o.boundary_a_width > wb / (o.boundary_b_rel_width * x.b.upper()));
+    else
+      prefer_b = x.share_b > x.share_a;  // NaN shares (a failed evaluation): split a
+  }
+  std::vector<std::pair<double, I>> cuts;
+  if (can_b && inside) cuts = safe_b_cuts(f, x, prefer_b);
+  if (can_b && cuts.empty() && (!inside || !can_a) && (prefer_b || !can_a)) cuts = boundary_b_cut(f, x);
+  std::vector<plane_pending<I>> parts;
+  if (!cuts.empty()) {
+    double lo = x.b.lower();
+    I below = x.bottom;
+    for (const auto& [m, e] : cuts) {
+      parts.push_back({x.a, I(lo, m), below, e});
+      lo = m;
+      below = e;
+    }
+    parts.push_back({x.a, I(lo, x.b.upper()), below, x.top});
+    return parts;
+  }
+  const double m = boost::numeric::median(x.a);
+  if (can_a && x.a.lower() < m && m < x.a.upper()) return {{I(x.a.lower(), m), x.b, x.bottom, x.top}, {I(m, x.a.upper()), x.b, x.bottom, x.top}};
+  return {};
+}
+
+// ---- rechecking a recorded box (the checker's side: nothing is inherited, everything recomputed) ----
+
+// The sign of delta on the segment a x {b}, certified by its enclosure there or, failing that, on each
+// half of the segment (down to `depth` halvings): 0 when not certified.
+template <class I, class F>
+int edge_sign(const F& f, const I& a, double b, int depth) {
+  try {
+    const int s = sign_of(f.delta_edge(a, I(b)));
+    if (s != 0 || depth == 0) return s;
+  } catch (const std::exception&) {
+    if (depth == 0) return 0;
+  }
+  const double m = boost::numeric::median(a);
+  if (!(a.lower() < m && m < a.upper())) return 0;
+  const int l = edge_sign(f, I(a.lower(), m), b, depth - 1);
+  return l != 0 && l == edge_sign(f, I(m, a.upper()), b, depth - 1) ? l : 0;
+}
+
+// Whether the box x has the guarantee of its recorded kind, computed again from its ends alone:
+//   outside: |A| > 1 - eta on it; excluded: A not certainly inside and one corner certainly inside, one
+//   certainly outside; stable / resonance: A certainly inside (stable: and 0 not in A), and delta != 0
+//   by the box form, or d delta/db != 0 and the edges of one certified sign; zero_curve: A certainly
+//   inside, d delta/db != 0, the bottom edge of sign bottom_sign and the top edge of the other;
+//   undecided: nothing to check (true).
+template <class I, class F>
+bool verify_plane_box(const F& f, const plane_box<I>& x, double eta) {
+  const I A = f.first_approximation(x.a, x.b);
+  switch (x.kind) {
+    case plane_kind::undecided: return true;
+    case plane_kind::outside: return certainly_outside(A, eta);
+    case plane_kind::excluded: {
+      if (certainly_inside(A, eta)) return false;
+      plane_box<I> y{x.a, x.b};
+      classify_at_boundary(f, y, plane_bnb_options{eta}, true);
+      return y.kind == plane_kind::excluded;
+    }
+    default: break;
+  }
+  if (!certainly_inside(A, eta) || (x.kind == plane_kind::stable && boost::numeric::zero_in(A))) return false;
+  try {
+    const plane_enclosure<I> e = f.delta(x.a, x.b);
+    if (x.kind != plane_kind::zero_curve && sign_of(e.value) != 0) return true;
+    if (boost::numeric::zero_in(e.db)) return false;
+    const int sb = edge_sign(f, x.a, x.b.lower(), 6), st = edge_sign(f, x.a, x.b.upper(), 6);
+    if (x.kind == plane_kind::zero_curve) return sb != 0 && sb == x.bottom_sign && st == -sb;
+    return sb != 0 && st == sb;
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 }  // namespace detail
@@ -133,37 +329,23 @@ plane_box<I> classify(const F& f, const I& a, const I& b, const plane_bnb_option
 template <class I, class F>
 std::vector<plane_box<I>> plane_branch_and_bound(const F& f, const I& a, const I& b, const plane_bnb_options& o, long& evaluated) {
   std::vector<plane_box<I>> done;
-  std::deque<std::array<I, 2>> todo = {{a, b}};
+  std::deque<detail::plane_pending<I>> todo = {{a, b}};
   while (!todo.empty()) {
-    const auto [xa, xb] = todo.front();
+    const detail::plane_pending<I> p = todo.front();
     todo.pop_front();
     ++evaluated;
-    const double wa = xa.upper() - xa.lower(), wb = xb.upper() - xb.lower();
-    const bool can_a = wa > o.min_a_width, can_b = wb > o.min_b_rel_width * xb.upper();
-    const bool smallest = (!can_a && !can_b) || evaluated >= o.max_boxes;
-    plane_box<I> x = detail::classify(f, xa, xb, o, smallest);
-    if (x.kind != plane_kind::undecided || smallest) {
+    const double wa = p.a.upper() - p.a.lower(), wb = p.b.upper() - p.b.lower();
+    // at the smallest width a boundary box is excluded when its corners allow; at the work limit no
+    // box is split, and a boundary box not yet at its resolution stays undecided
+    const bool smallest = !(wa > o.min_a_width) && !(wb > o.min_b_rel_width * p.b.upper());
+    plane_box<I> x = detail::classify(f, p, o, smallest);
+    if (x.kind != plane_kind::undecided || smallest || evaluated >= o.max_boxes) {
       done.push_back(x);
       continue;
     }
-    bool split_a = can_a;
-    if (can_a && can_b) {
-      if (!detail::certainly_inside(x.A, o.eta)) {  // a box meeting the boundary of S: split until it is fine
-        split_a = !(wb > o.boundary_b_rel_width * xb.upper()) || (wa > o.boundary_a_width && wa / o.boundary_a_width > wb / (o.boundary_b_rel_width * xb.upper()));
-      } else {
-        split_a = x.narrow || !(x.share_b > x.share_a);  // NaN shares (a failed evaluation): split a
-      }
-    }
-    const I& side = split_a ? xa : xb;
-    const double m = boost::numeric::median(side);
-    if (!(side.lower() < m && m < side.upper())) { done.push_back(x); continue; }
-    if (split_a) {
-      todo.push_front({I(m, xa.upper()), xb});
-      todo.push_front({I(xa.lower(), m), xb});
-    } else {
-      todo.push_front({xa, I(m, xb.upper())});
-      todo.push_front({xa, I(xb.lower(), m)});
-    }
+    const auto parts = detail::cut(f, x, o);
+    if (parts.empty()) done.push_back(x);
+    for (auto it = parts.rbegin(); it != parts.rend(); ++it) todo.push_front(*it);
   }
   return done;
 }

@@ -16,7 +16,7 @@ namespace diskcert {
 namespace {
 
 std::optional<claim_kind> claim_kind_of(const std::string& s) {
-  for (claim_kind k : {claim_kind::endpoint, claim_kind::section, claim_kind::delta_zero_inside_section, claim_kind::end_stability,
+  for (claim_kind k : {claim_kind::endpoint, claim_kind::section, claim_kind::delta_zero_inside_section, claim_kind::end_stability, claim_kind::plane,
                        claim_kind::perturbed_hamiltonian, claim_kind::series_3_4})
     if (s == claim_kind_text(k)) return k;
   return std::nullopt;
@@ -30,6 +30,7 @@ const char* claim_kind_text(claim_kind k) {
     case claim_kind::section: return "section";
     case claim_kind::delta_zero_inside_section: return "delta_zero_inside_section";
     case claim_kind::end_stability: return "end_stability";
+    case claim_kind::plane: return "plane";
     case claim_kind::perturbed_hamiltonian: return "perturbed_hamiltonian";
     case claim_kind::series_3_4: return "series_3_4";
   }
@@ -85,7 +86,7 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
     for (std::string w; vs >> w;) words.push_back(w);
     if (key == "claim") {
       const auto k = claim_kind_of(val);
-      if (!k) throw bad("claim must be endpoint, section, delta_zero_inside_section, end_stability, perturbed_hamiltonian or series_3_4");
+      if (!k) throw bad("claim must be endpoint, section, delta_zero_inside_section, end_stability, plane, perturbed_hamiltonian or series_3_4");
       c.kind = *k;
       have_kind = true;
     } else if (key == "region") {
@@ -105,6 +106,9 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
     } else if (key == "verdict") {
       if (val != "stable" && val != "unstable") throw bad("verdict must be stable or unstable");
       c.verdict = val;
+    } else if (key == "eta" || key == "b_min" || key == "b_max") {
+      try { parse_decimal(val, key == "eta" ? 0x1p-40 : 1e-12, key == "eta" ? 0.5 : 1e6, key); } catch (const input_error& e) { throw bad(e.what()); }
+      (key == "eta" ? c.eta : key == "b_min" ? c.b_min : c.b_max) = val;
     } else if (key == "source") {
       c.source = val;
     } else if (key == "witness") {
@@ -139,6 +143,13 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
   if (c.kind == claim_kind::end_stability && (!seen.count("side") || c.published.size() != 1 || c.verdict.empty() || !c.range_lo.empty()))
     throw bad("an end_stability claim needs 'side:', one 'published:' value and 'verdict:', and takes no range");
   if (c.kind != claim_kind::end_stability && seen.count("verdict")) throw bad("'verdict:' belongs to end_stability claims only");
+  const bool plane_keys = seen.count("eta") || seen.count("b_min") || seen.count("b_max");
+  if (c.kind != claim_kind::plane && plane_keys) throw bad("'eta:', 'b_min:' and 'b_max:' belong to plane claims only");
+  if (c.kind == claim_kind::plane) {
+    if (!c.published.empty() || !c.range_lo.empty() || seen.count("side") || seen.count("witness") || seen.count("width"))
+      throw bad("a plane claim takes region, eta, b_min, b_max and source only");
+    if (!(plane_job(c).b_min < plane_job(c).b_max)) throw bad("b_min must be below b_max");
+  }
   if (c.kind == claim_kind::section && (c.published.size() != 2 || c.range_lo.empty())) throw bad("a section claim needs two 'published:' values and 'range:'");
   if (c.kind == claim_kind::delta_zero_inside_section && c.range_lo.empty()) throw bad("a delta_zero_inside_section claim needs 'range:'");
   return c;
@@ -366,10 +377,46 @@ std::string claim_statement(const claim& c) {
     case claim_kind::end_stability:
       return std::string("at the ") + curve_fn_name(c.side) + " end of the instability section of region " + l + " (the end printed as " + c.published[0] +
              ") the motion is " + c.verdict + " (the paper is silent there: |delta| = rho and the fourth-order test (6.9) does not decide)";
+    case claim_kind::plane:
+      return "in region " + l + ", on S = {|A| <= 1 - " + c.eta + ", " + c.b_min + " <= b <= " + c.b_max +
+             "}, delta vanishes only on the dashed curves delta = 0 (each the graph of a function of a), so the periodic motion is orbitally "
+             "stable in the first approximation at every point of S off them and off the resonance curve A = 0";
     case claim_kind::delta_zero_inside_section:
       return "the delta = 0 curves cross the resonance curve of region " + l + " (b in " + b_range_text(c.range_lo, c.range_hi) + ") inside the instability section";
   }
   return "";
+}
+
+plane_options plane_job(const claim& c) {
+  plane_options o;
+  o.region = c.region;
+  set_plane_set(o, c.eta, c.b_min, c.b_max);
+  return o;
+}
+
+claim_verdict judge_plane(const claim& c, const plane_result& r) {
+  claim_verdict v;
+  const auto n = [&](plane_kind k) { return std::to_string(r.count[static_cast<size_t>(k)]); };
+  const plane_options& o = r.options;
+  const plane_options want = plane_job(c);
+  if (o.region != want.region || o.eta != want.eta || o.b_min != want.b_min || o.b_max != want.b_max) {
+    v.reasons.push_back("the plane certificate is not of the set the claim states");
+    return v;
+  }
+  size_t graphs = 0;
+  for (const auto& ch : r.chains) graphs += ch.graph;
+  v.checks.push_back({"boxes covering the rectangle exactly (stable / resonance / zero_curve / excluded / outside)",
+                      n(plane_kind::stable) + " / " + n(plane_kind::resonance) + " / " + n(plane_kind::zero_curve) + " / " + n(plane_kind::excluded) + " / " + n(plane_kind::outside)});
+  v.checks.push_back({"undecided boxes", n(plane_kind::undecided)});
+  v.checks.push_back({"delta = 0 chains, graphs over a", std::to_string(r.chains.size()) + ", " + std::to_string(graphs)});
+  if (r.certified) {
+    v.outcome = claim_outcome::certified;
+    v.reasons.push_back("every box of S is stable, resonance or zero_curve (or excluded at the boundary of S), and " +
+                        (r.chains.empty() ? std::string("delta has no zero in S") : "the " + std::to_string(r.chains.size()) + " chain(s) of zero_curve boxes are graphs over a"));
+  } else {
+    v.reasons.push_back(n(plane_kind::undecided) + " box(es) undecided" + (graphs < r.chains.size() ? ", and a chain that is not a graph over a" : ""));
+  }
+  return v;
 }
 
 certify_options certify_job(const claim& c, const std::vector<published_endpoint>& published) {

@@ -2,8 +2,8 @@
 // Claims of the paper as files, and the judgement of a claim against a certificate.
 //
 // Claim files (one claim each, "key: value" lines, '#' comments):
-//   claim: endpoint | section | delta_zero_inside_section | end_stability | perturbed_hamiltonian | series_3_4
-//   region: L                          (endpoint, section, delta_zero_inside_section, end_stability)
+//   claim: endpoint | section | delta_zero_inside_section | end_stability | plane | perturbed_hamiltonian | series_3_4
+//   region: L                          (endpoint, section, delta_zero_inside_section, end_stability, plane)
 //   side: left | right                 (endpoint, end_stability)
 //   published: 1.18188 [1.26758]       (endpoint, end_stability: one value, the printed end that locates the
 //                                       bracket; section: left and right, as printed)
@@ -11,6 +11,8 @@
 //                                       open; decided by the sixth-order test, doc/higher-order.md)
 //   range: LO HI                       (section, delta_zero_inside_section: the b-range checked)
 //   width: 1e-30                       (optional)
+//   eta: E, b_min: B, b_max: B         (plane: the set S = {|A| <= 1 - eta, b_min <= b <= b_max}; defaults
+//                                       1e-3, 1e-3, 20; plane/plane.hpp)
 //   source: where the paper prints it  (optional, free text)
 // and for the derivation claims (derivation/check_derivation.hpp):
 //   points: A B; A B; ...              (sample parameter points, decimals)
@@ -25,12 +27,13 @@
 #include <vector>
 
 #include "certify/certify.hpp"
+#include "plane/plane.hpp"
 #include "derivation/check_derivation.hpp"
 #include "util/input.hpp"
 
 namespace diskcert {
 
-enum class claim_kind { endpoint, section, delta_zero_inside_section, end_stability, perturbed_hamiltonian, series_3_4 };
+enum class claim_kind { endpoint, section, delta_zero_inside_section, end_stability, plane, perturbed_hamiltonian, series_3_4 };
 const char* claim_kind_text(claim_kind k);
 
 struct claim {
@@ -41,6 +44,7 @@ struct claim {
   std::vector<std::string> published;
   std::string verdict;             // end_stability: "stable" or "unstable"
   std::string range_lo, range_hi;  // empty: endpoints only
+  std::string eta = "1e-3", b_min = "1e-3", b_max = "20";  // plane: the set S, as decimals
   double width = 1e-30;
   witness witnesses = witness::paper;  // 'witness:' paper | map | both: whose sign change proves the zeros
   derivation_options derivation;  // the derivation claims
@@ -78,6 +82,11 @@ struct claim_verdict {
 // The judgement of an endpoint, section, delta_zero_inside_section or end_stability claim on a certify_result
 // made by certify_job(c, ...).
 claim_verdict judge(const claim& c, const certify_result& r);
+// plane: the run a plane claim needs (the set enclosed from its decimals so that S only grows), and
+// its judgement: certified when the plane is (no box undecided, every delta = 0 chain a graph),
+// otherwise undecided (a box certificate cannot refute the paper's sentence).
+plane_options plane_job(const claim& c);
+claim_verdict judge_plane(const claim& c, const plane_result& r);
 // perturbed_hamiltonian: every check the chain rests on agrees; series_3_4: the printed (3.4) agrees.
 claim_verdict judge_derivation(const claim& c, const derivation_result& r);
 

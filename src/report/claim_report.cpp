@@ -30,6 +30,19 @@ std::vector<claim_limit> claim_limits(const claim& c) {
     v.push_back({limit_kind::identities, "the algebraic identities behind the closed-form integrands (checked numerically, not symbolically)"});
     return v;
   }
+  if (c.kind == claim_kind::plane) {
+    v.push_back({limit_kind::beyond_range, "the parameters outside S: |A| > 1 - " + c.eta + " (the strips next to the lines |A| = 1, where delta blows up), b < " +
+                                               c.b_min + " and b > " + c.b_max + ", and the excluded boxes at the boundary of S (their area is in the certificate)"});
+    v.push_back({limit_kind::off_curve, "the points on the resonance curve A = 0 (the resonance boxes prove delta != 0 next to it): they are decided by "
+                                        "the section claims, which certify the curve itself"});
+    v.push_back({limit_kind::section_ends, "the points on the dashed curves delta = 0 themselves, where (6.8) does not decide and higher-order terms "
+                                           "are needed"});
+    v.push_back({limit_kind::model, "the model: every number rests on the paper's reduction (4.4)-(4.7) (the second route through the exact impact map is "
+                                    "not used for the plane)"});
+    v.push_back({limit_kind::framework, "stability of the full nonlinear motion beyond the paper's framework (first approximation, fourth-order "
+                                        "normal form, the Arnold-Moser theorem as the paper applies it)"});
+    return v;
+  }
   if (c.range_lo.empty())
     v.push_back({limit_kind::rest_of_curve, "the rest of the resonance curve of region " + std::to_string(c.region) +
                                                 ": only brackets around the printed ends were refined; that these are the only ends, and the motion "
@@ -100,7 +113,8 @@ std::string demoted(const std::string& md) {
 
 std::string claim_report_markdown(const claim& c, const claim_verdict& v, const std::string& certificate_md) {
   std::ostringstream md;
-  md << "# Claim `" << c.name << "`: " << v.said() << "\n\n**Statement (" << (c.kind == claim_kind::end_stability ? "diskcert's, where the paper is silent" : "as printed")
+  md << "# Claim `" << c.name << "`: " << v.said() << "\n\n**Statement (" << (c.kind == claim_kind::end_stability ? "diskcert's, where the paper is silent"
+                                                                                 : c.kind == claim_kind::plane ? "the paper's sentence, on the set the claim states" : "as printed")
      << "):** " << claim_statement(c) << ".\n\n";
   if (!c.source.empty()) md << "**Source:** " << c.source << "\n\n";
   md << "**Verdict:** " << v.said() << ": ";

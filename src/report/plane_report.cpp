@@ -1,10 +1,13 @@
 #include "report/plane_report.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "certify/certify.hpp"
 #include "interval/decimal.hpp"
 #include "report/enclosure.hpp"
+#include "util/input.hpp"
 
 namespace diskcert {
 
@@ -14,9 +17,24 @@ json::value exact_pair(const idouble& x) { return json::object{{"lo", exact_hex(
 std::string up(double x) { return decimal_up(mp_real(x), 17); }
 std::string down(double x) { return decimal_down(mp_real(x), 17); }
 
+// A chain's end: the line it ends on (exact), its last box's b-range there, and what lies across it.
+json::value end_json(const plane_chain_end& e) {
+  json::array next;
+  for (plane_kind k : e.next_to) next.push_back(plane_kind_text(k));
+  return json::object{{"a", exact_hex(mp_real(e.a))}, {"b", json::object{{"lo", down(e.b_lo)}, {"hi", up(e.b_hi)}}},
+                      {"next_to", e.next_to.empty() ? json::value("the rectangle's edge") : json::value(next)}};
+}
+
 json::value box_json(const plane_box<idouble>& x) {
   json::object o{{"a", exact_pair(x.a)}, {"b", exact_pair(x.b)}, {"kind", plane_kind_text(x.kind)}, {"A", enclosure_json(x.A)}};
-  if (x.kind == plane_kind::stable || x.kind == plane_kind::resonance) o.emplace_back("delta", enclosure_json(x.value));
+  if (x.kind == plane_kind::stable || x.kind == plane_kind::resonance) {
+    o.emplace_back("delta", enclosure_json(x.value));
+    o.emplace_back("delta_by", x.by_edges ? "hull of the edges (d delta/db != 0)" : "mean value form");
+  }
+  if (x.by_edges || x.kind == plane_kind::zero_curve) {
+    o.emplace_back("delta_bottom", enclosure_json(x.bottom));
+    o.emplace_back("delta_top", enclosure_json(x.top));
+  }
   if (x.kind == plane_kind::zero_curve) {
     o.emplace_back("d_delta_db", enclosure_json(x.value));
     o.emplace_back("bottom_sign", x.bottom_sign);
@@ -35,9 +53,11 @@ json::value plane_json(const plane_result& r, bool with_list) {
   }
   json::array chains;
   for (const auto& c : r.chains)
-    chains.push_back(json::object{{"boxes", static_cast<long>(c.boxes)}, {"a", json::object{{"lo", down(c.a_lo)}, {"hi", up(c.a_hi)}}}, {"graph", c.graph}});
+    chains.push_back(json::object{{"boxes", static_cast<long>(c.boxes)}, {"a", json::object{{"lo", down(c.a_lo)}, {"hi", up(c.a_hi)}}}, {"graph", c.graph},
+                                  {"ends", json::array{end_json(c.left), end_json(c.right)}}});
   json::object out{
       {"region", o.region},
+      {"set_exact", json::object{{"eta", exact_hex(mp_real(o.eta))}, {"b_min", exact_hex(mp_real(o.b_min))}, {"b_max", exact_hex(mp_real(o.b_max))}}},
       {"set", json::object{{"eta", down(o.eta)}, {"b_min", down(o.b_min)}, {"b_max", up(o.b_max)},
                            {"definition", "S = {(a, b) in region l : |A| <= 1 - eta, b_min <= b <= b_max}"}}},
       {"rectangle", json::object{{"a", exact_pair(r.a_range)}, {"b", exact_pair(r.b_range)},
@@ -49,11 +69,14 @@ json::value plane_json(const plane_result& r, bool with_list) {
       {"area", area},
       {"verdict", r.certified ? "certified" : "undecided"},
       {"evaluated", r.evaluated},
+      {"max_boxes", o.bnb.max_boxes},
       {"method", "2-D branch and bound in double intervals: A (5.3) and delta by mean value forms in a and b over each box (delta by forward "
                  "differentiation through (5.3)-(6.8) and the validated quadrature); zero_curve: d delta/db != 0 on the box and opposite "
                  "certified signs of delta on its bottom and top edges (centred form in a)"},
       {"software", software_json()},
       {"seconds", r.seconds}};
+  if (r.merged_tiles > 0) out.emplace_back("merged_from_tiles", r.merged_tiles);
+  else if (o.tiles > 1) out.emplace_back("tile", json::object{{"index", o.tile}, {"of", o.tiles}, {"a", exact_pair(r.tile_a)}});
   if (with_list) {
     json::array list;
     for (const auto& x : r.boxes) list.push_back(box_json(x));
@@ -69,9 +92,117 @@ std::string plane_text(const plane_result& r) {
   for (size_t k = 0; k < r.count.size(); ++k)
     s << "  " << plane_kind_text(static_cast<plane_kind>(k)) << ": " << r.count[k] << " boxes, area <= " << decimal_up(mp_real(r.area[k]), 6) << "\n";
   s << "  delta = 0 chains: " << r.chains.size() << "\n";
-  for (const auto& c : r.chains) s << "    " << c.boxes << " boxes, a in [" << decimal_down(mp_real(c.a_lo), 8) << ", " << decimal_up(mp_real(c.a_hi), 8) << "]" << (c.graph ? ", a graph over a" : ", not a graph over a") << "\n";
+  const auto next = [](const plane_chain_end& e) {
+    if (e.next_to.empty()) return std::string("the rectangle's edge");
+    std::string t;
+    for (plane_kind k : e.next_to) t += (t.empty() ? "" : "/") + std::string(plane_kind_text(k));
+    return t;
+  };
+  for (const auto& c : r.chains)
+    s << "    " << c.boxes << " boxes, a in [" << decimal_down(mp_real(c.a_lo), 8) << ", " << decimal_up(mp_real(c.a_hi), 8) << "]"
+      << (c.graph ? ", a graph over a" : ", not a graph over a") << "; ends next to " << next(c.left) << " and " << next(c.right) << "\n";
   s << "  " << r.evaluated << " boxes evaluated, " << r.seconds << " s\n";
   return s.str();
+}
+
+// ---- reading a plane certificate back (for plane merge) -------------------------------------------
+
+namespace {
+[[noreturn]] void bad(const std::string& what) { throw input_error("not a plane certificate: " + what); }
+const json::value& field(const json::value& v, const std::string& key) {
+  const json::value* f = v.find(key);
+  if (!f) bad("missing field '" + key + "'");
+  return *f;
+}
+std::string text_of(const json::value& v, const std::string& key) {
+  const std::string* t = field(v, key).as_string();
+  if (!t) bad("field '" + key + "' is not a string");
+  return *t;
+}
+long long integer_of(const json::value& v, const std::string& key) {
+  const auto i = field(v, key).as_integer();
+  if (!i) bad("field '" + key + "' is not an integer");
+  return *i;
+}
+// An exact double written by exact_hex: parsed, and written again to the same string.
+double exact_double(const json::value& v, const std::string& key) {
+  const std::string t = text_of(v, key);
+  char* end = nullptr;
+  const double d = std::strtod(t.c_str(), &end);
+  if (t.empty() || !end || *end != '\0' || !std::isfinite(d) || exact_hex(mp_real(d)) != t) bad("'" + t + "' (" + key + ") is not an exact double");
+  return d;
+}
+idouble exact_pair_of(const json::value& v, const std::string& key) {
+  const json::value& p = field(v, key);
+  const double lo = exact_double(p, "lo"), hi = exact_double(p, "hi");
+  if (!(lo <= hi)) bad(key + ": lo above hi");
+  return idouble(lo, hi);
+}
+// An outward decimal enclosure {lo, hi}, enclosed again in doubles (lo rounded down, hi up).
+idouble decimal_pair_of(const json::value& v, const std::string& key) {
+  const json::value& p = field(v, key);
+  try {
+    return idouble(parse_interval<idouble>(text_of(p, "lo")).lower(), parse_interval<idouble>(text_of(p, "hi")).upper());
+  } catch (const std::invalid_argument&) {
+    bad(key + ": not a decimal enclosure");
+  }
+}
+plane_kind kind_of(const std::string& k) {
+  for (int i = 0; i < 6; ++i)
+    if (k == plane_kind_text(static_cast<plane_kind>(i))) return static_cast<plane_kind>(i);
+  bad("unknown box kind '" + k + "'");
+}
+plane_box<idouble> box_of(const json::value& v) {
+  plane_box<idouble> x{exact_pair_of(v, "a"), exact_pair_of(v, "b")};
+  x.kind = kind_of(text_of(v, "kind"));
+  x.A = decimal_pair_of(v, "A");
+  if (x.kind == plane_kind::stable || x.kind == plane_kind::resonance) {
+    x.value = decimal_pair_of(v, "delta");
+    x.by_edges = text_of(v, "delta_by") != "mean value form";
+  }
+  if (x.by_edges || x.kind == plane_kind::zero_curve) {
+    x.bottom = decimal_pair_of(v, "delta_bottom");
+    x.top = decimal_pair_of(v, "delta_top");
+  }
+  if (x.kind == plane_kind::zero_curve) {
+    x.value = decimal_pair_of(v, "d_delta_db");
+    x.bottom_sign = static_cast<int>(integer_of(v, "bottom_sign"));
+    const auto m = field(v, "meets_resonance").as_bool();
+    if (!m || (x.bottom_sign != 1 && x.bottom_sign != -1)) bad("a zero_curve box without bottom_sign +-1 or meets_resonance");
+    x.meets_resonance = *m;
+  }
+  return x;
+}
+}  // namespace
+
+plane_result read_plane_certificate(const json::value& j) {
+  plane_result r;
+  plane_options& o = r.options;
+  const long long region = integer_of(j, "region");
+  if (region < 1 || region > 1000) bad("region out of 1..1000");
+  o.region = static_cast<int>(region);
+  const json::value& set = field(j, "set_exact");
+  o.eta = exact_double(set, "eta");
+  o.b_min = exact_double(set, "b_min");
+  o.b_max = exact_double(set, "b_max");
+  const json::value& rect = field(j, "rectangle");
+  r.a_range = exact_pair_of(rect, "a");
+  r.b_range = exact_pair_of(rect, "b");
+  r.tile_a = r.a_range;
+  if (const json::value* t = j.find("tile")) {
+    const long long index = integer_of(*t, "index"), of = integer_of(*t, "of");
+    if (!(of >= 1 && of <= 100000 && index >= 0 && index < of)) bad("tile index out of range");
+    o.tile = static_cast<int>(index);
+    o.tiles = static_cast<int>(of);
+    r.tile_a = exact_pair_of(*t, "a");
+  }
+  r.evaluated = integer_of(j, "evaluated");
+  if (const auto sec = field(j, "seconds").as_number()) r.seconds = *sec;
+  const json::value& list = field(j, "box_list");
+  const json::array* boxes = list.as_array();
+  if (!boxes) bad("box_list is not an array");
+  for (const auto& b : *boxes) r.boxes.push_back(box_of(b));
+  return r;
 }
 
 }  // namespace diskcert

@@ -14,4 +14,10 @@ namespace diskcert {
 json::value plane_json(const plane_result& r, bool with_list);
 std::string plane_text(const plane_result& r);
 
+// A plane certificate written by plane_json(r, true) read back: options (region, the exact set,
+// tile), rectangle, evaluated, seconds and every box with its kind and deciding enclosures (decimal
+// enclosures widened to doubles outward).  Counts, areas, chains and the verdict are not read: they
+// are recomputed from the boxes (plane_tally).  input_error on anything malformed.
+plane_result read_plane_certificate(const json::value& j);
+
 }  // namespace diskcert

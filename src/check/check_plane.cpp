@@ -1,0 +1,65 @@
+// The checker for plane certificates (see parts.hpp): read back alone, every box proved again from its
+// exact ends (plane_bnb.hpp: verify_plane_box), the exact cover of the rectangle, and what is derived
+// from the boxes (counts, chains, verdict) recomputed and compared.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "check/parts.hpp"
+#include "check/reading.hpp"
+#include "plane/cover.hpp"
+#include "plane/plane.hpp"
+#include "report/plane_report.hpp"
+
+namespace diskcert::check_detail {
+
+bool is_plane_certificate(const json::value& doc) { return doc.find("set_exact") && doc.find("box_list") && doc.find("rectangle"); }
+
+json::value read_box_list_file(const json::value& cert, const check_options& opts) {
+  const std::string name = need_string(cert, "box_list_file");
+  if (name.find('/') != std::string::npos || name.empty()) fail(check_item::format, "box_list_file '" + name + "' is not a plain file name");
+  const std::filesystem::path path = std::filesystem::path(opts.directory) / name;
+  std::ifstream f(path);
+  if (!f) fail(check_item::format, "cannot read the box list " + path.string());
+  std::stringstream text;
+  text << f.rdbuf();
+  try {
+    return json::parse(text.str());
+  } catch (const std::exception& e) {
+    fail(check_item::format, path.string() + ": " + e.what());
+  }
+}
+
+plane_result check_plane(const json::value& doc, const check_options& opts, int& items) {
+  plane_result r;
+  try {
+    r = read_plane_certificate(doc);
+  } catch (const std::exception& e) {
+    fail(check_item::format, e.what());
+  }
+  const plane_rectangle R = plane_rectangle_of(r.options.region, r.options.b_min, r.options.b_max);
+  const auto same = [](const idouble& x, const idouble& y) { return x.lower() == y.lower() && x.upper() == y.upper(); };
+  if (!same(R.a, r.a_range) || !same(R.b, r.b_range)) fail(check_item::plane_cover, "the rectangle is not the one of the region and set");
+  std::vector<cover_box> cover;
+  for (const auto& x : r.boxes) cover.push_back({x.a.lower(), x.a.upper(), x.b.lower(), x.b.upper()});
+  const plane_cover_result c = check_plane_cover(cover, {r.tile_a.lower(), r.tile_a.upper(), R.b.lower(), R.b.upper()});
+  if (c.status != plane_cover_status::tiles)
+    fail(check_item::plane_cover, std::string(plane_cover_text(c.status)) + " near a = " + std::to_string(c.a) + ", b = " + std::to_string(c.b));
+  ++items;
+  if (const auto k = first_unproved_box(r, opts.threads)) {
+    const auto& x = r.boxes[*k];
+    fail(check_item::plane_box, std::string("the ") + plane_kind_text(x.kind) + " box a in [" + std::to_string(x.a.lower()) + ", " + std::to_string(x.a.upper()) +
+                                    "], b in [" + std::to_string(x.b.lower()) + ", " + std::to_string(x.b.upper()) + "] is not proved again");
+  }
+  items += static_cast<int>(r.boxes.size());
+  plane_tally(r);
+  const json::value& counts = need(doc, "boxes");
+  for (size_t k = 0; k < r.count.size(); ++k)
+    if (need_integer(counts, plane_kind_text(static_cast<plane_kind>(k))) != r.count[k]) fail(check_item::verdict, std::string("the count of ") + plane_kind_text(static_cast<plane_kind>(k)) + " boxes differs");
+  if (static_cast<size_t>(need_array(doc, "chains").size()) != r.chains.size()) fail(check_item::verdict, "the number of delta = 0 chains differs");
+  if (need_string(doc, "verdict") != (r.certified ? "certified" : "undecided")) fail(check_item::verdict, "the plane's verdict computed again differs");
+  ++items;
+  return r;
+}
+
+}  // namespace diskcert::check_detail

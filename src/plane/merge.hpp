@@ -1,0 +1,36 @@
+#pragma once
+// Merging tile results of `plane --tiles N --tile I` into the certificate of the whole rectangle.
+// The tiles are read back from their certificates (report/plane_report.hpp); nothing is recomputed
+// here except what joins them: the tile set is checked to be complete and consistent, the union of
+// the boxes to tile the rectangle exactly (plane/cover.hpp: comparisons of exact double ends), and the
+// chains are formed again over the union, so that zero_curve boxes join across tile edges by the
+// same rule as inside a tile (plane/plane.hpp).
+#include <vector>
+
+#include "plane/cover.hpp"
+#include "plane/plane.hpp"
+
+namespace diskcert {
+
+enum class plane_merge_status {
+  merged,          // a complete tile set whose boxes tile the rectangle
+  no_tiles,        // nothing to merge
+  mixed_sets,      // the tiles are not of one region, set S and tile count
+  duplicate_tile,  // a tile index occurs twice
+  missing_tile,    // a tile index in 0..N-1 is absent
+  wrong_tile_range,// a tile's a-range is not its share of the columns
+  cover_fails      // the union of the boxes does not tile the rectangle (cover says where)
+};
+const char* plane_merge_status_text(plane_merge_status s);
+
+struct plane_merge_result {
+  plane_merge_status status = plane_merge_status::no_tiles;
+  int tile = -1;             // the tile concerned (duplicate, missing, wrong range)
+  plane_cover_result cover;  // cover_fails: what and where
+  plane_result merged;       // merged: the region's result (seconds and evaluated: sums over the tiles)
+  bool ok() const { return status == plane_merge_status::merged; }
+};
+
+plane_merge_result plane_merge(std::vector<plane_result> tiles);
+
+}  // namespace diskcert
