@@ -70,9 +70,11 @@ json::value plane_json(const plane_result& r, bool with_list) {
       {"verdict", r.certified ? "certified" : "undecided"},
       {"evaluated", r.evaluated},
       {"max_boxes", o.bnb.max_boxes},
-      {"method", "2-D branch and bound in double intervals: A (5.3) and delta by mean value forms in a and b over each box (delta by forward "
-                 "differentiation through (5.3)-(6.8) and the validated quadrature); zero_curve: d delta/db != 0 on the box and opposite "
-                 "certified signs of delta on its bottom and top edges (centred form in a)"},
+      {"method", "2-D branch and bound in double intervals: A (5.3) by its mean value form in a and b over each box; delta by Taylor's "
+                 "theorem to second order (gradient at the midpoint, Hessian over the box by second-order forward differentiation through "
+                 "(5.3)-(6.8) and the validated quadrature), or, where d delta/db != 0 on the box, by the hull of its bottom and top edge "
+                 "enclosures (second order in a); zero_curve: d delta/db != 0 on the box and opposite certified signs of delta on its bottom "
+                 "and top edges"},
       {"software", software_json()},
       {"seconds", r.seconds}};
   if (r.merged_tiles > 0) out.emplace_back("merged_from_tiles", r.merged_tiles);
@@ -89,6 +91,9 @@ std::string plane_text(const plane_result& r) {
   std::ostringstream s;
   s << "diskcert plane: region " << r.options.region << ", S = {|A| <= 1 - " << r.options.eta << ", " << r.options.b_min << " <= b <= " << r.options.b_max
     << "}: " << (r.certified ? "certified" : "undecided") << "\n";
+  if (r.merged_tiles > 0) s << "  merged from " << r.merged_tiles << " tiles (exact cover of the rectangle checked)\n";
+  else if (r.options.tiles > 1)
+    s << "  tile " << r.options.tile << " of " << r.options.tiles << ": a in [" << decimal_down(mp_real(r.tile_a.lower()), 8) << ", " << decimal_up(mp_real(r.tile_a.upper()), 8) << "]\n";
   for (size_t k = 0; k < r.count.size(); ++k)
     s << "  " << plane_kind_text(static_cast<plane_kind>(k)) << ": " << r.count[k] << " boxes, area <= " << decimal_up(mp_real(r.area[k]), 6) << "\n";
   s << "  delta = 0 chains: " << r.chains.size() << "\n";
