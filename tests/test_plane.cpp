@@ -359,3 +359,23 @@ BOOST_AUTO_TEST_CASE(a_plane_claim_is_proved_and_rechecked) {
   for (const char* bad : {"claim: plane\nregion: 1\nb_min: 2\nb_max: 1\n", "claim: plane\nregion: 1\npublished: 1.2\n", "claim: section\nregion: 1\neta: 1e-3\n"})
     BOOST_CHECK_THROW(parse_claim_text(bad, "x.claim"), input_error);
 }
+
+// Two wavy zero curves one above the other, delta = (b - g1(a)) (b - g2(a)): two chains, each a graph over the
+// whole a-range; zero_curve boxes of different curves in neighbouring columns do not join (their b-ranges
+// do not overlap and their bottom signs differ).
+BOOST_AUTO_TEST_CASE(two_stacked_zero_curves_are_two_chains) {
+  synthetic f;
+  // g2 - g1 = 0.2 + 0.15 (sin(6a + 1) - sin 6a) >= 0.2 - 0.3 sin(1/2) > 0.05: the curves never meet
+  const auto g1 = [](const I& a) { return I(0.5) + I(0.15) * sin(I(6) * a); };
+  const auto g2 = [](const I& a) { return I(0.7) + I(0.15) * sin(I(6) * a + I(1)); };
+  f.phi = [=](const I& a, const I& b) { return (b - g1(a)) * (b - g2(a)); };
+  f.phi_a = [=](const I& a, const I& b) { return -(I(0.9) * cos(I(6) * a)) * (b - g2(a)) - (b - g1(a)) * (I(0.9) * cos(I(6) * a + I(1))); };
+  f.phi_b = [=](const I& a, const I& b) { return I(2) * b - g1(a) - g2(a); };
+  f.alpha = half;
+  const auto v = cover(f);
+  expect_tiling(v);
+  BOOST_TEST(count(v, plane_kind::undecided) == 0);
+  const auto chains = zero_curve_chains(v);
+  BOOST_TEST_REQUIRE(chains.size() == 2u);
+  for (const auto& c : chains) BOOST_TEST((c.graph && c.a_lo == 0.0 && c.a_hi == 1.0));
+}

@@ -29,11 +29,12 @@ bool same_set(const plane_result& x, const plane_result& y) {
 plane_merge_result plane_merge(std::vector<plane_result> tiles) {
   plane_merge_result m;
   if (tiles.empty()) return m;
-  const plane_result& t0 = tiles.front();
-  const plane_rectangle R = plane_rectangle_of(t0.options.region, t0.options.b_min, t0.options.b_max);
   for (const auto& t : tiles)
-    if (!same_set(t, t0) || !same(t.a_range, R.a) || !same(t.b_range, R.b)) { m.status = plane_merge_status::mixed_sets; return m; }
-  const int n = t0.options.tiles;
+    if (!same_set(t, tiles.front())) { m.status = plane_merge_status::mixed_sets; return m; }
+  const plane_options set = tiles.front().options;  // a copy: the sort below moves the tiles
+  const plane_rectangle R = plane_rectangle_of(set.region, set.b_min, set.b_max);
+  if (!same(tiles.front().a_range, R.a) || !same(tiles.front().b_range, R.b)) { m.status = plane_merge_status::mixed_sets; return m; }
+  const int n = set.tiles;
   std::sort(tiles.begin(), tiles.end(), [](const auto& x, const auto& y) { return x.options.tile < y.options.tile; });
   const auto fail = [&](plane_merge_status s, int tile) {
     m.status = s;
@@ -50,7 +51,7 @@ plane_merge_result plane_merge(std::vector<plane_result> tiles) {
   }
   if (static_cast<int>(tiles.size()) != n) return fail(plane_merge_status::mixed_sets, tiles.back().options.tile);  // an index >= n
   plane_result& r = m.merged;
-  r.options = t0.options;
+  r.options = set;
   r.options.tile = 0;
   r.a_range = R.a;
   r.b_range = R.b;

@@ -148,7 +148,7 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
   if (c.kind == claim_kind::plane) {
     if (!c.published.empty() || !c.range_lo.empty() || seen.count("side") || seen.count("witness") || seen.count("width"))
       throw bad("a plane claim takes region, eta, b_min, b_max and source only");
-    if (!(plane_job(c).b_min < plane_job(c).b_max)) throw bad("b_min must be below b_max");
+    if (const plane_options o = plane_job(c); !(o.b_min < o.b_max)) throw bad("b_min must be below b_max");
   }
   if (c.kind == claim_kind::section && (c.published.size() != 2 || c.range_lo.empty())) throw bad("a section claim needs two 'published:' values and 'range:'");
   if (c.kind == claim_kind::delta_zero_inside_section && c.range_lo.empty()) throw bad("a delta_zero_inside_section claim needs 'range:'");
