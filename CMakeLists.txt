@@ -128,6 +128,21 @@ if(DISKCERT_LINK_STATIC)
   target_link_options(diskcert PRIVATE -static -no-pie)
 endif()
 
+# The MPI driver of `diskcert plane` (src/mpi/): built when an MPI library is found (Debian's
+# libopenmpi-dev), linked dynamically (MPI libraries are not meant to be linked statically).
+# `mpirun -n K diskcert plane ...` starts diskcert, which executes diskcert-mpi beside it.
+option(DISKCERT_MPI "build the MPI driver diskcert-mpi when MPI is found" ON)
+if(DISKCERT_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+if(MPI_CXX_FOUND)
+  add_executable(diskcert-mpi src/mpi/mpi_main.cpp src/mpi/plane_driver.cpp)
+  target_link_libraries(diskcert-mpi PRIVATE diskcert_cli MPI::MPI_CXX)
+  message(STATUS "diskcert: MPI ${MPI_CXX_VERSION} found, building diskcert-mpi")
+else()
+  message(STATUS "diskcert: no MPI found, diskcert-mpi not built (plane tiles run through any scheduler with --tiles N --tile I)")
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

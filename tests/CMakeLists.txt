@@ -35,3 +35,8 @@ add_test(NAME report_snapshot_current
          COMMAND ${CMAKE_COMMAND} -DFRESH=${CMAKE_BINARY_DIR}/reports/claims.tsv -DSNAPSHOT=${CMAKE_SOURCE_DIR}/data/report/claims.tsv
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_claims.cmake)
 set_tests_properties(report_snapshot_current PROPERTIES FIXTURES_REQUIRED fresh_reports)
+
+# The MPI driver (built when MPI was found): mpirun -n 2 against the one-process run.
+if(TARGET diskcert-mpi)
+  add_test(NAME mpi_plane COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_plane.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/mpi_plane_test ${MPIEXEC_EXECUTABLE})
+endif()

@@ -21,7 +21,7 @@ step() {  # name, command...
   printf '| %s | %.3f |\n' "$name" "$(printf '%s\n' "${times[@]}" | median)" >> "$work/rows"
 }
 step "prove proofs (20 claims, certificates rechecked)" "$bin" prove proofs --out "$work/reports" --threads 2
-step "diagram (regions 1-3)" "$bin" diagram --out "$work/reports" --threads 2
+step "diagram (regions 1-3, plane shading)" "$bin" diagram --out "$work/reports" --plane "$work/reports" --threads 2
 step "check reports (every certificate again)" "$bin" check "$work/reports" --threads 2
 step "certify --region 1 (b in [0.05, 20])" "$bin" certify --region 1 --threads 2
 step "certify --region 2" "$bin" certify --region 2 --threads 2

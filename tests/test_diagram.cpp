@@ -99,6 +99,41 @@ BOOST_AUTO_TEST_CASE(two_parameter_form_of_delta_contains_reference) {
   BOOST_TEST(tighter >= 7);
 }
 
+// kappa^4 delta (delta_form::kappa4, what the plane encloses) against kappa^4 delta of the 60-digit
+// reference, at random points next to |A| = 1 where delta grows like 1/sin^2 2 pi lambda, by the
+// direct run, the second-order box form and the second-order edge form; and there the scaled form is
+// relatively tighter than delta's own (what makes the boundary boxes of S large).
+BOOST_AUTO_TEST_CASE(kappa4_form_of_delta_contains_reference) {
+  std::mt19937_64 rng(testing_support::test_seed() + 17);
+  int tighter = 0, n = 0;
+  for (int k = 0; k < 9; ++k) {
+    const int l = 1 + k % 3;
+    const double a = (l - 1) * M_PI / 2 + 0.5 + 0.5 * std::uniform_real_distribution<double>(0, 1)(rng);
+    const double A_target = (l % 2 ? 1 : -1) * (0.99 + 0.009 * std::uniform_real_distribution<double>(0, 1)(rng));
+    const double b = (A_target - std::cos(2 * a)) / (a * std::sin(2 * a));
+    const std::string as = dec(a), bs = dec(b);
+    const reference::values r = reference::at_point(as, bs, l);
+    testing_support::mp ref(256), k2(256);
+    mpfr_set_str(ref.v, r.delta.str(50).c_str(), 10, MPFR_RNDN);
+    mpfr_set_str(k2.v, r.kappa.str(50).c_str(), 10, MPFR_RNDN);
+    mpfr_pow_ui(k2.v, k2.v, 4, MPFR_RNDN);
+    mpfr_mul(ref.v, ref.v, k2.v, MPFR_RNDN);  // kappa^4 delta, 250 bits
+    const idouble ai = parse_interval<idouble>(as), bi = parse_interval<idouble>(bs);
+    const idouble direct = detail::delta_for(ai, bi, l, 0, delta_form::kappa4);
+    BOOST_TEST(testing_support::contains(direct, ref.v, 1e-25), "a = " << as << " b = " << bs);
+    const idouble abox(ai.lower(), ai.upper() + 1e-4), bbox(bi.lower(), bi.upper() + 1e-4 * b);
+    const idouble on_box = delta_on_box_second_order(abox, bbox, 24, delta_form::kappa4).value;
+    const idouble on_edge = delta_on_a_edge_second_order(abox, bi, 24, delta_form::kappa4);
+    BOOST_TEST(testing_support::contains(on_box, ref.v, 1e-25), "box at a = " << as << " b = " << bs);
+    BOOST_TEST(testing_support::contains(on_edge, ref.v, 1e-25), "edge at a = " << as << " b = " << bs);
+    const idouble plain = delta_on_box_second_order(abox, bbox, 24).value;
+    const auto rel = [](const idouble& x) { return (x.upper() - x.lower()) / std::min(std::abs(x.lower()), std::abs(x.upper())); };
+    ++n;
+    if (rel(on_box) < 0.5 * rel(plain)) ++tighter;
+  }
+  BOOST_TEST(tighter == n);
+}
+
 // The delta = 0 chain: delta changes sign across random boxes (MPFR, at random edge points), no gaps.
 BOOST_AUTO_TEST_CASE(delta_zero_chain_changes_sign_across_each_box) {
   std::mt19937_64 rng(testing_support::test_seed() + 12);
@@ -161,6 +196,30 @@ BOOST_AUTO_TEST_CASE(diagram_files_and_report_index) {
     BOOST_TEST(b.code == 2);
     BOOST_TEST(!fs::exists(e));
   }
+  fs::remove_all(d);
+}
+
+// diagram --plane DIR: the stable boxes of the plane certificates in DIR shaded and listed (and none
+// without --plane); a --plane that is not a directory is refused with nothing written.
+BOOST_AUTO_TEST_CASE(diagram_shades_the_certified_stable_area_of_plane_certificates) {
+  const fs::path d = fs::temp_directory_path() / ("diskcert-diagram-plane-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  const auto p = run({"plane", "--region", "2", "--b-min", "0.05", "--b-max", "0.06", "--out", d.string(), "--threads", "2"});
+  BOOST_TEST_REQUIRE(p.code == 0, p.err);
+  const auto r = run({"diagram", "--regions", "2", "--cells", "16", "--out", d.string(), "--threads", "2", "--plane", d.string()});
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  const std::string md = slurp(d / "diagram.md"), svg = slurp(d / "diagram.svg");
+  BOOST_TEST(md.find("The certified-stable area") != std::string::npos);
+  BOOST_TEST(md.find("`plane_region2.json`") != std::string::npos);
+  BOOST_TEST(svg.find("certified stable, delta != 0") != std::string::npos);
+  BOOST_TEST(r.out.find("region 2: certified-stable area shaded from plane_region2.json") != std::string::npos, r.out);
+  const fs::path e = d / "unshaded";
+  const auto u = run({"diagram", "--regions", "1", "--cells", "16", "--out", e.string(), "--threads", "2"});
+  BOOST_TEST_REQUIRE(u.code == 0, u.err);
+  BOOST_TEST(slurp(e / "diagram.md").find("The certified-stable area") == std::string::npos);
+  const fs::path bad = d / "bad";
+  BOOST_TEST(run({"diagram", "--out", bad.string(), "--plane", (d / "missing").string()}).code == 2);
+  BOOST_TEST(!fs::exists(bad));
   fs::remove_all(d);
 }
 

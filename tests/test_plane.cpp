@@ -5,8 +5,10 @@
 #define BOOST_TEST_MODULE plane
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <tuple>
 
 #include "check/checker.hpp"
 #include "plane/cover.hpp"
@@ -82,6 +84,52 @@ BOOST_AUTO_TEST_CASE(a_zero_curve_that_is_a_graph_is_one_certified_chain) {
     if (x.kind == plane_kind::zero_curve) BOOST_TEST((x.b.lower() < g && g < x.b.upper()));
     if (x.kind == plane_kind::stable) BOOST_TEST(!(x.b.lower() <= g && g <= x.b.upper()));
   }
+}
+
+// Several columns on several threads sharing one stack: the same boxes (as a set) and the same counts
+// of evaluated boxes as each column alone, whatever the thread count; an exception in one box stops
+// every thread and is rethrown (one not derived from std::exception: those are failed evaluations, caught
+// per box).
+BOOST_AUTO_TEST_CASE(columns_on_several_threads_give_the_boxes_of_each_column_alone) {
+  synthetic f;
+  f.phi = [](const I& a, const I& b) { return b - (I(0.5) + I(0.2) * sin(I(3) * a)); };
+  f.phi_a = [](const I& a, const I&) { return -(I(0.6) * cos(I(3) * a)); };
+  f.phi_b = [](const I&, const I&) { return I(1); };
+  f.alpha = half;
+  plane_bnb_options o;
+  o.min_a_width = 1e-4;
+  o.min_b_rel_width = 1e-4;
+  const std::vector<I> cols = {I(0, 0.25), I(0.25, 0.5), I(0.5, 0.75), I(0.75, 1)};
+  const auto key = [](const plane_box<I>& x) { return std::make_tuple(x.a.lower(), x.b.lower(), x.a.upper(), x.b.upper(), static_cast<int>(x.kind)); };
+  std::vector<std::tuple<double, double, double, double, int>> alone;
+  std::vector<long> alone_evaluated;
+  for (const auto& c : cols) {
+    long n = 0;
+    for (const auto& x : plane_branch_and_bound(f, c, I(0.25, 1), o, n)) alone.push_back(key(x));
+    alone_evaluated.push_back(n);
+  }
+  std::sort(alone.begin(), alone.end());
+  for (int threads : {1, 3}) {
+    std::vector<long> evaluated;
+    const auto out = plane_branch_and_bound_columns(f, cols, I(0.25, 1), o, threads, evaluated);
+    BOOST_TEST_REQUIRE(out.size() == cols.size());
+    std::vector<std::tuple<double, double, double, double, int>> together;
+    for (size_t k = 0; k < out.size(); ++k)
+      for (const auto& x : out[k]) {
+        together.push_back(key(x));
+        BOOST_TEST((cols[k].lower() <= x.a.lower() && x.a.upper() <= cols[k].upper()));
+      }
+    std::sort(together.begin(), together.end());
+    BOOST_TEST((together == alone), threads << " threads");
+    BOOST_TEST((evaluated == alone_evaluated), threads << " threads");
+  }
+  synthetic g = f;
+  g.phi = [](const I& a, const I& b) {
+    if (a.lower() <= 0.605 && 0.605 <= a.upper()) throw 42;  // not a failed evaluation (those are std::exception, caught per box)
+    return b - (I(0.5) + I(0.2) * sin(I(3) * a));
+  };
+  std::vector<long> evaluated;
+  BOOST_CHECK_THROW(plane_branch_and_bound_columns(g, cols, I(0.25, 1), o, 3, evaluated), int);
 }
 
 BOOST_AUTO_TEST_CASE(a_closed_zero_curve_is_never_certified_as_a_graph) {

@@ -116,7 +116,7 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  --out DIR           also write simulation.csv, simulation.svg, simulation.json\n"
        "  --format text|json  default text\n"},
       {"plane",
-       "diskcert plane --region L [options] | diskcert plane merge DIR [--out FILE] [--format text|json]\n"
+       "diskcert plane --region L [options] | diskcert plane merge DIR [--out FILE] [--format text|json|md]\n"
        "  the plane of region L certified box by box on S = {|A| <= 1 - eta, b_min <= b <= b_max}: each box outside S,\n"
        "  stable (delta != 0), resonance (delta != 0, A = 0 may meet it), zero_curve (one zero of delta on each vertical\n"
        "  line), excluded (meets the boundary of S) or undecided; double intervals\n"
@@ -125,8 +125,11 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  --max-boxes N       work limit, boxes evaluated per column (default 4000000)\n"
        "  --threads N         1..256 (default: every core; the boxes do not depend on it)\n"
        "  --tiles N --tile I  compute tile I (0..N-1) of N alone, into DIR/plane_regionL_tileIofN.json (needs --out)\n"
-       "  --out DIR           also write DIR/plane_regionL.json with every box and the enclosures that decide it\n"
-       "  --format text|json  default text\n"
+       "  --out DIR           also write DIR/plane_regionL.json with every box and the enclosures that decide it,\n"
+       "                      and DIR/plane_regionL.svg (the boxes by kind, the certified-stable area shaded)\n"
+       "  --format text|json|md  default text\n"
+       "  mpirun -n K diskcert plane --region L [--tiles N] [--out DIR] ...: the N tiles (default 32) handed out over\n"
+       "                      MPI (built when Open MPI is found), merged as plane merge does; one thread per process\n"
        "  exit 0 certified (no box undecided, every delta = 0 chain a graph), 5 undecided, 2 bad input\n"
        "  merge DIR: the tile certificates in DIR checked to be one complete tile set whose boxes tile the rectangle\n"
        "  exactly, chains joined across tiles; writes DIR/plane_regionL.json (or FILE); exit 7 when refused\n"},

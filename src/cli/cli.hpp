@@ -6,6 +6,7 @@
 // self-test failed, nothing is certified; 4 a verification step failed unexpectedly; 5 undecided
 // (prove); 6 an input/output error (a file that cannot be written, a full disk); 7 a certificate
 // item fails (check).
+#include <functional>
 #include <map>
 #include <optional>
 #include <ostream>
@@ -54,6 +55,12 @@ int cmd_table(const std::vector<std::string>& args, std::ostream& out);
 int cmd_check(const std::vector<std::string>& args, std::ostream& out);
 int cmd_simulate(const std::vector<std::string>& args, std::ostream& out);
 int cmd_plane(const std::vector<std::string>& args, std::ostream& out);
+// A driver that computes the tiles of one `plane` run on other processes (the MPI program): given the
+// number of tiles and a function returning tile i's certificate text, it returns every tile's text in
+// order on the process that merges and prints, and nullopt on a process that only computed tiles (it
+// prints nothing).  Set once, before run_cli; without one, `plane` computes in this process.
+using plane_tile_driver = std::function<std::optional<std::vector<std::string>>(int tiles, const std::function<std::string(int)>& tile)>;
+void set_plane_tile_driver(plane_tile_driver d);
 // The certificate files named (files, or folders of *.json but index.json), and their check:
 // 0 if every item holds, 7 at the first that fails (named on out).
 std::vector<std::string> certificate_files(const std::vector<std::string>& names);

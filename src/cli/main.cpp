@@ -1,10 +1,43 @@
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/cli.hpp"
 #include "report/provenance.hpp"
 
+namespace {
+
+// Started by an MPI launcher (Open MPI's mpirun, MPICH's hydra, PMIx) for a whole `plane` run (not one
+// --tile of it, not merge): the tiles are then handed out by diskcert-mpi, the program beside this one,
+// which is executed in this process with the same arguments.  Returns only if that is not the case;
+// exits 2 if it is and there is no MPI driver.
+void hand_over_to_mpi_driver(char** argv, const std::vector<std::string>& args) {
+  if (!std::getenv("OMPI_COMM_WORLD_SIZE") && !std::getenv("PMI_SIZE") && !std::getenv("PMIX_RANK")) return;
+  if (args.empty() || args[0] != "plane" || (args.size() > 1 && args[1] == "merge")) return;
+  for (const auto& a : args)
+    if (a == "--tile" || a == "--help" || a == "-h") return;
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::filesystem::path driver = self.parent_path() / "diskcert-mpi";
+  if (!ec && std::filesystem::exists(driver)) {
+    execv(driver.c_str(), argv);
+    std::cerr << "diskcert: cannot start " << driver.string() << ": " << std::strerror(errno) << "\n";
+    std::exit(4);
+  }
+  std::cerr << "diskcert plane: started by an MPI launcher, but this build has no MPI driver (diskcert-mpi: Open MPI was not found when "
+               "cmake configured the build; install libopenmpi-dev openmpi-bin and configure again), or run the tiles with --tiles N --tile I\n";
+  std::exit(2);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
+  hand_over_to_mpi_driver(argv, args);
   diskcert::set_command_line(std::vector<std::string>(argv, argv + argc));  // provenance of every certificate
   const int code = diskcert::run_cli(args, std::cout, std::cerr);
   std::cout.flush();

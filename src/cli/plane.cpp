@@ -1,7 +1,6 @@
 // diskcert plane: the plane of one stability region certified box by box (plane/plane.hpp), one tile
 // of it (--tiles N --tile I), or the merge of a directory of tile certificates (plane/merge.hpp).
 #include <filesystem>
-#include <fstream>
 #include <regex>
 #include <sstream>
 
@@ -11,6 +10,7 @@
 #include "model/first_approximation.hpp"
 #include "plane/merge.hpp"
 #include "report/plane_report.hpp"
+#include "report/provenance.hpp"
 #include "report/svg_plot.hpp"
 #include "util/input.hpp"
 
@@ -29,7 +29,8 @@ void write_into(const std::string& dir, const std::string& name, const std::stri
   write_file_atomically(dir + "/" + name, text);
 }
 
-plane_options parse_plane_options(const option_map& o) {
+// Region, set, threads and work limit (everything but the tiles).
+plane_options parse_plane_set(const option_map& o) {
   if (!o.has("region")) throw usage_error("--region L is required");
   plane_options po;
   po.region = static_cast<int>(parse_integer(*o.get("region"), 1, 1000, "--region"));
@@ -37,6 +38,11 @@ plane_options parse_plane_options(const option_map& o) {
   if (!(po.b_min < po.b_max)) throw usage_error("--b-min must be below --b-max");
   po.threads = parse_threads(o);
   po.bnb.max_boxes = parse_integer(o.get("max-boxes").value_or("4000000"), 1, 1000000000, "--max-boxes");
+  return po;
+}
+
+plane_options parse_plane_options(const option_map& o) {
+  plane_options po = parse_plane_set(o);
   if (o.has("tiles") != o.has("tile")) throw usage_error("--tiles N and --tile I go together");
   if (o.has("tiles")) {
     po.tiles = static_cast<int>(parse_integer(*o.get("tiles"), 1, 100000, "--tiles"));
@@ -46,31 +52,30 @@ plane_options parse_plane_options(const option_map& o) {
   return po;
 }
 
-// plane merge DIR [--out FILE] [--format text|json]: every plane_region*_tile*of*.json in DIR.
-int cmd_plane_merge(const std::vector<std::string>& args, std::ostream& out) {
-  if (args.size() < 2 || args[1].rfind("--", 0) == 0) throw usage_error("plane merge DIR: the directory of tile certificates is required");
-  const std::string dir = args[1];
-  const option_map o(std::vector<std::string>(args.begin() + 2, args.end()), {{"out", true}, {"format", true}});
+std::string checked_format(const option_map& o) {
   const std::string format = o.get("format").value_or("text");
-  if (format != "text" && format != "json") throw usage_error("--format must be text or json, got '" + format + "'");
-  if (!std::filesystem::is_directory(dir)) throw usage_error("plane merge: '" + dir + "' is not a directory");
-  const std::regex name(R"(plane_region[0-9]+_tile[0-9]+of[0-9]+\.json)");
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(dir))
-    if (e.is_regular_file() && std::regex_match(e.path().filename().string(), name)) files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  std::vector<plane_result> tiles;
-  for (const auto& f : files) {
-    std::ifstream in(f);
-    if (!in) throw io_error("cannot read " + f.string());
-    std::stringstream text;
-    text << in.rdbuf();
-    try {
-      tiles.push_back(read_plane_certificate(json::parse(text.str())));
-    } catch (const std::exception& e) {
-      throw input_error(f.string() + ": " + e.what());
-    }
+  if (format != "text" && format != "json" && format != "md") throw usage_error("--format must be text, json or md, got '" + format + "'");
+  return format;
+}
+
+std::string rendered(const plane_result& r, const std::string& format) {
+  if (format == "json") return plane_json(r, false).dump() + "\n";
+  if (format == "md") return plane_markdown(r) + "\n" + provenance_markdown();
+  return plane_text(r);
+}
+
+plane_result parsed_tile(const std::string& text, const std::string& where) {
+  try {
+    return read_plane_certificate(json::parse(text));
+  } catch (const std::exception& e) {
+    throw input_error(where + ": " + e.what());
   }
+}
+
+// The merge of tile results (plane/merge.hpp): the merged certificate written to `target`, printed;
+// exit 0 certified, 5 undecided, 7 refused (what fails on out).
+int merge_and_print(std::vector<plane_result> tiles, const std::optional<std::string>& target_or_dir, bool is_dir, const std::string& format,
+                    std::ostream& out) {
   const plane_merge_result m = plane_merge(std::move(tiles));
   if (!m.ok()) {
     std::ostringstream why;
@@ -80,25 +85,82 @@ int cmd_plane_merge(const std::vector<std::string>& args, std::ostream& out) {
     out << why.str() << "\n";
     return 7;
   }
-  const std::string target = o.get("out").value_or(dir + "/plane_region" + std::to_string(m.merged.options.region) + ".json");
-  write_file_atomically(target, plane_json(m.merged, true).dump() + "\n");
-  out << (format == "json" ? plane_json(m.merged, false).dump() + "\n" : plane_text(m.merged));
+  if (target_or_dir) {
+    const std::string name = "plane_region" + std::to_string(m.merged.options.region) + ".json";
+    if (is_dir) {
+      write_into(*target_or_dir, name, plane_json(m.merged, true).dump() + "\n");
+      write_into(*target_or_dir, "plane_region" + std::to_string(m.merged.options.region) + ".svg", plane_svg(m.merged));
+    }
+    else write_file_atomically(*target_or_dir, plane_json(m.merged, true).dump() + "\n");
+  }
+  out << rendered(m.merged, format);
   return m.merged.certified ? 0 : 5;
 }
 
+// plane merge DIR [--out FILE] [--format text|json|md]: every plane_region*_tile*of*.json in DIR.
+int cmd_plane_merge(const std::vector<std::string>& args, std::ostream& out) {
+  if (args.size() < 2 || args[1].rfind("--", 0) == 0) throw usage_error("plane merge DIR: the directory of tile certificates is required");
+  const std::string dir = args[1];
+  const option_map o(std::vector<std::string>(args.begin() + 2, args.end()), {{"out", true}, {"format", true}});
+  const std::string format = checked_format(o);
+  if (!std::filesystem::is_directory(dir)) throw usage_error("plane merge: '" + dir + "' is not a directory");
+  const std::regex name(R"(plane_region[0-9]+_tile[0-9]+of[0-9]+\.json)");
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.is_regular_file() && std::regex_match(e.path().filename().string(), name)) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::vector<plane_result> tiles;
+  for (const auto& f : files) tiles.push_back(parsed_tile(read_text_file(f.string()), f.string()));
+  if (o.has("out")) return merge_and_print(std::move(tiles), o.get("out"), false, format, out);
+  return merge_and_print(std::move(tiles), dir, true, format, out);
+}
+
+plane_tile_driver& tile_driver() {
+  static plane_tile_driver d;
+  return d;
+}
+
+// Under a tile driver: the run split into --tiles N (default: one tile per column), each tile's
+// certificate computed where the driver puts it; on the process that gets them all, each written to
+// --out DIR (if given) as plane_regionL_tileIofN.json and the set merged as plane merge does.
+int run_driven(plane_options po, const option_map& o, const std::string& format, std::ostream& out) {
+  if (o.has("tile")) throw usage_error("--tile I is for one tile run alone; under an MPI launcher the tiles are handed out (give --tiles N only)");
+  po.tiles = o.has("tiles") ? static_cast<int>(parse_integer(*o.get("tiles"), 1, 100000, "--tiles")) : 32;
+  if (!o.has("threads")) po.threads = 1;  // one process per core
+  const auto tile = [po](int i) {
+    plane_options t = po;
+    t.tile = i;
+    return plane_json(plane_certify(t), true).dump() + "\n";
+  };
+  const std::optional<std::vector<std::string>> texts = tile_driver()(po.tiles, tile);
+  if (!texts) return 0;  // this process computed tiles only; the one that merges prints
+  std::vector<plane_result> tiles;
+  for (size_t i = 0; i < texts->size(); ++i) {
+    po.tile = static_cast<int>(i);
+    if (o.has("out")) write_into(*o.get("out"), tile_file_name(po), (*texts)[i]);
+    tiles.push_back(parsed_tile((*texts)[i], "tile " + std::to_string(i)));
+  }
+  return merge_and_print(std::move(tiles), o.get("out"), true, format, out);
+}
+
 }  // namespace
+
+void set_plane_tile_driver(plane_tile_driver d) { tile_driver() = std::move(d); }
 
 int cmd_plane(const std::vector<std::string>& args, std::ostream& out) {
   if (!args.empty() && args[0] == "merge") return cmd_plane_merge(args, out);
   const option_map o(args, {{"region", true}, {"eta", true}, {"b-min", true}, {"b-max", true}, {"threads", true}, {"format", true},
                             {"out", true}, {"max-boxes", true}, {"tiles", true}, {"tile", true}});
+  const std::string format = checked_format(o);
+  if (tile_driver()) return run_driven(parse_plane_set(o), o, format, out);
   const plane_options po = parse_plane_options(o);
-  const std::string format = o.get("format").value_or("text");
-  if (format != "text" && format != "json") throw usage_error("--format must be text or json, got '" + format + "'");
   const plane_result r = plane_certify(po);
-  if (o.has("out"))
-    write_into(*o.get("out"), po.tiles > 1 ? tile_file_name(po) : "plane_region" + std::to_string(po.region) + ".json", plane_json(r, true).dump() + "\n");
-  out << (format == "json" ? plane_json(r, false).dump() + "\n" : plane_text(r));
+  if (o.has("out")) {
+    const std::string whole = "plane_region" + std::to_string(po.region);
+    write_into(*o.get("out"), po.tiles > 1 ? tile_file_name(po) : whole + ".json", plane_json(r, true).dump() + "\n");
+    if (po.tiles == 1) write_into(*o.get("out"), whole + ".svg", plane_svg(r));
+  }
+  out << rendered(r, format);
   return r.certified ? 0 : 5;
 }
 

@@ -111,6 +111,12 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
   }
   progress.clear();
 
+  // the whole resonance curve of a region, when a section claim of this run certified it
+  const auto curve_of_region = [&](int region) -> const certify_result* {
+    for (const auto& c : claims)
+      if (c.kind == claim_kind::section && c.region == region) return &results.at(certify_job_key(c));
+    return nullptr;
+  };
   json::array index_json;
   std::vector<claim_row> rows;
   std::ostringstream index_md;
@@ -121,15 +127,16 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
   for (const auto& c : claims) {
     const bool d = c.is_derivation(), p = c.kind == claim_kind::plane;
     const claim_verdict v = d ? judge_derivation(c, derivations.at(derivation_job_key(c)))
-                              : p ? judge_plane(c, planes.at(c.name)) : judge(c, results.at(certify_job_key(c)));
+                              : p ? judge_plane(c, planes.at(c.name), curve_of_region(c.region)) : judge(c, results.at(certify_job_key(c)));
     if (v.outcome == claim_outcome::undecided) ++undecided;
     json::value cert = d ? derivation_json(derivations.at(derivation_job_key(c))) : p ? plane_json(planes.at(c.name), false) : certify_json(results.at(certify_job_key(c)));
     const std::string cert_md = d ? derivation_markdown(derivations.at(derivation_job_key(c)))
-                                  : p ? "## The plane certificate\n\n```\n" + plane_text(planes.at(c.name)) + "```\n\nEvery box, with the enclosures that decide it: `" +
+                                  : p ? "#" + plane_markdown(planes.at(c.name)) + "\n![the boxes of S by kind](" + c.name + ".svg)\n\nEvery box, with the enclosures that decide it: `" +
                                             c.name + ".boxes.json`.\n"
                                       : certify_markdown(results.at(certify_job_key(c)));
     if (p) {  // the box list beside the report (it can be large); the checker reads it from there
       write_atomically(outdir / (c.name + ".boxes.json"), plane_json(planes.at(c.name), true).dump() + "\n");
+      write_atomically(outdir / (c.name + ".svg"), plane_svg(planes.at(c.name)));
       cert.edit_object()->emplace_back("box_list_file", c.name + ".boxes.json");
     }
     write_atomically(outdir / (c.name + ".json"), claim_report_json(c, v, cert).dump() + "\n");

@@ -117,6 +117,8 @@ struct diagram_layers {
 // Everything drawn, in data coordinates; `legend`: label the entries (the main plot only).
 diagram_layers layers_of(const diagram_result& d, bool legend) {
   diagram_layers g;
+  for (size_t i = 0; i < d.planes.size(); ++i)
+    g.boxes.push_back({legend && i == 0 ? "certified stable, delta != 0 (plane certificates)" : "", "#7fbf3f", d.planes[i].rects});
   const double top = d.options.b_max * 1.1;
   for (const auto& r : d.regions) {
     const bool lab = legend && r.region == 1;
@@ -244,6 +246,29 @@ json::value diagram_json(const diagram_result& d) {
                       {"seconds", d.seconds}};
 }
 
+plane_shading shading_of(const plane_result& r, const std::string& source) {
+  plane_shading p;
+  p.region = r.options.region;
+  p.source = source;
+  p.eta = r.options.eta;
+  p.b_min = r.options.b_min;
+  p.b_max = r.options.b_max;
+  p.certified = r.certified;
+  for (plane_kind k : {plane_kind::stable, plane_kind::resonance}) {
+    p.boxes += r.count[static_cast<size_t>(k)];
+    p.area = (idouble(p.area) + idouble(r.area[static_cast<size_t>(k)])).upper();
+  }
+  for (const auto& x : r.boxes) {  // in order of a, then b
+    if (x.kind != plane_kind::stable && x.kind != plane_kind::resonance) continue;
+    auto& v = p.rects;
+    if (!v.empty() && v.back()[0] == x.a.lower() && v.back()[1] == x.a.upper() && v.back()[3] == x.b.lower())
+      v.back()[3] = x.b.upper();
+    else
+      v.push_back({x.a.lower(), x.a.upper(), x.b.lower(), x.b.upper()});
+  }
+  return p;
+}
+
 std::string diagram_markdown(const diagram_result& d) {
   std::ostringstream s;
   s << "# Fig. 3 from certified box chains\n\n![diagram](diagram.svg)\n\n"
@@ -261,6 +286,16 @@ std::string diagram_markdown(const diagram_result& d) {
         << R.a_lo << ", " << R.a_hi << "])\n";
     s << "\ndelta = 0 crosses the resonance curve at:\n\n";
     for (const auto& p : r.crossings) s << "- b in [" << p.b_lo << ", " << p.b_hi << "], a in [" << p.a_lo << ", " << p.a_hi << "]\n";
+    s << "\n";
+  }
+  if (!d.planes.empty()) {
+    s << "## The certified-stable area (shaded green)\n\nFrom the plane certificates read (`diskcert plane`, the `plane` claims): every shaded box "
+         "has delta != 0 on the whole box, so orbital stability by (6.8) off the resonance curve. Outside each certificate's set S = {|A| <= 1 - eta, "
+         "b_min <= b <= b_max} nothing is shaded, and nothing is claimed there.\n\n| region | certificate | eta | b_min | b_max | verdict | stable boxes | their area |\n"
+         "|---|---|---|---|---|---|---|---|\n";
+    for (const auto& p : d.planes)
+      s << "| " << p.region << " | `" << md_cell(p.source) << "` | " << decimal_down(mp_real(p.eta), 6) << " | " << decimal_down(mp_real(p.b_min), 6) << " | " << decimal_up(mp_real(p.b_max), 6) << " | " << (p.certified ? "certified" : "undecided")
+        << " | " << p.boxes << " | " << decimal_up(mp_real(p.area), 6) << " |\n";
     s << "\n";
   }
   s << "> **What the picture does not prove**\n>\n"

@@ -13,11 +13,13 @@
 // sections (through certified points a(b) of the resonance curve); circles = the crossings.
 // diagram_csv: every box, one per line, ends printed outward (lower ends rounded down, upper up).
 // diagram_json: the same boxes with their exact ends, for the checker (check/check_diagram.cpp).
+#include <array>
 #include <string>
 #include <vector>
 
 #include "certify/certify.hpp"
 #include "diagram/trace.hpp"
+#include "plane/plane.hpp"
 #include "report/json.hpp"
 
 namespace diskcert {
@@ -47,9 +49,25 @@ struct region_diagram {
   double certify_seconds = 0;
 };
 
+// The certified-stable area of one plane certificate (plane/plane.hpp), shaded in the figure: its
+// stable and resonance boxes (delta != 0 on each box, whatever the certificate's overall verdict),
+// runs of boxes on one a-range joined into one rectangle.  An illustration of a certificate that
+// `diskcert check` rereads on its own; nothing here is recomputed.
+struct plane_shading {
+  int region = 0;
+  std::string source;  // the file it was read from
+  double eta = 0, b_min = 0, b_max = 0;
+  bool certified = false;
+  long boxes = 0;           // stable and resonance boxes
+  double area = 0;          // their area, rounded up
+  std::vector<std::array<double, 4>> rects;  // a_lo, a_hi, b_lo, b_hi
+};
+plane_shading shading_of(const plane_result& r, const std::string& source);
+
 struct diagram_result {
   diagram_options options;
   std::vector<region_diagram> regions;
+  std::vector<plane_shading> planes;  // set by the caller (diagram --plane DIR), drawn under the chains
   double seconds = 0;
 };
 

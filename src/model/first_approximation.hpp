@@ -71,11 +71,16 @@ I characteristic_exponent(const I& A, int l) {
 // kappa = (sin 2 pi lambda / sin 2a)^(1/2), (6.3).  In region l both sines have the sign
 // (-1)^(l-1), so the quotient is positive; a box too close to a border (sin 2a or
 // sin 2 pi lambda near 0) is rejected rather than given a meaningless enclosure.
+// kappa_squared_of: the quotient itself, checked positive; kappa_of: its square root.
 template <class I>
-I kappa_of(const I& sin2pilambda, const I& a) {
+I kappa_squared_of(const I& sin2pilambda, const I& a) {
   const I q = sin2pilambda / sin(I(2) * a);
   if (!(lower_of(q) > 0)) throw std::domain_error("kappa: sin 2 pi lambda / sin 2a is not certainly positive (too close to a region border)");
-  return sqrt(q);
+  return q;
+}
+template <class I>
+I kappa_of(const I& sin2pilambda, const I& a) {
+  return sqrt(kappa_squared_of(sin2pilambda, a));
 }
 
 // On the resonance curve of region l: sin 2 pi lambda = sin((2l-1) pi/2) = (-1)^(l-1) exactly.

@@ -45,6 +45,13 @@ I c20_of(const I& a, const I& b) {
 enum class coefficient_scale { none, ab_squared };
 
 // The v-independent quantities of one parameter point, as enclosures.
+// kappa_scaled (model_params::scale_by_kappa): the parameters with which normal_form_integrands_t
+// returns kappa^2 times the integrand of c11 and kappa^4 times the others.  In the closed form below
+// u, w carry 1/kappa and kappa, and lambda/2 enters only beside <A>, <B> ~ |u|^2, |w|^2, so with
+// kappa u, kappa w in their place (kappa slot = kappa^2, inv_kappa slot = 1) and kappa^2 lambda/2 for
+// lambda/2 the c11 integrand (degree 1 in these) gets the factor kappa^2 and the quartic ones kappa^4:
+// polynomials in kappa^2 = sin 2 pi lambda / sin 2a, with no 1/kappa left.  That is what keeps them
+// bounded as |A| -> 1, where delta itself grows like 1/sin^2 2 pi lambda.
 template <class I>
 struct model_params {
   int region = 0;   // l
@@ -53,6 +60,14 @@ struct model_params {
   I a, b, lambda, kappa;
   // derived, computed once by finish()
   I ab, a2b2, a2b, half_a2b, inv_kappa, inv_pi, a_over_2pi, c20, h20c, h02c, half_lambda, inv24, c17_4, c25_4;
+
+  // After finish(), with kappa2 = kappa^2 > 0: the kappa-scaled parameters (see above); kappa is then
+  // no longer kappa.
+  void scale_by_kappa(const I& kappa2) {
+    kappa = kappa2;
+    inv_kappa = I(1);
+    half_lambda = kappa2 * lambda / I(2);
+  }
 
   void finish(coefficient_scale scale = coefficient_scale::none) {
     const I pi = constant_pi<I>();

@@ -26,10 +26,12 @@ idouble disk_plane_functions::first_approximation(const idouble& a, const idoubl
   return boost::numeric::intersect(monodromy_half_trace(a, b), monodromy_half_trace(ma, mb) + Aa * (a - ma) + Ab * (b - mb));
 }
 plane_enclosure<idouble> disk_plane_functions::delta(const idouble& a, const idouble& b) const {
-  const delta_box<idouble> d = delta_on_box_second_order(a, b, quad_bits);
+  const delta_box<idouble> d = delta_on_box_second_order(a, b, quad_bits, delta_form::kappa4);
   return {d.value, d.da, d.db, d.at_mid};
 }
-idouble disk_plane_functions::delta_edge(const idouble& a, const idouble& b) const { return delta_on_a_edge_second_order(a, b, quad_bits); }
+idouble disk_plane_functions::delta_edge(const idouble& a, const idouble& b) const {
+  return delta_on_a_edge_second_order(a, b, quad_bits, delta_form::kappa4);
+}
 
 void set_plane_set(plane_options& o, const std::string& eta, const std::string& b_min, const std::string& b_max) {
   const auto enclosed = [](const std::string& text, const char* what, double lo, double hi) {
@@ -102,10 +104,10 @@ plane_result plane_certify(const plane_options& o) {
   const std::vector<idouble> cols = plane_columns(R, o.tiles);
   const auto [first, last] = tile_columns(cols.size(), o.tiles, o.tile);
   r.tile_a = idouble(cols[first].lower(), cols[last - 1].upper());
-  std::vector<std::vector<plane_box<idouble>>> out(last - first);
-  std::vector<long> evaluated(last - first, 0);
+  std::vector<long> evaluated;
   const disk_plane_functions f;
-  parallel_for(last - first, o.threads, [&](size_t k) { out[k] = plane_branch_and_bound(f, cols[first + k], R.b, o.bnb, evaluated[k]); });
+  auto out = plane_branch_and_bound_columns(f, std::vector<idouble>(cols.begin() + static_cast<long>(first), cols.begin() + static_cast<long>(last)), R.b,
+                                            o.bnb, usable_threads(o.threads), evaluated);
   for (size_t k = 0; k < out.size(); ++k) {
     r.evaluated += evaluated[k];
     for (auto& x : out[k]) r.boxes.push_back(std::move(x));

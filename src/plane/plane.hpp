@@ -21,9 +21,12 @@
 namespace diskcert {
 
 // The disk's functions for plane_branch_and_bound (double intervals): A (5.3) over a box by its mean
-// value form; delta over a box and over a thick-a edge by Taylor's theorem to second order with the
-// Hessian enclosed over the box (model/delta_slope.hpp), quadrature truncation 2^-24 relative (cost,
-// not validity: the bound is added).
+// value form; "delta" is kappa^4 delta (delta_form::kappa4: kappa^2 = sin 2 pi lambda / sin 2a, certified
+// positive, so the same signs and zero set as delta, without delta's growth as |A| -> 1), over a box and
+// over a thick-a edge by Taylor's theorem to second order with the Hessian enclosed over the box
+// (model/delta_slope.hpp), quadrature truncation 2^-24 relative (cost, not validity: the bound is added).
+// Every rule of plane_bnb.hpp needs only the sign and the b-monotonicity of the function, both shared
+// by delta and kappa^4 delta on a vertical segment where kappa^4 delta is monotone.
 struct disk_plane_functions {
   idouble first_approximation(const idouble& a, const idouble& b) const;
   plane_enclosure<idouble> delta(const idouble& a, const idouble& b) const;

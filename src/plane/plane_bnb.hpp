@@ -33,9 +33,12 @@
 //   I delta_edge(a, b) const;                         // delta over a thick-a, thin-b edge (may throw)
 #include <array>
 #include <cmath>
-#include <deque>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "interval/interval.hpp"
@@ -98,6 +101,19 @@ int sign_of(const I& x) { return x.lower() > 0 ? 1 : (x.upper() < 0 ? -1 : 0); }
 template <class I>
 double magnitude(const I& x) { return std::max(-x.lower(), x.upper()); }
 
+// Whether the box's corners prove that it meets the boundary of S (one certainly inside, one outside).
+template <class I, class F>
+bool corners_meet_boundary(const F& f, const plane_box<I>& x, double eta) {
+  int in = 0, out = 0;
+  for (double ca : {x.a.lower(), x.a.upper()})
+    for (double cb : {x.b.lower(), x.b.upper()}) {
+      const I c = f.first_approximation(I(ca), I(cb));
+      in += certainly_inside(c, eta);
+      out += certainly_outside(c, eta);
+    }
+  return in > 0 && out > 0;
+}
+
 // A box not certainly inside S: outside, excluded (at the boundary resolution, or the smallest width)
 // or left undecided to be split.
 template <class I, class F>
@@ -105,14 +121,7 @@ void classify_at_boundary(const F& f, plane_box<I>& x, const plane_bnb_options& 
   const I &a = x.a, &b = x.b;
   const bool fine = a.upper() - a.lower() <= o.boundary_a_width && b.upper() - b.lower() <= o.boundary_b_rel_width * b.upper();
   if (!fine && !smallest) return;
-  int in = 0, out = 0;
-  for (double ca : {a.lower(), a.upper()})
-    for (double cb : {b.lower(), b.upper()}) {
-      const I c = f.first_approximation(I(ca), I(cb));
-      in += certainly_inside(c, o.eta);
-      out += certainly_outside(c, o.eta);
-    }
-  if (in > 0 && out > 0) x.kind = plane_kind::excluded;
+  if (corners_meet_boundary(f, x, o.eta)) x.kind = plane_kind::excluded;
 }
 
 // Where delta = 0 is estimated to pass (linearised at the midpoint; an estimate only, for the cuts).
@@ -325,29 +334,104 @@ bool verify_plane_box(const F& f, const plane_box<I>& x, double eta) {
 
 }  // namespace detail
 
-// Covers R = a x b by classified boxes (in the order they were finished).
+namespace detail {
+// One step of the branch and bound on the pending box p: classified, then finished (appended to done)
+// or cut (its parts appended to parts, in order of a, then b).  at_limit: the work limit is reached, so
+// nothing is cut.
+template <class I, class F>
+void bnb_step(const F& f, const plane_pending<I>& p, const plane_bnb_options& o, bool at_limit, std::vector<plane_box<I>>& done,
+              std::vector<plane_pending<I>>& parts) {
+  const double wa = p.a.upper() - p.a.lower(), wb = p.b.upper() - p.b.lower();
+  // at the smallest width a boundary box is excluded when its corners allow; at the work limit no
+  // box is split, and a boundary box not yet at its resolution stays undecided
+  const bool smallest = !(wa > o.min_a_width) && !(wb > o.min_b_rel_width * p.b.upper());
+  plane_box<I> x = classify(f, p, o, smallest);
+  if (x.kind != plane_kind::undecided || smallest || at_limit) {
+    done.push_back(x);
+    return;
+  }
+  parts = cut(f, x, o);
+  if (parts.empty()) done.push_back(x);
+}
+}  // namespace detail
+
+// Covers R = a x b by classified boxes (in the order they were finished), depth first.
 template <class I, class F>
 std::vector<plane_box<I>> plane_branch_and_bound(const F& f, const I& a, const I& b, const plane_bnb_options& o, long& evaluated) {
   std::vector<plane_box<I>> done;
-  std::deque<detail::plane_pending<I>> todo = {{a, b}};
+  std::vector<detail::plane_pending<I>> todo = {{a, b}}, parts;  // a stack: the last part first
   while (!todo.empty()) {
-    const detail::plane_pending<I> p = todo.front();
-    todo.pop_front();
+    const detail::plane_pending<I> p = todo.back();
+    todo.pop_back();
     ++evaluated;
-    const double wa = p.a.upper() - p.a.lower(), wb = p.b.upper() - p.b.lower();
-    // at the smallest width a boundary box is excluded when its corners allow; at the work limit no
-    // box is split, and a boundary box not yet at its resolution stays undecided
-    const bool smallest = !(wa > o.min_a_width) && !(wb > o.min_b_rel_width * p.b.upper());
-    plane_box<I> x = detail::classify(f, p, o, smallest);
-    if (x.kind != plane_kind::undecided || smallest || evaluated >= o.max_boxes) {
-      done.push_back(x);
-      continue;
-    }
-    const auto parts = detail::cut(f, x, o);
-    if (parts.empty()) done.push_back(x);
-    for (auto it = parts.rbegin(); it != parts.rend(); ++it) todo.push_front(*it);
+    parts.clear();
+    detail::bnb_step(f, p, o, evaluated >= o.max_boxes, done, parts);
+    todo.insert(todo.end(), parts.rbegin(), parts.rend());
   }
   return done;
+}
+
+// The same over several columns at once on `threads` threads sharing one stack of pending boxes, so
+// that a column costing far more than the others is still worked on by every thread.  out[k]: the
+// boxes of columns[k], in no particular order (callers sort them); evaluated[k]: boxes evaluated in it,
+// each column with its own work limit.  Each box's classification depends on that box alone (its ends
+// and inherited edges), so the set of boxes does not depend on the threads or the schedule, except
+// which boxes are left undecided when a column reaches its work limit.  f must be callable from
+// several threads at once.  The first exception thrown is rethrown after every thread has stopped.
+template <class I, class F>
+std::vector<std::vector<plane_box<I>>> plane_branch_and_bound_columns(const F& f, const std::vector<I>& columns, const I& b, const plane_bnb_options& o,
+                                                                      int threads, std::vector<long>& evaluated) {
+  struct item {
+    size_t column;
+    detail::plane_pending<I> p;
+  };
+  std::vector<std::vector<plane_box<I>>> out(columns.size());
+  evaluated.assign(columns.size(), 0);
+  std::vector<item> stack;
+  for (size_t k = columns.size(); k-- > 0;) stack.push_back({k, {columns[k], b}});
+  std::mutex mu;
+  std::condition_variable cv;
+  int busy = 0;
+  std::exception_ptr error;
+  const auto worker = [&] {
+    std::vector<plane_box<I>> done;
+    std::vector<detail::plane_pending<I>> parts;
+    std::unique_lock<std::mutex> lock(mu);
+    for (;;) {
+      cv.wait(lock, [&] { return !stack.empty() || busy == 0; });
+      if (stack.empty()) break;  // and nothing is being worked on: the cover is complete
+      const item it = stack.back();
+      stack.pop_back();
+      ++busy;
+      const bool at_limit = ++evaluated[it.column] >= o.max_boxes;
+      lock.unlock();
+      done.clear();
+      parts.clear();
+      try {
+        detail::bnb_step(f, it.p, o, at_limit, done, parts);
+      } catch (...) {
+        lock.lock();
+        if (!error) error = std::current_exception();
+        stack.clear();
+        parts.clear();
+        done.clear();
+        lock.unlock();
+      }
+      lock.lock();
+      --busy;
+      for (auto& x : done) out[it.column].push_back(std::move(x));
+      if (!error)
+        for (auto q = parts.rbegin(); q != parts.rend(); ++q) stack.push_back({it.column, *q});
+      cv.notify_all();
+    }
+    cv.notify_all();
+  };
+  std::vector<std::thread> pool;
+  for (int k = 1; k < std::max(1, threads); ++k) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return out;
 }
 
 }  // namespace diskcert

@@ -394,7 +394,19 @@ plane_options plane_job(const claim& c) {
   return o;
 }
 
-claim_verdict judge_plane(const claim& c, const plane_result& r) {
+namespace {
+// Which certificate decides the points of the resonance curve A = 0 inside S.
+std::string resonance_points_text(const plane_options& o, const certify_result* curve) {
+  const std::string none = "not decided by this run (the section claim of region " + std::to_string(o.region) + " decides them)";
+  if (!curve || !curve->whole_curve || curve->region != o.region) return none;
+  if (!(curve->range_lo_exact <= mp_real(o.b_min) && curve->range_hi_exact >= mp_real(o.b_max))) return none + "; this run's curve certificate does not cover b in S";
+  if (!curve->whole_curve_certified) return "the resonance curve's certificate in this run is not certified";
+  return "decided by the resonance curve's certificate of this run, b in (" + curve->range_lo + ", " + curve->range_hi + "]: " +
+         std::to_string(curve->sections.size()) + " instability section(s), stable elsewhere (6.9)";
+}
+}  // namespace
+
+claim_verdict judge_plane(const claim& c, const plane_result& r, const certify_result* curve) {
   claim_verdict v;
   const auto n = [&](plane_kind k) { return std::to_string(r.count[static_cast<size_t>(k)]); };
   const plane_options& o = r.options;
@@ -409,6 +421,7 @@ claim_verdict judge_plane(const claim& c, const plane_result& r) {
                       n(plane_kind::stable) + " / " + n(plane_kind::resonance) + " / " + n(plane_kind::zero_curve) + " / " + n(plane_kind::excluded) + " / " + n(plane_kind::outside)});
   v.checks.push_back({"undecided boxes", n(plane_kind::undecided)});
   v.checks.push_back({"delta = 0 chains, graphs over a", std::to_string(r.chains.size()) + ", " + std::to_string(graphs)});
+  v.checks.push_back({"points of A = 0 in S (not claimed by the plane)", resonance_points_text(o, curve)});
   if (r.certified) {
     v.outcome = claim_outcome::certified;
     v.reasons.push_back("every box of S is stable, resonance or zero_curve (or excluded at the boundary of S), and " +

@@ -86,7 +86,10 @@ claim_verdict judge(const claim& c, const certify_result& r);
 // its judgement: certified when the plane is (no box undecided, every delta = 0 chain a graph),
 // otherwise undecided (a box certificate cannot refute the paper's sentence).
 plane_options plane_job(const claim& c);
-claim_verdict judge_plane(const claim& c, const plane_result& r);
+// curve: the whole resonance curve of the same region certified in the same run (a section claim's
+// certify_result), or null; it is named as what decides the points of A = 0 in S (the plane claims
+// only the points off it), and does not change the outcome.
+claim_verdict judge_plane(const claim& c, const plane_result& r, const certify_result* curve = nullptr);
 // perturbed_hamiltonian: every check the chain rests on agrees; series_3_4: the printed (3.4) agrees.
 claim_verdict judge_derivation(const claim& c, const derivation_result& r);
 

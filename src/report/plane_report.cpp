@@ -7,6 +7,7 @@
 #include "certify/certify.hpp"
 #include "interval/decimal.hpp"
 #include "report/enclosure.hpp"
+#include "report/svg_plot.hpp"
 #include "util/input.hpp"
 
 namespace diskcert {
@@ -25,18 +26,20 @@ json::value end_json(const plane_chain_end& e) {
                       {"next_to", e.next_to.empty() ? json::value("the rectangle's edge") : json::value(next)}};
 }
 
+const char* const taylor_form = "Taylor form (second order)";
+
 json::value box_json(const plane_box<idouble>& x) {
   json::object o{{"a", exact_pair(x.a)}, {"b", exact_pair(x.b)}, {"kind", plane_kind_text(x.kind)}, {"A", enclosure_json(x.A)}};
   if (x.kind == plane_kind::stable || x.kind == plane_kind::resonance) {
-    o.emplace_back("delta", enclosure_json(x.value));
-    o.emplace_back("delta_by", x.by_edges ? "hull of the edges (d delta/db != 0)" : "mean value form");
+    o.emplace_back("kappa4_delta", enclosure_json(x.value));
+    o.emplace_back("kappa4_delta_by", x.by_edges ? "hull of the edges (monotone in b)" : taylor_form);
   }
   if (x.by_edges || x.kind == plane_kind::zero_curve) {
-    o.emplace_back("delta_bottom", enclosure_json(x.bottom));
-    o.emplace_back("delta_top", enclosure_json(x.top));
+    o.emplace_back("kappa4_delta_bottom", enclosure_json(x.bottom));
+    o.emplace_back("kappa4_delta_top", enclosure_json(x.top));
   }
   if (x.kind == plane_kind::zero_curve) {
-    o.emplace_back("d_delta_db", enclosure_json(x.value));
+    o.emplace_back("d_kappa4_delta_db", enclosure_json(x.value));
     o.emplace_back("bottom_sign", x.bottom_sign);
     o.emplace_back("meets_resonance", x.meets_resonance);
   }
@@ -70,11 +73,13 @@ json::value plane_json(const plane_result& r, bool with_list) {
       {"verdict", r.certified ? "certified" : "undecided"},
       {"evaluated", r.evaluated},
       {"max_boxes", o.bnb.max_boxes},
-      {"method", "2-D branch and bound in double intervals: A (5.3) by its mean value form in a and b over each box; delta by Taylor's "
-                 "theorem to second order (gradient at the midpoint, Hessian over the box by second-order forward differentiation through "
-                 "(5.3)-(6.8) and the validated quadrature), or, where d delta/db != 0 on the box, by the hull of its bottom and top edge "
-                 "enclosures (second order in a); zero_curve: d delta/db != 0 on the box and opposite certified signs of delta on its bottom "
-                 "and top edges"},
+      {"enclosed_function", "kappa^4 delta, kappa^2 = sin 2 pi lambda / sin 2a (6.3), certified > 0 on every box: it has delta's sign and "
+                            "zeros, and stays bounded as |A| -> 1 where delta grows like 1/sin^2 2 pi lambda"},
+      {"method", "2-D branch and bound in double intervals: A (5.3) by its mean value form in a and b over each box; kappa^4 delta by "
+                 "Taylor's theorem to second order (gradient at the midpoint, Hessian over the box by second-order forward differentiation "
+                 "through (5.3)-(6.8) and the validated quadrature), or, where its b-derivative != 0 on the box, by the hull of its bottom and "
+                 "top edge enclosures (second order in a); zero_curve: d(kappa^4 delta)/db != 0 on the box and opposite certified signs on its "
+                 "bottom and top edges"},
       {"software", software_json()},
       {"seconds", r.seconds}};
   if (r.merged_tiles > 0) out.emplace_back("merged_from_tiles", r.merged_tiles);
@@ -106,8 +111,86 @@ std::string plane_text(const plane_result& r) {
   for (const auto& c : r.chains)
     s << "    " << c.boxes << " boxes, a in [" << decimal_down(mp_real(c.a_lo), 8) << ", " << decimal_up(mp_real(c.a_hi), 8) << "]"
       << (c.graph ? ", a graph over a" : ", not a graph over a") << "; ends next to " << next(c.left) << " and " << next(c.right) << "\n";
-  s << "  " << r.evaluated << " boxes evaluated, " << r.seconds << " s\n";
+  s << "  " << r.evaluated << " boxes evaluated, " << r.seconds << " s" << (r.merged_tiles > 0 ? " (summed over the tiles)" : "") << "\n";
   return s.str();
+}
+
+namespace {
+std::string ends_text(const plane_chain_end& e) {
+  if (e.next_to.empty()) return "the rectangle's edge";
+  std::string t;
+  for (plane_kind k : e.next_to) t += (t.empty() ? "" : "/") + std::string(plane_kind_text(k));
+  return t;
+}
+}  // namespace
+
+std::string plane_markdown(const plane_result& r) {
+  const plane_options& o = r.options;
+  std::ostringstream s;
+  s << "# Certificate: the plane of region " << o.region << "\n\n";
+  s << "S = {(a, b) in region " << o.region << " : |A(a, b)| <= 1 - eta, b_min <= b <= b_max} with eta >= " << down(o.eta) << ", b_min <= " << down(o.b_min)
+    << ", b_max >= " << up(o.b_max) << " (the decimals asked for, enclosed so that S only grows). **Verdict: "
+    << (r.certified ? "certified" : "undecided") << "**: "
+    << (r.certified ? "every box of S is stable (delta != 0: orbitally stable by (6.8)), on a resonance curve's box, or crossed by a delta = 0 curve that "
+                      "is the graph of one function of a per chain; only boxes meeting the boundary of S are excluded."
+                    : "some box is undecided or a chain is not a graph over a, so the claim is not proved on S.")
+    << "\n\n";
+  if (r.merged_tiles > 0) s << "Merged from " << r.merged_tiles << " tile certificates (exact cover of the rectangle checked).\n\n";
+  else if (o.tiles > 1) s << "Tile " << o.tile << " of " << o.tiles << ": a in [" << decimal_down(mp_real(r.tile_a.lower()), 17) << ", " << decimal_up(mp_real(r.tile_a.upper()), 17) << "] only.\n\n";
+  s << "| kind | boxes | area (rounded up) | what it proves |\n|---|---|---|---|\n";
+  const char* what[6] = {"|A| > 1 - eta on the whole box: outside S",
+                         "delta != 0 on the whole box (kappa^4 delta has a certified sign): orbitally stable by (6.8)",
+                         "as stable, but A = 0 may meet the box: its points on the resonance curve are decided by the curve's certificate (6.9)",
+                         "d(kappa^4 delta)/db != 0 and opposite signs on the bottom and top edges: one zero of delta on each vertical line",
+                         "meets the boundary of S (at the boundary resolution): not claimed",
+                         "none of these at the smallest width or within the work limit"};
+  for (size_t k = 0; k < r.count.size(); ++k)
+    s << "| " << plane_kind_text(static_cast<plane_kind>(k)) << " | " << r.count[k] << " | " << decimal_up(mp_real(r.area[k]), 6) << " | " << what[k] << " |\n";
+  s << "\n## delta = 0 in S: " << r.chains.size() << " chain(s)\n\n";
+  if (!r.chains.empty()) {
+    s << "| boxes | a from | a to | a graph over a | left end next to | right end next to |\n|---|---|---|---|---|---|\n";
+    for (const auto& c : r.chains)
+      s << "| " << c.boxes << " | " << down(c.a_lo) << " | " << up(c.a_hi) << " | " << (c.graph ? "yes" : "**no**") << " | " << ends_text(c.left) << " | "
+        << ends_text(c.right) << " |\n";
+    s << "\n";
+  }
+  s << "**What lies outside S** is not claimed: |A| > 1 - eta (the first approximation's instability, |A| > 1, and the strip 1 - eta < |A| <= 1 "
+       "next to it), b < b_min, b > b_max, the excluded boxes along the boundary of S, and the points of the resonance curves themselves "
+       "(the `section` certificates decide those).\n\n";
+  s << "**Method.** " << *plane_json(r, false).find("method")->as_string() << ". The function enclosed is kappa^4 delta, kappa^2 = sin 2 pi lambda / sin 2a "
+       "(6.3) certified > 0 on every box, which has the signs and zeros of delta. " << r.evaluated << " boxes evaluated in " << r.seconds << " s.\n";
+  return s.str();
+}
+
+std::string plane_svg(const plane_result& r) {
+  svg_axes ax;
+  ax.title = "Region " + std::to_string(r.options.region) + ": the certified plane (b on a log scale)";
+  ax.subtitle = std::string(r.certified ? "certified" : "undecided") + ", " + std::to_string(r.boxes.size()) + " boxes; white: outside S";
+  ax.x_label = "a";
+  ax.y_label = "log10 b";
+  ax.id = "plane" + std::to_string(r.options.region);
+  ax.x_lo = r.a_range.lower();
+  ax.x_hi = r.a_range.upper();
+  ax.y_lo = std::log10(r.b_range.lower());
+  ax.y_hi = std::log10(r.b_range.upper());
+  const char* colour[6] = {"#ffffff", "#a6d96a", "#74add1", "#d7191c", "#bdbdbd", "#000000"};
+  const char* label[6] = {"", "stable (delta != 0)", "resonance box", "zero_curve (delta = 0 crosses)", "excluded (boundary of S)", "undecided"};
+  std::vector<svg_boxes> layers;
+  for (size_t k = 1; k < 6; ++k) {
+    svg_boxes layer{label[k], colour[k], {}};
+    // boxes in order of a, then b: a run of boxes of this kind on the same a-range, each on top of the
+    // last, is drawn as one rectangle
+    for (const auto& x : r.boxes) {
+      if (static_cast<size_t>(x.kind) != k) continue;
+      auto& last = layer.boxes;
+      if (!last.empty() && last.back()[0] == x.a.lower() && last.back()[1] == x.a.upper() && last.back()[3] == std::log10(x.b.lower()))
+        last.back()[3] = std::log10(x.b.upper());
+      else
+        last.push_back({x.a.lower(), x.a.upper(), std::log10(x.b.lower()), std::log10(x.b.upper())});
+    }
+    if (!layer.boxes.empty()) layers.push_back(std::move(layer));
+  }
+  return render_plot(ax, {}, layers, {}, {});
 }
 
 // ---- reading a plane certificate back (for plane merge) -------------------------------------------
@@ -162,15 +245,15 @@ plane_box<idouble> box_of(const json::value& v) {
   x.kind = kind_of(text_of(v, "kind"));
   x.A = decimal_pair_of(v, "A");
   if (x.kind == plane_kind::stable || x.kind == plane_kind::resonance) {
-    x.value = decimal_pair_of(v, "delta");
-    x.by_edges = text_of(v, "delta_by") != "mean value form";
+    x.value = decimal_pair_of(v, "kappa4_delta");
+    x.by_edges = text_of(v, "kappa4_delta_by") != taylor_form;
   }
   if (x.by_edges || x.kind == plane_kind::zero_curve) {
-    x.bottom = decimal_pair_of(v, "delta_bottom");
-    x.top = decimal_pair_of(v, "delta_top");
+    x.bottom = decimal_pair_of(v, "kappa4_delta_bottom");
+    x.top = decimal_pair_of(v, "kappa4_delta_top");
   }
   if (x.kind == plane_kind::zero_curve) {
-    x.value = decimal_pair_of(v, "d_delta_db");
+    x.value = decimal_pair_of(v, "d_kappa4_delta_db");
     x.bottom_sign = static_cast<int>(integer_of(v, "bottom_sign"));
     const auto m = field(v, "meets_resonance").as_bool();
     if (!m || (x.bottom_sign != 1 && x.bottom_sign != -1)) bad("a zero_curve box without bottom_sign +-1 or meets_resonance");

@@ -13,6 +13,12 @@ namespace diskcert {
 // ends, kind, the enclosures that decide it).
 json::value plane_json(const plane_result& r, bool with_list);
 std::string plane_text(const plane_result& r);
+// The certificate in words (Markdown): the set, the verdict, the boxes by kind with what each proves,
+// the delta = 0 chains, what lies outside S, the method.
+std::string plane_markdown(const plane_result& r);
+// The boxes drawn in (a, log10 b), coloured by kind (the certified-stable area shaded green; white is
+// outside S).  An illustration: the certificate is the box list.
+std::string plane_svg(const plane_result& r);
 
 // A plane certificate written by plane_json(r, true) read back: options (region, the exact set,
 // tile), rectangle, evaluated, seconds and every box with its kind and deciding enclosures (decimal

@@ -8,6 +8,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 #include "interval/decimal.hpp"
@@ -61,6 +62,15 @@ std::pair<std::string, std::string> parse_b_range(const std::string& lo, const s
   const idouble l = parse_interval<idouble>(lo), h = parse_interval<idouble>(hi);
   if (!(h.lower() > l.upper())) throw input_error(what + " needs LO < HI, got " + lo + ", " + hi);
   return {lo, hi};
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw io_error("cannot read " + path);
+  std::ostringstream text;
+  text << in.rdbuf();  // an empty file sets text's failbit and leaves it empty: still its whole text
+  if (in.bad()) throw io_error("cannot read " + path);
+  return text.str();
 }
 
 }  // namespace diskcert

@@ -34,4 +34,7 @@ bool decimal_is_zero(const std::string& text);
 std::pair<std::string, std::string> parse_b_range(const std::string& lo, const std::string& hi, const std::string& what, double max_b = 1e300,
                                                   bool zero_start = false);
 
+// The whole of a file; io_error if it cannot be read.
+std::string read_text_file(const std::string& path);
+
 }  // namespace diskcert
