@@ -155,7 +155,9 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  --b-max B           0.1 < B <= 20 (default 2.5)\n"
        "  --cells N           a-cells per curve, 4..4096 (default 160)\n"
        "  --out DIR           default reports\n"
-       "  --threads N         1..256 (default: every core)\n"},
+       "  --threads N         1..256 (default: every core)\n"
+       "  --plane DIR         shade the stable boxes of every plane certificate in DIR (a plane claim's NAME.boxes.json,\n"
+       "                      plane --out's plane_regionL.json; tiles are left to their merged certificate)\n"},
       {"physical",
        "diskcert physical --radius R --spin W --axis vertical|horizontal --height H [options]\n"
        "  a disk in SI units: (a, b) by (4.8), the verdict, its certificate and the nearest flagged points\n"

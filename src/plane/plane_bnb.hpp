@@ -234,17 +234,39 @@ std::vector<std::pair<double, I>> safe_b_cuts(const F& f, const plane_box<I>& x,
   return {};
 }
 
-// A box at the boundary of S (or one that cannot be cut in a) is cut in b at the middle (the geometric
-// mean when b1 > 2 b0), or a little off it, where delta has a certified sign on the cut (so that the
-// zero curve does not run along it inside S); where delta is not defined or has no sign there, plainly
-// at the middle, with no edge enclosure.
+// Whether the zero curve in S cannot cross the segment a x {t}: delta has a certified sign on it, or on
+// each of 4 equal parts it has one or |A| > 1 - eta certainly (no point of S there).  Returns delta's
+// enclosure on the segment when it has a sign, [-1, 1] when it is safe without one (nothing to inherit:
+// the boxes next to the cut compute their own edges), nullopt when it may be crossed.
 template <class I, class F>
-std::vector<std::pair<double, I>> boundary_b_cut(const F& f, const plane_box<I>& x) {
+std::optional<I> safe_cut_edge(const F& f, const I& a, double t, double eta) {
+  if (const auto e = signed_edge(f, a, t)) return e;
+  constexpr int parts = 4;
+  const double lo = a.lower(), w = a.upper() - a.lower();
+  for (int k = 0; k < parts; ++k) {
+    // consecutive parts share their ends, the first starts at lo and the last ends at hi: they cover a
+    const double p0 = k == 0 ? lo : lo + w * k / parts, p1 = k + 1 == parts ? a.upper() : lo + w * (k + 1) / parts;
+    const I piece(p0, p1);
+    if (certainly_outside(f.first_approximation(piece, I(t)), eta) || signed_edge(f, piece, t)) continue;
+    return std::nullopt;
+  }
+  return I(-1, 1);
+}
+
+// A box at the boundary of S (or one that cannot be cut in a) is cut in b at the middle (the geometric
+// mean when b1 > 2 b0), or off it by up to a quarter of its height, where the cut is safe (safe_cut_edge:
+// so that the zero curve does not cross it inside S, which would leave the box below the crossing
+// undecidable: the curve would leave it through its top edge).  No safe cut: empty when
+// a_cut_possible (the caller cuts in a: a vertical cut is crossed like any other), else plainly at the
+// middle, with no edge enclosure.
+template <class I, class F>
+std::vector<std::pair<double, I>> boundary_b_cut(const F& f, const plane_box<I>& x, double eta, bool a_cut_possible) {
   const double b0 = x.b.lower(), b1 = x.b.upper(), wb = b1 - b0, m = b1 > 2 * b0 ? std::sqrt(b0) * std::sqrt(b1) : boost::numeric::median(x.b);
   if (!(b0 < m && m < b1)) return {};
-  for (double t : {m, m - wb / 8, m + wb / 8})
+  for (double t : {m, m - wb / 8, m + wb / 8, m - wb / 4, m + wb / 4})
     if (b0 < t && t < b1)
-      if (const auto e = signed_edge(f, x.a, t)) return {{t, *e}};
+      if (const auto e = safe_cut_edge(f, x.a, t, eta)) return {{t, *e}};
+  if (a_cut_possible) return {};
   return {{m, I(-1, 1)}};
 }
 
@@ -263,7 +285,7 @@ std::vector<plane_pending<I>> cut(const F& f, const plane_box<I>& x, const plane
   }
   std::vector<std::pair<double, I>> cuts;
   if (can_b && inside) cuts = safe_b_cuts(f, x, prefer_b);
-  if (can_b && cuts.empty() && (!inside || !can_a) && (prefer_b || !can_a)) cuts = boundary_b_cut(f, x);
+  if (can_b && cuts.empty() && (!inside || !can_a) && (prefer_b || !can_a)) cuts = boundary_b_cut(f, x, o.eta, !inside && wa > o.boundary_a_width);
   std::vector<plane_pending<I>> parts;
   if (!cuts.empty()) {
     double lo = x.b.lower();

@@ -27,6 +27,12 @@ json::value end_json(const plane_chain_end& e) {
 }
 
 const char* const taylor_form = "Taylor form (second order)";
+const char* const method_text =
+    "2-D branch and bound in double intervals: A (5.3) by its mean value form in a and b over each box; kappa^4 delta by "
+    "Taylor's theorem to second order (gradient at the midpoint, Hessian over the box by second-order forward differentiation "
+    "through (5.3)-(6.8) and the validated quadrature), or, where its b-derivative != 0 on the box, by the hull of its bottom and "
+    "top edge enclosures (second order in a); zero_curve: d(kappa^4 delta)/db != 0 on the box and opposite certified signs on its "
+    "bottom and top edges";
 
 json::value box_json(const plane_box<idouble>& x) {
   json::object o{{"a", exact_pair(x.a)}, {"b", exact_pair(x.b)}, {"kind", plane_kind_text(x.kind)}, {"A", enclosure_json(x.A)}};
@@ -75,11 +81,7 @@ json::value plane_json(const plane_result& r, bool with_list) {
       {"max_boxes", o.bnb.max_boxes},
       {"enclosed_function", "kappa^4 delta, kappa^2 = sin 2 pi lambda / sin 2a (6.3), certified > 0 on every box: it has delta's sign and "
                             "zeros, and stays bounded as |A| -> 1 where delta grows like 1/sin^2 2 pi lambda"},
-      {"method", "2-D branch and bound in double intervals: A (5.3) by its mean value form in a and b over each box; kappa^4 delta by "
-                 "Taylor's theorem to second order (gradient at the midpoint, Hessian over the box by second-order forward differentiation "
-                 "through (5.3)-(6.8) and the validated quadrature), or, where its b-derivative != 0 on the box, by the hull of its bottom and "
-                 "top edge enclosures (second order in a); zero_curve: d(kappa^4 delta)/db != 0 on the box and opposite certified signs on its "
-                 "bottom and top edges"},
+      {"method", method_text},
       {"software", software_json()},
       {"seconds", r.seconds}};
   if (r.merged_tiles > 0) out.emplace_back("merged_from_tiles", r.merged_tiles);
@@ -157,7 +159,7 @@ std::string plane_markdown(const plane_result& r) {
   s << "**What lies outside S** is not claimed: |A| > 1 - eta (the first approximation's instability, |A| > 1, and the strip 1 - eta < |A| <= 1 "
        "next to it), b < b_min, b > b_max, the excluded boxes along the boundary of S, and the points of the resonance curves themselves "
        "(the `section` certificates decide those).\n\n";
-  s << "**Method.** " << *plane_json(r, false).find("method")->as_string() << ". The function enclosed is kappa^4 delta, kappa^2 = sin 2 pi lambda / sin 2a "
+  s << "**Method.** " << method_text << ". The function enclosed is kappa^4 delta, kappa^2 = sin 2 pi lambda / sin 2a "
        "(6.3) certified > 0 on every box, which has the signs and zeros of delta. " << r.evaluated << " boxes evaluated in " << r.seconds << " s.\n";
   return s.str();
 }
