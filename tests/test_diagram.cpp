@@ -213,6 +213,8 @@ BOOST_AUTO_TEST_CASE(diagram_shades_the_certified_stable_area_of_plane_certifica
   BOOST_TEST(md.find("`plane_region2.json`") != std::string::npos);
   BOOST_TEST(svg.find("certified stable, delta != 0") != std::string::npos);
   BOOST_TEST(r.out.find("region 2: certified-stable area shaded from plane_region2.json") != std::string::npos, r.out);
+  BOOST_TEST(r.out.find("boxes, certified)") != std::string::npos, r.out);
+  BOOST_TEST(r.out.find(" (0 boxes") == std::string::npos, r.out);
   const fs::path e = d / "unshaded";
   const auto u = run({"diagram", "--regions", "1", "--cells", "16", "--out", e.string(), "--threads", "2"});
   BOOST_TEST_REQUIRE(u.code == 0, u.err);

@@ -246,7 +246,9 @@ json::value diagram_json(const diagram_result& d) {
                       {"seconds", d.seconds}};
 }
 
-plane_shading shading_of(const plane_result& r, const std::string& source) {
+plane_shading shading_of(const plane_result& read, const std::string& source) {
+  plane_result r = read;
+  plane_tally(r);  // counts, areas, verdict and the order of the boxes, from the boxes (a certificate read back has only those)
   plane_shading p;
   p.region = r.options.region;
   p.source = source;
