@@ -220,7 +220,7 @@ BOOST_AUTO_TEST_CASE(the_plane_command) {
   const json::value j = json::parse(r.out);
   for (const char* k : {"region", "set", "boxes", "undecided_boxes", "chains", "area", "verdict", "seconds"}) BOOST_TEST(j.find(k) != nullptr, k);
   BOOST_TEST(*j.find("verdict")->as_string() == "certified");
-  for (const char* k : {"stable", "zero_curve", "resonance", "excluded", "outside", "undecided"}) BOOST_TEST(j.find("area")->find(k) != nullptr, k);
+  for (const char* k : {"certified_stable", "stable", "zero_curve", "resonance", "excluded", "outside", "undecided"}) BOOST_TEST(j.find("area")->find(k) != nullptr, k);
   // the decimal inputs are enclosed from their strings so that S only grows: b_min = 0.1 (whose nearest
   // double lies above 0.1) starts the rectangle at or below 0.1
   const auto r2 = testing_support::run({"plane", "--region", "1", "--b-min", "0.1", "--b-max", "0.101", "--format", "json"});

@@ -55,7 +55,7 @@ json::value box_json(const plane_box<idouble>& x) {
 
 json::value plane_json(const plane_result& r, bool with_list) {
   const plane_options& o = r.options;
-  json::object counts, area;
+  json::object counts, area{{"certified_stable", up(r.area[static_cast<size_t>(plane_kind::stable)])}};  // the stable boxes' area
   for (size_t k = 0; k < r.count.size(); ++k) {
     counts.emplace_back(plane_kind_text(static_cast<plane_kind>(k)), r.count[k]);
     area.emplace_back(plane_kind_text(static_cast<plane_kind>(k)), up(r.area[k]));

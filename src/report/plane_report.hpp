@@ -8,7 +8,7 @@
 namespace diskcert {
 
 // JSON keys: region, set {eta, b_min, b_max, definition}, rectangle, boxes (counts by kind),
-// undecided_boxes, chains (each: boxes, a {lo, hi}, graph), area (by kind, rounded up), verdict
+// undecided_boxes, chains (each: boxes, a {lo, hi}, graph), area (certified_stable = the stable boxes, and by kind; rounded up), verdict
 // (certified | undecided), evaluated, method, software, seconds; with_list adds box_list (each box: exact
 // ends, kind, the enclosures that decide it).
 json::value plane_json(const plane_result& r, bool with_list);
