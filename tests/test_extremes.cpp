@@ -12,6 +12,7 @@
 #include "model/evaluate.hpp"
 #include <regex>
 #include "test_support.hpp"
+#include "reference_model.hpp"
 
 using namespace diskcert;
 using testing_support::overlap;
@@ -63,6 +64,31 @@ BOOST_AUTO_TEST_CASE(large_b_up_to_1e4) {
       BOOST_TEST(overlap(*ed.delta, *em.delta));
       BOOST_TEST(overlap(*ed.rho, *em.rho));
       BOOST_TEST((ed.verdict == stability::stable || ed.verdict == stability::undecided));
+    }
+}
+
+// b -> infinity in double intervals: on the curves of regions 1-3 up to b = 1e6, eval's double intervals
+// (b given as a decimal) keep delta and rho to a relative radius <= 1e-10, and contain the independent
+// 60-digit values of the printed formulas (reference_model.hpp, Gauss-Kronrod).  Two things carry this:
+// the integrands with the cancelling (ab)^5 terms removed algebraically (large_b_split in
+// model/normal_form.hpp; without it region 3 at 1e6 is ~1e-8) and the node sums summed over panels in
+// double-double (flight_integrals.hpp; without it ~1e-3 at 1e6).
+BOOST_AUTO_TEST_CASE(large_b_double_intervals_to_1e6) {
+  using reference::real;
+  for (int l = 1; l <= 3; ++l)
+    for (const char* bt : {"100", "1e4", "1e5", "1e6"}) {
+      const auto ed = evaluate_resonant_text<idouble>(l, bt, q_delta | q_rho);
+      BOOST_REQUIRE(ed.delta && ed.rho);
+      const reference::values ref = reference::on_resonance(l, bt);
+      const std::pair<const idouble*, const real*> pairs[] = {{&*ed.delta, &ref.delta}, {&*ed.rho, &ref.rho}};
+      for (const auto& [x, r] : pairs) {
+        const double rel = std::exp2(log2_radius(*x) - log2_magnitude(*x));
+        BOOST_TEST(rel <= 1e-10, "region " << l << " b=" << bt << ": relative radius " << rel);
+        const real slack = abs(*r) * real("1e-25");  // the reference's own error is far below this
+        BOOST_TEST((real(x->lower()) <= *r + slack && *r - slack <= real(x->upper())),
+                   "region " << l << " b=" << bt << ": [" << x->lower() << ", " << x->upper() << "] misses " << r->str(20));
+      }
+      BOOST_TEST((ed.verdict == stability::stable));
     }
 }
 

@@ -112,14 +112,16 @@ BOOST_AUTO_TEST_CASE(linear_theory_identities_mpfr) {
 }
 
 // The invariant integrands equal the printed ones pointwise on the resonance curves, and both
-// routes give overlapping integrals off them.
+// routes give overlapping integrals off them; in both forms of the closed form (direct and large_ab,
+// whichever finish() would pick).
 BOOST_AUTO_TEST_CASE(invariant_integrands_equal_printed_ones) {
   std::mt19937_64 rng(testing_support::test_seed() + 1);
   std::uniform_real_distribution<double> uv(0, 2 * M_PI);
-  for (int i = 0; i < 100; ++i) {
+  for (int i = 0; i < 200; ++i) {
     const int l = 1 + i % 6;
-    const bool resonant = i % 2 == 0;
+    const bool resonant = (i / 2) % 2 == 0;
     auto p = random_params<idouble>(rng, l, resonant);
+    p.form = i % 2 == 0 ? integrand_form::direct : integrand_form::large_ab;
     const idouble v(uv(rng));
     const auto inv = normal_form_integrands(p, v, want_c11 | want_c02 | want_de);
     const auto rot = rotated_form_integrands(p, v, want_c11 | want_c02 | want_de);

@@ -66,7 +66,7 @@ int bench_extremes(const std::vector<std::string>& args, std::ostream& out) {
   std::vector<extreme_case> cases;
   for (const char* b : {"1e-2", "1e-4", "1e-6", "1e-8"})
     for (const char* l : {"1", "2", "3"}) cases.push_back({"b -> 0", l, "", b});
-  for (const char* b : {"10", "100", "1000", "1e4"})
+  for (const char* b : {"10", "100", "1000", "1e4", "1e5", "1e6"})
     for (const char* l : {"1", "2", "3"}) cases.push_back({"b -> infinity", l, "", b});
   for (const char* l : {"10", "20", "50"})
     for (const char* b : {"0.1", "1"}) cases.push_back({"high region", l, "", b});

@@ -191,6 +191,7 @@ model_params<ddball> to_ddball(const model_params<imp>& m) {
   p.region = m.region;
   p.n = m.n;
   p.detuned = m.detuned;
+  p.form = m.form;
   for (auto [to, from] : {std::pair{&p.a, &m.a}, {&p.b, &m.b}, {&p.lambda, &m.lambda}, {&p.kappa, &m.kappa}, {&p.ab, &m.ab}, {&p.a2b2, &m.a2b2},
                           {&p.a2b, &m.a2b}, {&p.half_a2b, &m.half_a2b}, {&p.inv_kappa, &m.inv_kappa}, {&p.inv_pi, &m.inv_pi},
                           {&p.a_over_2pi, &m.a_over_2pi}, {&p.c20, &m.c20}, {&p.h20c, &m.h20c}, {&p.h02c, &m.h02c},

@@ -14,9 +14,12 @@
 // accurate (double intervals only): the same parameters as double-double balls of tiny radius
 // (computed in MPFR, interval/ddball.hpp).  The node sums are then evaluated in ddball
 // arithmetic with double-double Gauss-Legendre nodes and weights, and only the truncation bound
-// (complex boxes) in double intervals; the truncation tolerance is set 2^-56 below the
-// integrand's size.  The result is still an enclosure in double intervals, now within a few
-// ulps instead of ~1000.
+// (complex boxes) in double intervals.  The panels' node terms are summed in double-double as well
+// and rounded to double once: at large b the integrals are ~(ab)^-2 times the integrands (the bulk
+// of the flight nearly cancels), so a rounding per panel would cost (ab)^2 ulps.  The truncation
+// tolerance is set 2^-56 (ab)^-2 below the integrand's size (at most 2^-100).  The result is still an
+// enclosure in double intervals, now within a few ulps instead of ~1000, and keeps that up to b = 1e6
+// (bench extremes).
 //
 // Returned: {Int(k20+k02), Int(3k40+k22+3k04), 4 pi d, 4 pi e} of normal_form.hpp; the
 // entries not in `mask` are 0.
@@ -96,10 +99,14 @@ std::array<P, 4> flight_integrals(const model_params<P>& p, unsigned mask, quadr
   const double prec = static_cast<double>(interval_traits<I>::precision());
   double bits = quad_bits > 0 ? std::min<double>(quad_bits, prec - 4.0) : prec - 4.0;
   node_sum_fn<I, K> node_sum;
+  // The panels' node terms in double-double, summed there (panel sums cancel: at large b the integral
+  // is ~(ab)^-2 times the integrand, so one rounding to double per panel would cost (ab)^2 ulps).
+  [[maybe_unused]] std::array<ddball, 4> accurate_sum{};
   if constexpr (std::is_same_v<P, idouble>) {
     if (accurate) {
-      bits = 56;
-      node_sum = [accurate, mask](const I& c, const I& h, int m, std::array<I, K>& out) {
+      // the integral is down to ~(ab)^-2 of the integrand's size: ask that much more of the truncation
+      bits = std::min(100.0, 56.0 + 2.0 * std::log2(1.0 + magnitude_upper(p.ab)));
+      node_sum = [accurate, mask, &accurate_sum](const I& c, const I& h, int m, std::array<I, K>& out) {
         // panel centres and half-widths are dyadic (exact) and the EFTs need round-to-nearest
         if (c.lower() != c.upper() || h.lower() != h.upper() || !ddw::rounding_is_nearest()) return false;
         const dd_rule& rule = dd_gauss_legendre(m);
@@ -109,7 +116,8 @@ std::array<P, 4> flight_integrals(const model_params<P>& p, unsigned mask, quadr
           const auto vals = normal_form_integrands_t(*accurate, cc + hh * rule.nodes[static_cast<size_t>(i)], mask);
           for (size_t k = 0; k < 4; ++k) sum[k] += rule.weights[static_cast<size_t>(i)] * vals[k];
         }
-        for (size_t k = 0; k < 4; ++k) out[k] = to_idouble(sum[k]);
+        for (size_t k = 0; k < 4; ++k) accurate_sum[k] += hh * sum[k];
+        out.fill(I(0));  // the term is kept in accurate_sum
         return true;
       };
     }
@@ -122,7 +130,11 @@ std::array<P, 4> flight_integrals(const model_params<P>& p, unsigned mask, quadr
   const auto res = integrate<I, K>(f, I(0), I(2), tol, opts, node_sum ? &node_sum : nullptr);
   stats = res.stats;
   std::array<I, K> scaled;
-  for (size_t k = 0; k < K; ++k) scaled[k] = res.value[k] * pi;
+  for (size_t k = 0; k < K; ++k) {
+    I value = res.value[k];
+    if constexpr (std::is_same_v<P, idouble>) value += to_idouble(accurate_sum[k]);
+    scaled[k] = value * pi;
+  }
   std::array<P, 4> out;
   for (size_t k = 0; k < 4; ++k) out[k] = detail::unflatten_from<P>(scaled.data() + k * W);
   return out;

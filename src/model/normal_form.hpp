@@ -21,7 +21,9 @@
 //     with F = k40 - k22 + k04, G = k13 - k31.
 #include <Eigen/Core>
 #include <array>
+#include <type_traits>
 
+#include "autodiff/dual.hpp"
 #include "interval/eigen_support.hpp"
 #include "interval/interval.hpp"
 
@@ -44,6 +46,13 @@ I c20_of(const I& a, const I& b) {
 // enclosed over a box [0, b0] (certify/small_b_tail.hpp).
 enum class coefficient_scale { none, ab_squared };
 
+// Which of two algebraically equal forms normal_form_integrands_t evaluates (large_b_split below):
+// direct, or large_ab, where the terms that cancel to ~(ab)^-1 of their size at large ab are removed by
+// hand.  finish() picks large_ab when ab >= large_ab_threshold is certain; the choice affects cost and
+// width only, never validity (both forms are exact).
+enum class integrand_form { direct, large_ab };
+inline constexpr int large_ab_threshold = 32;
+
 // The v-independent quantities of one parameter point, as enclosures.
 // kappa_scaled (model_params::scale_by_kappa): the parameters with which normal_form_integrands_t
 // returns kappa^2 times the integrand of c11 and kappa^4 times the others.  In the closed form below
@@ -57,6 +66,7 @@ struct model_params {
   int region = 0;   // l
   int n = 0;        // resonance order 4 lambda = n used for d, e (0: none)
   bool detuned = false;  // true unless 4 lambda = n holds exactly (the point is on a resonance curve)
+  integrand_form form = integrand_form::direct;  // set by finish()
   I a, b, lambda, kappa;
   // derived, computed once by finish()
   I ab, a2b2, a2b, half_a2b, inv_kappa, inv_pi, a_over_2pi, c20, h20c, h02c, half_lambda, inv24, c17_4, c25_4;
@@ -72,6 +82,11 @@ struct model_params {
   void finish(coefficient_scale scale = coefficient_scale::none) {
     const I pi = constant_pi<I>();
     ab = a * b;
+    {
+      const auto& ab0 = value_part(ab);
+      using B = std::decay_t<decltype(ab0)>;
+      form = (ab0 - B(large_ab_threshold)).lower() >= 0 ? integrand_form::large_ab : integrand_form::direct;
+    }
     a2b2 = sq(ab);
     a2b = a * a * b;
     half_a2b = a2b / I(2);
@@ -261,6 +276,41 @@ std::array<V, 4> form_combinations(const model_params<I>& p, const flight_functi
 }
 }  // namespace detail
 
+namespace detail {
+// The differences of the rows u = (k X01, -X00/k), w = (k X11, -X10/k) of N0 (k = p.kappa, 1/k = p.inv_kappa,
+// X the scaled X of (5.2), X = ab below):
+//   d11 = w1^2 - f4 u1^2,  d22 = w2^2 - f4 u2^2,  d12 = w1 w2 - f4 u1 u2,
+// with the cancelling leading terms removed by hand (exact algebra; f4 = X^2 f1^2 + 1 - b, t = 1 - f1,
+// C = cos s, S = sin s; checked against the plain differences by the tests):
+//   d11 = k^2 (C^2 - (1 - b) S^2 - 2 f1 X S C)
+//   d22 = k^-2 (X^2 ((1 - 2 f1)(C^2 - S^2) + b S^2) - 2 X C S (f1 X^2 + t + 1 - b) + S^2 - (1 - b) C^2)
+//   d12 = (2 f1 X^2 C S - X (t C^2 + (f1 - 1 + b) S^2) + (2 - b) C S)
+// Why.  At large ab the integrands' two largest terms, alpha <A^2> and beta <B^2> (and alpha W^4, beta V^4),
+// are ~(ab)^5 and cancel to ~(ab)^4: beta ~ 2 f2/b and alpha ~ -f4^2 (2 f2/b), while |w|^2 ~ f4 |u|^2 ~ (ab)^3.
+// With beta_lead = -h02 Q (= 2 f2/b unscaled) and h20c = -h02c, exactly
+//   alpha = alpha_r - f4^2 beta_lead,  alpha_r = (c20 P - f1^2 b h20c) P + h40,   beta = c20 Q^2 + beta_lead,
+// so alpha A^2 + beta B^2 = beta_lead (B - f4 A)(B + f4 A) + alpha_r A^2 + c20 Q^2 B^2, and B - f4 A is a sum
+// of these differences, each one power of ab below the terms it replaces.  That power is what the double
+// intervals (and the double-double node sums of flight_integrals.hpp) no longer lose at large b.
+template <class V>
+struct large_b_differences {
+  V d11, d22, d12;
+};
+template <class I, class V>
+large_b_differences<V> large_b_split(const model_params<I>& p, const scaled_flight_functions<V>& ff) {
+  const V &C = ff.cos_s, &S = ff.sin_s, &f1 = ff.f1;
+  const V CC = C * C, SS = S * S, CS = C * S;
+  const V t = I(1) - f1;
+  const I one_minus_b = I(1) - p.b;
+  large_b_differences<V> d;
+  d.d11 = (CC - SS * one_minus_b - f1 * CS * (I(2) * p.ab)) * (p.kappa * p.kappa);
+  d.d22 = ((((I(1) - I(2) * f1) * (CC - SS) + SS * p.b) * p.a2b2 - CS * (I(2) * p.ab) * (f1 * p.a2b2 + t + one_minus_b)) + SS -
+           CC * one_minus_b) * (p.inv_kappa * p.inv_kappa);
+  d.d12 = ((f1 * CS * (I(2) * p.a2b2) - (t * CC + (f1 - one_minus_b) * SS) * p.ab) + CS * (I(2) - p.b)) * (p.kappa * p.inv_kappa);
+  return d;
+}
+}  // namespace detail
+
 // The integrands as the paper prints them: x = N(v) y with N of (6.3), and the factors
 // sin nv, cos nv of (6.9).  Kept as the reference the invariant form is tested against.
 template <class I, class V>
@@ -317,7 +367,7 @@ std::array<V, 4> normal_form_integrands_t(const model_params<I>& p, const V& t, 
   const hamiltonian_coefficients<V> h = scaled_hamiltonian(p, ff, (mask & (want_c02 | want_de)) != 0);
   const V u1 = X(0, 1) * p.kappa, u2 = -(X(0, 0) * p.inv_kappa);
   const V w1 = X(1, 1) * p.kappa, w2 = -(X(1, 0) * p.inv_kappa);
-  const V &h20 = h.h20, &h02 = h.h02, &h22 = h.h22, &h40 = h.h40;
+  const V &h02 = h.h02, &h22 = h.h22, &h40 = h.h40;
   const V P = ff.f4 * p.a_over_2pi;  // h2 = P x1^2 + Q x2^2 (5.1), scaled
   const I& Q = p.a_over_2pi;
   const V uu = u1 * u1 + u2 * u2, ww = w1 * w1 + w2 * w2;
@@ -325,11 +375,24 @@ std::array<V, 4> normal_form_integrands_t(const model_params<I>& p, const V& t, 
   std::array<V, 4> out;
   out.fill(V(I(0)));
   const I two(2);
-  if (mask & want_c11) out[0] = ((p.half_lambda - (P * mA + mB * Q)) * (two * p.c20) + h20 * mA + h02 * mB) * two;
+  // The large-ab form (large_b_split): P = f4 Q, h20 = (f1^2 b + f2 f4) h20c, h02 = f2 h02c, h20c = -h02c give
+  //   h20 <A> + h02 <B> = h20c (f1^2 b <A> - f2 (<B> - f4 <A>)),  <B> - f4 <A> = (d11 + d22)/2,
+  //   alpha = alpha_r - f4^2 beta_lead,  beta = beta_r + beta_lead,
+  // exactly, without the cancelling ~(ab)^5 terms; the direct form is cheaper where ab is small.
+  const bool split = p.form == integrand_form::large_ab;
+  const V zero(I(0));
+  const detail::large_b_differences<V> D = split ? detail::large_b_split(p, ff) : detail::large_b_differences<V>{zero, zero, zero};
+  const V f1sq_b = ff.f1 * ff.f1 * p.b;
+  const V M = (ff.f4 * mA + mB) * Q;  // P <A> + Q <B>
+  const V hAB = split ? (f1sq_b * mA - ff.f2 * (D.d11 + D.d22) * I(0.5)) * p.h20c : h.h20 * mA + h02 * mB;  // h20 <A> + h02 <B>
+  if (mask & want_c11) out[0] = ((p.half_lambda - M) * (two * p.c20) + hAB) * two;
   if (mask & (want_c02 | want_de)) {
-    const V alpha = (p.c20 * P - h20) * P + h40;
-    const V beta = (V(p.c20 * Q) - h02) * Q;
-    const V gamma = P * (two * p.c20 * Q) - h20 * Q - h02 * P + h22;
+    // alpha, beta (direct) or alpha_r, beta_r (split, plus the beta_lead terms below); and, by the same
+    // identities, gamma = 2 c20 P Q - h20 Q - h02 P + h22 = 2 c20 P Q - f1^2 b h20c Q + h22 (the ~ab terms cancel exactly)
+    const V beta_lead = -(h02 * Q);
+    const V alpha_x = split ? (p.c20 * P - f1sq_b * p.h20c) * P + h40 : (p.c20 * P - h.h20) * P + h40;
+    const V beta_x = split ? V(p.c20 * Q * Q) : (V(p.c20 * Q) - h02) * Q;
+    const V gamma = (P * (two * p.c20) - f1sq_b * p.h20c) * Q + h22;
     // W^2 = (u1^2 - u2^2) - 2 i u1 u2,  V^2 likewise
     const V W2r = u1 * u1 - u2 * u2, W2i = -(two * u1 * u2);
     const V V2r = w1 * w1 - w2 * w2, V2i = -(two * w1 * w2);
@@ -337,18 +400,26 @@ std::array<V, 4> normal_form_integrands_t(const model_params<I>& p, const V& t, 
       const V mA2 = uu * uu * I(0.375), mB2 = ww * ww * I(0.375);
       const V mAB = uu * ww * I(0.25) + (W2r * V2r + W2i * V2i) * I(0.125);
       // c20 <S^2> + <Q1 S> + h22 <AB> + h40 <A^2>, collected by <A^2>, <B^2>, <AB>:
-      //   c20 (l/2)(l/2 - 2M) + (l/2)(h20 <A> + h02 <B>) + alpha <A^2> + beta <B^2> + gamma <AB>,  M = P<A> + Q<B>
-      const V M = P * mA + mB * Q;
-      const V K4avg = (p.half_lambda - M * two) * (p.c20 * p.half_lambda) + (h20 * mA + h02 * mB) * p.half_lambda +
-                      alpha * mA2 + beta * mB2 + gamma * mAB;
+      //   c20 (l/2)(l/2 - 2M) + (l/2)(h20 <A> + h02 <B>) + alpha <A^2> + beta <B^2> + gamma <AB>,  M = P<A> + Q<B>,
+      // split: alpha <A^2> + beta <B^2> = (3/8) beta_lead (|w|^2 - f4 |u|^2)(|w|^2 + f4 |u|^2) + alpha_r <A^2> + beta_r <B^2>
+      V K4avg = (p.half_lambda - M * two) * (p.c20 * p.half_lambda) + hAB * p.half_lambda + alpha_x * mA2 + beta_x * mB2 + gamma * mAB;
+      if (split) K4avg = K4avg + beta_lead * (D.d11 + D.d22) * (ww + ff.f4 * uu) * I(0.375);
       out[1] = K4avg * I(8);
     }
     if (mask & want_de) {
       const V W4r = W2r * W2r - W2i * W2i, W4i = two * W2r * W2i;
       const V V4r = V2r * V2r - V2i * V2i, V4i = two * V2r * V2i;
       const V WVr = W2r * V2r - W2i * V2i, WVi = W2r * V2i + W2i * V2r;
-      const V F = alpha * W4r + beta * V4r + gamma * WVr;
-      const V G = alpha * W4i + beta * V4i + gamma * WVi;
+      V F = alpha_x * W4r + beta_x * V4r + gamma * WVr;
+      V G = alpha_x * W4i + beta_x * V4i + gamma * WVi;
+      if (split) {
+        // alpha W^4 + beta V^4 = beta_lead (V^2 - f4 W^2)(V^2 + f4 W^2) + alpha_r W^4 + beta_r V^4,
+        // V^2 - f4 W^2 = (d11 - d22) - 2 i d12
+        const V Dr = D.d11 - D.d22, Di = -(two * D.d12);
+        const V Sr = V2r + ff.f4 * W2r, Si = V2i + ff.f4 * W2i;
+        F = F + beta_lead * (Dr * Sr - Di * Si);
+        G = G + beta_lead * (Dr * Si + Di * Sr);
+      }
       if (p.detuned) {
         const V psi = t * ((I(4) * p.lambda - I(p.n)) * constant_pi<I>());
         const V cp = cos(psi), sp = sin(psi);

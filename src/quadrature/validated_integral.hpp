@@ -59,11 +59,14 @@ struct quadrature_stats {
   int accurate_panels = 0;      // panels whose node sum came from node_sum (a more accurate arithmetic)
 };
 
-// An optional replacement for the node sum of a panel: node_sum(c, h, m, out) may set out to an
-// enclosure of sum_i w_i f(c + h x_i) over the m-point Gauss-Legendre rule (the exact rule, not
-// its enclosure) and return true, or return false to let the default interval loop run.  It
-// lets the fast arithmetic evaluate the nodes in a more accurate one (interval/ddball.hpp)
-// while the truncation bound, which needs the complex boxes, stays in I.
+// An optional replacement for the node sum of a panel [c - h, c + h]: node_sum(c, h, m, out) returns
+// false to let the default interval loop run, or true when it has taken the panel's node term
+// T = h * sum_i w_i f(c + h x_i) over the m-point Gauss-Legendre rule (the exact rule, not its
+// enclosure): then out must enclose the part of T that the caller is still to add in I.  It lets
+// the fast arithmetic evaluate the nodes in a more accurate one (interval/ddball.hpp) while the
+// truncation bound, which needs the complex boxes, stays in I; a node_sum that keeps its terms in
+// its own accumulator (out = 0) keeps the sum over panels accurate too, and must add that
+// accumulator to the returned value itself.
 template <class I, size_t K>
 using node_sum_fn = std::function<bool(const I& c, const I& h, int m, std::array<I, K>& out)>;
 
@@ -173,7 +176,7 @@ void integrate_panel(const F& f, const I& c, const I& h, double hd, const std::a
     return;
   }
   if (best_m == std::numeric_limits<int>::max()) throw std::runtime_error("quadrature: integrand unbounded on every ellipse at maximal depth");
-  std::array<I, K> sum;
+  std::array<I, K> sum;  // the node term h * sum_i w_i f(c + h x_i) still to add
   if (node_sum && (*node_sum)(c, h, best_m, sum)) {
     st.evaluations += best_m;
     ++st.accurate_panels;
@@ -185,6 +188,7 @@ void integrate_panel(const F& f, const I& c, const I& h, double hd, const std::a
       ++st.evaluations;
       for (size_t k = 0; k < K; ++k) sum[k] += rule.weights[i] * vals[k];
     }
+    for (size_t k = 0; k < K; ++k) sum[k] = h * sum[k];
   }
   for (size_t k = 0; k < K; ++k)
     if (!is_valid_enclosure(sum[k])) throw std::runtime_error("quadrature: NaN in a node sum");
@@ -194,7 +198,7 @@ void integrate_panel(const F& f, const I& c, const I& h, double hd, const std::a
     const I E = factor * bestM[k];
     const auto Eu = E.upper();
     if (!is_valid_enclosure(E)) throw std::runtime_error("quadrature: NaN in a truncation bound");
-    acc[k] += h * sum[k] + I(-Eu, Eu);
+    acc[k] += sum[k] + I(-Eu, Eu);
     err[k] = log2_sum(err[k], log2_magnitude(E));
   }
   ++st.panels;
