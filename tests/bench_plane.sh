@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Whole-process times of `diskcert plane` (the plane of each region, box by box) on this machine:
-#   bash tests/bench_plane.sh [--repeat N] [--out FILE] [SET...]   (default data/benchmarks/plane.md)
+#   bash tests/bench_plane.sh [--repeat N] [--out FILE] [SET...]   (default data/benchmarks/plane_script.md;
+#   data/benchmarks/plane.md holds the rows measured by hand, with their commits, and is not overwritten)
 # A SET is REGION:ETA:B_MIN:B_MAX; default: the defaults (eta 1e-3, b in [1e-3, 20]) for regions 1-3.
 # Each run is a fresh process with 2 threads; the median wall time is reported with the verdict, the
 # boxes evaluated and kept, and the delta = 0 chains.  Then, when diskcert-mpi was built, the speed-up of
 # the MPI driver from 1 to 2 processes (one thread each) on region 2, b in [0.55, 0.7].
 set -euo pipefail
 repeat=1
-out=data/benchmarks/plane.md
+out=data/benchmarks/plane_script.md
 sets=()
 usage="usage: bash tests/bench_plane.sh [--repeat N] [--out FILE] [REGION:ETA:B_MIN:B_MAX...]"
 . "$(dirname "$0")/bench_lib.sh"

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <regex>
 #include <tuple>
 
 #include "check/checker.hpp"
@@ -227,6 +228,23 @@ BOOST_AUTO_TEST_CASE(the_plane_command) {
   BOOST_TEST_REQUIRE(r2.code == 0, r2.err);
   const std::string lo = *json::parse(r2.out).find("rectangle")->find("b")->find("lo")->as_string();
   BOOST_TEST(std::strtod(lo.c_str(), nullptr) < 0.1);
+  // the text's S lies inside the set certified (set_exact): its eta and b_min at or above, its b_max at or
+  // below (decimals whose 6-digit nearest roundings would fall on the wrong side)
+  const std::vector<std::string> set3 = {"plane", "--region", "1", "--b-min", "0.1000004", "--b-max", "0.1010006"};
+  auto json3 = set3;
+  json3.insert(json3.end(), {"--format", "json"});
+  const auto r3j = testing_support::run(json3);
+  BOOST_TEST_REQUIRE(r3j.code == 0, r3j.err);
+  const json::value doc3 = json::parse(r3j.out);
+  const json::value& exact = *doc3.find("set_exact");
+  const auto exact_of = [&](const char* k) { return std::strtod(exact.find(k)->as_string()->c_str(), nullptr); };
+  const auto r3 = testing_support::run(set3);
+  BOOST_TEST_REQUIRE(r3.code == 0, r3.err);
+  std::smatch m;
+  BOOST_TEST_REQUIRE(std::regex_search(r3.out, m, std::regex(R"(S = \{\|A\| <= 1 - ([0-9.e+-]+), ([0-9.e+-]+) <= b <= ([0-9.e+-]+)\})")), r3.out);
+  BOOST_TEST(std::strtod(m[1].str().c_str(), nullptr) >= exact_of("eta"));
+  BOOST_TEST(std::strtod(m[2].str().c_str(), nullptr) >= exact_of("b_min"));
+  BOOST_TEST(std::strtod(m[3].str().c_str(), nullptr) <= exact_of("b_max"));
   for (const auto& bad : std::vector<std::vector<std::string>>{{"plane"}, {"plane", "--region", "0"}, {"plane", "--region", "1", "--eta", "2"},
                                                                 {"plane", "--region", "1", "--b-min", "5", "--b-max", "1"},
                                                                 {"plane", "--region", "1", "--format", "xml"}})

@@ -10,6 +10,7 @@
 #include "plane/cover.hpp"
 #include "plane/plane.hpp"
 #include "report/plane_report.hpp"
+#include "util/input.hpp"
 
 namespace diskcert::check_detail {
 
@@ -19,12 +20,10 @@ json::value read_box_list_file(const json::value& cert, const check_options& opt
   const std::string name = need_string(cert, "box_list_file");
   if (name.find('/') != std::string::npos || name.empty()) fail(check_item::format, "box_list_file '" + name + "' is not a plain file name");
   const std::filesystem::path path = std::filesystem::path(opts.directory) / name;
-  std::ifstream f(path);
-  if (!f) fail(check_item::format, "cannot read the box list " + path.string());
-  std::stringstream text;
-  text << f.rdbuf();
+  const std::optional<std::string> text = try_read_text_file(path.string());
+  if (!text) fail(check_item::format, "cannot read the box list " + path.string());
   try {
-    return json::parse(text.str());
+    return json::parse(*text);
   } catch (const std::exception& e) {
     fail(check_item::format, path.string() + ": " + e.what());
   }

@@ -20,6 +20,7 @@
 #include "proof/claim.hpp"
 #include "check/parts.hpp"
 #include "check/reading.hpp"
+#include "util/input.hpp"
 #include "util/parallel.hpp"
 
 namespace diskcert {
@@ -432,14 +433,12 @@ check_result check_document(const json::value& doc, const check_options& opts) {
 }
 
 check_result check_file(const std::string& path, const check_options& opts) {
-  std::ifstream f(path);
-  if (!f) throw std::invalid_argument("cannot read " + path);
-  std::stringstream text;
-  text << f.rdbuf();
+  const std::optional<std::string> text = try_read_text_file(path);
+  if (!text) throw std::invalid_argument("cannot read " + path);
   check_options o = opts;
   o.directory = std::filesystem::path(path).parent_path().string();
   if (o.directory.empty()) o.directory = ".";
-  return check_document(json::parse(text.str()), o);
+  return check_document(json::parse(*text), o);
 }
 
 }  // namespace diskcert

@@ -21,31 +21,13 @@ struct failure {
 
 // ---- reading fields ---------------------------------------------------------------------------
 
-inline const json::value& need(const json::value& v, const std::string& key) {
-  const json::value* f = v.find(key);
-  if (!f) fail(check_item::format, "missing field '" + key + "'");
-  return *f;
-}
-inline std::string need_string(const json::value& v, const std::string& key) {
-  const std::string* s = need(v, key).as_string();
-  if (!s) fail(check_item::format, "field '" + key + "' is not a string");
-  return *s;
-}
-inline long long need_integer(const json::value& v, const std::string& key) {
-  const auto i = need(v, key).as_integer();
-  if (!i) fail(check_item::format, "field '" + key + "' is not an integer");
-  return *i;
-}
-inline bool need_bool(const json::value& v, const std::string& key) {
-  const auto b = need(v, key).as_bool();
-  if (!b) fail(check_item::format, "field '" + key + "' is not true or false");
-  return *b;
-}
-inline const json::array& need_array(const json::value& v, const std::string& key) {
-  const json::array* a = need(v, key).as_array();
-  if (!a) fail(check_item::format, "field '" + key + "' is not an array");
-  return *a;
-}
+// The typed fields of report/json.hpp, a missing or malformed one a failed format item.
+[[noreturn]] inline void format_failure(const std::string& d) { fail(check_item::format, d); }
+inline const json::value& need(const json::value& v, const std::string& key) { return json::need(v, key, format_failure); }
+inline std::string need_string(const json::value& v, const std::string& key) { return json::need_string(v, key, format_failure); }
+inline long long need_integer(const json::value& v, const std::string& key) { return json::need_integer(v, key, format_failure); }
+inline bool need_bool(const json::value& v, const std::string& key) { return json::need_bool(v, key, format_failure); }
+inline const json::array& need_array(const json::value& v, const std::string& key) { return json::need_array(v, key, format_failure); }
 
 // An exact number written by exact_hex ("0x1.8p+0"), at the precision it needs.
 inline mp_real exact_of(const std::string& hex, const std::string& what) {

@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -11,12 +12,29 @@
 
 namespace {
 
-// Started by an MPI launcher (Open MPI's mpirun, MPICH's hydra, PMIx) for a whole `plane` run (not one
-// --tile of it, not merge): the tiles are then handed out by diskcert-mpi, the program beside this one,
-// which is executed in this process with the same arguments.  Returns only if that is not the case;
-// exits 2 if it is and there is no MPI driver.
+// The number of processes an MPI launcher started, from its environment (Open MPI's mpirun:
+// OMPI_COMM_WORLD_SIZE; MPICH's hydra: PMI_SIZE; Slurm's srun with PMI or PMIx: SLURM_NTASKS beside
+// PMI_RANK or PMIX_RANK), or 1: not started by one, or a value that is not a plain positive integer.
+long launched_processes() {
+  const auto count = [](const char* name) -> long {
+    const char* v = std::getenv(name);
+    if (!v || !*v) return 1;
+    char* end = nullptr;
+    errno = 0;
+    const long n = std::strtol(v, &end, 10);
+    return (errno == 0 && *end == '\0' && n >= 1) ? n : 1;
+  };
+  long n = std::max(count("OMPI_COMM_WORLD_SIZE"), count("PMI_SIZE"));
+  if (std::getenv("PMI_RANK") || std::getenv("PMIX_RANK")) n = std::max(n, count("SLURM_NTASKS"));
+  return n;
+}
+
+// Started by an MPI launcher with more than one process (a single process runs the plane on its threads,
+// with the same certificate) for a whole `plane` run (not one --tile of it, not merge): the tiles are
+// then handed out by diskcert-mpi, the program beside this one, which is executed in this process with
+// the same arguments.  Returns only if that is not the case; exits 2 if it is and there is no MPI driver.
 void hand_over_to_mpi_driver(char** argv, const std::vector<std::string>& args) {
-  if (!std::getenv("OMPI_COMM_WORLD_SIZE") && !std::getenv("PMI_SIZE") && !std::getenv("PMIX_RANK")) return;
+  if (launched_processes() < 2) return;
   if (args.empty() || args[0] != "plane" || (args.size() > 1 && args[1] == "merge")) return;
   for (const auto& a : args)
     if (a == "--tile" || a == "--help" || a == "-h") return;

@@ -74,8 +74,13 @@ plane_result parsed_tile(const std::string& text, const std::string& where) {
 
 // The merge of tile results (plane/merge.hpp): the merged certificate written to `target`, printed;
 // exit 0 certified, 5 undecided, 7 refused (what fails on out).
-int merge_and_print(std::vector<plane_result> tiles, const std::optional<std::string>& target_or_dir, bool is_dir, const std::string& format,
-                    std::ostream& out) {
+// Where a merged certificate is written: the file itself, or plane_regionL.json and .svg in a directory.
+struct merge_target {
+  enum class kind { file, directory } into;
+  std::string path;
+};
+
+int merge_and_print(std::vector<plane_result> tiles, const std::optional<merge_target>& target, const std::string& format, std::ostream& out) {
   const plane_merge_result m = plane_merge(std::move(tiles));
   if (!m.ok()) {
     std::ostringstream why;
@@ -85,13 +90,12 @@ int merge_and_print(std::vector<plane_result> tiles, const std::optional<std::st
     out << why.str() << "\n";
     return 7;
   }
-  if (target_or_dir) {
-    const std::string name = "plane_region" + std::to_string(m.merged.options.region) + ".json";
-    if (is_dir) {
-      write_into(*target_or_dir, name, plane_json(m.merged, true).dump() + "\n");
-      write_into(*target_or_dir, "plane_region" + std::to_string(m.merged.options.region) + ".svg", plane_svg(m.merged));
-    }
-    else write_file_atomically(*target_or_dir, plane_json(m.merged, true).dump() + "\n");
+  if (target && target->into == merge_target::kind::directory) {
+    const std::string stem = "plane_region" + std::to_string(m.merged.options.region);
+    write_into(target->path, stem + ".json", plane_json(m.merged, true).dump() + "\n");
+    write_into(target->path, stem + ".svg", plane_svg(m.merged));
+  } else if (target) {
+    write_file_atomically(target->path, plane_json(m.merged, true).dump() + "\n");
   }
   out << rendered(m.merged, format);
   return m.merged.certified ? 0 : 5;
@@ -111,8 +115,8 @@ int cmd_plane_merge(const std::vector<std::string>& args, std::ostream& out) {
   std::sort(files.begin(), files.end());
   std::vector<plane_result> tiles;
   for (const auto& f : files) tiles.push_back(parsed_tile(read_text_file(f.string()), f.string()));
-  if (o.has("out")) return merge_and_print(std::move(tiles), o.get("out"), false, format, out);
-  return merge_and_print(std::move(tiles), dir, true, format, out);
+  if (o.has("out")) return merge_and_print(std::move(tiles), merge_target{merge_target::kind::file, *o.get("out")}, format, out);
+  return merge_and_print(std::move(tiles), merge_target{merge_target::kind::directory, dir}, format, out);
 }
 
 plane_tile_driver& tile_driver() {
@@ -140,7 +144,9 @@ int run_driven(plane_options po, const option_map& o, const std::string& format,
     if (o.has("out")) write_into(*o.get("out"), tile_file_name(po), (*texts)[i]);
     tiles.push_back(parsed_tile((*texts)[i], "tile " + std::to_string(i)));
   }
-  return merge_and_print(std::move(tiles), o.get("out"), true, format, out);
+  std::optional<merge_target> target;
+  if (o.has("out")) target = merge_target{merge_target::kind::directory, *o.get("out")};
+  return merge_and_print(std::move(tiles), target, format, out);
 }
 
 }  // namespace

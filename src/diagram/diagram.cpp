@@ -260,14 +260,7 @@ plane_shading shading_of(const plane_result& read, const std::string& source) {
     p.boxes += r.count[static_cast<size_t>(k)];
     p.area = (idouble(p.area) + idouble(r.area[static_cast<size_t>(k)])).upper();
   }
-  for (const auto& x : r.boxes) {  // in order of a, then b
-    if (x.kind != plane_kind::stable && x.kind != plane_kind::resonance) continue;
-    auto& v = p.rects;
-    if (!v.empty() && v.back()[0] == x.a.lower() && v.back()[1] == x.a.upper() && v.back()[3] == x.b.lower())
-      v.back()[3] = x.b.upper();
-    else
-      v.push_back({x.a.lower(), x.a.upper(), x.b.lower(), x.b.upper()});
-  }
+  p.rects = plane_columns(r.boxes, plane_kind_bit(plane_kind::stable) | plane_kind_bit(plane_kind::resonance));
   return p;
 }
 

@@ -155,6 +155,8 @@ template <class I>
 delta_box<I> delta_on_box_second_order(const I& a, const I& b, int quad_bits = 0, delta_form form = delta_form::plain) {
   using boost::numeric::intersect;
   const I ma = midpoint_interval(a), mb = midpoint_interval(b), ha = a - ma, hb = b - mb;
+  // one run seeded in a and b gives both first derivatives at m (its mixed second one is not used: two
+  // first-order runs would cost the same)
   const auto m = detail::delta_second_run(ma, mb, parameter::a, parameter::b, quad_bits, form);
   const delta_hessian<I> H = delta_hessian_on(a, b, quad_bits, form);
   const I f0 = m.v.v, ga = m.v.d, gb = m.d.v;

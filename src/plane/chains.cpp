@@ -71,6 +71,18 @@ std::vector<plane_chain> zero_curve_chains(const std::vector<box>& boxes) {
   return chains;
 }
 
+std::vector<std::array<double, 4>> plane_columns(const std::vector<box>& boxes, unsigned kinds) {
+  std::vector<std::array<double, 4>> v;
+  for (const auto& x : boxes) {
+    if (!(kinds & plane_kind_bit(x.kind))) continue;
+    if (!v.empty() && v.back()[0] == x.a.lower() && v.back()[1] == x.a.upper() && v.back()[3] == x.b.lower())
+      v.back()[3] = x.b.upper();
+    else
+      v.push_back({x.a.lower(), x.a.upper(), x.b.lower(), x.b.upper()});
+  }
+  return v;
+}
+
 bool plane_verdict(const std::array<long, 6>& count, const std::vector<plane_chain>& chains) {
   return count[static_cast<size_t>(plane_kind::undecided)] == 0 && std::all_of(chains.begin(), chains.end(), [](const auto& c) { return c.graph; });
 }

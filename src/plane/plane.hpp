@@ -106,6 +106,12 @@ void plane_tally(plane_result& r);
 // The zero_curve chains of a finished cover, in order of a_lo (plane/chains.cpp).
 std::vector<plane_chain> zero_curve_chains(const std::vector<plane_box<idouble>>& boxes);
 
+// The boxes whose kind is in `kinds` (bit 1 << kind), as rectangles {a_lo, a_hi, b_lo, b_hi} with every run
+// of boxes on the same a-range, each on top of the last, joined into one (boxes in the order plane_tally
+// leaves them: by a, then b).  For drawing: the union of the rectangles is the union of the boxes.
+std::vector<std::array<double, 4>> plane_columns(const std::vector<plane_box<idouble>>& boxes, unsigned kinds);
+inline constexpr unsigned plane_kind_bit(plane_kind k) { return 1u << static_cast<unsigned>(k); }
+
 // certified: no box undecided and every chain a graph.
 bool plane_verdict(const std::array<long, 6>& count, const std::vector<plane_chain>& chains);
 

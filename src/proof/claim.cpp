@@ -10,6 +10,7 @@
 
 #include "interval/decimal.hpp"
 #include "model/first_approximation.hpp"
+#include "util/input.hpp"
 
 namespace diskcert {
 
@@ -47,11 +48,9 @@ const char* claim_outcome_text(claim_outcome o) {
 }
 
 claim parse_claim(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw input_error("cannot read " + path);
-  std::stringstream text;
-  text << f.rdbuf();
-  return parse_claim_text(text.str(), path);
+  const std::optional<std::string> text = try_read_text_file(path);
+  if (!text) throw input_error("cannot read " + path);
+  return parse_claim_text(*text, path);
 }
 
 claim parse_claim_text(const std::string& text, const std::string& file) {

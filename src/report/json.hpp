@@ -57,4 +57,38 @@ std::string escape(const std::string& s);
 // Parses a JSON text; throws std::invalid_argument naming the offset of the first error.
 value parse(const std::string& text);
 
+// Typed fields of an object for readers of certificates: a missing field or one of another type calls
+// bad(message), which must not return (each reader throws its own error: the checker a failed format item,
+// plane merge an input_error).  One wording of those messages, in one place.
+template <class Bad>
+const value& need(const value& v, const std::string& key, Bad&& bad) {
+  const value* f = v.find(key);
+  if (!f) bad("missing field '" + key + "'");
+  return *f;
+}
+template <class Bad>
+std::string need_string(const value& v, const std::string& key, Bad&& bad) {
+  const std::string* s = need(v, key, bad).as_string();
+  if (!s) bad("field '" + key + "' is not a string");
+  return *s;
+}
+template <class Bad>
+long long need_integer(const value& v, const std::string& key, Bad&& bad) {
+  const auto i = need(v, key, bad).as_integer();
+  if (!i) bad("field '" + key + "' is not an integer");
+  return *i;
+}
+template <class Bad>
+bool need_bool(const value& v, const std::string& key, Bad&& bad) {
+  const auto b = need(v, key, bad).as_bool();
+  if (!b) bad("field '" + key + "' is not true or false");
+  return *b;
+}
+template <class Bad>
+const array& need_array(const value& v, const std::string& key, Bad&& bad) {
+  const array* a = need(v, key, bad).as_array();
+  if (!a) bad("field '" + key + "' is not an array");
+  return *a;
+}
+
 }  // namespace diskcert::json

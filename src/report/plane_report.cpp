@@ -96,8 +96,10 @@ json::value plane_json(const plane_result& r, bool with_list) {
 
 std::string plane_text(const plane_result& r) {
   std::ostringstream s;
-  s << "diskcert plane: region " << r.options.region << ", S = {|A| <= 1 - " << r.options.eta << ", " << r.options.b_min << " <= b <= " << r.options.b_max
-    << "}: " << (r.certified ? "certified" : "undecided") << "\n";
+  // the printed set lies inside the one certified: eta and b_min rounded up, b_max down
+  s << "diskcert plane: region " << r.options.region << ", S = {|A| <= 1 - " << decimal_up(mp_real(r.options.eta), 8) << ", "
+    << decimal_up(mp_real(r.options.b_min), 8) << " <= b <= " << decimal_down(mp_real(r.options.b_max), 8) << "}: " << (r.certified ? "certified" : "undecided")
+    << "\n";
   if (r.merged_tiles > 0) s << "  merged from " << r.merged_tiles << " tiles (exact cover of the rectangle checked)\n";
   else if (r.options.tiles > 1)
     s << "  tile " << r.options.tile << " of " << r.options.tiles << ": a in [" << decimal_down(mp_real(r.tile_a.lower()), 8) << ", " << decimal_up(mp_real(r.tile_a.upper()), 8) << "]\n";
@@ -130,8 +132,8 @@ std::string plane_markdown(const plane_result& r) {
   const plane_options& o = r.options;
   std::ostringstream s;
   s << "# Certificate: the plane of region " << o.region << "\n\n";
-  s << "S = {(a, b) in region " << o.region << " : |A(a, b)| <= 1 - eta, b_min <= b <= b_max} with eta >= " << down(o.eta) << ", b_min <= " << down(o.b_min)
-    << ", b_max >= " << up(o.b_max) << " (the decimals asked for, enclosed so that S only grows). **Verdict: "
+  s << "S = {(a, b) in region " << o.region << " : |A(a, b)| <= 1 - eta, b_min <= b <= b_max} with eta <= " << up(o.eta) << ", b_min <= " << up(o.b_min)
+    << ", b_max >= " << down(o.b_max) << " (the decimals asked for were enclosed so that S only grows). **Verdict: "
     << (r.certified ? "certified" : "undecided") << "**: "
     << (r.certified ? "every box of S is stable (delta != 0: orbitally stable by (6.8)), on a resonance curve's box, or crossed by a delta = 0 curve that "
                       "is the graph of one function of a per chain; only boxes meeting the boundary of S are excluded."
@@ -180,15 +182,10 @@ std::string plane_svg(const plane_result& r) {
   std::vector<svg_boxes> layers;
   for (size_t k = 1; k < 6; ++k) {
     svg_boxes layer{label[k], colour[k], {}};
-    // boxes in order of a, then b: a run of boxes of this kind on the same a-range, each on top of the
-    // last, is drawn as one rectangle
-    for (const auto& x : r.boxes) {
-      if (static_cast<size_t>(x.kind) != k) continue;
-      auto& last = layer.boxes;
-      if (!last.empty() && last.back()[0] == x.a.lower() && last.back()[1] == x.a.upper() && last.back()[3] == std::log10(x.b.lower()))
-        last.back()[3] = std::log10(x.b.upper());
-      else
-        last.push_back({x.a.lower(), x.a.upper(), std::log10(x.b.lower()), std::log10(x.b.upper())});
+    for (auto c : plane_columns(r.boxes, plane_kind_bit(static_cast<plane_kind>(k)))) {
+      c[2] = std::log10(c[2]);
+      c[3] = std::log10(c[3]);
+      layer.boxes.push_back(c);
     }
     if (!layer.boxes.empty()) layers.push_back(std::move(layer));
   }
@@ -199,21 +196,9 @@ std::string plane_svg(const plane_result& r) {
 
 namespace {
 [[noreturn]] void bad(const std::string& what) { throw input_error("not a plane certificate: " + what); }
-const json::value& field(const json::value& v, const std::string& key) {
-  const json::value* f = v.find(key);
-  if (!f) bad("missing field '" + key + "'");
-  return *f;
-}
-std::string text_of(const json::value& v, const std::string& key) {
-  const std::string* t = field(v, key).as_string();
-  if (!t) bad("field '" + key + "' is not a string");
-  return *t;
-}
-long long integer_of(const json::value& v, const std::string& key) {
-  const auto i = field(v, key).as_integer();
-  if (!i) bad("field '" + key + "' is not an integer");
-  return *i;
-}
+const json::value& field(const json::value& v, const std::string& key) { return json::need(v, key, bad); }
+std::string text_of(const json::value& v, const std::string& key) { return json::need_string(v, key, bad); }
+long long integer_of(const json::value& v, const std::string& key) { return json::need_integer(v, key, bad); }
 // An exact double written by exact_hex: parsed, and written again to the same string.
 double exact_double(const json::value& v, const std::string& key) {
   const std::string t = text_of(v, key);

@@ -11,6 +11,7 @@
 #include "report/markdown_html.hpp"
 #include "report/report_summary.hpp"
 #include "report/svg_plot.hpp"
+#include "util/input.hpp"
 
 namespace fs = std::filesystem;
 
@@ -122,10 +123,7 @@ void write_report_index(const std::string& dir_text) {
     if (!fs::is_directory(d)) continue;
     for (const auto& e : fs::directory_iterator(d)) {
       if (e.path().extension() != ".md") continue;
-      std::ifstream in(e.path());
-      std::stringstream text;
-      text << in.rdbuf();
-      const std::string page = text.str();
+      const std::string page = read_text_file(e.path().string());
       const size_t h = page.find("# ");
       std::string title = h == 0 ? page.substr(2, page.find('\n') - 2) : e.path().stem().string();
       title.erase(std::remove(title.begin(), title.end(), '`'), title.end());

@@ -12,6 +12,7 @@
 #include "certify/certify.hpp"
 #include "report/enclosure.hpp"
 #include "report/json.hpp"
+#include "util/input.hpp"
 
 namespace fs = std::filesystem;
 
@@ -75,11 +76,10 @@ report_summary read_summary(const std::string& dir, const std::vector<std::strin
   report_summary s;
   std::set<std::string> seen;
   for (const auto& name : claims) {
-    std::ifstream in(fs::path(dir) / (name + ".json"));
-    std::stringstream text;
-    text << in.rdbuf();
+    const std::optional<std::string> text = try_read_text_file((fs::path(dir) / (name + ".json")).string());
+    if (!text) continue;  // missing
     try {
-      const json::value doc = json::parse(text.str());
+      const json::value doc = json::parse(*text);
       if (doc.find("claim_text")) read_one(doc, s, seen);
     } catch (const std::exception&) {
       continue;  // missing or not a claim report

@@ -64,13 +64,19 @@ std::pair<std::string, std::string> parse_b_range(const std::string& lo, const s
   return {lo, hi};
 }
 
-std::string read_text_file(const std::string& path) {
+std::optional<std::string> try_read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw io_error("cannot read " + path);
+  if (!in) return std::nullopt;
   std::ostringstream text;
   text << in.rdbuf();  // an empty file sets text's failbit and leaves it empty: still its whole text
-  if (in.bad()) throw io_error("cannot read " + path);
+  if (in.bad()) return std::nullopt;
   return text.str();
+}
+
+std::string read_text_file(const std::string& path) {
+  std::optional<std::string> text = try_read_text_file(path);
+  if (!text) throw io_error("cannot read " + path);
+  return std::move(*text);
 }
 
 }  // namespace diskcert

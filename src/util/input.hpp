@@ -1,6 +1,7 @@
 #pragma once
 // Checked parsing of user input (command-line options, claim files): every number is refused with
 // an input_error naming what it is for, never converted out of range.
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -36,5 +37,7 @@ std::pair<std::string, std::string> parse_b_range(const std::string& lo, const s
 
 // The whole of a file; io_error if it cannot be read.
 std::string read_text_file(const std::string& path);
+// The same, or nullopt if it cannot be read (for callers that report that in their own terms).
+std::optional<std::string> try_read_text_file(const std::string& path);
 
 }  // namespace diskcert
