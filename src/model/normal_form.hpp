@@ -19,6 +19,8 @@
 //       [2] F sin nv - G cos nv               (integrand of 4 pi d)
 //       [3] F cos nv + G sin nv               (integrand of 4 pi e)
 //     with F = k40 - k22 + k04, G = k13 - k31.
+//   large_b_split : the row differences w_i w_j - f4 u_i u_j with their cancelling leading terms expanded out,
+//       for the large-ab form of the closed form (integrand_form)
 #include <Eigen/Core>
 #include <array>
 #include <type_traits>
@@ -284,7 +286,7 @@ namespace detail {
 // C = cos s, S = sin s; checked against the plain differences by the tests):
 //   d11 = k^2 (C^2 - (1 - b) S^2 - 2 f1 X S C)
 //   d22 = k^-2 (X^2 ((1 - 2 f1)(C^2 - S^2) + b S^2) - 2 X C S (f1 X^2 + t + 1 - b) + S^2 - (1 - b) C^2)
-//   d12 = (2 f1 X^2 C S - X (t C^2 + (f1 - 1 + b) S^2) + (2 - b) C S)
+//   d12 = k k^-1 (2 f1 X^2 C S - X (t C^2 + (f1 - 1 + b) S^2) + (2 - b) C S)   (k k^-1 = 1, or kappa^2 once kappa-scaled)
 // Why.  At large ab the integrands' two largest terms, alpha <A^2> and beta <B^2> (and alpha W^4, beta V^4),
 // are ~(ab)^5 and cancel to ~(ab)^4: beta ~ 2 f2/b and alpha ~ -f4^2 (2 f2/b), while |w|^2 ~ f4 |u|^2 ~ (ab)^3.
 // With beta_lead = -h02 Q (= 2 f2/b unscaled) and h20c = -h02c, exactly
