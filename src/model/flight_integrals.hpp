@@ -26,6 +26,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <type_traits>
 
 #include "autodiff/dual.hpp"
@@ -116,7 +117,11 @@ std::array<P, 4> flight_integrals(const model_params<P>& p, unsigned mask, quadr
           const auto vals = normal_form_integrands_t(*accurate, cc + hh * rule.nodes[static_cast<size_t>(i)], mask);
           for (size_t k = 0; k < 4; ++k) sum[k] += rule.weights[static_cast<size_t>(i)] * vals[k];
         }
-        for (size_t k = 0; k < 4; ++k) accurate_sum[k] += hh * sum[k];
+        for (size_t k = 0; k < 4; ++k) {
+          accurate_sum[k] += hh * sum[k];
+          const ddball& x = accurate_sum[k];
+          if (std::isnan(x.hi()) || std::isnan(x.lo()) || std::isnan(x.rad())) throw std::runtime_error("quadrature: NaN in a node sum");
+        }
         out.fill(I(0));  // the term is kept in accurate_sum
         return true;
       };
