@@ -4,6 +4,8 @@
 #define BOOST_TEST_MODULE certify
 #include <boost/test/unit_test.hpp>
 
+#include <limits>
+
 #include <unistd.h>
 
 #include <filesystem>
@@ -106,6 +108,39 @@ BOOST_AUTO_TEST_CASE(whole_curve_on_a_short_range) {
         BOOST_TEST((dlo > 0 || dhi < 0));
       }
     }
+}
+
+// Large b: the boxes above map_boxes_from are the map route's, below it the paper route's; the curve
+// is certified on [10, 1e6] in regions 1-3, stable at both ends, with no zero; with the map route
+// switched off the same range is the paper route's alone (checked on a short piece).
+BOOST_AUTO_TEST_CASE(large_b_boxes_by_the_map_route) {
+  for (int l = 1; l <= 3; ++l) {
+    certify_options o;
+    o.region = l;
+    o.range_lo = "10";
+    o.range_hi = "1e6";
+    o.threads = 2;
+    const certify_result r = certify_region(o);
+    BOOST_TEST(r.whole_curve_certified, "region " << l);
+    BOOST_TEST(r.roots.empty());
+    BOOST_TEST((r.at_range_lo == range_end_state::stable && r.at_range_hi == range_end_state::stable));
+    int by_map = 0;
+    for (const auto& b : r.decided) {
+      const bool map = b.route == box_route::map;
+      by_map += map;
+      BOOST_TEST((map ? b.b_lo >= mp_real(map_boxes_from_default) : b.b_hi <= mp_real(map_boxes_from_default)));
+      for (int k = 0; k < 3; ++k) BOOST_TEST((b.sign[k] == 1 && (!map || b.derivative_lo[k].empty())));
+    }
+    BOOST_TEST(by_map > 100);
+    BOOST_TEST(by_map < static_cast<int>(r.decided.size()));
+  }
+  certify_options o;
+  o.range_lo = "20";
+  o.range_hi = "21";
+  o.map_boxes_from = std::numeric_limits<double>::infinity();
+  const certify_result r = certify_region(o);
+  BOOST_TEST(r.whole_curve_certified);
+  for (const auto& b : r.decided) BOOST_TEST((b.route == box_route::paper));
 }
 
 BOOST_AUTO_TEST_CASE(threads_do_not_change_the_certificate) {

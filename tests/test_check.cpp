@@ -108,6 +108,26 @@ BOOST_AUTO_TEST_CASE(a_changed_published_value_is_refused) {
   BOOST_TEST(checked(w) == check_item::published);
 }
 
+// A certificate at large b, its boxes decided by the map route: it passes; each box is rechecked by the
+// route it names, so a map box relabelled "paper" (whose enclosures over a box of relative width 1e-2
+// at b ~ 1e5 cannot fix the signs) is refused, and so is a route the checker does not know.
+BOOST_AUTO_TEST_CASE(map_route_boxes_are_rechecked_by_their_route) {
+  certify_options o;
+  o.region = 2;
+  o.range_lo = "1e5";
+  o.range_hi = "2e5";
+  const std::string text = certify_json(certify_region(o)).dump();
+  const check_result genuine = check_document(json::parse(text));
+  BOOST_TEST(genuine.ok(), genuine.detail);
+  json::value v = json::parse(text);
+  json::value& box = first(at(v, "boxes"), "list");
+  BOOST_TEST_REQUIRE(*at(box, "route").as_string() == "map");
+  at(box, "route") = std::string("paper");
+  BOOST_TEST(checked(v) == check_item::box);
+  at(box, "route") = std::string("both");
+  BOOST_TEST(checked(v) == check_item::format);
+}
+
 BOOST_AUTO_TEST_CASE(a_lowered_precision_is_refused) {
   json::value v = fresh();
   at(at(first(v, "endpoints"), "proof"), "precision_bits") = 53;

@@ -9,6 +9,7 @@
 
 #include "interval/decimal.hpp"
 #include "interval/rounding.hpp"
+#include "map/map_route.hpp"
 #include "model/evaluate.hpp"
 #include <regex>
 #include "test_support.hpp"
@@ -89,6 +90,34 @@ BOOST_AUTO_TEST_CASE(large_b_double_intervals_to_1e6) {
                    "region " << l << " b=" << bt << ": [" << x->lower() << ", " << x->upper() << "] misses " << r->str(20));
       }
       BOOST_TEST((ed.verdict == stability::stable));
+    }
+}
+
+// Thick b-boxes at large b by the map route: the flight written relative to the periodic bounce
+// (map/impact_map.hpp) keeps the enclosures of delta and rho over a box of relative width 1e-3 within
+// a relative radius of 0.05 at every b up to 1e6 (the direct z(T) = c0 + zd0 T - g T^2/2 cancels two
+// terms of size a^2 b; its enclosures fail outright beyond b ~ 1e3), the 60-digit values of the printed
+// formulas at both ends of the box lie inside, and delta - rho > 0 is certified up to b = 1e8.
+BOOST_AUTO_TEST_CASE(map_route_boxes_at_large_b) {
+  using reference::real;
+  const std::pair<const char*, const char*> boxes[] = {{"100", "100.125"}, {"10000", "10010"}, {"1000000", "1001000"}, {"100000000", "100100000"}};
+  for (int l = 1; l <= 3; ++l)
+    for (const auto& [lo, hi] : boxes) {
+      const idouble B(parse_interval<idouble>(lo).lower(), parse_interval<idouble>(hi).upper());
+      const curve_values<idouble> v = map_curve_point<idouble>(l, B);
+      BOOST_TEST(v.g[1].lower() > 0, "region " << l << " [" << lo << ", " << hi << "]: delta - rho > 0 not certified");
+      // at b = 1e8 a's own rounding (relative b ulps in sin 2a) adds to the width; the reference model is
+      // used up to b = 1e6
+      if (std::string(lo) == "100000000") continue;
+      for (const idouble* x : {&v.delta, &v.rho}) {
+        const double rel = std::exp2(log2_radius(*x) - log2_magnitude(v.delta));
+        BOOST_TEST(rel <= 0.05, "region " << l << " [" << lo << ", " << hi << "]: relative radius " << rel);
+      }
+      for (const char* bt : {lo, hi}) {
+        const reference::values ref = reference::on_resonance(l, bt);
+        BOOST_TEST((real(v.delta.lower()) <= ref.delta && ref.delta <= real(v.delta.upper())), "region " << l << " b=" << bt << ": delta");
+        BOOST_TEST((real(v.rho.lower()) <= ref.rho && ref.rho <= real(v.rho.upper())), "region " << l << " b=" << bt << ": rho");
+      }
     }
 }
 

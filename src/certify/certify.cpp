@@ -36,9 +36,10 @@ struct root_box {
 };
 
 template <class I>
-decided_box decided_of(const bnb_box<I, 3>& b) {
+decided_box decided_of(const bnb_box<I, 3>& b, box_route route) {
   const int digits = output_digits(interval_traits<I>::precision());
   decided_box d;
+  d.route = route;
   d.b_lo = to_mp<I>(b.B.lower());
   d.b_hi = to_mp<I>(b.B.upper());
   d.lo = exact_hex(d.b_lo);
@@ -63,10 +64,10 @@ std::string undecided_note(const bnb_box<I, 3>& b) {
   return s;
 }
 
-// Sort the boxes of one branch-and-bound run into decided boxes, zeros, undecided boxes (or, with
-// `retry`, boxes to try again in a higher precision).
+// Sort the boxes of one branch-and-bound run (of `route`) into decided boxes, zeros, undecided boxes
+// (or, with `retry`, boxes to try again in a higher precision).
 template <class I>
-void collect(const std::vector<bnb_box<I, 3>>& boxes, std::vector<root_box>& roots, std::vector<undecided_box>& undecided,
+void collect(const std::vector<bnb_box<I, 3>>& boxes, box_route route, std::vector<root_box>& roots, std::vector<undecided_box>& undecided,
              std::vector<std::pair<mp_real, mp_real>>* retry, std::vector<decided_box>* decided = nullptr) {
   for (const auto& b : boxes) {
     if (!b.decided) {
@@ -74,7 +75,7 @@ void collect(const std::vector<bnb_box<I, 3>>& boxes, std::vector<root_box>& roo
       else undecided.push_back({to_mp<I>(b.B.lower()), to_mp<I>(b.B.upper()), format_lower(b.B, 20), format_upper(b.B, 20), undecided_note(b)});
       continue;
     }
-    if (decided) decided->push_back(decided_of(b));
+    if (decided) decided->push_back(decided_of(b, route));
     for (int k = 0; k < 3; ++k)
       if (b.proof.sign[k] == box_sign::one_simple_zero) roots.push_back({static_cast<curve_fn>(k), to_mp<I>(b.B.lower()), to_mp<I>(b.B.upper())});
   }
@@ -86,55 +87,94 @@ namespace {
 
 constexpr int quad_bits_bnb = 24;  // quadrature accuracy of the branch and bound (cost, not validity)
 
-// Step 1, whole curve: the range in 16 chunks (the same boxes for any thread count) in double
-// intervals, what they leave undecided again at 128 and 256 bits; decided boxes in res.decided.
-void whole_curve_boxes(const certify_options& opts, const idouble& range, certify_result& res, std::vector<root_box>& boxes,
-                       const std::function<void(const std::string&)>& say) {
-  const int l = opts.region;
-  auto t0 = clock_type::now();
-  say("region " + std::to_string(l) + ": branch and bound on [" + opts.range_lo + ", " + opts.range_hi + "] in double intervals");
-  constexpr int chunks = 16;
-  std::vector<idouble> parts;
-  for (int j = 0; j < chunks; ++j) {
+// The chunks the branch and bound starts from (the same boxes for any thread count): for the paper
+// route 16 equal ones, for the map route a geometric grid of ratio ~2^(1/64) (its boxes are decided
+// at a relative width, not an absolute one).  Ends exactly representable, the first and last equal
+// to the range's ends, consecutive chunks sharing their ends exactly.
+std::vector<idouble> chunks_of(const idouble& range, box_route route) {
+  std::vector<double> ends{range.lower()};
+  if (route == box_route::paper) {
+    constexpr int chunks = 16;
     const idouble w = idouble(range.upper()) - idouble(range.lower());
-    // chunk ends: exactly representable, the first and last equal to the range's ends
-    const double a = j == 0 ? range.lower() : boost::numeric::median(idouble(range.lower()) + w * idouble(j) / idouble(chunks));
-    const double b = j == chunks - 1 ? range.upper() : boost::numeric::median(idouble(range.lower()) + w * idouble(j + 1) / idouble(chunks));
-    parts.push_back(idouble(a, b));
+    for (int j = 1; j < chunks; ++j) ends.push_back(boost::numeric::median(idouble(range.lower()) + w * idouble(j) / idouble(chunks)));
+  } else {
+    constexpr double ratio = 1.0109;  // ~2^(1/64)
+    for (double x = range.lower() * ratio; x < range.upper() / ratio; x *= ratio) ends.push_back(x);
   }
-  for (int j = 1; j < chunks; ++j) parts[j] = idouble(parts[j - 1].upper(), parts[j].upper());
-  const bnb_options bo;
-  std::vector<std::vector<bnb_box<idouble, 3>>> chunk_boxes(chunks);
-  std::vector<bnb_counters> chunk_cnt(chunks);
-  std::atomic<int> chunks_done{0};
-  parallel_for(chunks, opts.threads, [&](size_t j) {
-    chunk_boxes[j] = branch_and_bound(curve_box_functions<idouble>(l, quad_bits_bnb), parts[j], bo, chunk_cnt[j]);
-    say("  chunk " + std::to_string(++chunks_done) + "/" + std::to_string(chunks) + " of the range done");
+  ends.push_back(range.upper());
+  std::vector<idouble> parts;
+  for (size_t j = 1; j < ends.size(); ++j)
+    if (ends[j - 1] < ends[j]) parts.push_back(idouble(ends[j - 1], ends[j]));
+  return parts;
+}
+
+// Branch and bound on the chunks of one route in double intervals, what they leave undecided again at
+// 128 and 256 bits; decided boxes in res.decided.  fns<I>() gives the route's box functions.
+template <class Fns>
+void route_boxes(const std::vector<idouble>& parts, box_route route, const Fns& fns, const certify_options& opts, certify_result& res,
+                 std::vector<root_box>& boxes, const std::function<void(const std::string&)>& say) {
+  auto t0 = clock_type::now();
+  // the paper route bisects down to an absolute width; the map route, whose boxes are decided at a
+  // relative width (~1e-2), at most 12 times below its chunk (relative ~2e-6)
+  const auto options_for = [route](const idouble& part) {
+    bnb_options o;
+    if (route == box_route::map) o.min_log2_width = std::floor(std::log2(part.upper() - part.lower())) - 12;
+    return o;
+  };
+  std::vector<std::vector<bnb_box<idouble, 3>>> chunk_boxes(parts.size());
+  std::vector<bnb_counters> chunk_cnt(parts.size());
+  std::atomic<size_t> chunks_done{0};
+  const size_t report_every = std::max<size_t>(1, parts.size() / 16);
+  parallel_for(parts.size(), opts.threads, [&](size_t j) {
+    chunk_boxes[j] = branch_and_bound(fns(idouble{}), parts[j], options_for(parts[j]), chunk_cnt[j]);
+    const size_t done = ++chunks_done;
+    if (done % report_every == 0 || done == parts.size())
+      say("  chunk " + std::to_string(done) + "/" + std::to_string(parts.size()) + " done (" + box_route_text(route) + " route)");
   });
   std::vector<std::pair<mp_real, mp_real>> retry;
-  for (int j = 0; j < chunks; ++j) {
-    collect(chunk_boxes[j], boxes, res.undecided, &retry, &res.decided);
+  for (size_t j = 0; j < parts.size(); ++j) {
+    collect(chunk_boxes[j], route, boxes, res.undecided, &retry, &res.decided);
     res.boxes += chunk_cnt[j].decided;
     res.boxes_evaluated += chunk_cnt[j].evaluated;
   }
-  res.timings.push_back({"branch and bound (double intervals)", since(t0)});
+  const std::string which = std::string(" (") + box_route_text(route) + " route)";
+  res.timings.push_back({"branch and bound in double intervals" + which, since(t0)});
   for (int bits : {128, 256}) {
     if (retry.empty()) break;
     t0 = clock_type::now();
     precision_guard g(bits);
     std::vector<std::pair<mp_real, mp_real>> again;
-    bnb_options bm;
-    bm.min_log2_width = bo.min_log2_width - 10;
     for (const auto& [lo, hi] : retry) {
       bnb_counters c2;
-      const auto sub = branch_and_bound(curve_box_functions<imp>(l, quad_bits_bnb), imp_box(lo, hi), bm, c2);
-      collect(sub, boxes, res.undecided, bits == 256 ? nullptr : &again, &res.decided);
+      bnb_options bm = options_for(idouble(mpfr_get_d(lo.get(), MPFR_RNDD), mpfr_get_d(hi.get(), MPFR_RNDU)));
+      bm.min_log2_width -= route == box_route::map ? 2 : 10;
+      const auto sub = branch_and_bound(fns(imp{}), imp_box(lo, hi), bm, c2);
+      collect(sub, route, boxes, res.undecided, bits == 256 ? nullptr : &again, &res.decided);
       res.boxes += c2.decided;
       res.boxes_evaluated += c2.evaluated;
       res.boxes_mpfr += c2.evaluated;
     }
     retry.swap(again);
-    res.timings.push_back({"branch and bound, undecided boxes again at " + std::to_string(bits) + " bits", since(t0)});
+    res.timings.push_back({"branch and bound, undecided boxes again at " + std::to_string(bits) + " bits" + which, since(t0)});
+  }
+}
+
+// Step 1, whole curve: the paper route's boxes below opts.map_boxes_from, the map route's above.
+void whole_curve_boxes(const certify_options& opts, const idouble& range, certify_result& res, std::vector<root_box>& boxes,
+                       const std::function<void(const std::string&)>& say) {
+  const int l = opts.region;
+  const double split = std::clamp(opts.map_boxes_from, range.lower(), range.upper());
+  const auto paper = [l](auto zero) { return curve_box_functions<decltype(zero)>(l, quad_bits_bnb); };
+  const auto map = [l](auto zero) { return map_curve_box_functions<decltype(zero)>{l}; };
+  if (range.lower() < split) {
+    say("region " + std::to_string(l) + ": branch and bound on [" + format_lower(idouble(range.lower()), 17) + ", " + format_upper(idouble(split), 17) +
+        "] in double intervals, paper route");
+    route_boxes(chunks_of(idouble(range.lower(), split), box_route::paper), box_route::paper, paper, opts, res, boxes, say);
+  }
+  if (split < range.upper()) {
+    say("region " + std::to_string(l) + ": branch and bound on [" + format_lower(idouble(split), 17) + ", " + format_upper(idouble(range.upper()), 17) +
+        "] in double intervals, map route");
+    route_boxes(chunks_of(idouble(split, range.upper()), box_route::map), box_route::map, map, opts, res, boxes, say);
   }
   std::stable_sort(res.decided.begin(), res.decided.end(), [](const decided_box& x, const decided_box& y) { return x.b_lo < y.b_lo; });
   std::stable_sort(res.undecided.begin(), res.undecided.end(), [](const undecided_box& x, const undecided_box& y) { return x.b_lo < y.b_lo; });
@@ -155,7 +195,7 @@ void endpoint_boxes(int l, const std::vector<published_endpoint>& pubs, int brac
     bnb_counters cnt;
     const auto bb = branch_and_bound(curve_box_functions<idouble>(l, quad_bits_bnb), B, bnb_options{}, cnt);
     std::vector<root_box> found;
-    collect(bb, found, res.undecided, nullptr);
+    collect(bb, box_route::paper, found, res.undecided, nullptr);
     for (auto& f : found)
       if (f.kind == k) boxes.push_back(f);
     res.boxes += cnt.decided;

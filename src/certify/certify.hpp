@@ -63,6 +63,17 @@ inline std::string b_range_text(const std::string& lo, const std::string& hi) {
   return (range_starts_at_zero(lo) ? "(" : "[") + lo + ", " + hi + "]";
 }
 
+// Which route's enclosures decide a box of the whole curve: the paper's (centred forms of the
+// quadrature's b-derivatives; finds and proves the zeros) or the exact impact map's (map_route.hpp:
+// signs only, no zeros; its enclosures over a box widen like the box's relative width at any b, the
+// paper route's like (ab)^2 times it, so the map route carries the curve to large b).
+enum class box_route { paper, map };
+inline const char* box_route_text(box_route r) { return r == box_route::paper ? "paper" : "map"; }
+
+// Boxes of the whole curve above this b are decided by the map route (the sections and the delta = 0
+// crossings of regions 1-3 lie below b = 1.3, those of higher regions lower still); an exact double.
+inline constexpr double map_boxes_from_default = 20;
+
 struct certify_options {
   int region = 1;
   std::string range_lo = "0.05", range_hi = "20";
@@ -77,6 +88,9 @@ struct certify_options {
   int threads = 1;  // the result does not depend on it
   witness witnesses = witness::paper;
   bool higher_order = false;  // decide each end by the sixth-order test
+  // the whole curve's boxes on [max(lo, map_boxes_from), hi] by the map route, below by the paper
+  // route (infinity: the paper route everywhere)
+  double map_boxes_from = map_boxes_from_default;
 };
 
 // The map route's sign change at a zero's exact bracket ends.
@@ -136,6 +150,7 @@ struct undecided_box {
 struct decided_box {
   mp_real b_lo, b_hi;  // exact ends
   std::string lo, hi, arithmetic;
+  box_route route = box_route::paper;
   std::array<int, 3> sign{};
   std::array<std::string, 3> value_lo, value_hi, derivative_lo, derivative_hi;
 };

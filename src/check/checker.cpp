@@ -126,6 +126,7 @@ certified_root check_zero(int l, const json::value& z, double width, witness wit
 struct box_record {
   mp_real lo, hi;
   int bits = 53;
+  box_route route = box_route::paper;
   std::array<box_sign, 3> sign{};
 };
 
@@ -139,6 +140,10 @@ box_record read_box(const json::value& b) {
   else if (arith == "128 bits") r.bits = 128;
   else if (arith == "256 bits") r.bits = 256;
   else fail(check_item::format, "box arithmetic '" + arith + "'");
+  const std::string route = need_string(b, "route");
+  if (route == box_route_text(box_route::paper)) r.route = box_route::paper;
+  else if (route == box_route_text(box_route::map)) r.route = box_route::map;
+  else fail(check_item::format, "box route '" + route + "' (paper or map)");
   const json::array& fns = need_array(b, "functions");
   if (fns.size() != 3) fail(check_item::format, "a box needs three functions");
   for (size_t k = 0; k < 3; ++k) {
@@ -151,10 +156,9 @@ box_record read_box(const json::value& b) {
   return r;
 }
 
-template <class I>
-bool box_gives(int l, const box_record& r) {
+template <class I, class F>
+bool box_gives(const F& f, const box_record& r) {
   const I B(interval_traits<I>::from_mpfr(r.lo.get(), MPFR_RNDN), interval_traits<I>::from_mpfr(r.hi.get(), MPFR_RNDN));
-  const curve_box_functions<I> f(l, 24);
   for (int form = 0; form < f.forms(); ++form) {
     box_failure why = box_failure::none;
     int comp = -1;
@@ -162,6 +166,13 @@ bool box_gives(int l, const box_record& r) {
     if (p && p->sign == r.sign) return true;
   }
   return false;
+}
+
+// The box evaluated again by the route that decided it.
+template <class I>
+bool box_gives(int l, const box_record& r) {
+  if (r.route == box_route::map) return box_gives<I>(map_curve_box_functions<I>{l}, r);
+  return box_gives<I>(curve_box_functions<I>(l, 24), r);
 }
 
 // Every decided box again, in its arithmetic; they and the undecided ones must tile the exact range.

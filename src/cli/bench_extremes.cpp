@@ -2,7 +2,8 @@
 // CSV): b -> 0, b -> infinity, high regions, the borders of the stability regions.  Each point is
 // evaluated in double intervals and, while the relative radius of delta or rho exceeds 1e-10 and
 // the cap (512 bits) is not reached, again in MPFR intervals at 128, 256, 512 bits.  Enclosures
-// are printed rounded outward; the arithmetic that met the target is named.
+// are printed rounded outward; the arithmetic that met the target is named.  A second table: the map
+// route's enclosures over thick b-boxes at large b (what `certify` uses above b = 20).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,7 @@
 
 #include "cli/cli.hpp"
 #include "interval/decimal.hpp"
+#include "map/map_route.hpp"
 #include "model/evaluate.hpp"
 #include "report/svg_plot.hpp"
 #include "util/parallel.hpp"
@@ -57,6 +59,39 @@ bool fill_row(const extreme_case& c, extreme_row& row) {
   return tight && ev.verdict != stability::undecided;
 }
 
+// Thick b-boxes at large b by the map route (the boxes `certify` decides above b = 20): the relative
+// radius of delta and rho over [b, b (1 + w)], in double intervals, and the time of one box.
+std::string thick_box_table(int threads) {
+  struct box_case { int l; double b, w; };
+  std::vector<box_case> cases;
+  for (int l = 1; l <= 3; ++l)
+    for (double b : {1e2, 1e4, 1e6, 1e8})
+      for (double w : {1e-3, 1e-2}) cases.push_back({l, b, w});
+  std::vector<std::string> rows(cases.size());
+  parallel_for(cases.size(), threads, [&](size_t i) {
+    const box_case& c = cases[i];
+    const idouble B(c.b, mid_estimate(idouble(c.b) * idouble(1 + c.w)));
+    char line[320];
+    try {
+      const auto t0 = std::chrono::steady_clock::now();
+      const curve_values<idouble> v = map_curve_point<idouble>(c.l, B);
+      const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const auto rel = [&](const idouble& x) { return (log2_radius(x) - log2_magnitude(v.delta)) * std::log10(2.0); };
+      std::snprintf(line, sizeof line, "| %d | %g | %g | 1e%.1f | 1e%.1f | %s | %.4f |\n", c.l, c.b, c.w, rel(v.delta), rel(v.rho),
+                    v.g[1].lower() > 0 ? "yes" : "no", sec);
+    } catch (const std::exception& e) {
+      std::snprintf(line, sizeof line, "| %d | %g | %g | - | - | failed: %s | - |\n", c.l, c.b, c.w, e.what());
+    }
+    rows[i] = line;
+  });
+  std::string md = "\n## Thick b-boxes at large b (map route, double intervals)\n\n"
+                   "Over the box [b, b (1 + w)] of the resonance curve: relative radii of delta and rho (relative to delta; estimates, log10 to "
+                   "1 decimal), whether delta - rho > 0 is certified on the whole box, and the time of the box (s).\n\n"
+                   "| region | b | w | delta rel. radius | rho rel. radius | delta - rho > 0 | s |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows) md += r;
+  return md;
+}
+
 }  // namespace
 
 int bench_extremes(const std::vector<std::string>& args, std::ostream& out) {
@@ -101,6 +136,7 @@ int bench_extremes(const std::vector<std::string>& args, std::ostream& out) {
     csv << "\"" << c.family << "\"," << c.region << "," << c.a << "," << c.b << "," << r.arithmetic << ",\"" << r.delta << "\"," << r.rel_delta
         << ",\"" << r.rho << "\"," << r.rel_rho << "," << r.verdict << "," << s << ",\"" << r.extra << "\"\n";
   }
+  md << thick_box_table(threads);
   std::filesystem::create_directories(dir);
   write_file_atomically(dir + "/extremes.md", md.str());
   write_file_atomically(dir + "/extremes.csv", csv.str());

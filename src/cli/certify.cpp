@@ -3,6 +3,7 @@
 #include "cli/cli.hpp"
 #include "report/provenance.hpp"
 #include <algorithm>
+#include <limits>
 #include <tuple>
 
 #include "interval/decimal.hpp"
@@ -29,6 +30,11 @@ certify_options parse_certify_options(const option_map& o) {
     std::tie(c.range_lo, c.range_hi) = parse_b_range(r.substr(0, comma), r.substr(comma + 1), "--range", 1e300, true);
   }
   if (o.has("endpoints-only")) c.whole_curve = false;
+  if (o.has("large-b-route")) {
+    const std::string r = *o.get("large-b-route");
+    if (r == "paper") c.map_boxes_from = std::numeric_limits<double>::infinity();
+    else if (r != "map") throw usage_error("--large-b-route must be map or paper, got '" + r + "'");
+  }
   c.higher_order = o.has("higher-order");
   if (o.has("witness")) {
     const auto w = witness_of(*o.get("witness"));
@@ -47,7 +53,7 @@ certify_options parse_certify_options(const option_map& o) {
 }
 
 int cmd_certify(const std::vector<std::string>& args, std::ostream& out) {
-  const option_map o(args, {{"region", true}, {"width", true}, {"format", true}, {"range", true}, {"endpoints-only", false}, {"published", true}, {"threads", true}, {"tol", true}, {"digits", true}, {"witness", true}, {"higher-order", false}});
+  const option_map o(args, {{"region", true}, {"width", true}, {"format", true}, {"range", true}, {"endpoints-only", false}, {"published", true}, {"threads", true}, {"tol", true}, {"digits", true}, {"witness", true}, {"higher-order", false}, {"large-b-route", true}});
   apply_digits(o);
   const std::string format = o.get("format").value_or("text");
   if (format != "json" && format != "md" && format != "text") throw usage_error("--format must be json, md or text, got '" + format + "'");

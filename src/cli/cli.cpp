@@ -81,6 +81,8 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  certified ends of the instability sections of the resonance curve of region L (1..100000)\n"
        "  --range LO,HI       the b-range of the whole-curve check (default 0.05,20); LO = 0: the small-b tail (0, b1] by\n"
        "                      a Taylor form at b = 0, then boxes on [b1, HI] (HI = inf is refused)\n"
+       "  --large-b-route R   who decides the boxes above b = 20: map (default; the exact impact map's normal form over\n"
+       "                      each box, signs only) or paper (the paper route's centred forms, slow beyond b ~ 1000)\n"
        "  --width W           width of every certified zero's bracket, 1e-300 < W < 1 (default 1e-30)\n"
        "  --tol T             the same as --width 2T\n"
        "  --endpoints-only    only brackets around the published values (no whole-curve check)\n"

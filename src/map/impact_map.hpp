@@ -30,8 +30,8 @@
 // -2 zd* = -ab/2 != 0).  e_0 = tau - T has no constant term (T = tau at (q0, p0) = 0), so e_k has
 // order >= 2^k and after ceil(log2(D + 1)) steps e_k = 0 in the ring of degree D: the iteration is
 // exact after finitely many steps, and each step, evaluated in intervals on an enclosure of the exact
-// iterate, encloses the next exact iterate.  The constant term of every iterate is exactly tau (F(tau)
-// = 0 at the fixed point), so it is reset to the enclosure of 2a after each step.
+// iterate, encloses the next exact iterate.  The iteration runs on dT = T - tau, whose constant term
+// is exactly 0 (F(tau) = 0 at the fixed point), so it is reset to 0 after each step.
 //
 // Symmetry.  (q, p, zeta, p_zeta) -> (-q, -p, zeta, p_zeta) maps solutions of (1.6) to solutions (sin q p,
 // sin^2 q, cos q are invariant) and keeps the impact law (1.7) and the section: P(-q, -p) = -P(q, p), so
@@ -70,50 +70,64 @@ using std::cos;
 using std::sin;
 using std::sqrt;
 
-// The flight from (q0, p0): everything T-independent.
+// The flight from (q0, p0): everything T-independent.  The periodic bounce leaves the plane with
+// zd* = (2 g h)^(1/2) = g tau / 2 (= ab/4 in the model's units) and lands after tau, so that
+//   zd* tau - g tau^2 / 2 = 0  and  zd* - g tau = -zd*  exactly.
+// The flight is written relative to it: zd0 = zd* + dzd, T = tau + dT, and
+//   z(T) = c0 + dzd T - zd* dT - (g/2) dT^2,   z'(T) = -zd* + dzd - g dT,
+// where the direct z = c0 + zd0 T - g T^2/2 subtracts two terms of size a^2 b: over a thick b-box
+// their enclosures (width ~ a^2 |B|) do not cancel, and at |B| ~ 1 the impact time's Newton step
+// divided by an enclosure of 0.  dzd is the small root of A2 x^2 + M x + K = 0 (the energy equation
+// for zd* + x; A2 zd*^2 + C = zd*^2/2 - g h = 0 exactly, so K has no constant term), in the form
+// -2K / (M + (M^2 - 4 A2 K)^(1/2)) that does not cancel either.
 template <class J, class S>
 struct flight_start {
-  J s0, c0, zd0, sd0, W;
-  S g;
+  J s0, c0, dzd, zd0, sd0, W;
+  S g, tau, zds;  // gravity, the unperturbed flight time, zd*
 };
 
 template <class J, class S>
-flight_start<J, S> start_of_flight(const S& g, const S& h, const J& q0, const J& p0) {
+flight_start<J, S> start_of_flight(const S& g, const S& tau, const J& q0, const J& p0) {
   flight_start<J, S> f;
   f.g = g;
-  const S gh = g * h;
+  f.tau = tau;
+  f.zds = g * tau / S(2);
   f.s0 = sin(q0);
   f.c0 = cos(q0);
-  const J A2 = S(1) / S(2) + f.s0 * f.s0 * S(2), B = p0 * f.s0 * S(4);
-  const J C = p0 * p0 * S(2) + (reciprocal(f.c0 * f.c0 * S(8)) - S(1) / S(8)) + (f.c0 - S(1)) * f.g - gh;
-  f.zd0 = (sqrt(B * B - A2 * C * S(4)) - B) / (A2 * S(2));
+  const J A2 = S(1) / S(2) + f.s0 * f.s0 * S(2);
+  const J M = (S(1) + f.s0 * f.s0 * S(4)) * f.zds + p0 * f.s0 * S(4);
+  const J K = f.s0 * f.s0 * (f.zds * f.zds * S(2)) + p0 * f.s0 * (f.zds * S(4)) + p0 * p0 * S(2) +
+              (reciprocal(f.c0 * f.c0 * S(8)) - S(1) / S(8)) + (f.c0 - S(1)) * f.g;
+  f.dzd = -(K * S(2)) / (M + sqrt(M * M - A2 * K * S(4)));
+  f.zd0 = f.dzd + f.zds;
   const J qd0 = (p0 + f.s0 * f.zd0) * S(4);
   f.sd0 = f.c0 * qd0;
   f.W = sqrt(qd0 * qd0 + reciprocal(f.c0 * f.c0));
   return f;
 }
 
-// z(T), s(T) and their T-derivatives.
+// z(T), s(T) and their T-derivatives at T = tau + dT.
 template <class J>
 struct flight_at {
   J z, zd, s, sd;
 };
 template <class J, class S>
-flight_at<J> flight_state(const flight_start<J, S>& f, const J& T) {
+flight_at<J> flight_state(const flight_start<J, S>& f, const J& dT) {
+  const J T = dT + f.tau;
   const J WT = f.W * T, cw = cos(WT), sw = sin(WT);
   flight_at<J> r;
-  r.z = f.c0 + f.zd0 * T - T * T * (f.g / S(2));
-  r.zd = f.zd0 - T * f.g;
+  r.z = f.c0 + f.dzd * T - dT * f.zds - dT * dT * (f.g / S(2));
+  r.zd = f.dzd - dT * f.g - f.zds;
   r.s = f.s0 * cw + f.sd0 * sw / f.W;
   r.sd = f.sd0 * cw - f.s0 * f.W * sw;
   return r;
 }
 
-// One Newton step for the impact time, F(T) = z^2 + s^2 - 1.
+// One Newton step for the impact time T = tau + dT, F(T) = z^2 + s^2 - 1; returns the next dT.
 template <class J, class S>
-J newton_step(const flight_start<J, S>& f, const J& T) {
-  const flight_at<J> x = flight_state(f, T);
-  return T - (x.z * x.z + x.s * x.s - S(1)) / ((x.z * x.zd + x.s * x.sd) * S(2));
+J newton_step(const flight_start<J, S>& f, const J& dT) {
+  const flight_at<J> x = flight_state(f, dT);
+  return dT - (x.z * x.z + x.s * x.s - S(1)) / ((x.z * x.zd + x.s * x.sd) * S(2));
 }
 
 // (q1, p1) at the impact: q1 = arcsin s, p1 = s'/(4 cos q1) - s z'.
@@ -130,19 +144,19 @@ impact_map_jets<I> impact_map(const I& a, const I& b, int degree, const I* gravi
   const jet_space& S = map_space(degree);
   const jet<I> q0 = jet<I>::variable(S, 0), p0 = jet<I>::variable(S, 1);
   const I g = gravity ? *gravity : b / I(4), h = a * a * b / I(8);
-  const detail::flight_start<jet<I>, I> f = detail::start_of_flight(g, h, q0, p0);
   // tau = 2 (2h/g)^(1/2) = 2a exactly in the model's units
   const I tau = gravity ? I(2) * sqrt(I(2) * h / g) : I(2) * a;
+  const detail::flight_start<jet<I>, I> f = detail::start_of_flight(g, tau, q0, p0);
   impact_map_jets<I> m;
   m.newton_steps = 0;
   while ((1 << m.newton_steps) < degree + 1) ++m.newton_steps;
-  jet<I> T(S, tau);
+  jet<I> dT(S, I(0));
   for (int k = 0; k < m.newton_steps; ++k) {
-    T = detail::newton_step(f, T);
-    T[0] = tau;
+    dT = detail::newton_step(f, dT);
+    dT[0] = I(0);
   }
-  m.T = T;
-  std::tie(m.q1, m.p1) = detail::end_of_flight<jet<I>, I>(detail::flight_state(f, T));
+  m.T = dT + tau;
+  std::tie(m.q1, m.p1) = detail::end_of_flight<jet<I>, I>(detail::flight_state(f, dT));
   m.q1[0] = I(0);  // the fixed point: exactly 0
   m.p1[0] = I(0);
   if (odd)
@@ -156,17 +170,18 @@ impact_map_jets<I> impact_map(const I& a, const I& b, int degree, const I* gravi
 // below 1e-15 T (at most 60 steps; std::runtime_error if it does not settle, or if the disk cannot leave
 // the plane from (q0, p0) on this energy level).
 inline std::pair<double, double> impact_map_point(double a, double b, double q0, double p0) {
-  const detail::flight_start<double, double> f = detail::start_of_flight(b / 4, a * a * b / 8, q0, p0);
+  const double tau = 2 * a;
+  const detail::flight_start<double, double> f = detail::start_of_flight(b / 4, tau, q0, p0);
   if (!std::isfinite(f.zd0)) throw std::runtime_error("impact_map_point: no post-impact velocity on this energy level");
-  double T = 2 * a;
+  double dT = 0;
   for (int k = 0;; ++k) {
-    const double next = detail::newton_step(f, T);
+    const double next = detail::newton_step(f, dT);
     if (!std::isfinite(next) || k > 60) throw std::runtime_error("impact_map_point: the impact time does not settle");
-    const bool done = std::fabs(next - T) <= 1e-15 * std::fabs(T);
-    T = next;
+    const bool done = std::fabs(next - dT) <= 1e-15 * tau;
+    dT = next;
     if (done) break;
   }
-  return detail::end_of_flight<double, double>(detail::flight_state(f, T));
+  return detail::end_of_flight<double, double>(detail::flight_state(f, dT));
 }
 
 }  // namespace diskcert

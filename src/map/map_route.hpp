@@ -18,6 +18,7 @@
 // Guarantee: every enclosure holds for all (a, b) in the boxes; lambda is checked to lie in region l's
 // range, else std::logic_error (a defect); Re c21 = 0 (area preservation) is checked by normalise_map.
 // The normal form throws small_divisor near a resonance it was not asked to keep.
+#include <limits>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -54,6 +55,25 @@ map_evaluation<I> evaluate_map_request(const point_request& r, int degree = 3);
 // route (a from resonance.hpp), for the map's witness of the zeros that certify finds.
 template <class I>
 curve_values<I> map_curve_point(int l, const I& b);
+
+// The three curve functions of region l over b-boxes by the map route, for branch_and_bound: the
+// enclosures of map_curve_point over the box (a over the box from resonance.hpp), one form, no
+// derivative (entire): a box is decided only where all three signs are certain on it, so the map
+// route certifies boxes without zeros (the curve at large b), never a zero.  The flight is written
+// relative to the periodic bounce (map/impact_map.hpp), so over a box of relative width w the
+// enclosures of delta and rho widen by a relative ~43 w, whatever b is (up to b ~ 1e8 in double
+// intervals, where a's own rounding, relative b ulps, takes over).
+template <class I>
+struct map_curve_box_functions {
+  static constexpr size_t components = 3;
+  int l;
+  int forms() const { return 1; }
+  box_enclosure<I, 3> over_box(const I& B, int) const {
+    const I whole(-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+    return {map_curve_point<I>(l, B).g, {whole, whole, whole}};
+  }
+  std::array<I, 3> at_point(const I& x) const { return map_curve_point<I>(l, x).g; }
+};
 
 // The map route's sign change of the function of `kind` (delta + rho, delta - rho, delta) at the
 // exact ends lo < hi of a zero's bracket on the curve of region l, in MPFR intervals from `bits`,

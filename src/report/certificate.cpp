@@ -81,6 +81,15 @@ json::value root_json(const certify_result& r, size_t i, bool with_published) {
   return o;
 }
 
+// How many decided boxes the map route decided, and the b where the first of them starts.
+std::pair<int, std::string> map_route_boxes(const certify_result& r) {
+  int n = 0;
+  std::string from;
+  for (const auto& d : r.decided)
+    if (d.route == box_route::map && n++ == 0) from = decimal_down(d.b_lo, 17);
+  return {n, from};
+}
+
 // Every decided box, with the enclosures that decide it.
 json::value boxes_json(const certify_result& r) {
   json::array list;
@@ -98,9 +107,10 @@ json::value boxes_json(const certify_result& r) {
       }
       fns.push_back(f);
     }
-    list.push_back(json::object{{"b", json::object{{"lo", d.lo}, {"hi", d.hi}}}, {"arithmetic", d.arithmetic}, {"functions", fns}});
+    list.push_back(json::object{{"b", json::object{{"lo", d.lo}, {"hi", d.hi}}}, {"arithmetic", d.arithmetic}, {"route", box_route_text(d.route)}, {"functions", fns}});
   }
-  return json::object{{"decided", r.boxes}, {"evaluated", r.boxes_evaluated}, {"evaluated_in_mpfr", r.boxes_mpfr},
+  const int by_map = map_route_boxes(r).first;
+  return json::object{{"decided", r.boxes}, {"decided_by_map_route", by_map}, {"evaluated", r.boxes_evaluated}, {"evaluated_in_mpfr", r.boxes_mpfr},
                                        {"note", "each decided box: exact ends (hexadecimal) and, per function, the enclosure over the box that fixes its sign, or for a box with one simple zero the derivative enclosure (signs at the ends are those of the neighbouring boxes' enclosures and of point evaluations)"},
                                        {"list", list}};
 }
@@ -126,7 +136,7 @@ json::value method_json() {
   return json::object{
       {"curve", "resonance curve a b + cot 2a = 0 of region l, a(b) by interval Newton; lambda = (2l-1)/4, n = 2l-1"},
       {"functions", "left ends: zeros of delta + rho; right ends: zeros of delta - rho; unstable exactly where |delta| < rho (6.9)"},
-      {"whole_curve", "branch and bound over b: on every box each of delta + rho, delta - rho, delta has a certified sign or exactly one simple zero; enclosures over boxes by first/second-order centred forms"},
+      {"whole_curve", "branch and bound over b: on every box each of delta + rho, delta - rho, delta has a certified sign or exactly one simple zero; each box records its route: paper (enclosures over the box by first/second-order centred forms of the quadrature and its b-derivatives; signs and simple zeros) or map (the exact impact map's normal form enclosed over the box, the flight written relative to the periodic bounce; signs only, used at large b)"},
       {"arithmetic", "double intervals for the branch and bound (MPFR at 128/256 bits for boxes it cannot decide), MPFR intervals for the zeros"},
       {"integrands", integrand_basis()},
       {"model", model_basis()}};
@@ -339,7 +349,10 @@ std::string certify_markdown(const certify_result& r) {
   if (r.whole_curve) {
     s << "**Whole curve, b in " << b_range_text(r.range_lo, r.range_hi) << ": " << (r.whole_curve_certified ? "certified" : "not certified")
       << "**: " << r.boxes << " boxes on each of which delta + rho, delta - rho and delta have a certified sign or one simple zero; "
-      << r.undecided.size() << " undecided. Outside this range nothing is claimed. Every decided box, with the enclosures that decide it, "
+      << r.undecided.size() << " undecided. Outside this range nothing is claimed. ";
+    if (const auto [n, from] = map_route_boxes(r); n > 0)
+      s << n << " of the boxes, from b = " << from << " on, are decided by the map route (the exact impact map's normal form enclosed over the box: signs only; doc/tails.md). ";
+    s << "Every decided box, with the enclosures that decide it, "
       << "is listed in the JSON certificate (`certificate.boxes.list`); together with the undecided ones they "
       << (r.cover.ok() ? "tile the range exactly (checked on the exact ends)" : "do **not** tile the range") << ". " << (r.tail ? "On the small-b tail" : "At b = " + r.range_lo) << ": "
       << range_end_state_text(r.at_range_lo) << "; at b = " << r.range_hi << ": " << range_end_state_text(r.at_range_hi) << ".\n\n";

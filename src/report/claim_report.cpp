@@ -1,5 +1,7 @@
 #include "report/claim_report.hpp"
 
+#include "interval/decimal.hpp"
+
 
 #include <sstream>
 
@@ -62,6 +64,8 @@ std::vector<claim_limit> claim_limits(const claim& c) {
                                            "the sixth-order test decides them (claims end_stability, certify --higher-order)"});
   v.push_back({limit_kind::off_curve, "anything off the resonance curves: the verdicts elsewhere in the stability regions ((6.8): delta != 0) "
                                       "are not part of this certificate"});
+  // a range beyond map_boxes_from_default: its boxes there are the map route's (certify.hpp)
+  const bool map_boxes = !c.range_hi.empty() && parse_interval<idouble>(c.range_hi).upper() > map_boxes_from_default;
   if (c.kind == claim_kind::end_stability)
     v.push_back({limit_kind::model, "the model, in part: the sixth-order verdict rests on the exact impact map of (1.6)-(1.7) alone; the bracket it is "
                                     "computed over is found and proved unique by the paper route (its existence by both routes)"});
@@ -70,9 +74,13 @@ std::vector<claim_limit> claim_limits(const claim& c) {
                                     "and the exact impact map of (1.6)-(1.7)); the search, the uniqueness of each zero and the rounding of its "
                                     "bracket rest on the paper route alone"});
   else
-    v.push_back({limit_kind::model, "the model: every number rests on the paper's reduction (4.4)-(4.7), which agrees with a derivation from the "
-                                    "Hamiltonian (1.6) at sample points (claim perturbed_hamiltonian) but is not proved symbolically; the second "
-                                    "route through the exact impact map (witness: both) was not asked for"});
+    v.push_back({limit_kind::model, std::string("the model: every number") + (map_boxes ? " below b = 20" : "") +
+                                        " rests on the paper's reduction (4.4)-(4.7), which agrees with a derivation from the "
+                                        "Hamiltonian (1.6) at sample points (claim perturbed_hamiltonian) but is not proved symbolically; the second "
+                                        "route through the exact impact map (witness: both) was not asked for"});
+  if (map_boxes)
+    v.push_back({limit_kind::model, "the boxes of the curve above b = 20 rest on the exact impact map of (1.6)-(1.7) alone (its normal form "
+                                    "enclosed over each box, doc/tails.md): the paper route cannot reach them box by box"});
   v.push_back({limit_kind::framework, "stability of the full nonlinear motion beyond the paper's framework (first approximation, fourth-order "
                                       "normal form (6.1), the Arnold-Moser theorem as the paper applies it)"});
   return v;
