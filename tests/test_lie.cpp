@@ -4,6 +4,8 @@
 #define BOOST_TEST_MODULE lie_normal_form
 #include <boost/test/unit_test.hpp>
 
+#include <filesystem>
+
 #include "certify/certify.hpp"
 #include "interval/decimal.hpp"
 #include "map/impact_map.hpp"
@@ -216,6 +218,34 @@ BOOST_AUTO_TEST_CASE(simulation_agrees_with_the_end_verdicts) {
   for (const char* k : {"evidence", "a", "b", "amplitude", "iterates", "growth_factor", "orbits", "seconds"}) BOOST_TEST(j.find(k) != nullptr, k);
   BOOST_TEST(testing_support::run({"simulate", "--region", "1", "--b", "-1"}).code == 2);
   BOOST_TEST(testing_support::run({"simulate", "--region", "1", "--b", "1.2", "--amplitude", "2"}).code == 2);
+}
+
+// A sweep across region 1's section (numerical evidence): inside the section (b = 1.22) the orbits from
+// amplitude 0.05 grow more than twice as far as outside it on either side (b = 1.10, 1.34); the points are
+// in order with the ends exact, and the threads do not change the numbers.  And the command's contract.
+BOOST_AUTO_TEST_CASE(a_sweep_across_the_section) {
+  simulation_options o;
+  o.region = 1;
+  o.amplitude = 0.05;
+  o.iterates = 20000;
+  o.directions = 12;
+  const std::vector<simulation_result> rs = simulate_sweep(o, 1.10, 1.34, 3, 2);
+  BOOST_TEST_REQUIRE(rs.size() == 3u);
+  BOOST_TEST((rs[0].b == 1.10 && rs[2].b == 1.34 && std::abs(rs[1].b - 1.22) < 1e-15));
+  BOOST_TEST(rs[1].growth_factor > 2 * rs[0].growth_factor);
+  BOOST_TEST(rs[1].growth_factor > 2 * rs[2].growth_factor);
+  BOOST_TEST(simulate_sweep(o, 1.10, 1.34, 3, 1)[1].growth_factor == rs[1].growth_factor);
+  BOOST_CHECK_THROW(simulate_sweep(o, 1.34, 1.10, 3, 1), std::invalid_argument);
+  const std::string dir = testing_support::temp_dir("sweep");
+  const auto r = testing_support::run({"simulate", "--region", "1", "--sweep", "1.1,1.3,3", "--iterates", "100", "--out", dir});
+  BOOST_TEST_REQUIRE(r.code == 0, r.err);
+  BOOST_TEST(r.out.find("published left end: 1.18188") != std::string::npos);
+  for (const char* f : {"/sweep.csv", "/sweep.svg"}) BOOST_TEST(std::filesystem::exists(dir + f), f);
+  for (const std::vector<std::string>& bad : std::vector<std::vector<std::string>>{
+           {"simulate", "--region", "1", "--sweep", "1.3,1.1"}, {"simulate", "--region", "1", "--sweep", "1.1,1.3,1"},
+           {"simulate", "--region", "1", "--sweep", "1.1"}, {"simulate", "--region", "1", "--sweep", "1.1,1.3", "--b", "1.2"},
+           {"simulate", "--region", "1", "--sweep", "1.1,1.3", "--a", "1.2"}})
+    BOOST_TEST(testing_support::run(bad).code == 2);
 }
 
 // What the normal form and the jets refuse: a map that does not preserve area (Re c21 would be

@@ -163,6 +163,7 @@ void route_boxes(const std::vector<idouble>& parts, box_route route, const Fns& 
 void whole_curve_boxes(const certify_options& opts, const idouble& range, certify_result& res, std::vector<root_box>& boxes,
                        const std::function<void(const std::string&)>& say) {
   const int l = opts.region;
+  if (!(opts.map_boxes_from > 0)) throw std::invalid_argument("map_boxes_from must be > 0 (the map route's boxes need b > 0)");
   const double split = std::clamp(opts.map_boxes_from, range.lower(), range.upper());
   const auto paper = [l](auto zero) { return curve_box_functions<decltype(zero)>(l, quad_bits_bnb); };
   const auto map = [l](auto zero) { return map_curve_box_functions<decltype(zero)>{l}; };

@@ -109,8 +109,11 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  DIR: every *.json but index.json (a plane claim's *.boxes.json is checked through its claim report)\n"
        "  exit 0 every item holds, 7 an item fails (named), 2 a file that cannot be read or is not a certificate\n"},
       {"simulate",
-       "diskcert simulate --region L --b B [options]\n"
+       "diskcert simulate --region L --b B [options] | diskcert simulate --region L --sweep LO,HI[,N] [options]\n"
        "  numerical evidence, not a proof: the exact impact map iterated in double precision from small tilts\n"
+       "  --sweep LO,HI[,N]   N values of b (default 21) evenly on [LO, HI] along the resonance curve: the growth\n"
+       "                      factor of each (with --out: sweep.csv, sweep.svg with the published ends marked)\n"
+       "  --threads N         for --sweep: 1..256 (default: every core)\n"
        "  --a A               the point (a, b) (default: the resonance curve of region L at b)\n"
        "  --amplitude E       initial |(x1, x2)|, 1e-12..0.5 (default 0.01)\n"
        "  --iterates N        bounces per orbit, 1..1e8 (default 10000)\n"

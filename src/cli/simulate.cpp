@@ -1,9 +1,12 @@
 // diskcert simulate: the exact impact map iterated in double precision from small tilts (numerical
-// evidence, not a proof): growth factor, CSV and SVG of the amplitude over the iterates.
+// evidence, not a proof): growth factor, CSV and SVG of the amplitude over the iterates; with --sweep,
+// the growth factor across a range of b on the resonance curve (CSV and SVG, the published ends marked).
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
 #include <sstream>
 
+#include "certify/certify.hpp"
 #include "cli/cli.hpp"
 #include "interval/decimal.hpp"
 #include "map/simulate.hpp"
@@ -74,18 +77,99 @@ json::value simulation_json(const simulation_result& r) {
                       {"run", run_json()}};
 }
 
+// ---- a sweep in b ----------------------------------------------------------------------------------
+
+std::string sweep_csv(const std::vector<simulation_result>& rs) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "# " << evidence_label << "\nb,a,growth_factor,escaped_orbits,orbits\n";
+  for (const auto& r : rs) {
+    int escaped = 0;
+    for (const auto& orbit : r.orbits) escaped += orbit.escaped_at >= 0;
+    s << r.b << "," << r.a << "," << r.growth_factor << "," << escaped << "," << r.orbits.size() << "\n";
+  }
+  return s.str();
+}
+
+// The growth factor over b, with the published ends of the region's section as vertical lines.
+std::string sweep_svg(const std::vector<simulation_result>& rs, const std::vector<published_endpoint>& ends) {
+  svg_axes ax;
+  const simulation_options& o = rs.front().options;
+  ax.title = "Growth factor across b on the resonance curve of region " + std::to_string(o.region);
+  ax.subtitle = std::string(evidence_label) + "; " + std::to_string(o.iterates) + " bounces from amplitude " + std::to_string(o.amplitude);
+  ax.x_label = "b";
+  ax.y_label = "growth factor (log scale)";
+  ax.y_log10 = true;
+  ax.x_lo = rs.front().b;
+  ax.x_hi = rs.back().b;
+  svg_series g;
+  g.label = "growth factor";
+  g.colour = "#3366aa";
+  double ymax = 1;
+  for (const auto& r : rs) {
+    g.points.push_back({r.b, std::log10(std::max(r.growth_factor, 1e-300))});
+    ymax = std::max(ymax, std::log10(std::max(r.growth_factor, 1.0)));
+  }
+  ax.y_lo = -0.5;
+  ax.y_hi = std::ceil(ymax + 0.5);
+  std::vector<svg_series> series{g};
+  for (const auto& e : ends) {
+    svg_series v;
+    v.label = "published " + std::string(curve_fn_name(e.side)) + " end " + e.printed;
+    v.colour = e.side == curve_fn::left ? "#228833" : "#cc3311";
+    v.markers = false;
+    const double x = std::stod(e.printed);
+    v.points = {{x, ax.y_lo}, {x, ax.y_hi}};
+    series.push_back(v);
+  }
+  return render_line_plot(ax, series);
+}
+
+int simulate_sweep_command(const option_map& o, const simulation_options& so, std::ostream& out) {
+  const std::string spec = *o.get("sweep");
+  const auto c1 = spec.find(','), c2 = spec.find(',', c1 == std::string::npos ? c1 : c1 + 1);
+  if (c1 == std::string::npos) throw usage_error("--sweep must be LO,HI or LO,HI,N, got '" + spec + "'");
+  const double lo = parse_decimal(spec.substr(0, c1), 1e-300, 1e300, "--sweep LO");
+  const double hi = parse_decimal(spec.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1), 1e-300, 1e300, "--sweep HI");
+  const int n = c2 == std::string::npos ? 21 : static_cast<int>(parse_integer(spec.substr(c2 + 1), 2, 10000, "--sweep N"));
+  if (!(lo < hi)) throw usage_error("--sweep needs LO < HI, got '" + spec + "'");
+  const std::vector<simulation_result> rs = simulate_sweep(so, lo, hi, n, parse_threads(o));
+  std::vector<published_endpoint> ends;
+  for (const auto& p : read_published(default_published_path()))
+    if (p.region == so.region && std::stod(p.printed) >= lo && std::stod(p.printed) <= hi) ends.push_back(p);
+  if (o.has("out")) {
+    const std::string dir = *o.get("out");
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw io_error("cannot create " + dir + ": " + ec.message());
+    write_file_atomically(dir + "/sweep.csv", sweep_csv(rs));
+    write_file_atomically(dir + "/sweep.svg", sweep_svg(rs, ends));
+  }
+  std::ostringstream s;
+  s.precision(6);
+  s << "diskcert simulate --sweep: " << evidence_label << "\n  region " << so.region << ", the resonance curve, " << so.directions
+    << " orbits from |(x1, x2)| = " << so.amplitude << ", " << so.iterates << " bounces each\n  b            a            growth factor\n";
+  for (const auto& r : rs) s << "  " << std::left << std::setw(12) << r.b << " " << std::setw(12) << r.a << " " << r.growth_factor << "\n";
+  for (const auto& e : ends) s << "  published " << curve_fn_name(e.side) << " end: " << e.printed << "\n";
+  out << s.str();
+  return 0;
+}
+
 }  // namespace
 
 int cmd_simulate(const std::vector<std::string>& args, std::ostream& out) {
-  const option_map o(args, {{"region", true}, {"b", true}, {"a", true}, {"amplitude", true}, {"iterates", true}, {"directions", true}, {"out", true}, {"format", true}});
-  if (!o.has("region") || !o.has("b")) throw usage_error("--region L and --b B are required");
+  const option_map o(args, {{"region", true}, {"b", true}, {"a", true}, {"amplitude", true}, {"iterates", true}, {"directions", true}, {"out", true},
+                            {"format", true}, {"sweep", true}, {"threads", true}});
+  if (!o.has("region") || o.has("b") == o.has("sweep")) throw usage_error("--region L and one of --b B, --sweep LO,HI[,N] are required");
+  if (o.has("sweep") && (o.has("a") || o.has("format"))) throw usage_error("--sweep follows the resonance curve and prints text: no --a, no --format");
   simulation_options so;
   so.region = static_cast<int>(parse_integer(*o.get("region"), 1, max_region, "--region"));
-  so.b = parse_decimal(*o.get("b"), 1e-300, 1e300, "--b");
   if (o.has("a")) so.a = parse_decimal(*o.get("a"), 1e-300, 1e300, "--a");
   so.amplitude = parse_decimal(o.get("amplitude").value_or("0.01"), 1e-12, 0.5, "--amplitude");
   so.iterates = parse_integer(o.get("iterates").value_or("10000"), 1, 100000000, "--iterates");
   so.directions = static_cast<int>(parse_integer(o.get("directions").value_or("24"), 1, 1000, "--directions"));
+  if (o.has("sweep")) return simulate_sweep_command(o, so, out);
+  so.b = parse_decimal(*o.get("b"), 1e-300, 1e300, "--b");
   const std::string format = o.get("format").value_or("text");
   if (format != "text" && format != "json") throw usage_error("--format must be text or json, got '" + format + "'");
   const simulation_result r = simulate_map(so);

@@ -9,6 +9,7 @@
 #include "map/impact_map.hpp"
 #include "model/evaluate.hpp"
 #include "model/first_approximation.hpp"
+#include "util/parallel.hpp"
 
 namespace diskcert {
 
@@ -50,6 +51,17 @@ simulation_result simulate_map(const simulation_options& o) {
   }
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
+}
+
+std::vector<simulation_result> simulate_sweep(const simulation_options& o, double b_lo, double b_hi, int points, int threads) {
+  if (!(b_lo > 0 && b_lo < b_hi) || points < 2 || o.a) throw std::invalid_argument("simulate: a sweep needs 0 < b_lo < b_hi, >= 2 points and no fixed a");
+  std::vector<simulation_result> rs(static_cast<size_t>(points));
+  parallel_for(rs.size(), threads, [&](size_t k) {
+    simulation_options ok = o;
+    ok.b = k + 1 == rs.size() ? b_hi : b_lo + (b_hi - b_lo) * static_cast<double>(k) / (points - 1);
+    rs[k] = simulate_map(ok);
+  });
+  return rs;
 }
 
 }  // namespace diskcert

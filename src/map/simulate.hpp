@@ -40,4 +40,9 @@ struct simulation_result {
 
 simulation_result simulate_map(const simulation_options& o);
 
+// A sweep in b: simulate_map at `points` values of b evenly spaced on [b_lo, b_hi] (both ends included;
+// points >= 2, 0 < b_lo < b_hi), each on the resonance curve of o.region (o.a must be empty) with o's
+// other options, in order of b, over `threads` threads (the result does not depend on them).
+std::vector<simulation_result> simulate_sweep(const simulation_options& o, double b_lo, double b_hi, int points, int threads);
+
 }  // namespace diskcert
