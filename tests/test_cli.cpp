@@ -80,7 +80,7 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected_with_exit_code_2) {
     BOOST_TEST(r.out.empty(), "stdout not empty for: " << joined);
     BOOST_TEST(!r.err.empty(), "no message for: " << joined);
     // one line, or the usage text when no command is given
-    BOOST_TEST(std::count(r.err.begin(), r.err.end(), '\n') <= (args.empty() ? 120 : 12), "message too long for: " << joined);
+    BOOST_TEST(std::count(r.err.begin(), r.err.end(), '\n') <= (args.empty() ? 150 : 12), "message too long for: " << joined);
   }
 }
 

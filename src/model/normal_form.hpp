@@ -391,7 +391,7 @@ std::array<V, 4> normal_form_integrands_t(const model_params<I>& p, const V& t, 
   if (mask & (want_c02 | want_de)) {
     // alpha, beta (direct) or alpha_r, beta_r (split, plus the beta_lead terms below); and, by the same
     // identities, gamma = 2 c20 P Q - h20 Q - h02 P + h22 = 2 c20 P Q - f1^2 b h20c Q + h22 (the ~ab terms cancel exactly)
-    const V beta_lead = -(h02 * Q);
+    const V beta_lead = split ? V(-(h02 * Q)) : zero;  // used by the split form only
     const V alpha_x = split ? (p.c20 * P - f1sq_b * p.h20c) * P + h40 : (p.c20 * P - h.h20) * P + h40;
     const V beta_x = split ? V(p.c20 * Q * Q) : (V(p.c20 * Q) - h02) * Q;
     const V gamma = (P * (two * p.c20) - f1sq_b * p.h20c) * Q + h22;

@@ -1,10 +1,8 @@
 #include "report/claim_report.hpp"
 
-#include "interval/decimal.hpp"
-
-
 #include <sstream>
 
+#include "interval/decimal.hpp"
 #include "report/enclosure.hpp"
 #include "report/provenance.hpp"
 
