@@ -120,6 +120,8 @@ BOOST_AUTO_TEST_CASE(map_route_boxes_are_rechecked_by_their_route) {
   const check_result genuine = check_document(json::parse(text));
   BOOST_TEST(genuine.ok(), genuine.detail);
   json::value v = json::parse(text);
+  const auto by_map = at(at(v, "boxes"), "decided_by_map_route").as_integer();
+  BOOST_TEST((by_map && *by_map == *at(at(v, "boxes"), "decided").as_integer() && *by_map > 10));
   json::value& box = first(at(v, "boxes"), "list");
   BOOST_TEST_REQUIRE(*at(box, "route").as_string() == "map");
   at(box, "route") = std::string("paper");

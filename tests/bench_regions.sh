@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# The whole resonance curve of regions beyond the paper's three, b in (0, HI], certified as whole processes:
+#   bash tests/bench_regions.sh [--repeat N] [--out FILE] [--hi HI] [REGION...]
+# (default regions 4..10, HI = 1e6, data/benchmarks/regions.md).  Each run is `diskcert certify --region L
+# --range 0,HI --threads 2`: the small-b tail, the paper route's boxes to b = 20, the map route's beyond;
+# the table gives the verdict, the boxes, the section's certified ends (10 digits, rounded outward) and the
+# median wall time.
+set -euo pipefail
+repeat=1
+out=data/benchmarks/regions.md
+hi=1e6
+regions=()
+usage="usage: bash tests/bench_regions.sh [--repeat N] [--out FILE] [--hi HI] [REGION...]"
+. "$(dirname "$0")/bench_lib.sh"
+rest=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --repeat|--out) rest+=("$1" "$2"); shift 2 ;;
+    --hi) hi="$2"; shift 2 ;;
+    [0-9]*) regions+=("$1"); shift ;;
+    *) echo "$usage" >&2; exit 2 ;;
+  esac
+done
+bench_args "${rest[@]+"${rest[@]}"}"
+[ ${#regions[@]} -gt 0 ] || regions=(4 5 6 7 8 9 10)
+cd "$(dirname "$0")/.."
+bin=./build/diskcert
+[ -x "$bin" ] || { echo "build first: cmake -S . -B build && cmake --build build -j2" >&2; exit 2; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+{
+  echo "# The whole resonance curve beyond region 3, b in (0, $hi]"
+  echo
+  echo "Machine: $(machine_line "$bin")."
+  echo "Command: \`diskcert certify --region L --range 0,$hi --threads 2 --digits 10\`, $repeat run(s) each, median wall time."
+  echo "Ends: brackets of the certified zeros of delta + rho (left) and delta - rho (right), existence and uniqueness proved."
+  echo
+  echo "| region | whole curve | boxes | left end | right end | delta = 0 crossing | s |"
+  echo "|---|---|---|---|---|---|---|"
+} > "$work/table.md"
+for l in "${regions[@]}"; do
+  times=()
+  for _ in $(seq "$repeat"); do
+    t0=$EPOCHREALTIME
+    "$bin" certify --region "$l" --range "0,$hi" --threads 2 --digits 10 > "$work/out.txt"
+    times+=("$(awk -v a="$t0" -v b="$EPOCHREALTIME" 'BEGIN {print b - a}')")
+  done
+  t=$(printf '%s\n' "${times[@]}" | median)
+  verdict=$(sed -n 's/^whole curve on b in [^:]*: \([a-z ]*\) (\([0-9]*\) boxes.*/\1|\2/p' "$work/out.txt")
+  end_of() { sed -n "s/^  $1 *b in \(.*\)  exists.*/\1/p" "$work/out.txt" | tr '\n' ' '; }
+  echo "| $l | ${verdict%%|*} | ${verdict##*|} | $(end_of 'left end') | $(end_of 'right end') | $(end_of 'delta = 0') | $t |" >> "$work/table.md"
+done
+cp "$work/table.md" "$out"
+cat "$out"
