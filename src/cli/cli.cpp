@@ -1,5 +1,6 @@
 #include "cli/cli.hpp"
 #include "report/enclosure.hpp"
+#include "report/svg_plot.hpp"
 #include "util/parallel.hpp"
 
 #include <mpfr.h>
@@ -50,6 +51,13 @@ std::optional<std::string> option_map::get(const std::string& name) const {
 
 void apply_digits(const option_map& o) {
   if (o.has("digits")) display_digits() = static_cast<int>(parse_integer(*o.get("digits"), 1, 1000, "--digits"));
+}
+
+void write_into(const std::string& dir, const std::string& name, const std::string& text) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw io_error("cannot create " + dir + ": " + ec.message());
+  write_file_atomically(dir + "/" + name, text);
 }
 
 int parse_threads(const option_map& o) {

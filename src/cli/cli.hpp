@@ -37,6 +37,8 @@ private:
 int parse_threads(const option_map& o);
 // --digits N: the significant digits of enclosures in text and Markdown (report/enclosure.hpp display_digits).
 void apply_digits(const option_map& o);
+// Writes `text` to DIR/name (atomically), creating DIR; io_error (exit 6) if DIR cannot be created.
+void write_into(const std::string& dir, const std::string& name, const std::string& text);
 
 // The name among `names` nearest to `given` (edit distance < 3), or empty.
 std::string nearest_name(const std::string& given, const std::vector<std::string>& names);

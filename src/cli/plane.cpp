@@ -22,13 +22,6 @@ std::string tile_file_name(const plane_options& o) {
   return "plane_region" + std::to_string(o.region) + "_tile" + std::to_string(o.tile) + "of" + std::to_string(o.tiles) + ".json";
 }
 
-void write_into(const std::string& dir, const std::string& name, const std::string& text) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw io_error("cannot create " + dir + ": " + ec.message());
-  write_file_atomically(dir + "/" + name, text);
-}
-
 // Region, set, threads and work limit (everything but the tiles).
 plane_options parse_plane_set(const option_map& o) {
   if (!o.has("region")) throw usage_error("--region L is required");

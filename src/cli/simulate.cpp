@@ -2,7 +2,6 @@
 // evidence, not a proof): growth factor, CSV and SVG of the amplitude over the iterates; with --sweep,
 // the growth factor across a range of b on the resonance curve (CSV and SVG, the published ends marked).
 #include <cmath>
-#include <filesystem>
 #include <iomanip>
 #include <sstream>
 
@@ -138,12 +137,8 @@ int simulate_sweep_command(const option_map& o, const simulation_options& so, st
   for (const auto& p : read_published(default_published_path()))
     if (p.region == so.region && std::stod(p.printed) >= lo && std::stod(p.printed) <= hi) ends.push_back(p);
   if (o.has("out")) {
-    const std::string dir = *o.get("out");
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw io_error("cannot create " + dir + ": " + ec.message());
-    write_file_atomically(dir + "/sweep.csv", sweep_csv(rs));
-    write_file_atomically(dir + "/sweep.svg", sweep_svg(rs, ends));
+    write_into(*o.get("out"), "sweep.csv", sweep_csv(rs));
+    write_into(*o.get("out"), "sweep.svg", sweep_svg(rs, ends));
   }
   std::ostringstream s;
   s.precision(6);
@@ -174,13 +169,9 @@ int cmd_simulate(const std::vector<std::string>& args, std::ostream& out) {
   if (format != "text" && format != "json") throw usage_error("--format must be text or json, got '" + format + "'");
   const simulation_result r = simulate_map(so);
   if (o.has("out")) {
-    const std::string dir = *o.get("out");
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw io_error("cannot create " + dir + ": " + ec.message());
-    write_file_atomically(dir + "/simulation.csv", simulation_csv(r));
-    write_file_atomically(dir + "/simulation.svg", simulation_svg(r));
-    write_file_atomically(dir + "/simulation.json", simulation_json(r).dump() + "\n");
+    write_into(*o.get("out"), "simulation.csv", simulation_csv(r));
+    write_into(*o.get("out"), "simulation.svg", simulation_svg(r));
+    write_into(*o.get("out"), "simulation.json", simulation_json(r).dump() + "\n");
   }
   if (format == "json") {
     out << simulation_json(r).dump() << "\n";
