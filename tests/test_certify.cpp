@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "certify/certify.hpp"
+#include "map/map_route.hpp"
 #include "proof/claim.hpp"
 #include "cli/cli.hpp"
 #include "interval/decimal.hpp"
@@ -114,6 +115,9 @@ BOOST_AUTO_TEST_CASE(whole_curve_on_a_short_range) {
 // is certified on [10, 1e6] in regions 1-3, stable at both ends, with no zero; with the map route
 // switched off the same range is the paper route's alone (checked on a short piece).
 BOOST_AUTO_TEST_CASE(large_b_boxes_by_the_map_route) {
+  // fails fast where the map route cannot enclose a thick box at large b (the branch and bound would
+  // only bisect): a box of relative width 1e-2 at b = 1e5 is decided stable
+  BOOST_REQUIRE(map_curve_point<idouble>(1, idouble(1e5, 1.01e5)).g[1].lower() > 0);
   for (int l = 1; l <= 3; ++l) {
     certify_options o;
     o.region = l;
