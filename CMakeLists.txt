@@ -95,9 +95,11 @@ add_library(diskcert_core STATIC
   src/report/report_summary.cpp
   src/report/svg_plot.cpp
   src/report/plane_report.cpp
+  src/report/dashed_report.cpp
   src/derivation/check_derivation.cpp
   src/diagram/trace.cpp
   src/diagram/diagram.cpp
+  src/dashed/dashed.cpp
   src/util/input.cpp)
 target_include_directories(diskcert_core PUBLIC src ${CMAKE_BINARY_DIR}/generated ${MPFR_INCLUDE_DIR})
 target_link_libraries(diskcert_core PUBLIC Boost::boost Eigen3::Eigen diskcert_mpfr Threads::Threads)
@@ -113,6 +115,7 @@ add_library(diskcert_cli STATIC
   src/cli/table.cpp
   src/cli/derive.cpp
   src/cli/diagram.cpp
+  src/cli/dashed.cpp
   src/cli/physical.cpp
   src/cli/simulate.cpp
   src/cli/plane.cpp

@@ -26,6 +26,10 @@ struct dual {
   template <class A, class = std::enable_if_t<std::is_arithmetic_v<A>>>
   dual(A value) : v(value), d(0) {}  // NOLINT
   dual(const T& value, const T& deriv) : v(value), d(deriv) {}
+  // The ends of the value part: what certainty tests (x.lower() > 0, as jets and normal forms make
+  // them) ask about.  exactly_zero (below) asks about both parts.
+  auto lower() const { return v.lower(); }
+  auto upper() const { return v.upper(); }
   template <class U, class = std::enable_if_t<!std::is_same_v<U, T> && std::is_constructible_v<T, const U&>>>
   dual(const dual<U>& o) : v(o.v), d(o.d) {}  // NOLINT: widening, e.g. real to complex
 };
@@ -72,6 +76,9 @@ template <class T> dual<T> cos(const dual<T>& x) { return {cos(x.v), -(sin(x.v) 
 template <class T> dual<T> sqrt(const dual<T>& x) { const T r = sqrt(x.v); return {r, x.d / (T(2) * r)}; }
 // acos, for |x| < 1 (the derivative -1/sqrt(1 - x^2) is then finite).
 template <class T> dual<T> acos(const dual<T>& x) { return {acos(x.v), -(x.d / sqrt((T(1) - x.v) * (T(1) + x.v)))}; }
+// arcsin for |x| < 1; log for x > 0 (the value parts' enclosures must say so, else the rules throw).
+template <class T> dual<T> asin(const dual<T>& x) { return {asin(x.v), x.d / sqrt((T(1) - x.v) * (T(1) + x.v))}; }
+template <class T> dual<T> log(const dual<T>& x) { return {log(x.v), x.d / x.v}; }
 template <class T> dual<T> square(const dual<T>& x) { return {square(x.v), T(2) * x.v * x.d}; }
 // |x| where the sign of x is certain (throws otherwise: |x| is not differentiable at 0).
 template <class T> dual<T> abs(const dual<T>& x) {
@@ -82,6 +89,10 @@ template <class T> dual<T> abs(const dual<T>& x) {
 
 template <class T>
 auto lower_of(const dual<T>& x) { return lower_of(x.v); }
+
+// Value and derivative both exactly 0 (a jet may skip a coefficient only then).
+template <class T>
+bool exactly_zero(const dual<T>& x) { return exactly_zero(x.v) && exactly_zero(x.d); }
 
 template <class T>
 struct constants<dual<T>> {

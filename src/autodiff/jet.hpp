@@ -332,7 +332,7 @@ jet<T> asin(const jet<T>& x) {
 // Series with exact rational coefficients for an argument without constant term.
 template <class T>
 void require_nilpotent(const jet<T>& x, const char* what) {
-  if (!(x.constant().lower() == 0 && x.constant().upper() == 0)) throw std::domain_error(std::string(what) + ": the argument has a constant term");
+  if (!exactly_zero(x.constant())) throw std::domain_error(std::string(what) + ": the argument has a constant term");
 }
 // sum_k (-1)^k x^(2k) s^(2k) / (2k + first)!  (first = 1: sin(s x)/(s x); first = 0: cos(s x))
 template <class T>

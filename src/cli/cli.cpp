@@ -171,6 +171,17 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  --threads N         1..256 (default: every core)\n"
        "  --plane DIR         shade the stable boxes of every plane certificate in DIR (a plane claim's NAME.boxes.json,\n"
        "                      plane --out's plane_regionL.json; tiles are left to their merged certificate)\n"},
+      {"dashed",
+       "diskcert dashed --region L [options]\n"
+       "  the delta = 0 curve of region L (the diagram's chain) decided box by box beyond fourth order: stable where the\n"
+       "  sixth-order twist beta2 != 0, and its special points (crossing, 1:6, 1:3, beta2_zero) located with existence\n"
+       "  and uniqueness and decided by their own criteria (doc/higher-order.md, section 5)\n"
+       "  --format text|md|json  default text\n"
+       "  --out DIR           also write DIR/dashed_regionL.json and .md\n"
+       "  --cells N           a-cells of the chain, 4..4096 (default 160)   --b-max B  0.1 < B <= 20 (default 2.5)\n"
+       "  --max-depth N       bisections of a chain box, 0..60 (default 24)\n"
+       "  --threads N         1..256 (default: every core; the result does not depend on it)\n"
+       "  exit 0 stable along the curve (every box decided, every special point located), 5 undecided, 2 bad input\n"},
       {"physical",
        "diskcert physical --radius R --spin W --axis vertical|horizontal --height H [options]\n"
        "  a disk in SI units: (a, b) by (4.8), the verdict, its certificate and the nearest flagged points\n"
@@ -257,6 +268,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     if (cmd == "table") return cmd_table(rest, out);
     if (cmd == "derive") return cmd_derive(rest, out);
     if (cmd == "diagram") return cmd_diagram(rest, out);
+    if (cmd == "dashed") return cmd_dashed(rest, out);
     if (cmd == "physical") return cmd_physical(rest, out);
     if (cmd == "check") return cmd_check(rest, out);
     if (cmd == "simulate") return cmd_simulate(rest, out);

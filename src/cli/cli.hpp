@@ -52,6 +52,7 @@ int cmd_certify(const std::vector<std::string>& args, std::ostream& out);
 int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int cmd_derive(const std::vector<std::string>& args, std::ostream& out);
 int cmd_diagram(const std::vector<std::string>& args, std::ostream& out);
+int cmd_dashed(const std::vector<std::string>& args, std::ostream& out);
 int cmd_physical(const std::vector<std::string>& args, std::ostream& out);
 int cmd_table(const std::vector<std::string>& args, std::ostream& out);
 int cmd_check(const std::vector<std::string>& args, std::ostream& out);

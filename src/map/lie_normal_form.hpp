@@ -24,6 +24,7 @@
 // Invariance.  The normal form to degree 4 (h22, h40) is unique; at degree 6 (h33, h51) it depends on
 // the resonant part of chi at degree 4, which this algorithm sets to 0; combinations invariant under
 // that freedom (Delta6 at the ends of a section, doc/higher-order.md) are what verdicts use.
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -116,8 +117,15 @@ detail::cjet<I> conjugate_by_flow(const detail::cjet<I>& P, const detail::cjet<I
 // The Lie normal form of a map given in the coordinate w (linear part exactly mu w, degree-2 terms
 // exactly 0, as for odd maps) at resonance 1:order (0: non-resonant).  Throws small_divisor for a
 // divisor whose enclosure contains 0.
+//
+// top (when >= 4) normalises the Hamiltonian degrees 4 .. top only and leaves the terms of degree
+// above top as they come.  The resonant terms of degree top + 1 and top + 2 are then already final: the
+// generator of degree d changes H by chi - chi o R at degree d (non-resonant terms only) and otherwise
+// only at degrees >= d + 2 (its brackets with H4 and with itself), so the twist h33 (top = 5) or h44 (top = 7)
+// and the resonant coefficients of those degrees are the ones of the full normal form, and a near-
+// resonance at degree top + 1 (1:6, 1:3 for top = 5) does not divide.
 template <class I>
-lie_normal_form<I> lie_normalise_w(detail::cjet<I> P, const cinterval<I>& mu, int order) {
+lie_normal_form<I> lie_normalise_w(detail::cjet<I> P, const cinterval<I>& mu, int order, int top = -1) {
   using C = cinterval<I>;
   const jet_space& S = *P.space();
   const jet_space& SH = jet_space::get({1, 1}, S.max_weight() + 1);
@@ -126,7 +134,8 @@ lie_normal_form<I> lie_normalise_w(detail::cjet<I> P, const cinterval<I>& mu, in
   nf.resonance = order;
   const C mu_inverse = conj(mu);
   detail::cjet<I> H = detail::map_log(P * mu_inverse, SH);  // recomputed only when P changes
-  for (int d = 4; d <= SH.max_weight(); ++d) {
+  const int last = top >= 4 ? std::min(top, SH.max_weight()) : SH.max_weight();
+  for (int d = 4; d <= last; ++d) {
     detail::cjet<I> chi(SH);
     bool any = false;
     for (int m = 0; m < SH.size(); ++m) {
@@ -150,9 +159,9 @@ lie_normal_form<I> lie_normalise_w(detail::cjet<I> P, const cinterval<I>& mu, in
 
 // The same for real jets (X1, X2) in (x, y), through the linear normalisation of map_normal_form.hpp.
 template <class I>
-lie_normal_form<I> lie_normalise_map(const jet<I>& X1, const jet<I>& X2, int order) {
+lie_normal_form<I> lie_normalise_map(const jet<I>& X1, const jet<I>& X2, int order, int top = -1) {
   map_normal_form<I> linear;
-  return lie_normalise_w(detail::map_in_w(X1, X2, linear), linear.mu, order);
+  return lie_normalise_w(detail::map_in_w(X1, X2, linear), linear.mu, order, top);
 }
 
 // At a 1:4 resonance with beta1 = h22 != 0 and g40 = h40 != 0: the sixth-order quantity on the

@@ -96,7 +96,8 @@ template <class I>
 cjet<I> map_in_w(const jet<I>& X1, const jet<I>& X2, map_normal_form<I>& nf) {
   const I m11 = X1.coefficient({1, 0}), m12 = X1.coefficient({0, 1}), m21 = X2.coefficient({1, 0}), m22 = X2.coefficient({0, 1});
   // the construction of u below uses det DF = 1 (area preservation at the linear level): checked
-  if (!boost::numeric::zero_in(m11 * m22 - m12 * m21 - I(1))) throw std::domain_error("map normal form: det DF excludes 1 (the map does not preserve area)");
+  const I det_minus_1 = m11 * m22 - m12 * m21 - I(1);
+  if (det_minus_1.lower() > 0 || det_minus_1.upper() < 0) throw std::domain_error("map normal form: det DF excludes 1 (the map does not preserve area)");
   nf.A = (m11 + m22) / I(2);
   if (!(nf.A.lower() > -1 && nf.A.upper() < 1)) throw std::domain_error("map normal form: |tr DF / 2| < 1 is not certified (not elliptic)");
   if (!(m12.lower() > 0 || m12.upper() < 0)) throw std::domain_error("map normal form: the sign of DF_12 is not certified");
@@ -159,7 +160,7 @@ map_normal_form<I> normalise_map(const jet<I>& X1, const jet<I>& X2, int order) 
     if (S.weight(m) >= 2 && detail::resonant(j, k, order)) nf.terms.push_back({j, k, G[m] / nf.mu});
   }
   // an area-preserving F has Re c21 = 0: an enclosure excluding 0 means the input is not one
-  if (!boost::numeric::zero_in(nf.c(2, 1).re)) throw std::domain_error("map normal form: Re c21 excludes 0 (the map does not preserve area)");
+  if (nf.c(2, 1).re.lower() > 0 || nf.c(2, 1).re.upper() < 0) throw std::domain_error("map normal form: Re c21 excludes 0 (the map does not preserve area)");
   return nf;
 }
 

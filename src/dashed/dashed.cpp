@@ -1,0 +1,463 @@
+// The dashed curves decided beyond fourth order (see dashed.hpp).
+#include "dashed/dashed.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+
+#include "autodiff/dual.hpp"
+#include "autodiff/linear_model.hpp"
+#include "map/twist.hpp"
+#include "util/parallel.hpp"
+
+namespace diskcert {
+
+const char* special_kind_text(special_kind k) {
+  switch (k) {
+    case special_kind::crossing: return "crossing";
+    case special_kind::resonance_1_6: return "1:6";
+    case special_kind::resonance_1_3: return "1:3";
+    case special_kind::beta2_zero: return "beta2_zero";
+  }
+  return "";
+}
+
+const char* box_outcome_text(box_outcome o) {
+  switch (o) {
+    case box_outcome::stable: return "stable";
+    case box_outcome::empty: return "empty";
+    case box_outcome::special: return "special";
+    case box_outcome::undecided: return "undecided";
+  }
+  return "";
+}
+
+namespace {
+
+using LM = linear_model<idouble, 2>;
+using DLM = dual<LM>;
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+int sign_of(const idouble& x) { return x.lower() > 0 ? 1 : (x.upper() < 0 ? -1 : 0); }
+bool opposite(const idouble& x, const idouble& y) { return sign_of(x) * sign_of(y) < 0; }
+
+// The linear models of a and b over the box: centre m (any double) and radius r rounded up, so that
+// [m - r, m + r] contains [lo, hi].
+std::pair<LM, LM> models_of(const curve_box& x) {
+  const auto one = [](double lo, double hi, int k) {
+    const double m = lo + (hi - lo) / 2;
+    const double r = std::max((idouble(hi) - idouble(m)).upper(), (idouble(m) - idouble(lo)).upper());
+    return LM::parameter(idouble(m), idouble(r), k);
+  };
+  return {one(x.a_lo, x.a_hi, 0), one(x.b_lo, x.b_hi, 1)};
+}
+
+// The function whose zero on the dashed curve is the special point, and the normal form it needs.
+template <class T>
+T psi_of(special_kind k, const twist_values<T>& v) {
+  switch (k) {
+    case special_kind::crossing: return v.A;
+    case special_kind::resonance_1_6: return v.A - T(0.5);
+    case special_kind::resonance_1_3: return v.A + T(0.5);
+    case special_kind::beta2_zero: return *v.beta2;
+  }
+  throw std::logic_error("psi_of: unknown kind");
+}
+twist_level psi_level(special_kind k) { return k == special_kind::beta2_zero ? twist_level::beta2 : twist_level::beta1; }
+int psi_order(special_kind k) { return k == special_kind::beta2_zero ? 0 : 4; }
+
+// A excludes 0, +-1/2 and lies in (-1, 1): the map is elliptic and non-resonant to order 6 on the box.
+bool non_resonant_to_six(const idouble& A) {
+  for (double c : {0.0, 0.5, -0.5})
+    if (!(A.lower() > c || A.upper() < c)) return false;
+  return A.lower() > -1 && A.upper() < 1;
+}
+
+// |z| over the box: in the linear model where its square is certainly positive, else from the ranges.
+idouble modulus_range(const cinterval<LM>& z) {
+  try {
+    return modulus(z).range();
+  } catch (const std::domain_error&) {
+    return sqrt(square(z.re.range()) + square(z.im.range()));
+  }
+}
+
+// The decision at a located special point, over its box.
+void decide_special(special_point& p, const LM& a, const LM& b) {
+  switch (p.kind) {
+    case special_kind::crossing: {
+      const twist_values<LM> v = twist_at(a, b, twist_level::beta1, 4);
+      p.criterion = "(6.9)";
+      p.order = 4;
+      p.value = abs(v.beta1.range()) - idouble(2) * modulus_range(v.g40);  // 2a (|delta| - rho)
+      p.verdict = p.value.upper() < 0 ? stability::unstable : stability::undecided;
+      if (p.verdict == stability::undecided) p.note = "|beta1| < 2 |g40| is not certain on the box";
+      return;
+    }
+    case special_kind::resonance_1_6:
+    case special_kind::resonance_1_3: {
+      const bool six = p.kind == special_kind::resonance_1_6;
+      const twist_values<LM> v = twist_at(a, b, twist_level::beta2, six ? 6 : 3);
+      p.criterion = six ? "1:6" : "1:3";
+      p.order = 6;
+      const int s = sign_of(v.beta2->range());
+      p.value = s != 0 ? (*v.beta2 * LM(s)).range() - idouble(2) * modulus_range(v.g60)
+                       : abs(v.beta2->range()) - idouble(2) * modulus_range(v.g60);
+      p.verdict = p.value.lower() > 0 ? stability::stable : (p.value.upper() < 0 ? stability::unstable : stability::undecided);
+      if (p.verdict == stability::undecided) p.note = "|beta2| - 2 |g60| may be 0 on the box: order 8 is needed";
+      return;
+    }
+    case special_kind::beta2_zero: {
+      const twist_values<LM> v = twist_at(a, b, twist_level::beta3, 0);
+      p.criterion = "beta3";
+      p.order = 8;
+      p.value = v.beta3->range();
+      // Moser's theorem with beta3 needs mu^N != 1 for N <= 8 (odd N other than 3 cannot resonate in an odd
+      // map): A not 0, +-1/2, +-sqrt(2)/2, +-1
+      const idouble A = v.A.range(), root = sqrt(idouble(2)) / idouble(2);
+      const bool non_resonant = non_resonant_to_six(A) && (A.lower() > root.upper() || A.upper() < root.lower()) &&
+                                (A.lower() > (-root).upper() || A.upper() < (-root).lower());
+      p.verdict = non_resonant && sign_of(p.value) != 0 ? stability::stable : stability::undecided;
+      if (!non_resonant) p.note = "A may be at a resonance of order at most 8 on the box";
+      else if (p.verdict == stability::undecided) p.note = "beta3 may be 0 on the box: order 10 is needed";
+      return;
+    }
+  }
+}
+
+// A numerical point of beta1 = psi = 0 near (a, b), by Newton's method with central differences
+// (round to nearest: a place to put the box X, not a proof), and the curve's slope there.
+struct approximate_point {
+  double a, b, slope;
+};
+std::optional<approximate_point> newton_point(special_kind kind, double a, double b) {
+  const auto F = [&](double x, double y) {
+    const twist_values<idouble> v = twist_at(idouble(x), idouble(y), psi_level(kind), psi_order(kind));
+    return std::array<double, 2>{median(v.beta1), median(psi_of(kind, v))};
+  };
+  for (int it = 0; it < 40; ++it) {
+    const double ha = 1e-7 * std::max(1.0, std::fabs(a)), hb = 1e-7 * std::max(1.0, std::fabs(b));
+    const auto f = F(a, b), fa1 = F(a + ha, b), fa0 = F(a - ha, b), fb1 = F(a, b + hb), fb0 = F(a, b - hb);
+    const double j00 = (fa1[0] - fa0[0]) / (2 * ha), j01 = (fb1[0] - fb0[0]) / (2 * hb);
+    const double j10 = (fa1[1] - fa0[1]) / (2 * ha), j11 = (fb1[1] - fb0[1]) / (2 * hb);
+    const double det = j00 * j11 - j01 * j10;
+    if (!std::isfinite(det) || det == 0) return std::nullopt;
+    const double da = (f[0] * j11 - f[1] * j01) / det, db = (j00 * f[1] - j10 * f[0]) / det;
+    a -= da;
+    b -= db;
+    if (!std::isfinite(a) || !std::isfinite(b)) return std::nullopt;
+    if (std::fabs(da) < 1e-14 * std::max(1.0, std::fabs(a)) && std::fabs(db) < 1e-14 * std::max(1.0, std::fabs(b)))
+      return approximate_point{a, b, j01 != 0 ? -j00 / j01 : 0};
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+namespace {
+
+// One contraction step: the part of x where beta1 (its linear model over x) can vanish, from
+// beta1(t) in c + g_a t_a + g_b t_b + e = 0 (t in [-1, 1]^2 the parameters of models_of(x)); nullopt
+// where there is none.  Every point of x with beta1 = 0 lies in the result.
+std::optional<curve_box> narrowed(const curve_box& x, const LM& beta1, const LM& a, const LM& b) {
+  const idouble one(-1, 1), rest = -(beta1.c + beta1.e);
+  idouble ta = one, tb = one;
+  const auto solve = [](const idouble& num, const idouble& g, idouble& t) {
+    if (!(g.lower() > 0 || g.upper() < 0)) return true;  // no information
+    const idouble s = num / g;
+    if (s.lower() > t.upper() || s.upper() < t.lower()) return false;
+    t = idouble(std::max(s.lower(), t.lower()), std::min(s.upper(), t.upper()));
+    return true;
+  };
+  if (!solve(rest - beta1.g[0] * ta, beta1.g[1], tb)) return std::nullopt;
+  if (!solve(rest - beta1.g[1] * tb, beta1.g[0], ta)) return std::nullopt;
+  const idouble A = a.c + a.g[0] * ta, B = b.c + b.g[1] * tb;
+  curve_box y{std::max(x.a_lo, A.lower()), std::min(x.a_hi, A.upper()), std::max(x.b_lo, B.lower()), std::min(x.b_hi, B.upper())};
+  if (y.a_lo > y.a_hi || y.b_lo > y.b_hi) return std::nullopt;
+  return y;
+}
+
+// The direction in which the model varies most over the box (0: a, 1: b).
+int steepest(const LM& v) { return boost::numeric::norm(v.g[0]) >= boost::numeric::norm(v.g[1]) ? 0 : 1; }
+
+}  // namespace
+
+dashed_box test_dashed_box(const curve_box& x) {
+  dashed_box r;
+  r.box = x;
+  r.tested = x;
+  try {
+    // narrow to the curve, twice at most (the second step gains where the first one shrank the box)
+    twist_values<LM> v;
+    for (int round = 0; round < 2; ++round) {
+      const auto [a, b] = models_of(r.tested);
+      v = twist_at(a, b, twist_level::beta1, 4);  // degree 3: cheap
+      const std::optional<curve_box> y = narrowed(r.tested, v.beta1, a, b);
+      if (!y) {
+        r.outcome = box_outcome::empty;
+        return r;
+      }
+      r.tested = *y;
+    }
+    r.A = v.A.range();
+    r.split = steepest(v.A);
+    if (!non_resonant_to_six(r.A)) {
+      r.reason = undecided_reason::resonance;
+      r.note = "A may be 0 or +-1/2 on the box (a resonance of order at most 6)";
+      return r;
+    }
+    const auto [a, b] = models_of(r.tested);
+    const twist_values<LM> w = twist_at(a, b, twist_level::beta2, 0);
+    r.A = w.A.range();
+    r.beta2 = w.beta2->range();
+    r.split = steepest(*w.beta2);
+    if (sign_of(r.beta2) != 0) r.outcome = box_outcome::stable;
+    else {
+      r.reason = undecided_reason::beta2_may_vanish;
+      r.note = "beta2 may be 0 on the box";
+    }
+  } catch (const std::exception& e) {
+    r.reason = undecided_reason::failed;
+    r.note = e.what();
+  }
+  return r;
+}
+
+special_point prove_special_point(special_kind kind, const curve_box& X) {
+  special_point p;
+  p.kind = kind;
+  p.box = X;
+  try {
+    const twist_level level = psi_level(kind);
+    const int order = psi_order(kind);
+    const auto [a, b] = models_of(X);
+    const auto edge = [&](const curve_box& e) {
+      const auto [ea, eb] = models_of(e);
+      return twist_at(ea, eb, level, order);
+    };
+    const twist_values<LM> bottom = edge({X.a_lo, X.a_hi, X.b_lo, X.b_lo}), top = edge({X.a_lo, X.a_hi, X.b_hi, X.b_hi});
+    const twist_values<LM> left = edge({X.a_lo, X.a_lo, X.b_lo, X.b_hi}), right = edge({X.a_hi, X.a_hi, X.b_lo, X.b_hi});
+    p.beta1_bottom = bottom.beta1.range();
+    p.beta1_top = top.beta1.range();
+    p.psi_left = psi_of(kind, left).range();
+    p.psi_right = psi_of(kind, right).range();
+    const twist_values<DLM> da = twist_at(DLM(a, LM(1)), DLM(b, LM(0)), level, order);
+    const twist_values<DLM> db = twist_at(DLM(a, LM(0)), DLM(b, LM(1)), level, order);
+    p.beta1_b = db.beta1.d.range();
+    if (!opposite(p.beta1_bottom, p.beta1_top)) p.note = "beta1 has no certain opposite signs on the bottom and top edges";
+    else if (sign_of(p.beta1_b) == 0) p.note = "d beta1 / db may be 0 on the box";
+    else if (!opposite(p.psi_left, p.psi_right)) p.note = "psi has no certain opposite signs on the left and right edges";
+    if (!p.note.empty()) return p;
+    p.psi_along = psi_of(kind, da).d.range() - psi_of(kind, db).d.range() * da.beta1.d.range() / p.beta1_b;
+    if (sign_of(p.psi_along) == 0) {
+      p.note = "d/da psi along the curve may be 0 on the box";
+      return p;
+    }
+    p.located = true;
+    decide_special(p, a, b);
+  } catch (const std::exception& e) {
+    p.note = e.what();
+  }
+  return p;
+}
+
+namespace {
+
+// Step 2: the special points, from the chain boxes' centres.
+struct centre_value {
+  bool ok = false, has_beta2 = false;
+  double a = 0, b = 0, A = 0, beta2 = 0;
+};
+centre_value scan_centre(const curve_box& x) {
+  centre_value c;
+  c.a = x.a_lo + (x.a_hi - x.a_lo) / 2;
+  c.b = x.b_lo + (x.b_hi - x.b_lo) / 2;
+  try {
+    c.A = median(twist_at(idouble(c.a), idouble(c.b), twist_level::beta1, 4).A);
+    c.ok = true;
+    c.beta2 = median(*twist_at(idouble(c.a), idouble(c.b), twist_level::beta2, 0).beta2);
+    c.has_beta2 = std::isfinite(c.beta2);
+  } catch (const std::exception&) {
+  }
+  return c;
+}
+
+struct candidate {
+  special_kind kind;
+  double a, b;  // a starting point between two centres
+};
+std::vector<candidate> special_candidates(const std::vector<centre_value>& s) {
+  std::vector<candidate> out;
+  const auto between = [&](special_kind k, size_t i, size_t j, double fi, double fj) {
+    const double t = fi / (fi - fj);
+    out.push_back({k, s[i].a + t * (s[j].a - s[i].a), s[i].b + t * (s[j].b - s[i].b)});
+  };
+  const std::pair<special_kind, double> levels[] = {
+      {special_kind::crossing, 0.0}, {special_kind::resonance_1_6, 0.5}, {special_kind::resonance_1_3, -0.5}};
+  std::optional<size_t> last;  // the last centre with beta2
+  for (size_t k = 0; k < s.size(); ++k) {
+    if (!s[k].ok) continue;
+    if (k + 1 < s.size() && s[k + 1].ok)
+      for (const auto& [kind, c] : levels)
+        if ((s[k].A - c) * (s[k + 1].A - c) < 0) between(kind, k, k + 1, s[k].A - c, s[k + 1].A - c);
+    if (!s[k].has_beta2) continue;
+    // a sign change of beta2 with A of one sign in between is a zero (through A = 0 it is the pole)
+    if (last && s[*last].beta2 * s[k].beta2 < 0 && s[*last].A * s[k].A > 0) between(special_kind::beta2_zero, *last, k, s[*last].beta2, s[k].beta2);
+    last = k;
+  }
+  return out;
+}
+
+bool inside(const curve_box& x, const curve_box& X) {
+  return x.a_lo >= X.a_lo && x.a_hi <= X.a_hi && x.b_lo >= X.b_lo && x.b_hi <= X.b_hi;
+}
+bool overlaps(const curve_box& x, const curve_box& y) {
+  return x.a_lo <= y.a_hi && y.a_lo <= x.a_hi && x.b_lo <= y.b_hi && y.b_lo <= x.b_hi;
+}
+
+// Newton's point, then the proof in boxes of decreasing and increasing size around it.
+special_point locate(const candidate& c) {
+  special_point p;
+  p.kind = c.kind;
+  const std::optional<approximate_point> x = newton_point(c.kind, c.a, c.b);
+  if (!x) {
+    p.note = "Newton's method did not converge from the scan's estimate";
+    return p;
+  }
+  for (double s : {1e-7, 1e-6, 1e-8, 1e-5, 1e-9}) {
+    const double S = s * (2 * std::fabs(x->slope) + 1);
+    p = prove_special_point(c.kind, {x->a - s, x->a + s, x->b - S, x->b + S});
+    if (p.located) return p;
+  }
+  return p;
+}
+
+// Step 3 for one chain box: bisection, depth first, at most `budget` tests.
+std::vector<dashed_box> decide_chain_box(const curve_box& box, const std::vector<curve_box>& excluded, int max_depth, int budget) {
+  std::vector<dashed_box> leaves;
+  std::vector<std::pair<curve_box, int>> stack{{box, 0}};
+  while (!stack.empty()) {
+    const auto [x, depth] = stack.back();
+    stack.pop_back();
+    if (std::any_of(excluded.begin(), excluded.end(), [&](const curve_box& X) { return inside(x, X); })) {
+      dashed_box s;
+      s.box = s.tested = x;
+      s.outcome = box_outcome::special;
+      leaves.push_back(s);
+      continue;
+    }
+    if (budget <= 0) {
+      dashed_box u;
+      u.box = u.tested = x;
+      u.reason = undecided_reason::budget;
+      u.note = "the test budget of this chain box is spent";
+      leaves.push_back(u);
+      continue;
+    }
+    --budget;
+    dashed_box t = test_dashed_box(x);
+    if (t.outcome != box_outcome::undecided || depth >= max_depth) {
+      leaves.push_back(t);
+      continue;
+    }
+    // the untested rest of x holds no point of the curve: the children cover `tested`
+    const curve_box& y = t.tested;
+    const bool in_a = t.split == 0 || (t.split < 0 && y.a_hi - y.a_lo >= y.b_hi - y.b_lo);
+    const double am = y.a_lo + (y.a_hi - y.a_lo) / 2, bm = y.b_lo + (y.b_hi - y.b_lo) / 2;
+    if (in_a) {
+      stack.push_back({{am, y.a_hi, y.b_lo, y.b_hi}, depth + 1});
+      stack.push_back({{y.a_lo, am, y.b_lo, y.b_hi}, depth + 1});
+    } else {
+      stack.push_back({{y.a_lo, y.a_hi, bm, y.b_hi}, depth + 1});
+      stack.push_back({{y.a_lo, y.a_hi, y.b_lo, bm}, depth + 1});
+    }
+  }
+  std::sort(leaves.begin(), leaves.end(), [](const dashed_box& p, const dashed_box& q) {
+    return p.box.a_lo != q.box.a_lo ? p.box.a_lo < q.box.a_lo : p.box.b_lo < q.box.b_lo;
+  });
+  return leaves;
+}
+
+}  // namespace
+
+dashed_result follow_dashed(const dashed_options& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  dashed_result r;
+  r.options = o;
+  r.chain = trace_delta_zero(o.region, o.b_max, o.progress, o.cells);
+  r.trace_seconds = seconds_since(t0);
+  const std::vector<curve_box>& chain = r.chain.boxes;
+  if (chain.empty()) {
+    r.seconds = seconds_since(t0);
+    return r;
+  }
+  r.covered_lo = chain.front().a_lo;
+  r.covered_hi = chain.back().a_hi;
+
+  const auto t1 = std::chrono::steady_clock::now();
+  std::vector<centre_value> scan(chain.size());
+  parallel_for(chain.size(), o.threads, [&](size_t k) { scan[k] = scan_centre(chain[k]); });
+  const std::vector<candidate> candidates = special_candidates(scan);
+  std::vector<special_point> found(candidates.size());
+  parallel_for(candidates.size(), o.threads, [&](size_t k) { found[k] = locate(candidates[k]); });
+  std::vector<curve_box> excluded;
+  for (const special_point& p : found) {
+    if (p.located && std::any_of(excluded.begin(), excluded.end(), [&](const curve_box& X) { return overlaps(X, p.box); })) continue;  // found twice
+    r.special_points.push_back(p);
+    if (p.located) excluded.push_back(p.box);
+  }
+  r.special_seconds = seconds_since(t1);
+  if (o.progress) o.progress("dashed curve of region " + std::to_string(o.region) + ": " + std::to_string(r.special_points.size()) + " special points");
+
+  const auto t2 = std::chrono::steady_clock::now();
+  std::vector<std::vector<dashed_box>> leaves(chain.size());
+  const auto decide = [&](size_t k) { leaves[k] = decide_chain_box(chain[k], excluded, o.max_depth, 2000); };
+  parallel_for(chain.size(), o.threads, decide);
+  // zeros of beta2 the scan did not see: located from the boxes where beta2 may vanish
+  for (int round = 0; round < 2; ++round) {
+    std::vector<candidate> more;
+    std::vector<size_t> again;
+    for (size_t k = 0; k < chain.size(); ++k) {
+      const auto u = std::find_if(leaves[k].begin(), leaves[k].end(), [](const dashed_box& x) { return x.reason == undecided_reason::beta2_may_vanish; });
+      if (u == leaves[k].end()) continue;
+      again.push_back(k);
+      more.push_back({special_kind::beta2_zero, u->tested.a_lo + (u->tested.a_hi - u->tested.a_lo) / 2, u->tested.b_lo + (u->tested.b_hi - u->tested.b_lo) / 2});
+    }
+    if (more.empty()) break;
+    std::vector<special_point> extra(more.size());
+    parallel_for(more.size(), o.threads, [&](size_t k) { extra[k] = locate(more[k]); });
+    const size_t before = excluded.size();
+    for (const special_point& p : extra) {
+      if (!p.located || std::any_of(excluded.begin(), excluded.end(), [&](const curve_box& X) { return overlaps(X, p.box); })) continue;
+      r.special_points.push_back(p);
+      excluded.push_back(p.box);
+    }
+    if (excluded.size() == before) break;
+    parallel_for(again.size(), o.threads, [&](size_t i) { decide(again[i]); });
+  }
+  for (auto& part : leaves)
+    for (dashed_box& x : part) {
+      switch (x.outcome) {
+        case box_outcome::stable: ++r.stable_boxes; break;
+        case box_outcome::empty: ++r.empty_boxes; break;
+        case box_outcome::special: ++r.special_boxes; break;
+        case box_outcome::undecided: ++r.undecided_boxes; break;
+      }
+      r.boxes.push_back(std::move(x));
+    }
+  r.boxes_seconds = seconds_since(t2);
+  std::sort(r.special_points.begin(), r.special_points.end(), [](const special_point& p, const special_point& q) { return p.box.a_lo < q.box.a_lo; });
+  const bool all_located = std::all_of(r.special_points.begin(), r.special_points.end(), [](const special_point& p) { return p.located; });
+  r.verdict_along_curve = r.undecided_boxes == 0 && all_located ? stability::stable : stability::undecided;
+  r.seconds = seconds_since(t0);
+  return r;
+}
+
+}  // namespace diskcert
