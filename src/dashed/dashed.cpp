@@ -96,8 +96,8 @@ void decide_special(special_point& p, const LM& a, const LM& b) {
       const twist_values<LM> v = twist_at(a, b, twist_level::beta1, 4);
       p.criterion = "(6.9)";
       p.order = 4;
-      p.value = abs(v.beta1.range()) - idouble(2) * modulus_range(v.g40);  // 2a (|delta| - rho)
-      p.verdict = p.value.upper() < 0 ? stability::unstable : stability::undecided;
+      p.value = crossing_value(v.beta1.range(), modulus_range(v.g40));
+      p.verdict = crossing_verdict(p.value);
       if (p.verdict == stability::undecided) p.note = "|beta1| < 2 |g40| is not certain on the box";
       return;
     }
@@ -107,10 +107,8 @@ void decide_special(special_point& p, const LM& a, const LM& b) {
       const twist_values<LM> v = twist_at(a, b, twist_level::beta2, six ? 6 : 3);
       p.criterion = six ? "1:6" : "1:3";
       p.order = 6;
-      const int s = sign_of(v.beta2->range());
-      p.value = s != 0 ? (*v.beta2 * LM(s)).range() - idouble(2) * modulus_range(v.g60)
-                       : abs(v.beta2->range()) - idouble(2) * modulus_range(v.g60);
-      p.verdict = p.value.lower() > 0 ? stability::stable : (p.value.upper() < 0 ? stability::unstable : stability::undecided);
+      p.value = resonance_six_value(v.beta2->range(), modulus_range(v.g60));
+      p.verdict = resonance_six_verdict(p.value);
       if (p.verdict == stability::undecided) p.note = "|beta2| - 2 |g60| may be 0 on the box: order 8 is needed";
       return;
     }
@@ -124,7 +122,7 @@ void decide_special(special_point& p, const LM& a, const LM& b) {
       const idouble A = v.A.range(), root = sqrt(idouble(2)) / idouble(2);
       const bool non_resonant = non_resonant_to_six(A) && (A.lower() > root.upper() || A.upper() < root.lower()) &&
                                 (A.lower() > (-root).upper() || A.upper() < (-root).lower());
-      p.verdict = non_resonant && sign_of(p.value) != 0 ? stability::stable : stability::undecided;
+      p.verdict = non_resonant ? beta3_verdict(p.value) : stability::undecided;
       if (!non_resonant) p.note = "A may be at a resonance of order at most 8 on the box";
       else if (p.verdict == stability::undecided) p.note = "beta3 may be 0 on the box: order 10 is needed";
       return;
@@ -322,23 +320,6 @@ bool overlaps(const curve_box& x, const curve_box& y) {
   return x.a_lo <= y.a_hi && y.a_lo <= x.a_hi && x.b_lo <= y.b_hi && y.b_lo <= x.b_hi;
 }
 
-// Newton's point, then the proof in boxes of decreasing and increasing size around it.
-special_point locate(const candidate& c) {
-  special_point p;
-  p.kind = c.kind;
-  const std::optional<approximate_point> x = newton_point(c.kind, c.a, c.b);
-  if (!x) {
-    p.note = "Newton's method did not converge from the scan's estimate";
-    return p;
-  }
-  for (double s : {1e-7, 1e-6, 1e-8, 1e-5, 1e-9}) {
-    const double S = s * (2 * std::fabs(x->slope) + 1);
-    p = prove_special_point(c.kind, {x->a - s, x->a + s, x->b - S, x->b + S});
-    if (p.located) return p;
-  }
-  return p;
-}
-
 // Step 3 for one chain box: bisection, depth first, at most `budget` tests.
 std::vector<dashed_box> decide_chain_box(const curve_box& box, const std::vector<curve_box>& excluded, int max_depth, int budget) {
   std::vector<dashed_box> leaves;
@@ -387,6 +368,22 @@ std::vector<dashed_box> decide_chain_box(const curve_box& box, const std::vector
 
 }  // namespace
 
+special_point locate_special_point(special_kind kind, double a, double b) {
+  special_point p;
+  p.kind = kind;
+  const std::optional<approximate_point> x = newton_point(kind, a, b);
+  if (!x) {
+    p.note = "Newton's method did not converge from the estimate";
+    return p;
+  }
+  for (double s : {1e-7, 1e-6, 1e-8, 1e-5, 1e-9}) {
+    const double S = s * (2 * std::fabs(x->slope) + 1);
+    p = prove_special_point(kind, {x->a - s, x->a + s, x->b - S, x->b + S});
+    if (p.located) return p;
+  }
+  return p;
+}
+
 dashed_result follow_dashed(const dashed_options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   dashed_result r;
@@ -406,7 +403,7 @@ dashed_result follow_dashed(const dashed_options& o) {
   parallel_for(chain.size(), o.threads, [&](size_t k) { scan[k] = scan_centre(chain[k]); });
   const std::vector<candidate> candidates = special_candidates(scan);
   std::vector<special_point> found(candidates.size());
-  parallel_for(candidates.size(), o.threads, [&](size_t k) { found[k] = locate(candidates[k]); });
+  parallel_for(candidates.size(), o.threads, [&](size_t k) { found[k] = locate_special_point(candidates[k].kind, candidates[k].a, candidates[k].b); });
   std::vector<curve_box> excluded;
   for (const special_point& p : found) {
     if (p.located && std::any_of(excluded.begin(), excluded.end(), [&](const curve_box& X) { return overlaps(X, p.box); })) continue;  // found twice
@@ -432,7 +429,7 @@ dashed_result follow_dashed(const dashed_options& o) {
     }
     if (more.empty()) break;
     std::vector<special_point> extra(more.size());
-    parallel_for(more.size(), o.threads, [&](size_t k) { extra[k] = locate(more[k]); });
+    parallel_for(more.size(), o.threads, [&](size_t k) { extra[k] = locate_special_point(more[k].kind, more[k].a, more[k].b); });
     const size_t before = excluded.size();
     for (const special_point& p : extra) {
       if (!p.located || std::any_of(excluded.begin(), excluded.end(), [&](const curve_box& X) { return overlaps(X, p.box); })) continue;

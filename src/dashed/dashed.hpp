@@ -108,5 +108,8 @@ dashed_result follow_dashed(const dashed_options& options);
 dashed_box test_dashed_box(const curve_box& x);
 // The proof of step 2 for the special point of `kind` in X, and its decision.
 special_point prove_special_point(special_kind kind, const curve_box& X);
+// Newton's method from (a, b) (numerical), then prove_special_point in square-ish boxes of half-width
+// 1e-7, 1e-6, 1e-8, 1e-5, 1e-9 in a around the point found, the first that succeeds.
+special_point locate_special_point(special_kind kind, double a, double b);
 
 }  // namespace diskcert

@@ -21,6 +21,7 @@
 
 #include "map/impact_map.hpp"
 #include "map/lie_normal_form.hpp"
+#include "model/evaluate.hpp"
 
 namespace diskcert {
 
@@ -35,13 +36,11 @@ struct twist_values {
   cinterval<T> g40, g60;  // resonant coefficients where kept (else 0)
 };
 
+// The coefficients of a normal form (as twist_at reads them; for synthetic maps in tests).
 template <class T>
-twist_values<T> twist_at(const T& a, const T& b, twist_level level, int order) {
-  const int degree = level == twist_level::beta1 ? 3 : (level == twist_level::beta2 ? 5 : 7);
-  const impact_map_jets<T> P = impact_map(a, b, degree);
+twist_values<T> twist_of(const lie_normal_form<T>& nf, const T& A, twist_level level, int order) {
   twist_values<T> v;
-  v.A = (P.q1.coefficient({1, 0}) + P.p1.coefficient({0, 1})) / T(2);
-  const lie_normal_form<T> nf = lie_normalise_map(P.q1, P.p1, order, degree);
+  v.A = A;
   v.beta1 = nf.h(2, 2).re;
   if (order == 4) v.g40 = nf.h(4, 0);
   if (level != twist_level::beta1) v.beta2 = nf.h(3, 3).re;
@@ -50,8 +49,35 @@ twist_values<T> twist_at(const T& a, const T& b, twist_level level, int order) {
   return v;
 }
 
+template <class T>
+twist_values<T> twist_at(const T& a, const T& b, twist_level level, int order) {
+  const int degree = level == twist_level::beta1 ? 3 : (level == twist_level::beta2 ? 5 : 7);
+  const impact_map_jets<T> P = impact_map(a, b, degree);
+  const T A = (P.q1.coefficient({1, 0}) + P.p1.coefficient({0, 1})) / T(2);
+  return twist_of(lie_normalise_map(P.q1, P.p1, order, degree), A, level, order);
+}
+
 // |z| for a complex enclosure (sqrt(re^2 + im^2)).
 template <class T>
 T modulus(const cinterval<T>& z) { return sqrt(square(z.re) + square(z.im)); }
+
+// The criteria at the special points of the curve beta1 = 0 (doc/higher-order.md, section 5), on
+// enclosures (intervals) of the coefficients at the point:
+//   at a crossing (A = 0), (6.9):   |beta1| - 2 |g40| < 0 (= 2a (|delta| - rho)): unstable;
+//   at 1:6 or 1:3 with beta1 = 0:   |beta2| - 2 |g60| > 0: stable, < 0: unstable;
+//   at beta1 = beta2 = 0:           beta3 != 0: stable (non-resonant to order 8).
+// Anything else is undecided.
+template <class I>
+I crossing_value(const I& beta1, const I& g40_modulus) { return abs(beta1) - I(2) * g40_modulus; }
+template <class I>
+stability crossing_verdict(const I& value) { return value.upper() < 0 ? stability::unstable : stability::undecided; }
+template <class I>
+I resonance_six_value(const I& beta2, const I& g60_modulus) { return abs(beta2) - I(2) * g60_modulus; }
+template <class I>
+stability resonance_six_verdict(const I& value) {
+  return value.lower() > 0 ? stability::stable : (value.upper() < 0 ? stability::unstable : stability::undecided);
+}
+template <class I>
+stability beta3_verdict(const I& beta3) { return beta3.lower() > 0 || beta3.upper() < 0 ? stability::stable : stability::undecided; }
 
 }  // namespace diskcert
