@@ -2,13 +2,15 @@
 // verdict with its certificate.
 // Every input is a decimal string enclosed from its text; a and b are enclosed in MPFR intervals.
 // The flagged points nearby (where the fourth-order test cannot decide): the zero of delta on the
-// vertical line a = a0 nearest to b0 (a certified sign change of delta on a bracket), and the resonance
-// curve at a0, with the verdict there.
+// vertical line a = a0 nearest to b0 (a certified sign change of delta on a bracket), with its decision by
+// the sixth-order twist, and the resonance curve at a0, with the verdict there.
 #include <chrono>
 #include <cmath>
 #include <sstream>
 
 #include "cli/cli.hpp"
+#include "dashed/dashed.hpp"
+#include "report/dashed_report.hpp"
 #include "model/nearby.hpp"
 #include "model/physical.hpp"
 #include "report/evaluation_report.hpp"
@@ -43,13 +45,16 @@ void flagged_points_near(const evaluation<imp>& ev, const imp& a, const imp& b, 
   const auto best = nearest_delta_zero(l, ad, b0);
   if (best) {
     const std::string lo = format_lower(idouble(best->first), 17), hi = format_upper(idouble(best->second), 17);
+    // the point lies on a dashed curve: decided there beyond fourth order (dashed/dashed.hpp)
+    const dashed_box on_curve = test_dashed_box({ad.lower(), ad.upper(), best->first, best->second});
     flagged.emplace_back("delta_zero_on_vertical_line",
                          json::object{{"b", json::object{{"lo", lo}, {"hi", hi}}},
                                       {"proof", "delta has opposite certified signs at the two ends (double intervals, a enclosed)"},
                                       {"distance_in_b_estimate", std::fabs((best->first + best->second) / 2 - b0)},
-                                      {"relative_distance_estimate", std::fabs((best->first + best->second) / 2 - b0) / b0}});
+                                      {"relative_distance_estimate", std::fabs((best->first + best->second) / 2 - b0) / b0},
+                                      {"decision", dashed_box_decision_json(on_curve)}});
     ftext << "nearest delta = 0 point at this a: b in [" << lo << ", " << hi << "], |b - b0| ~ " << std::fabs((best->first + best->second) / 2 - b0)
-          << " (" << 100 * std::fabs((best->first + best->second) / 2 - b0) / b0 << " % of b, estimate)\n";
+          << " (" << 100 * std::fabs((best->first + best->second) / 2 - b0) / b0 << " % of b, estimate); there: " << dashed_box_decision_text(on_curve) << "\n";
   } else {
     flagged.emplace_back("delta_zero_on_vertical_line", json::object{{"b", nullptr}, {"note", "no certified sign change of delta below the border at this a"}});
     ftext << "no zero of delta found on the line a = a0 below the region border (delta keeps one certified sign on the samples)\n";

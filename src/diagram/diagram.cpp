@@ -298,7 +298,8 @@ std::string diagram_markdown(const diagram_result& d) {
        "sign across every box, on thick edges), not d delta / db != 0\n"
        "> - that delta has no other zeros in the region, or anything between a chain's ends and the region border (the notes say where the chains stop)\n"
        "> - anything above b = " << d.options.b_max << " or, on the resonance curves, below b = 0.05; the stability at the sections' ends "
-       "(|delta| = rho: higher-order terms decide)\n\n"
+       "(|delta| = rho) and on the dashed curves (delta = 0), which fourth order cannot decide: `diskcert certify --higher-order` "
+       "decides the ends, `diskcert dashed --region L` the dashed curves\n\n"
     << "Every box is rechecked from `diagram.json` (exact ends) by `diskcert check diagram.json`.\n\n"
     << provenance_markdown();
   return s.str();

@@ -67,6 +67,37 @@ std::string special_criterion_text(const special_point& p) {
   return "";
 }
 
+namespace {
+const char* beta2_criterion = "beta2 != 0: the sixth-order twist, non-resonant to order 6 (Moser's theorem)";
+// What an undecided box needs next.
+std::string needed_next(const dashed_box& x) {
+  switch (x.reason) {
+    case undecided_reason::beta2_may_vanish: return "higher-order terms needed: order 8 (beta3) where beta2 = 0";
+    case undecided_reason::resonance: return "a special point's own criterion (A may be 0 or +-1/2 here): diskcert dashed locates and decides it";
+    default: return "a smaller box or more precision (" + x.note + ")";
+  }
+}
+}  // namespace
+
+json::value dashed_box_decision_json(const dashed_box& x) {
+  json::object o{{"outcome", box_outcome_text(x.outcome)}};
+  if (x.outcome == box_outcome::stable) {
+    o.emplace_back("verdict", "stable");
+    o.emplace_back("criterion", beta2_criterion);
+    o.emplace_back("beta2", enclosure_json(x.beta2));
+  } else if (x.outcome == box_outcome::undecided) {
+    o.emplace_back("verdict", "undecided");
+    o.emplace_back("needed", needed_next(x));
+  }
+  return o;
+}
+
+std::string dashed_box_decision_text(const dashed_box& x) {
+  if (x.outcome == box_outcome::stable) return "stable (beta2 in " + enclosure_text(x.beta2) + ", " + beta2_criterion + ")";
+  if (x.outcome == box_outcome::undecided) return "undecided: " + needed_next(x);
+  return box_outcome_text(x.outcome);
+}
+
 json::value dashed_json(const dashed_result& r) {
   json::object o{{"certificate", "dashed"}, {"region", r.options.region}};
   o.emplace_back("boxes", static_cast<long>(r.boxes.size()));

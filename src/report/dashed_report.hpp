@@ -17,5 +17,9 @@ std::string dashed_markdown(const dashed_result& r);
 std::string dashed_text(const dashed_result& r);
 // The criterion of a special point in words (the reports' one place for it).
 std::string special_criterion_text(const special_point& p);
+// The decision of one box of a dashed curve (test_dashed_box) as JSON: verdict, criterion, beta2, and
+// for an undecided box what is needed next.
+json::value dashed_box_decision_json(const dashed_box& x);
+std::string dashed_box_decision_text(const dashed_box& x);
 
 }  // namespace diskcert
