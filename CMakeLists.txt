@@ -86,6 +86,7 @@ add_library(diskcert_core STATIC
   src/check/check_eval.cpp
   src/check/check_plane.cpp
   src/check/check_diagram.cpp
+  src/check/check_dashed.cpp
   src/report/json.cpp
   src/report/certificate.cpp
   src/report/claim_report.cpp

@@ -12,7 +12,9 @@
 
 #include "certify/certify.hpp"
 #include "certify/point_eval.hpp"
+#include "dashed/dashed.hpp"
 #include "diagram/diagram.hpp"
+#include "report/dashed_report.hpp"
 #include "report/evaluation_report.hpp"
 #include "check/checker.hpp"
 #include "interval/decimal.hpp"
@@ -335,4 +337,59 @@ BOOST_AUTO_TEST_CASE(diagram_chains_are_rechecked_box_by_box) {
   json::value y = json::parse(text);  // a gap claimed that is not there
   at(chain(y, 2), "gaps") = static_cast<int>(*at(chain(y, 2), "gaps").as_integer() + 1);
   BOOST_TEST(checked(y) == check_item::chain_cover);
+}
+
+BOOST_AUTO_TEST_CASE(dashed_curves_are_rechecked_node_by_node) {
+  dashed_options o;  // region 1's delta = 0 curve up to b = 1.5 on a coarse chain: splits, leaves, the 1:6 point
+  o.b_max = 1.5;
+  o.cells = 4;
+  o.threads = 2;
+  const dashed_result r = follow_dashed(o);
+  BOOST_TEST_REQUIRE(r.verdict_along_curve == stability::stable);
+  BOOST_TEST_REQUIRE(!r.splits.empty());
+  BOOST_TEST_REQUIRE(!r.special_points.empty());
+  const std::string text = dashed_json(r).dump();
+  BOOST_TEST(check_document(json::parse(text)).ok());
+  const auto stable_leaf = [](json::value& d) -> json::value& {
+    for (json::value& l : *at(d, "leaves").edit_array())
+      if (*l.find("outcome")->as_string() == "stable") return l;
+    BOOST_FAIL("no stable leaf");
+    throw 0;
+  };
+  json::value v = json::parse(text);  // a stable leaf recorded empty
+  at(stable_leaf(v), "outcome") = std::string("empty");
+  BOOST_TEST(checked(v) == check_item::dashed_box);
+  json::value w = json::parse(text);  // a stable leaf whose tested part is widened to its whole box
+  json::value& leaf = stable_leaf(w);
+  BOOST_TEST_REQUIRE(at(leaf, "tested").dump() != at(leaf, "box").dump());
+  at(leaf, "tested") = json::parse(at(leaf, "box").dump());
+  BOOST_TEST(checked(w) == check_item::dashed_box);
+  json::value x = json::parse(text);  // a split removed: its halves are no longer reached from the chain
+  at(x, "splits").edit_array()->erase(at(x, "splits").edit_array()->begin());
+  BOOST_TEST(checked(x) == check_item::dashed_box);
+  json::value y = json::parse(text);  // a special point's verdict changed
+  at(first(y, "special_points"), "verdict") = std::string("unstable");
+  BOOST_TEST(checked(y) == check_item::dashed_special);
+  json::value z = json::parse(text);  // a count changed
+  at(at(z, "box_counts"), "stable") = static_cast<long>(r.stable_boxes + 1);
+  BOOST_TEST(checked(z) == check_item::structure);
+  json::value g = json::parse(text);  // a gap in the chain claimed: the recorded chain has none
+  at(at(g, "chain"), "gaps") = 1;
+  BOOST_TEST(checked(g) == check_item::chain_cover);
+  json::value u = json::parse(text);  // the verdict along the curve changed
+  at(u, "verdict_along_curve") = std::string("undecided");
+  BOOST_TEST(checked(u) == check_item::verdict);
+}
+
+BOOST_AUTO_TEST_CASE(a_dashed_curve_with_no_chain_is_undecided) {
+  dashed_options o;  // so coarse a chain that the trace finds no delta = 0 box
+  o.b_max = 0.8;
+  o.cells = 4;
+  const dashed_result r = follow_dashed(o);
+  BOOST_TEST_REQUIRE(r.chain.boxes.empty());
+  BOOST_TEST(r.verdict_along_curve == stability::undecided);
+  json::value v = dashed_json(r);
+  BOOST_TEST(check_document(v).ok());
+  at(v, "verdict_along_curve") = std::string("stable");
+  BOOST_TEST(checked(v) == check_item::verdict);
 }

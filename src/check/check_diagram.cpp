@@ -12,8 +12,6 @@
 
 namespace diskcert::check_detail {
 
-namespace {
-
 // An exact end that must be a double (the chains are in double intervals).
 double exact_double(const json::value& b, const std::string& key) {
   const mp_real x = exact_of(need_string(b, key), key);
@@ -22,18 +20,26 @@ double exact_double(const json::value& b, const std::string& key) {
   return d;
 }
 
+curve_box exact_curve_box(const json::value& b) {
+  return {exact_double(b, "a_lo"), exact_double(b, "a_hi"), exact_double(b, "b_lo"), exact_double(b, "b_hi")};
+}
+
+namespace {
+
 chain_kind kind_of(const std::string& k) {
   for (chain_kind c : {chain_kind::border, chain_kind::resonance, chain_kind::delta_zero})
     if (k == chain_kind_text(c)) return c;
   fail(check_item::format, "unknown chain kind '" + k + "'");
 }
 
+}  // namespace
+
 void check_chain(int l, const json::value& chain, int threads, int& items) {
   const chain_kind k = kind_of(need_string(chain, "kind"));
   const std::string name = "region " + std::to_string(l) + " " + chain_kind_text(k);
   const json::array& boxes = need_array(chain, "boxes");
   std::vector<curve_box> bx;
-  for (const json::value& b : boxes) bx.push_back({exact_double(b, "a_lo"), exact_double(b, "a_hi"), exact_double(b, "b_lo"), exact_double(b, "b_hi")});
+  for (const json::value& b : boxes) bx.push_back(exact_curve_box(b));
   std::vector<char> holds(bx.size(), 0);
   parallel_for(bx.size(), threads, [&](size_t i) { holds[i] = chain_box_holds(k, l, bx[i]); });
   long breaks = 0;
@@ -52,8 +58,6 @@ void check_chain(int l, const json::value& chain, int threads, int& items) {
     fail(check_item::chain_cover, name + ": " + std::to_string(breaks) + " break(s) between consecutive boxes, " + std::to_string(gaps) + " gap(s) recorded");
   ++items;
 }
-
-}  // namespace
 
 bool is_diagram_certificate(const json::value& doc) {
   const json::value* k = doc.find("kind");

@@ -419,6 +419,8 @@ const char* check_item_text(check_item i) {
     case check_item::chain_cover: return "diagram chain";
     case check_item::plane_box: return "plane box";
     case check_item::plane_cover: return "plane cover";
+    case check_item::dashed_box: return "dashed box";
+    case check_item::dashed_special: return "dashed special point";
     case check_item::verdict: return "verdict";
   }
   return "";
@@ -433,9 +435,10 @@ check_result check_document(const json::value& doc, const check_options& opts) {
     else if (doc.find("endpoints") && doc.find("region")) check_certify(doc, opts, res.items);
     else if (is_diagram_certificate(doc)) check_diagram(doc, opts, res.items);
     else if (is_plane_certificate(doc)) check_plane(doc, opts, res.items);
+    else if (is_dashed_certificate(doc)) check_dashed(doc, opts, res.items);
     else if (is_physical_certificate(doc)) check_physical(doc, res.items);
     else if (is_evaluation_certificate(doc)) check_evaluation(doc, res.items);
-    else fail(check_item::format, "not a certificate diskcert writes (a claim report, certify, derive, eval, physical, diagram or plane JSON)");
+    else fail(check_item::format, "not a certificate diskcert writes (a claim report, certify, derive, eval, physical, diagram, plane or dashed JSON)");
   } catch (const failure& f) {
     res.failed = f.item;
     res.detail = f.detail;

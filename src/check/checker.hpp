@@ -30,7 +30,10 @@
 //     comparison of its decimal ends) and the verdict must be the recomputed one;
 //   diagram certificates (check_diagram.cpp): every box of every chain has its guarantee, proved again
 //     from its exact ends (chain_box_holds, diagram/trace.hpp); a chain's boxes are consecutive in a
-//     except at its recorded gaps; the resonance curve's certify certificate is rechecked as above.
+//     except at its recorded gaps; the resonance curve's certify certificate is rechecked as above;
+//   dashed certificates (check_dashed.cpp): the chain as a diagram's, every special point's box proved
+//     again (existence, uniqueness, verdict), every chain box's tree of tests walked and each node tested
+//     again, the counts and verdict_along_curve recomputed.
 // The first item that fails ends the check and is named in the result.
 //
 // What it calls: the evaluator (model/, certify/point_eval.hpp), the diagram box predicate, the curve functions and the per-box decision
@@ -68,6 +71,8 @@ enum class check_item {
   chain_cover,   // a diagram chain's boxes are not consecutive in a (beyond its recorded gaps)
   plane_box,     // a plane box does not have the guarantee of its recorded kind
   plane_cover,   // the plane boxes do not tile their rectangle exactly
+  dashed_box,    // a node of a dashed curve's tree does not give its recorded outcome, or the tree is broken
+  dashed_special,  // a dashed curve's special point is not proved again as recorded
   verdict        // the claim's recomputed verdict differs from the recorded one
 };
 const char* check_item_text(check_item i);

@@ -8,6 +8,7 @@
 namespace diskcert {
 struct certify_result;
 struct plane_result;
+struct curve_box;
 }
 
 namespace diskcert::check_detail {
@@ -16,6 +17,7 @@ bool is_evaluation_certificate(const json::value& doc);
 bool is_physical_certificate(const json::value& doc);
 bool is_diagram_certificate(const json::value& doc);
 bool is_plane_certificate(const json::value& doc);
+bool is_dashed_certificate(const json::value& doc);
 
 void check_evaluation(const json::value& doc, int& items);  // check_eval.cpp
 void check_physical(const json::value& doc, int& items);    // check_eval.cpp
@@ -25,6 +27,14 @@ void check_diagram(const json::value& doc, const check_options& opts, int& items
 plane_result check_plane(const json::value& doc, const check_options& opts, int& items);  // check_plane.cpp
 // A plane claim's box list, read from the file its certificate names (in opts.directory).
 json::value read_box_list_file(const json::value& cert, const check_options& opts);        // check_plane.cpp
+// A dashed-curve certificate (check_dashed.cpp): its chain, every node of every chain box's tree and every
+// special point recomputed, the counts and the verdict.
+void check_dashed(const json::value& doc, const check_options& opts, int& items);
+// A chain {kind, boxes (exact ends), gaps} of region l: every box's guarantee and the chain's order (check_diagram.cpp).
+void check_chain(int l, const json::value& chain, int threads, int& items);
+// Exact (hexadecimal) ends that must be doubles.
+double exact_double(const json::value& b, const std::string& key);
+curve_box exact_curve_box(const json::value& b);
 certify_result check_certify(const json::value& c, const check_options& opts, int& items);  // checker.cpp
 
 }  // namespace diskcert::check_detail

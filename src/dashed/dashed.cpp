@@ -321,8 +321,11 @@ bool overlaps(const curve_box& x, const curve_box& y) {
 }
 
 // Step 3 for one chain box: bisection, depth first, at most `budget` tests.
-std::vector<dashed_box> decide_chain_box(const curve_box& box, const std::vector<curve_box>& excluded, int max_depth, int budget) {
-  std::vector<dashed_box> leaves;
+struct chain_box_tree {
+  std::vector<dashed_box> leaves, splits;
+};
+chain_box_tree decide_chain_box(const curve_box& box, const std::vector<curve_box>& excluded, int max_depth, int budget) {
+  chain_box_tree tree;
   std::vector<std::pair<curve_box, int>> stack{{box, 0}};
   while (!stack.empty()) {
     const auto [x, depth] = stack.back();
@@ -331,7 +334,7 @@ std::vector<dashed_box> decide_chain_box(const curve_box& box, const std::vector
       dashed_box s;
       s.box = s.tested = x;
       s.outcome = box_outcome::special;
-      leaves.push_back(s);
+      tree.leaves.push_back(s);
       continue;
     }
     if (budget <= 0) {
@@ -339,34 +342,38 @@ std::vector<dashed_box> decide_chain_box(const curve_box& box, const std::vector
       u.box = u.tested = x;
       u.reason = undecided_reason::budget;
       u.note = "the test budget of this chain box is spent";
-      leaves.push_back(u);
+      tree.leaves.push_back(u);
       continue;
     }
     --budget;
     dashed_box t = test_dashed_box(x);
     if (t.outcome != box_outcome::undecided || depth >= max_depth) {
-      leaves.push_back(t);
+      tree.leaves.push_back(t);
       continue;
     }
-    // the untested rest of x holds no point of the curve: the children cover `tested`
-    const curve_box& y = t.tested;
-    const bool in_a = t.split == 0 || (t.split < 0 && y.a_hi - y.a_lo >= y.b_hi - y.b_lo);
-    const double am = y.a_lo + (y.a_hi - y.a_lo) / 2, bm = y.b_lo + (y.b_hi - y.b_lo) / 2;
-    if (in_a) {
-      stack.push_back({{am, y.a_hi, y.b_lo, y.b_hi}, depth + 1});
-      stack.push_back({{y.a_lo, am, y.b_lo, y.b_hi}, depth + 1});
-    } else {
-      stack.push_back({{y.a_lo, y.a_hi, bm, y.b_hi}, depth + 1});
-      stack.push_back({{y.a_lo, y.a_hi, y.b_lo, bm}, depth + 1});
-    }
+    // the untested rest of x holds no point of the curve: the halves cover `tested`
+    const auto [first, second] = halves(t);
+    stack.push_back({second, depth + 1});
+    stack.push_back({first, depth + 1});
+    tree.splits.push_back(t);
   }
-  std::sort(leaves.begin(), leaves.end(), [](const dashed_box& p, const dashed_box& q) {
+  const auto by_place = [](const dashed_box& p, const dashed_box& q) {
     return p.box.a_lo != q.box.a_lo ? p.box.a_lo < q.box.a_lo : p.box.b_lo < q.box.b_lo;
-  });
-  return leaves;
+  };
+  std::sort(tree.leaves.begin(), tree.leaves.end(), by_place);
+  std::sort(tree.splits.begin(), tree.splits.end(), by_place);
+  return tree;
 }
 
 }  // namespace
+
+std::pair<curve_box, curve_box> halves(const dashed_box& t) {
+  const curve_box& y = t.tested;
+  const bool in_a = t.split == 0 || (t.split < 0 && y.a_hi - y.a_lo >= y.b_hi - y.b_lo);
+  const double am = y.a_lo + (y.a_hi - y.a_lo) / 2, bm = y.b_lo + (y.b_hi - y.b_lo) / 2;
+  if (in_a) return {{y.a_lo, am, y.b_lo, y.b_hi}, {am, y.a_hi, y.b_lo, y.b_hi}};
+  return {{y.a_lo, y.a_hi, y.b_lo, bm}, {y.a_lo, y.a_hi, bm, y.b_hi}};
+}
 
 special_point locate_special_point(special_kind kind, double a, double b) {
   special_point p;
@@ -382,6 +389,10 @@ special_point locate_special_point(special_kind kind, double a, double b) {
     if (p.located) return p;
   }
   return p;
+}
+
+stability along_curve_verdict(size_t chain_boxes, int gaps, long undecided_boxes, bool all_special_located) {
+  return chain_boxes > 0 && gaps == 0 && undecided_boxes == 0 && all_special_located ? stability::stable : stability::undecided;
 }
 
 dashed_result follow_dashed(const dashed_options& o) {
@@ -414,7 +425,7 @@ dashed_result follow_dashed(const dashed_options& o) {
   if (o.progress) o.progress("dashed curve of region " + std::to_string(o.region) + ": " + std::to_string(r.special_points.size()) + " special points");
 
   const auto t2 = std::chrono::steady_clock::now();
-  std::vector<std::vector<dashed_box>> leaves(chain.size());
+  std::vector<chain_box_tree> leaves(chain.size());
   const auto decide = [&](size_t k) { leaves[k] = decide_chain_box(chain[k], excluded, o.max_depth, 2000); };
   parallel_for(chain.size(), o.threads, decide);
   // zeros of beta2 the scan did not see: located from the boxes where beta2 may vanish
@@ -422,8 +433,9 @@ dashed_result follow_dashed(const dashed_options& o) {
     std::vector<candidate> more;
     std::vector<size_t> again;
     for (size_t k = 0; k < chain.size(); ++k) {
-      const auto u = std::find_if(leaves[k].begin(), leaves[k].end(), [](const dashed_box& x) { return x.reason == undecided_reason::beta2_may_vanish; });
-      if (u == leaves[k].end()) continue;
+      const auto& l = leaves[k].leaves;
+      const auto u = std::find_if(l.begin(), l.end(), [](const dashed_box& x) { return x.reason == undecided_reason::beta2_may_vanish; });
+      if (u == l.end()) continue;
       again.push_back(k);
       more.push_back({special_kind::beta2_zero, u->tested.a_lo + (u->tested.a_hi - u->tested.a_lo) / 2, u->tested.b_lo + (u->tested.b_hi - u->tested.b_lo) / 2});
     }
@@ -439,8 +451,9 @@ dashed_result follow_dashed(const dashed_options& o) {
     if (excluded.size() == before) break;
     parallel_for(again.size(), o.threads, [&](size_t i) { decide(again[i]); });
   }
-  for (auto& part : leaves)
-    for (dashed_box& x : part) {
+  for (auto& part : leaves) {
+    for (dashed_box& x : part.splits) r.splits.push_back(std::move(x));
+    for (dashed_box& x : part.leaves) {
       switch (x.outcome) {
         case box_outcome::stable: ++r.stable_boxes; break;
         case box_outcome::empty: ++r.empty_boxes; break;
@@ -449,10 +462,11 @@ dashed_result follow_dashed(const dashed_options& o) {
       }
       r.boxes.push_back(std::move(x));
     }
+  }
   r.boxes_seconds = seconds_since(t2);
   std::sort(r.special_points.begin(), r.special_points.end(), [](const special_point& p, const special_point& q) { return p.box.a_lo < q.box.a_lo; });
   const bool all_located = std::all_of(r.special_points.begin(), r.special_points.end(), [](const special_point& p) { return p.located; });
-  r.verdict_along_curve = r.undecided_boxes == 0 && all_located ? stability::stable : stability::undecided;
+  r.verdict_along_curve = along_curve_verdict(chain.size(), r.chain.gaps, r.undecided_boxes, all_located);
   r.seconds = seconds_since(t0);
   return r;
 }

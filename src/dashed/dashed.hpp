@@ -93,7 +93,8 @@ struct dashed_options {
 struct dashed_result {
   dashed_options options;
   traced_curve chain;
-  std::vector<dashed_box> boxes;  // the leaves, chain box by chain box
+  std::vector<dashed_box> boxes;   // the leaves, chain box by chain box
+  std::vector<dashed_box> splits;  // the bisected boxes (undecided, halved across `split`): with the leaves, the tree a checker walks
   long stable_boxes = 0, empty_boxes = 0, special_boxes = 0, undecided_boxes = 0;
   std::vector<special_point> special_points;
   stability verdict_along_curve = stability::undecided;
@@ -103,9 +104,16 @@ struct dashed_result {
 
 dashed_result follow_dashed(const dashed_options& options);
 
+// The verdict along the curve, from what was proved (the one rule follow_dashed and the checker apply):
+// stable only when the chain has boxes and no gap (every point of delta = 0 over the covered a-range
+// lies in a chain box), no leaf is undecided and every special point found was located; else undecided.
+stability along_curve_verdict(size_t chain_boxes, int gaps, long undecided_boxes, bool all_special_located);
+
 // The building blocks, for tests.
 // One box without bisection (step 3).
 dashed_box test_dashed_box(const curve_box& x);
+// The two halves of an undecided box's tested part across its split direction (step 3's bisection).
+std::pair<curve_box, curve_box> halves(const dashed_box& t);
 // The proof of step 2 for the special point of `kind` in X, and its decision.
 special_point prove_special_point(special_kind kind, const curve_box& X);
 // Newton's method from (a, b) (numerical), then prove_special_point in square-ish boxes of half-width

@@ -111,9 +111,12 @@ json::value dashed_json(const dashed_result& r) {
   o.emplace_back("statement",
                  "every point of delta = 0 inside the chain's boxes is stable (beta2 != 0, A not 0, +-1/2, +-1), except the special points, "
                  "each the only one of its kind in its box and decided there by its own criterion");
-  o.emplace_back("chain", json::object{{"cells", r.options.cells},
+  json::array chain_boxes;
+  for (const curve_box& b : r.chain.boxes) chain_boxes.push_back(exact_box(b));
+  o.emplace_back("chain", json::object{{"kind", chain_kind_text(chain_kind::delta_zero)},
+                                       {"cells", r.options.cells},
                                        {"b_max", r.options.b_max},
-                                       {"boxes", static_cast<long>(r.chain.boxes.size())},
+                                       {"boxes", chain_boxes},
                                        {"gaps", r.chain.gaps},
                                        {"guarantee", r.chain.guarantee},
                                        {"start_note", r.chain.start_note},
@@ -130,6 +133,10 @@ json::value dashed_json(const dashed_result& r) {
     leaves.push_back(l);
   }
   o.emplace_back("leaves", leaves);
+  json::array splits;
+  for (const auto& x : r.splits)
+    splits.push_back(json::object{{"box", exact_box(x.box)}, {"tested", exact_box(x.tested)}, {"direction", x.split == 0 ? "a" : (x.split == 1 ? "b" : "longer")}});
+  o.emplace_back("splits", splits);
   o.emplace_back("max_depth", r.options.max_depth);
   o.emplace_back("method",
                  "map route (the exact impact map's jets and their Lie normal form) in first-order linear models over each box, "

@@ -1,0 +1,171 @@
+// The checker for a dashed-curve certificate (see checker.hpp and dashed/dashed.hpp), from its JSON alone:
+//   chain          : every chain box's guarantee, proved again from its exact ends (check_chain);
+//   special points : each recorded box X proved again (prove_special_point): located as recorded, the
+//                    verdict the recorded one, the recorded value an enclosure of the recomputed one;
+//   boxes          : each chain box's tree walked from the chain box itself: every node tested again
+//                    (test_dashed_box, deterministic in double intervals); a recorded split must be
+//                    undecided with the recorded tested part, and its two halves must be recorded nodes;
+//                    a stable or empty leaf must give that outcome (a stable one with the recorded tested
+//                    part); a special leaf must lie inside a located special point's box;
+//   counts, verdict: recomputed from the walk (every recorded node reached, none twice) and compared.
+// No search: the tree and the special boxes are read, never chosen.
+#include <map>
+#include <tuple>
+
+#include "check/parts.hpp"
+#include "check/reading.hpp"
+#include "dashed/dashed.hpp"
+#include "model/first_approximation.hpp"
+#include "util/parallel.hpp"
+
+namespace diskcert::check_detail {
+
+namespace {
+
+using box_key = std::tuple<double, double, double, double>;
+box_key key_of(const curve_box& b) { return {b.a_lo, b.a_hi, b.b_lo, b.b_hi}; }
+bool same(const curve_box& x, const curve_box& y) { return key_of(x) == key_of(y); }
+std::string where(const curve_box& b) { return "box a in [" + std::to_string(b.a_lo) + ", " + std::to_string(b.a_hi) + "], b in [" + std::to_string(b.b_lo) + ", " + std::to_string(b.b_hi) + "]"; }
+
+special_kind special_kind_of(const std::string& t) {
+  for (special_kind k : {special_kind::crossing, special_kind::resonance_1_6, special_kind::resonance_1_3, special_kind::beta2_zero})
+    if (t == special_kind_text(k)) return k;
+  fail(check_item::format, "unknown special point kind '" + t + "'");
+}
+box_outcome outcome_of(const std::string& t) {
+  for (box_outcome o : {box_outcome::stable, box_outcome::empty, box_outcome::special, box_outcome::undecided})
+    if (t == box_outcome_text(o)) return o;
+  fail(check_item::format, "unknown box outcome '" + t + "'");
+}
+
+struct node {
+  bool split = false;
+  box_outcome outcome = box_outcome::undecided;
+  curve_box tested{};
+  bool reached = false;
+};
+
+// The special points' boxes, each proved again.
+std::vector<curve_box> check_special_points(const json::value& doc, int threads, bool& all_located, int& items) {
+  const json::array& pts = need_array(doc, "special_points");
+  std::vector<special_point> again(pts.size());
+  std::vector<curve_box> boxes;
+  for (const json::value& p : pts) boxes.push_back(exact_curve_box(need(p, "box_exact")));
+  parallel_for(pts.size(), threads, [&](size_t i) { again[i] = prove_special_point(special_kind_of(need_string(pts[i], "kind")), boxes[i]); });
+  std::vector<curve_box> located;
+  all_located = true;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const json::value& p = pts[i];
+    const std::string name = need_string(p, "kind") + " point (" + where(boxes[i]) + ")";
+    if (need_bool(p, "located") != again[i].located) fail(check_item::dashed_special, name + ": located is not what the proof gives again (" + again[i].note + ")");
+    all_located = all_located && again[i].located;
+    if (again[i].located) {
+      if (need_string(p, "verdict") != stability_text(again[i].verdict)) fail(check_item::dashed_special, name + ": the verdict recomputed is " + stability_text(again[i].verdict));
+      if (!recorded_contains(need(p, "value"), again[i].value)) fail(check_item::dashed_special, name + ": the recorded value does not contain the recomputed one");
+      located.push_back(boxes[i]);
+    }
+    ++items;
+  }
+  return located;
+}
+
+// One chain box's tree: returns the counts of its leaves by outcome.
+std::array<long, 4> walk(const curve_box& root, std::map<box_key, node>& nodes, const std::vector<curve_box>& special) {
+  std::array<long, 4> counts{};
+  std::vector<curve_box> stack{root};
+  while (!stack.empty()) {
+    const curve_box x = stack.back();
+    stack.pop_back();
+    const auto it = nodes.find(key_of(x));
+    if (it == nodes.end()) fail(check_item::dashed_box, where(x) + ": a node of the tree is not recorded");
+    node& n = it->second;
+    if (n.reached) fail(check_item::dashed_box, where(x) + ": recorded twice in the tree");
+    n.reached = true;
+    if (!n.split && n.outcome == box_outcome::special) {
+      if (std::none_of(special.begin(), special.end(), [&](const curve_box& X) {
+            return x.a_lo >= X.a_lo && x.a_hi <= X.a_hi && x.b_lo >= X.b_lo && x.b_hi <= X.b_hi;
+          }))
+        fail(check_item::dashed_box, where(x) + ": recorded special, but inside no located special point's box");
+      ++counts[static_cast<size_t>(box_outcome::special)];
+      continue;
+    }
+    const dashed_box t = test_dashed_box(x);
+    if (n.split) {
+      if (t.outcome != box_outcome::undecided || !same(t.tested, n.tested)) fail(check_item::dashed_box, where(x) + ": recorded split, but the test gives " + box_outcome_text(t.outcome) + " or another tested part");
+      const auto [first, second] = halves(t);
+      stack.push_back(second);
+      stack.push_back(first);
+      continue;
+    }
+    if (n.outcome != box_outcome::undecided && t.outcome != n.outcome) fail(check_item::dashed_box, where(x) + ": recorded " + box_outcome_text(n.outcome) + ", the test gives " + box_outcome_text(t.outcome));
+    if (n.outcome == box_outcome::stable && !same(t.tested, n.tested)) fail(check_item::dashed_box, where(x) + ": the tested part differs");
+    ++counts[static_cast<size_t>(n.outcome)];
+  }
+  return counts;
+}
+
+}  // namespace
+
+bool is_dashed_certificate(const json::value& doc) {
+  const json::value* k = doc.find("certificate");
+  return k && k->as_string() && *k->as_string() == "dashed";
+}
+
+void check_dashed(const json::value& doc, const check_options& opts, int& items) {
+  const long long l = need_integer(doc, "region");
+  if (l < 1 || l > max_region) fail(check_item::region, "region " + std::to_string(l));
+  const json::value& chain = need(doc, "chain");
+  check_chain(static_cast<int>(l), chain, opts.threads, items);
+  bool all_located = true;
+  const std::vector<curve_box> special = check_special_points(doc, opts.threads, all_located, items);
+  // the tree: leaves and splits by their exact boxes
+  std::map<box_key, node> nodes;
+  const auto add = [&](const json::value& v, bool split) {
+    node n;
+    n.split = split;
+    if (!split) n.outcome = outcome_of(need_string(v, "outcome"));
+    if (split || n.outcome != box_outcome::special) n.tested = exact_curve_box(need(v, "tested"));
+    if (!nodes.emplace(key_of(exact_curve_box(need(v, "box"))), n).second) fail(check_item::dashed_box, "a box is recorded twice");
+  };
+  for (const json::value& v : need_array(doc, "leaves")) add(v, false);
+  for (const json::value& v : need_array(doc, "splits")) add(v, true);
+  std::vector<curve_box> roots;
+  for (const json::value& b : need_array(chain, "boxes")) roots.push_back(exact_curve_box(b));
+  // each chain box's tree is independent: walked in parallel over a copy of the map per thread's share
+  std::vector<std::array<long, 4>> counts(roots.size());
+  std::vector<std::string> failures(roots.size());
+  std::vector<check_item> failed(roots.size(), check_item::none);
+  std::vector<std::map<box_key, node>> reached(roots.size());
+  parallel_for(roots.size(), opts.threads, [&](size_t i) {
+    std::map<box_key, node> mine = nodes;  // reads only; the walk marks its own copy
+    try {
+      counts[i] = walk(roots[i], mine, special);
+      for (const auto& [k, n] : mine)
+        if (n.reached) reached[i].emplace(k, n);
+    } catch (const failure& f) {
+      failed[i] = f.item;
+      failures[i] = f.detail;
+    }
+  });
+  std::array<long, 4> total{};
+  std::map<box_key, int> seen;
+  for (size_t i = 0; i < roots.size(); ++i) {
+    if (failed[i] != check_item::none) fail(failed[i], "chain box " + std::to_string(i) + ": " + failures[i]);
+    for (size_t k = 0; k < 4; ++k) total[k] += counts[i][k];
+    for (const auto& [key, n] : reached[i])
+      if (++seen[key] > 1) fail(check_item::dashed_box, "a node is reached from two chain boxes");
+    ++items;
+  }
+  if (seen.size() != nodes.size()) fail(check_item::dashed_box, std::to_string(nodes.size() - seen.size()) + " recorded node(s) are not in any chain box's tree");
+  const json::value& c = need(doc, "box_counts");
+  for (box_outcome o : {box_outcome::stable, box_outcome::empty, box_outcome::special, box_outcome::undecided})
+    if (need_integer(c, box_outcome_text(o)) != total[static_cast<size_t>(o)])
+      fail(check_item::structure, std::string("the count of ") + box_outcome_text(o) + " boxes is not the recomputed " + std::to_string(total[static_cast<size_t>(o)]));
+  const long long gaps = need_integer(chain, "gaps");
+  if (gaps < 0 || gaps > 1000000) fail(check_item::format, "chain gaps " + std::to_string(gaps));
+  const stability v = along_curve_verdict(roots.size(), static_cast<int>(gaps), total[static_cast<size_t>(box_outcome::undecided)], all_located);
+  if (need_string(doc, "verdict_along_curve") != stability_text(v)) fail(check_item::verdict, std::string("verdict_along_curve is not the recomputed ") + stability_text(v));
+  ++items;
+}
+
+}  // namespace diskcert::check_detail
