@@ -2,9 +2,9 @@
 # The whole resonance curve of regions beyond the paper's three, b in (0, HI], certified as whole processes:
 #   bash tests/bench_regions.sh [--repeat N] [--out FILE] [--hi HI] [REGION...]
 # (default regions 4..10, HI = 1e6, data/benchmarks/regions.md).  Each run is `diskcert certify --region L
-# --range 0,HI --threads 2`: the small-b tail, the paper route's boxes to b = 20, the map route's beyond;
-# the table gives the verdict, the boxes, the section's certified ends (10 digits, rounded outward) and the
-# median wall time.
+# --range 0,HI --threads 2 --higher-order`: the small-b tail, the paper route's boxes to b = 20, the map
+# route's beyond; the table gives the verdict, the boxes, the section's certified ends (10 digits, rounded
+# outward), the sixth-order verdict at each end and the median wall time.
 set -euo pipefail
 repeat=1
 out=data/benchmarks/regions.md
@@ -32,23 +32,26 @@ trap 'rm -rf "$work"' EXIT
   echo "# The whole resonance curve beyond region 3, b in (0, $hi]"
   echo
   echo "Machine: $(machine_line "$bin")."
-  echo "Command: \`diskcert certify --region L --range 0,$hi --threads 2 --digits 10\`, $repeat run(s) each, median wall time."
+  echo "Command: \`diskcert certify --region L --range 0,$hi --threads 2 --digits 10 --higher-order\`, $repeat run(s) each, median wall time."
   echo "Ends: brackets of the certified zeros of delta + rho (left) and delta - rho (right), existence and uniqueness proved."
   echo
-  echo "| region | whole curve | boxes | left end | right end | delta = 0 crossing | s |"
-  echo "|---|---|---|---|---|---|---|"
+  echo "Sixth-order verdicts at the ends: Delta6 over each end's bracket (doc/higher-order.md)."
+  echo
+  echo "| region | whole curve | boxes | left end | right end | delta = 0 crossing | sixth order: left / right | s |"
+  echo "|---|---|---|---|---|---|---|---|"
 } > "$work/table.md"
 for l in "${regions[@]}"; do
   times=()
   for _ in $(seq "$repeat"); do
     t0=$EPOCHREALTIME
-    "$bin" certify --region "$l" --range "0,$hi" --threads 2 --digits 10 > "$work/out.txt"
+    "$bin" certify --region "$l" --range "0,$hi" --threads 2 --digits 10 --higher-order > "$work/out.txt"
     times+=("$(awk -v a="$t0" -v b="$EPOCHREALTIME" 'BEGIN {print b - a}')")
   done
   t=$(printf '%s\n' "${times[@]}" | median)
   verdict=$(sed -n 's/^whole curve on b in [^:]*: \([a-z ]*\) (\([0-9]*\) boxes.*/\1|\2/p' "$work/out.txt")
   end_of() { sed -n "s/^  $1 *b in \(.*\)  exists.*/\1/p" "$work/out.txt" | tr '\n' ' '; }
-  echo "| $l | ${verdict%%|*} | ${verdict##*|} | $(end_of 'left end') | $(end_of 'right end') | $(end_of 'delta = 0') | $t |" >> "$work/table.md"
+  sixth_of() { sed -n "s/^sixth-order test at the $1 end near [^:]*: \([a-z]*\) .*/\1/p" "$work/out.txt" | tr '\n' ' '; }
+  echo "| $l | ${verdict%%|*} | ${verdict##*|} | $(end_of 'left end') | $(end_of 'right end') | $(end_of 'delta = 0') | $(sixth_of left)/ $(sixth_of right)| $t |" >> "$work/table.md"
 done
 cp "$work/table.md" "$out"
 cat "$out"

@@ -108,8 +108,13 @@ void decide_special(special_point& p, const LM& a, const LM& b) {
       p.criterion = six ? "1:6" : "1:3";
       p.order = 6;
       p.value = resonance_six_value(v.beta2->range(), modulus_range(v.g60));
-      p.verdict = resonance_six_verdict(p.value);
-      if (p.verdict == stability::undecided) p.note = "|beta2| - 2 |g60| may be 0 on the box: order 8 is needed";
+      // the box's other points of the curve are decided by the same value (|beta2| > 2 |g60| >= 0 is
+      // beta2 != 0) when A keeps off 0, the other of +-1/2 and +-1 there: A of one sign, |A| < 1
+      const idouble A = v.A.range();
+      const bool apart = (six ? A.lower() > 0 : A.upper() < 0) && A.lower() > -1 && A.upper() < 1;
+      p.verdict = apart ? resonance_six_verdict(p.value) : stability::undecided;
+      if (!apart) p.note = "A may be 0 or +-1 on the box";
+      else if (p.verdict == stability::undecided) p.note = "|beta2| - 2 |g60| may be 0 on the box: order 8 is needed";
       return;
     }
     case special_kind::beta2_zero: {
@@ -117,8 +122,8 @@ void decide_special(special_point& p, const LM& a, const LM& b) {
       p.criterion = "beta3";
       p.order = 8;
       p.value = v.beta3->range();
-      // Moser's theorem with beta3 needs mu^N != 1 for N <= 8 (odd N other than 3 cannot resonate in an odd
-      // map): A not 0, +-1/2, +-sqrt(2)/2, +-1
+      // Moser's theorem with beta3 needs mu^N != 1 for the N that act at degree <= 8 in an odd map
+      // (N = 1, 2, 3, 4, 6, 8; an odd N >= 5 acts first at degree 2N >= 10): A not 0, +-1/2, +-sqrt(2)/2, +-1
       const idouble A = v.A.range(), root = sqrt(idouble(2)) / idouble(2);
       const bool non_resonant = non_resonant_to_six(A) && (A.lower() > root.upper() || A.upper() < root.lower()) &&
                                 (A.lower() > (-root).upper() || A.upper() < (-root).lower());

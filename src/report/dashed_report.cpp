@@ -93,7 +93,7 @@ json::value dashed_box_decision_json(const dashed_box& x) {
 }
 
 std::string dashed_box_decision_text(const dashed_box& x) {
-  if (x.outcome == box_outcome::stable) return "stable (beta2 in " + enclosure_text(x.beta2) + ", " + beta2_criterion + ")";
+  if (x.outcome == box_outcome::stable) return "stable (beta2 in " + enclosure_display(x.beta2) + ", " + beta2_criterion + ")";
   if (x.outcome == box_outcome::undecided) return "undecided: " + needed_next(x);
   return box_outcome_text(x.outcome);
 }
@@ -109,8 +109,10 @@ json::value dashed_json(const dashed_result& r) {
   o.emplace_back("verdict_along_curve", stability_text(r.verdict_along_curve));
   o.emplace_back("covered", json::object{{"lo", format_lower(idouble(r.covered_lo), 17)}, {"hi", format_upper(idouble(r.covered_hi), 17)}});
   o.emplace_back("statement",
-                 "every point of delta = 0 inside the chain's boxes is stable (beta2 != 0, A not 0, +-1/2, +-1), except the special points, "
-                 "each the only one of its kind in its box and decided there by its own criterion");
+                 "every point of delta = 0 inside the chain's boxes and outside the special points' boxes is stable (beta2 != 0, A not 0, "
+                 "+-1/2, +-1); each special point is the only one of its kind in its box and decided by its own criterion; in a 1:6, 1:3 "
+                 "or beta2_zero box every point of delta = 0 is stable (the criterion holds over the whole box), in a crossing box only "
+                 "the crossing itself is decided (unstable, by (6.9)) and its other points are not");
   json::array chain_boxes;
   for (const curve_box& b : r.chain.boxes) chain_boxes.push_back(exact_box(b));
   o.emplace_back("chain", json::object{{"kind", chain_kind_text(chain_kind::delta_zero)},
@@ -161,10 +163,11 @@ std::string dashed_text(const dashed_result& r) {
       s << "not located (" << p.note << ")\n";
       continue;
     }
-    s << "a in " << enclosure_text(idouble(p.box.a_lo, p.box.a_hi)) << ", b in " << enclosure_text(idouble(p.box.b_lo, p.box.b_hi)) << ": "
-      << p.criterion << " = " << enclosure_text(p.value) << ", order " << p.order << ", " << stability_text(p.verdict) << "\n";
+    s << "a in " << enclosure_display(idouble(p.box.a_lo, p.box.a_hi)) << ", b in " << enclosure_display(idouble(p.box.b_lo, p.box.b_hi)) << ": "
+      << p.criterion << " = " << enclosure_display(p.value) << ", order " << p.order << ", " << stability_text(p.verdict) << "\n";
   }
-  s << "verdict along the curve: " << stability_text(r.verdict_along_curve) << " (" << r.seconds << " s)\n";
+  s << "verdict along the curve: " << stability_text(r.verdict_along_curve) << " (" << r.seconds << " s: chain " << r.trace_seconds
+    << " s, special points " << r.special_seconds << " s, boxes " << r.boxes_seconds << " s)\n";
   return s.str();
 }
 
@@ -173,15 +176,17 @@ std::string dashed_markdown(const dashed_result& r) {
   s << "# The dashed curve delta = 0 of region " << r.options.region << "\n\n";
   s << "**Verdict along the curve: " << stability_text(r.verdict_along_curve) << ".** Every point of delta = 0 inside the chain's "
     << r.chain.boxes.size() << " boxes (a in [" << r.covered_lo << ", " << r.covered_hi << "]) is stable by the sixth-order twist beta2 != 0 "
-    << "(Moser's theorem, non-resonant to order 6), except the special points below, each proved to be the only one of its kind in its box.\n\n";
+    << "(Moser's theorem, non-resonant to order 6), except the special points below, each proved to be the only one of its kind in its box. "
+    << "In a 1:6, 1:3 or beta2_zero point's box every point of the curve is stable (the criterion holds over the whole box); in a crossing's "
+    << "box only the crossing itself is decided (unstable).\n\n";
   s << "| kind | a | b | criterion | value | order | verdict |\n|---|---|---|---|---|---|---|\n";
   for (const auto& p : r.special_points) {
     if (!p.located) {
       s << "| " << special_kind_text(p.kind) << " | | | not located: " << p.note << " | | | undecided |\n";
       continue;
     }
-    s << "| " << special_kind_text(p.kind) << " | " << enclosure_text(idouble(p.box.a_lo, p.box.a_hi)) << " | "
-      << enclosure_text(idouble(p.box.b_lo, p.box.b_hi)) << " | " << p.criterion << " | " << enclosure_text(p.value) << " | " << p.order << " | "
+    s << "| " << special_kind_text(p.kind) << " | " << enclosure_display(idouble(p.box.a_lo, p.box.a_hi)) << " | "
+      << enclosure_display(idouble(p.box.b_lo, p.box.b_hi)) << " | " << p.criterion << " | " << enclosure_display(p.value) << " | " << p.order << " | "
       << stability_text(p.verdict) << " |\n";
   }
   s << "\nCriteria:\n\n";
