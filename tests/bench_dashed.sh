@@ -52,7 +52,7 @@ for l in "${regions[@]}"; do
       kind = $1; sub(/:$/, "", kind)
       if ($2 == "not") entry = kind " not located"
       else {
-        rest = between($0, "]: ", "\n"); n = split($0, w, ", ")
+        rest = substr($0, index($0, ", b in ") + 7); rest = substr(rest, index(rest, ": ") + 2); n = split($0, w, ", ")
         entry = kind " a=" between($0, "a in ", ", b in") " " between(rest, "", ", order") " " w[n]
       }
       pts = pts sep entry; sep = "; "
