@@ -40,6 +40,9 @@ for c in "${commands[@]}"; do
     rows+=$(printf '| `%s` | %.1f |' "$c" "$(awk -v x="$m_new" 'BEGIN {print x * 1000}')")$'\n'
   fi
 done
+floor=()  # the cost of starting any process here: a lower bound for every row
+for _ in $(seq "$repeat"); do floor+=("$(wall_seconds /bin/true)"); done
+m_floor=$(printf '%s\n' "${floor[@]}" | median)
 {
   echo "# Whole-process times (cold: a fresh process per run)"
   echo
@@ -54,5 +57,7 @@ done
     echo "|---|---|"
   fi
   printf '%s' "$rows"
+  echo
+  printf 'A process that does nothing (`/bin/true`, timed the same way) takes %.1f ms here: no row can be faster.\n' "$(awk -v x="$m_floor" 'BEGIN {print x * 1000}')"
 } > "$out"
 cat "$out"

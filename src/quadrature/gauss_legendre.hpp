@@ -74,18 +74,13 @@ struct legendre_recurrence {
     }
     return s1;
   }
-  // P_m' over the box X, by the mean-value form P'(c) + P''(xi) (X - c), c = mid X.  Inside
-  // [-1, 1], |P_m''| <= P_m''(1) = (m-1) m (m+1) (m+2) / 8: P_m'' is 3 times the Gegenbauer
+  // P_m' over the box X from P'(c) = dc at a point c, by the mean-value form P'(c) + P''(xi) (X - c).
+  // Inside [-1, 1], |P_m''| <= P_m''(1) = (m-1) m (m+1) (m+2) / 8: P_m'' is 3 times the Gegenbauer
   // polynomial C_{m-2}^{(5/2)}, and |C_n^(lambda)| attains its maximum on [-1, 1] at x = 1 for
   // lambda > 0 (Szego, Orthogonal Polynomials, Theorem 7.33.1), so one recurrence at the point c
-  // suffices.  Outside [-1, 1], P''(X) by its own recurrence over X.  The direct recurrence over X
-  // widens like 3^m * width(X); both forms like width(X) times a fixed bound.
-  I derivative_over(const I& X) const {
-    const I c = midpoint_interval(X);
-    return derivative_near((*this)(c).second, c, X);
-  }
-  // The same from P'(c) = dc at a point c, not necessarily inside X (the bound holds on all of
-  // [-1, 1], so the mean-value form needs only X and c in it).
+  // suffices, c not necessarily inside X (the bound holds on all of [-1, 1], so the form needs only
+  // X and c in it).  Outside [-1, 1], P''(hull(X, c)) by its own recurrence.  The direct recurrence
+  // over X widens like 3^m * width(X); this form like width(X) times a fixed bound.
   I derivative_near(const I& dc, const I& c, const I& X) const {
     const I H = boost::numeric::hull(X, c);
     const I second = H.lower() >= -1 && H.upper() <= 1 ? I(-second_bound.upper(), second_bound.upper()) : second_derivative(H);
@@ -141,18 +136,24 @@ inline void approximate_root(int m, int k, mpfr_prec_t bits, mpfr_ptr out) {
 }
 
 // A root of P_m near t proved by interval Newton: N(X) = t - P(t) / P'(X) inside the interior of
-// X = [t - r, t + r] proves that X holds exactly one root, and the root lies in N(X), returned.  The
-// first box is a few Newton steps wide (a wider one would be widened by the recurrence, up to 3^m).
+// X = [t - r, t + r] proves that X holds exactly one root, and the root lies in N(X).  P(t), P'(t) come
+// from one recurrence at the point t, P'(X) from them in mean-value form about t (derivative_near),
+// so every attempt reuses the one recurrence.  The first box is a few Newton steps wide.
 template <class I>
-std::optional<I> newton_verified_root(const legendre_recurrence<I>& legendre, const I& t, mpfr_prec_t prec) {
+struct verified_root {
+  I node;        // N(X): holds the root
+  I derivative;  // P' over the node box (mean-value form about t)
+};
+template <class I>
+std::optional<verified_root<I>> newton_verified_root(const legendre_recurrence<I>& legendre, const I& t, mpfr_prec_t prec) {
   const auto [pt, dt] = legendre(t);
   I r = abs(pt) / abs(dt) * I(4) + I(1) / boost::numeric::pow(I(2), static_cast<int>(prec) - 8);
   for (int attempt = 0; attempt < 60; ++attempt, r = r * I(4)) {
     const I X = t + I(-r.upper(), r.upper());
-    const auto dX = legendre.derivative_over(X);
+    const I dX = legendre.derivative_near(dt, t, X);
     if (boost::numeric::zero_in(dX)) continue;
     const I N = t - pt / dX;
-    if (N.lower() > X.lower() && N.upper() < X.upper()) return N;
+    if (N.lower() > X.lower() && N.upper() < X.upper()) return verified_root<I>{N, legendre.derivative_near(dt, t, N)};
   }
   return std::nullopt;
 }
@@ -160,11 +161,12 @@ std::optional<I> newton_verified_root(const legendre_recurrence<I>& legendre, co
 }  // namespace detail
 
 // Computes the rule in I itself (the caller supplies the guard bits through the precision).
-// Each positive node: an approximation t (detail::approximate_root, plain MPFR), a box around it
-// proved by interval Newton to hold exactly one root (detail::newton_verified_root), then two
-// contractions X <- N(X) ∩ X (each still encloses the root); weights 2 / ((1 - X^2) P'(X)^2) with P'
-// over X in mean-value form.  The roots are symmetric (P_m has the parity of m): the negative nodes
-// are the mirrored boxes, and for odd m the middle node is exactly 0.
+// Each positive node: an approximation t (detail::approximate_root, plain MPFR), a box X around it
+// proved by interval Newton to hold exactly one root (detail::newton_verified_root: one recurrence at
+// t); the node is N(X), and its weight 2 / ((1 - x^2) P'(x)^2) with P' over N(X) in mean-value form
+// about t (the guard bits make N(X) far narrower than the target precision: no contraction needed).
+// The roots are symmetric (P_m has the parity of m): the negative nodes are the mirrored boxes, and
+// for odd m the middle node is exactly 0.
 template <class I>
 gl_rule<I> compute_gauss_legendre_direct(int m) {
   if (m < 1) throw std::invalid_argument("Gauss-Legendre rule needs at least one node");
@@ -180,17 +182,9 @@ gl_rule<I> compute_gauss_legendre_direct(int m) {
     if (!verified)
       throw std::runtime_error("could not verify node " + std::to_string(k) + " of the " + std::to_string(m) + "-point Gauss-Legendre rule at " +
                                std::to_string(prec) + " bits");
-    I X = *verified, dX;
-    for (int it = 0; it < 2; ++it) {  // N(X) with X = N(X) ∩ X still encloses the root
-      const I mt = midpoint_interval(X);
-      const auto [p, d] = legendre(mt);
-      const I N = mt - p / legendre.derivative_near(d, mt, X);
-      if (!boost::numeric::overlap(N, X)) throw std::runtime_error("Gauss-Legendre refinement left the verified box");
-      X = boost::numeric::intersect(N, X);
-      dX = legendre.derivative_near(d, mt, X);  // P' over the new X from the same point mt
-    }
+    const I& X = verified->node;
     pos_nodes.push_back(X);
-    pos_weights.push_back(I(2) / ((I(1) - boost::numeric::square(X)) * boost::numeric::square(dX)));
+    pos_weights.push_back(I(2) / ((I(1) - boost::numeric::square(X)) * boost::numeric::square(verified->derivative)));
   }
   gl_rule<I> rule;
   rule.m = m;
