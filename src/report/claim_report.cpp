@@ -35,8 +35,9 @@ std::vector<claim_limit> claim_limits(const claim& c) {
                                                c.b_min + " and b > " + c.b_max + ", and the excluded boxes at the boundary of S (their area is in the certificate)"});
     v.push_back({limit_kind::off_curve, "the points on the resonance curve A = 0 (the resonance boxes prove delta != 0 next to it): they are decided by "
                                         "the section claims, which certify the curve itself"});
-    v.push_back({limit_kind::section_ends, "the points on the dashed curves delta = 0 themselves, where (6.8) does not decide and higher-order terms "
-                                           "are needed"});
+    v.push_back({limit_kind::section_ends, "the points on the dashed curves delta = 0 themselves, where (6.8) does not decide: the sixth-order twist "
+                                           "decides them, not this certificate (diskcert dashed --region L: stable along each curve's chain except "
+                                           "its crossing with the resonance curve, unstable; doc/higher-order.md, section 5)"});
     v.push_back({limit_kind::model, "the model: every number rests on the paper's reduction (4.4)-(4.7) (the second route through the exact impact map is "
                                     "not used for the plane)"});
     v.push_back({limit_kind::framework, "stability of the full nonlinear motion beyond the paper's framework (first approximation, fourth-order "
