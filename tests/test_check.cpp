@@ -376,6 +376,9 @@ BOOST_AUTO_TEST_CASE(dashed_curves_are_rechecked_node_by_node) {
   json::value g = json::parse(text);  // a gap in the chain claimed: the recorded chain has none
   at(at(g, "chain"), "gaps") = 1;
   BOOST_TEST(checked(g) == check_item::chain_cover);
+  json::value c = json::parse(text);  // the covered range widened past the chain's first box
+  at(at(c, "covered"), "lo") = std::string("0.5");
+  BOOST_TEST(checked(c) == check_item::chain_cover);
   json::value u = json::parse(text);  // the verdict along the curve changed
   at(u, "verdict_along_curve") = std::string("undecided");
   BOOST_TEST(checked(u) == check_item::verdict);

@@ -262,3 +262,11 @@ BOOST_AUTO_TEST_CASE(the_command_refuses_bad_input) {
   BOOST_TEST(testing_support::run({"dashed", "--region", "1", "--max-depth", "99"}).code == 2);
   BOOST_TEST(testing_support::run({"dashed", "--region", "1", "--cells", "2"}).code == 2);
 }
+
+BOOST_AUTO_TEST_CASE(the_verdict_along_the_curve_needs_every_part) {
+  BOOST_TEST(along_curve_verdict(10, 0, 0, true) == stability::stable);
+  BOOST_TEST(along_curve_verdict(0, 0, 0, true) == stability::undecided);   // no chain: nothing covered
+  BOOST_TEST(along_curve_verdict(10, 1, 0, true) == stability::undecided);  // a gap in the chain
+  BOOST_TEST(along_curve_verdict(10, 0, 1, true) == stability::undecided);  // an undecided leaf
+  BOOST_TEST(along_curve_verdict(10, 0, 0, false) == stability::undecided); // a special point not located
+}

@@ -7,9 +7,12 @@
 //                    undecided with the recorded tested part, and its two halves must be recorded nodes;
 //                    a stable or empty leaf must give that outcome (a stable one with the recorded tested
 //                    part); a special leaf must lie inside a located special point's box;
+//   covered        : inside the chain's a-range (rounded inward);
 //   counts, verdict: recomputed from the walk (every recorded node reached, none twice) and compared.
 // No search: the tree and the special boxes are read, never chosen.
 #include <map>
+#include <optional>
+#include <set>
 #include <tuple>
 
 #include "check/parts.hpp"
@@ -42,8 +45,8 @@ struct node {
   bool split = false;
   box_outcome outcome = box_outcome::undecided;
   curve_box tested{};
-  bool reached = false;
 };
+using node_map = std::map<box_key, node>;
 
 // The special points' boxes, each proved again.
 std::vector<curve_box> check_special_points(const json::value& doc, int threads, bool& all_located, int& items) {
@@ -69,8 +72,9 @@ std::vector<curve_box> check_special_points(const json::value& doc, int threads,
   return located;
 }
 
-// One chain box's tree: returns the counts of its leaves by outcome.
-std::array<long, 4> walk(const curve_box& root, std::map<box_key, node>& nodes, const std::vector<curve_box>& special) {
+// One chain box's tree, walked from the root: the counts of its leaves by outcome; the keys of the
+// nodes it reached go to `reached` (each at most once).
+std::array<long, 4> walk(const curve_box& root, const node_map& nodes, const std::vector<curve_box>& special, std::set<box_key>& reached) {
   std::array<long, 4> counts{};
   std::vector<curve_box> stack{root};
   while (!stack.empty()) {
@@ -78,13 +82,10 @@ std::array<long, 4> walk(const curve_box& root, std::map<box_key, node>& nodes, 
     stack.pop_back();
     const auto it = nodes.find(key_of(x));
     if (it == nodes.end()) fail(check_item::dashed_box, where(x) + ": a node of the tree is not recorded");
-    node& n = it->second;
-    if (n.reached) fail(check_item::dashed_box, where(x) + ": recorded twice in the tree");
-    n.reached = true;
+    if (!reached.insert(it->first).second) fail(check_item::dashed_box, where(x) + ": recorded twice in the tree");
+    const node& n = it->second;
     if (!n.split && n.outcome == box_outcome::special) {
-      if (std::none_of(special.begin(), special.end(), [&](const curve_box& X) {
-            return x.a_lo >= X.a_lo && x.a_hi <= X.a_hi && x.b_lo >= X.b_lo && x.b_hi <= X.b_hi;
-          }))
+      if (std::none_of(special.begin(), special.end(), [&](const curve_box& X) { return inside(x, X); }))
         fail(check_item::dashed_box, where(x) + ": recorded special, but inside no located special point's box");
       ++counts[static_cast<size_t>(box_outcome::special)];
       continue;
@@ -104,6 +105,14 @@ std::array<long, 4> walk(const curve_box& root, std::map<box_key, node>& nodes, 
   return counts;
 }
 
+// The covered a-range: recorded inward of the chain's ends.
+void check_covered(const json::value& doc, const std::vector<curve_box>& roots) {
+  if (roots.empty()) return;
+  const json::value& c = need(doc, "covered");
+  if (!decimal_bounds(need_string(c, "lo"), idouble(roots.front().a_lo), false) || !decimal_bounds(need_string(c, "hi"), idouble(roots.back().a_hi), true))
+    fail(check_item::chain_cover, "covered is not inside the chain's a-range");
+}
+
 }  // namespace
 
 bool is_dashed_certificate(const json::value& doc) {
@@ -119,7 +128,7 @@ void check_dashed(const json::value& doc, const check_options& opts, int& items)
   bool all_located = true;
   const std::vector<curve_box> special = check_special_points(doc, opts.threads, all_located, items);
   // the tree: leaves and splits by their exact boxes
-  std::map<box_key, node> nodes;
+  node_map nodes;
   const auto add = [&](const json::value& v, bool split) {
     node n;
     n.split = split;
@@ -131,29 +140,25 @@ void check_dashed(const json::value& doc, const check_options& opts, int& items)
   for (const json::value& v : need_array(doc, "splits")) add(v, true);
   std::vector<curve_box> roots;
   for (const json::value& b : need_array(chain, "boxes")) roots.push_back(exact_curve_box(b));
-  // each chain box's tree is independent: walked in parallel over a copy of the map per thread's share
+  check_covered(doc, roots);
+  // each chain box's tree is walked on its own (in parallel, the map read only)
   std::vector<std::array<long, 4>> counts(roots.size());
-  std::vector<std::string> failures(roots.size());
-  std::vector<check_item> failed(roots.size(), check_item::none);
-  std::vector<std::map<box_key, node>> reached(roots.size());
+  std::vector<std::set<box_key>> reached(roots.size());
+  std::vector<std::optional<failure>> failed(roots.size());
   parallel_for(roots.size(), opts.threads, [&](size_t i) {
-    std::map<box_key, node> mine = nodes;  // reads only; the walk marks its own copy
     try {
-      counts[i] = walk(roots[i], mine, special);
-      for (const auto& [k, n] : mine)
-        if (n.reached) reached[i].emplace(k, n);
+      counts[i] = walk(roots[i], nodes, special, reached[i]);
     } catch (const failure& f) {
-      failed[i] = f.item;
-      failures[i] = f.detail;
+      failed[i] = f;
     }
   });
   std::array<long, 4> total{};
-  std::map<box_key, int> seen;
+  std::set<box_key> seen;
   for (size_t i = 0; i < roots.size(); ++i) {
-    if (failed[i] != check_item::none) fail(failed[i], "chain box " + std::to_string(i) + ": " + failures[i]);
+    if (failed[i]) fail(failed[i]->item, "chain box " + std::to_string(i) + ": " + failed[i]->detail);
     for (size_t k = 0; k < 4; ++k) total[k] += counts[i][k];
-    for (const auto& [key, n] : reached[i])
-      if (++seen[key] > 1) fail(check_item::dashed_box, "a node is reached from two chain boxes");
+    for (const box_key& key : reached[i])
+      if (!seen.insert(key).second) fail(check_item::dashed_box, "a node is reached from two chain boxes");
     ++items;
   }
   if (seen.size() != nodes.size()) fail(check_item::dashed_box, std::to_string(nodes.size() - seen.size()) + " recorded node(s) are not in any chain box's tree");

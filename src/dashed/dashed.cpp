@@ -318,9 +318,6 @@ std::vector<candidate> special_candidates(const std::vector<centre_value>& s) {
   return out;
 }
 
-bool inside(const curve_box& x, const curve_box& X) {
-  return x.a_lo >= X.a_lo && x.a_hi <= X.a_hi && x.b_lo >= X.b_lo && x.b_hi <= X.b_hi;
-}
 bool overlaps(const curve_box& x, const curve_box& y) {
   return x.a_lo <= y.a_hi && y.a_lo <= x.a_hi && x.b_lo <= y.b_hi && y.b_lo <= x.b_hi;
 }

@@ -109,6 +109,11 @@ dashed_result follow_dashed(const dashed_options& options);
 // lies in a chain box), no leaf is undecided and every special point found was located; else undecided.
 stability along_curve_verdict(size_t chain_boxes, int gaps, long undecided_boxes, bool all_special_located);
 
+// Whether the box x lies inside X (a leaf inside a located special point's box belongs to that point).
+inline bool inside(const curve_box& x, const curve_box& X) {
+  return x.a_lo >= X.a_lo && x.a_hi <= X.a_hi && x.b_lo >= X.b_lo && x.b_hi <= X.b_hi;
+}
+
 // The building blocks, for tests.
 // One box without bisection (step 3).
 dashed_box test_dashed_box(const curve_box& x);

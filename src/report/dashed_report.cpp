@@ -98,6 +98,13 @@ std::string dashed_box_decision_text(const dashed_box& x) {
   return box_outcome_text(x.outcome);
 }
 
+namespace {
+// An end of the covered a-range rounded inward (a claim of coverage must not overstate it).
+std::string covered_end(const dashed_result& r, bool lower, int digits) {
+  return lower ? format_upper(idouble(r.covered_lo), digits) : format_lower(idouble(r.covered_hi), digits);
+}
+}  // namespace
+
 json::value dashed_json(const dashed_result& r) {
   json::object o{{"certificate", "dashed"}, {"region", r.options.region}};
   o.emplace_back("boxes", static_cast<long>(r.boxes.size()));
@@ -107,7 +114,7 @@ json::value dashed_json(const dashed_result& r) {
   for (const auto& p : r.special_points) specials.push_back(special_json(p));
   o.emplace_back("special_points", specials);
   o.emplace_back("verdict_along_curve", stability_text(r.verdict_along_curve));
-  o.emplace_back("covered", json::object{{"lo", format_lower(idouble(r.covered_lo), 17)}, {"hi", format_upper(idouble(r.covered_hi), 17)}});
+  o.emplace_back("covered", json::object{{"lo", covered_end(r, true, 17)}, {"hi", covered_end(r, false, 17)}});
   o.emplace_back("statement",
                  "every point of delta = 0 inside the chain's boxes and outside the special points' boxes is stable (beta2 != 0, A not 0, "
                  "+-1/2, +-1); each special point is the only one of its kind in its box and decided by its own criterion; in a 1:6, 1:3 "
@@ -154,7 +161,7 @@ json::value dashed_json(const dashed_result& r) {
 
 std::string dashed_text(const dashed_result& r) {
   std::ostringstream s;
-  s << "diskcert dashed: the delta = 0 curve of region " << r.options.region << ", a in [" << r.covered_lo << ", " << r.covered_hi << "]\n";
+  s << "diskcert dashed: the delta = 0 curve of region " << r.options.region << ", a in [" << covered_end(r, true, 6) << ", " << covered_end(r, false, 6) << "]\n";
   s << "  " << r.boxes.size() << " boxes: " << r.stable_boxes << " stable, " << r.empty_boxes << " empty, " << r.special_boxes << " special, "
     << r.undecided_boxes << " undecided\n";
   for (const auto& p : r.special_points) {
@@ -175,7 +182,7 @@ std::string dashed_markdown(const dashed_result& r) {
   std::ostringstream s;
   s << "# The dashed curve delta = 0 of region " << r.options.region << "\n\n";
   s << "**Verdict along the curve: " << stability_text(r.verdict_along_curve) << ".** Every point of delta = 0 inside the chain's "
-    << r.chain.boxes.size() << " boxes (a in [" << r.covered_lo << ", " << r.covered_hi << "]) is stable by the sixth-order twist beta2 != 0 "
+    << r.chain.boxes.size() << " boxes (a in [" << covered_end(r, true, 6) << ", " << covered_end(r, false, 6) << "]) is stable by the sixth-order twist beta2 != 0 "
     << "(Moser's theorem, non-resonant to order 6), except the special points below, each proved to be the only one of its kind in its box. "
     << "In a 1:6, 1:3 or beta2_zero point's box every point of the curve is stable (the criterion holds over the whole box); in a crossing's "
     << "box only the crossing itself is decided (unstable).\n\n";
