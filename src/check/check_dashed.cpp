@@ -116,7 +116,7 @@ void check_covered(const json::value& doc, const std::vector<curve_box>& roots) 
 }  // namespace
 
 bool is_dashed_certificate(const json::value& doc) {
-  const json::value* k = doc.find("certificate");
+  const json::value* k = doc.peek("certificate");
   return k && k->as_string() && *k->as_string() == "dashed";
 }
 

@@ -60,7 +60,7 @@ void check_chain(int l, const json::value& chain, int threads, int& items) {
 }
 
 bool is_diagram_certificate(const json::value& doc) {
-  const json::value* k = doc.find("kind");
+  const json::value* k = doc.peek("kind");
   return k && k->as_string() && *k->as_string() == "diagram";
 }
 

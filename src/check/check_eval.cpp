@@ -70,8 +70,8 @@ void in_recorded_arithmetic(const json::value& doc, F&& f) {
 
 }  // namespace
 
-bool is_evaluation_certificate(const json::value& doc) { return doc.find("mode") && doc.find("inputs") && doc.find("verdict"); }
-bool is_physical_certificate(const json::value& doc) { return doc.find("inputs") && doc.find("mapping") && doc.find("evaluation"); }
+bool is_evaluation_certificate(const json::value& doc) { return doc.has("mode") && doc.has("inputs") && doc.has("verdict"); }
+bool is_physical_certificate(const json::value& doc) { return doc.has("inputs") && doc.has("mapping") && doc.has("evaluation"); }
 
 void check_evaluation(const json::value& doc, int& items) {
   const json::value& in = need(doc, "inputs");

@@ -14,7 +14,7 @@
 
 namespace diskcert::check_detail {
 
-bool is_plane_certificate(const json::value& doc) { return doc.find("set_exact") && doc.find("box_list") && doc.find("rectangle"); }
+bool is_plane_certificate(const json::value& doc) { return doc.has("set_exact") && doc.has("box_list") && doc.has("rectangle"); }
 
 json::value read_box_list_file(const json::value& cert, const check_options& opts) {
   const std::string name = need_string(cert, "box_list_file");

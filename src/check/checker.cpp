@@ -358,7 +358,7 @@ derivation_result check_derivation_doc(const json::value& d, const derivation_op
 
 // ---- documents -------------------------------------------------------------------------------
 
-bool is_derivation_certificate(const json::value& c) { return c.find("checks") && c.find("v_samples"); }
+bool is_derivation_certificate(const json::value& c) { return c.has("checks") && c.has("v_samples"); }
 
 void check_claim_report(const json::value& doc, const check_options& opts, int& items, bool& reused) {
   claim cl;
@@ -396,10 +396,36 @@ void check_claim_report(const json::value& doc, const check_options& opts, int& 
 
 }  // namespace
 
+certificate_kind check_detail::kind_of(const json::value& doc) {
+  if (doc.has("claim_text")) return certificate_kind::claim_report;
+  if (is_derivation_certificate(doc)) return certificate_kind::derivation;
+  if (doc.has("endpoints") && doc.has("region")) return certificate_kind::certify;
+  if (is_diagram_certificate(doc)) return certificate_kind::diagram;
+  if (is_plane_certificate(doc)) return certificate_kind::plane;
+  if (is_dashed_certificate(doc)) return certificate_kind::dashed;
+  if (is_physical_certificate(doc)) return certificate_kind::physical;
+  if (is_evaluation_certificate(doc)) return certificate_kind::evaluation;
+  return certificate_kind::none;
+}
+
+// The kinds whose every field the checker reads (refuse_unread); the others are rechecked item by item.
+bool check_detail::reads_strictly(certificate_kind k) {
+  switch (k) {
+    default: return false;
+  }
+}
+
+void check_detail::refuse_unread(const json::value& doc, const std::string& where) {
+  if (const auto u = json::first_unread(doc))
+    fail(check_item::unchecked_field, "'" + where + *u + "' is neither rechecked nor derived by the checker (nothing in a certificate is taken on trust)");
+}
+
 const char* check_item_text(check_item i) {
   switch (i) {
     case check_item::none: return "every item holds";
+    case check_item::not_a_certificate: return "not a certificate";
     case check_item::format: return "format";
+    case check_item::unchecked_field: return "unchecked field";
     case check_item::region: return "region";
     case check_item::zero_decimal: return "zero: decimal ends";
     case check_item::zero_precision: return "zero: precision";
@@ -429,16 +455,21 @@ const char* check_item_text(check_item i) {
 check_result check_document(const json::value& doc, const check_options& opts) {
   check_result res;
   try {
-    if (!doc.as_object()) fail(check_item::format, "not a JSON object");
-    if (doc.find("claim_text")) check_claim_report(doc, opts, res.items, res.reused);
-    else if (is_derivation_certificate(doc)) check_derivation_doc(doc, nullptr, res.items);
-    else if (doc.find("endpoints") && doc.find("region")) check_certify(doc, opts, res.items);
-    else if (is_diagram_certificate(doc)) check_diagram(doc, opts, res.items);
-    else if (is_plane_certificate(doc)) check_plane(doc, opts, res.items);
-    else if (is_dashed_certificate(doc)) check_dashed(doc, opts, res.items);
-    else if (is_physical_certificate(doc)) check_physical(doc, res.items);
-    else if (is_evaluation_certificate(doc)) check_evaluation(doc, res.items);
-    else fail(check_item::format, "not a certificate diskcert writes (a claim report, certify, derive, eval, physical, diagram, plane or dashed JSON)");
+    if (!doc.as_object()) fail(check_item::not_a_certificate, "not a JSON object");
+    const certificate_kind kind = kind_of(doc);
+    switch (kind) {
+      case certificate_kind::claim_report: check_claim_report(doc, opts, res.items, res.reused); break;
+      case certificate_kind::derivation: check_derivation_doc(doc, nullptr, res.items); break;
+      case certificate_kind::certify: check_certify(doc, opts, res.items); break;
+      case certificate_kind::diagram: check_diagram(doc, opts, res.items); break;
+      case certificate_kind::plane: check_plane(doc, opts, res.items); break;
+      case certificate_kind::dashed: check_dashed(doc, opts, res.items); break;
+      case certificate_kind::physical: check_physical(doc, res.items); break;
+      case certificate_kind::evaluation: check_evaluation(doc, res.items); break;
+      case certificate_kind::none:
+        fail(check_item::not_a_certificate, "not a certificate diskcert writes (a claim report, certify, derive, eval, physical, diagram, plane or dashed JSON)");
+    }
+    if (reads_strictly(kind)) refuse_unread(doc, "");
   } catch (const failure& f) {
     res.failed = f.item;
     res.detail = f.detail;

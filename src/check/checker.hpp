@@ -51,7 +51,9 @@ namespace diskcert {
 
 enum class check_item {
   none,          // every item holds
-  format,        // not a certificate diskcert writes, or a field missing or malformed
+  not_a_certificate,  // the document is of no kind diskcert writes (exit 2, not a failed certificate)
+  format,        // a field missing, malformed, of the wrong type, or null where a value is needed
+  unchecked_field,  // a field that the checker neither rechecks nor derives (nothing is taken on trust)
   region,
   zero_decimal,  // a bracket's decimal ends do not match its exact ends
   zero_precision,

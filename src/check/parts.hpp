@@ -13,6 +13,10 @@ struct curve_box;
 
 namespace diskcert::check_detail {
 
+enum class certificate_kind { none, claim_report, derivation, certify, diagram, plane, dashed, physical, evaluation };
+certificate_kind kind_of(const json::value& doc);  // by the keys that tell the kinds apart (not marked read)
+bool reads_strictly(certificate_kind k);
+
 bool is_evaluation_certificate(const json::value& doc);
 bool is_physical_certificate(const json::value& doc);
 bool is_diagram_certificate(const json::value& doc);

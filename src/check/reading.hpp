@@ -21,6 +21,15 @@ struct failure {
 
 // ---- reading fields ---------------------------------------------------------------------------
 
+// Every field of a certificate must be read by the checker (json::value::find marks it): a field it
+// rechecks, derives or uses as evidence.  Provenance (software, run, timings) is the one part carried
+// unchecked: it is taken whole by `provenance` and never used.  refuse_unread fails at the first field
+// left unread (`where` prefixes its path: the file it is in).
+void refuse_unread(const json::value& doc, const std::string& where);
+inline void provenance(const json::value& v, const std::string& key) {
+  if (const json::value* p = v.find(key)) p->mark_read();
+}
+
 // The typed fields of report/json.hpp, a missing or malformed one a failed format item.
 [[noreturn]] inline void format_failure(const std::string& d) { fail(check_item::format, d); }
 inline const json::value& need(const json::value& v, const std::string& key) { return json::need(v, key, format_failure); }

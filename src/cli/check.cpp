@@ -2,7 +2,8 @@
 // A folder is checked file by file: every claim report (*.json but index.json) in it; a plane claim's
 // box list (*.boxes.json) is checked through its claim report, not again on its own.
 // Exit codes: 0 every item of every certificate holds; 7 an item fails (the first one is named);
-// 2 a file that cannot be read or is not a certificate.
+// 2 a file that cannot be read, is not JSON (a key repeated in one object included) or is of no
+// certificate kind diskcert writes.
 #include <algorithm>
 #include <filesystem>
 
@@ -47,6 +48,7 @@ int check_certificates(const std::vector<std::string>& files, int threads, std::
     } catch (const std::invalid_argument& e) {
       throw usage_error(f + ": " + e.what());
     }
+    if (r.failed == check_item::not_a_certificate) throw usage_error(f + ": " + r.detail);
     if (!r.ok()) {
       out << f << ": FAILED at " << check_item_text(r.failed) << ": " << r.detail << "\n";
       return 7;

@@ -1,5 +1,6 @@
 #include "report/json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -123,11 +124,52 @@ value* value::edit(const std::string& key) {
 }
 
 const value* value::find(const std::string& key) const {
+  const value* v = peek(key);
+  if (v) v->read_ = true;
+  return v;
+}
+
+const value* value::peek(const std::string& key) const {
   const object* o = as_object();
   if (!o) return nullptr;
   for (const auto& [k, v] : *o)
     if (k == key) return &v;
   return nullptr;
+}
+
+void value::mark_read() const {
+  read_ = true;
+  if (const object* o = as_object())
+    for (const auto& m : *o) m.second.mark_read();
+  if (const array* a = as_array())
+    for (const auto& e : *a) e.mark_read();
+}
+
+namespace {
+void unread_below(const value& v, const std::string& path, std::vector<std::string>& out, size_t most) {
+  if (const object* o = v.as_object()) {
+    for (const auto& [k, m] : *o) {
+      if (out.size() >= most) return;
+      const std::string p = path.empty() ? k : path + "." + k;
+      if (!m.was_read()) out.push_back(p);
+      else unread_below(m, p, out, most);
+    }
+  }
+  if (const array* a = v.as_array())
+    for (size_t i = 0; i < a->size() && out.size() < most; ++i) unread_below((*a)[i], path + "[" + std::to_string(i) + "]", out, most);
+}
+}  // namespace
+
+std::vector<std::string> unread_paths(const value& v, size_t most) {
+  std::vector<std::string> out;
+  unread_below(v, "", out, most);
+  return out;
+}
+
+std::optional<std::string> first_unread(const value& v) {
+  const std::vector<std::string> u = unread_paths(v, 1);
+  if (u.empty()) return std::nullopt;
+  return u.front();
 }
 
 namespace {
@@ -182,7 +224,10 @@ private:
     if (eat('}')) return o;
     do {
       skip();
+      const size_t at = i_;
       std::string k = str_raw();
+      for (const auto& m : o)
+        if (m.first == k) { i_ = at; fail("the key \"" + k + "\" appears twice in one object"); }
       expect(':');
       o.emplace_back(std::move(k), any());
     } while (eat(','));
@@ -208,6 +253,7 @@ private:
       if (i_ >= t_.size()) fail("unterminated string");
       const char c = t_[i_++];
       if (c == '"') return s;
+      if (static_cast<unsigned char>(c) < 0x20) fail("a control character inside a string");
       if (c != '\\') { s += c; continue; }
       if (i_ >= t_.size()) fail("unterminated escape");
       const char e = t_[i_++];
@@ -220,29 +266,37 @@ private:
         case 'r': s += '\r'; break;
         case 'b': s += '\b'; break;
         case 'f': s += '\f'; break;
-        case 'u': {
-          if (i_ + 4 > t_.size()) fail("short \\u escape");
-          const unsigned cp = static_cast<unsigned>(std::stoul(t_.substr(i_, 4), nullptr, 16));
-          i_ += 4;
-          if (cp < 0x80) s += static_cast<char>(cp);
-          else if (cp < 0x800) { s += static_cast<char>(0xC0 | (cp >> 6)); s += static_cast<char>(0x80 | (cp & 0x3F)); }
-          else { s += static_cast<char>(0xE0 | (cp >> 12)); s += static_cast<char>(0x80 | ((cp >> 6) & 0x3F)); s += static_cast<char>(0x80 | (cp & 0x3F)); }
-          break;
-        }
+        case 'u': unicode(s); break;
         default: fail("bad escape");
       }
     }
+  }
+  // A number by RFC 8259's grammar: -? (0 | [1-9][0-9]*) (. [0-9]+)? ([eE] [+-]? [0-9]+)?
+  size_t digits() {
+    const size_t from = i_;
+    while (i_ < t_.size() && t_[i_] >= '0' && t_[i_] <= '9') ++i_;
+    return i_ - from;
   }
   value num() {
     const size_t start = i_;
     bool integral = true;
     if (i_ < t_.size() && t_[i_] == '-') ++i_;
-    while (i_ < t_.size() && std::string("0123456789.eE+-").find(t_[i_]) != std::string::npos) {
-      if (t_[i_] == '.' || t_[i_] == 'e' || t_[i_] == 'E') integral = false;
+    const size_t int_start = i_;
+    const size_t n_int = digits();
+    if (n_int == 0) fail("expected a value");
+    if (n_int > 1 && t_[int_start] == '0') fail("a number with a leading zero");
+    if (i_ < t_.size() && t_[i_] == '.') {
       ++i_;
+      integral = false;
+      if (digits() == 0) fail("malformed number");
+    }
+    if (i_ < t_.size() && (t_[i_] == 'e' || t_[i_] == 'E')) {
+      ++i_;
+      integral = false;
+      if (i_ < t_.size() && (t_[i_] == '+' || t_[i_] == '-')) ++i_;
+      if (digits() == 0) fail("malformed number");
     }
     const std::string n = t_.substr(start, i_ - start);
-    if (n.empty() || n == "-") fail("expected a value");
     try {
       size_t used = 0;
       if (integral) {
@@ -253,7 +307,39 @@ private:
       if (used != n.size()) fail("malformed number");
       return d;
     } catch (const std::logic_error&) {
-      fail("malformed number");
+      fail("a number out of range");
+    }
+  }
+  unsigned hex4() {
+    if (i_ + 4 > t_.size()) fail("short \\u escape");
+    unsigned cp = 0;
+    for (int k = 0; k < 4; ++k) {
+      const char h = t_[i_++];
+      const int d = (h >= '0' && h <= '9') ? h - '0' : (h >= 'a' && h <= 'f') ? h - 'a' + 10 : (h >= 'A' && h <= 'F') ? h - 'A' + 10 : -1;
+      if (d < 0) fail("bad \\u escape");
+      cp = cp * 16 + static_cast<unsigned>(d);
+    }
+    return cp;
+  }
+  // A \u escape (after the "\u"), a surrogate pair joined; UTF-8 appended to s.
+  void unicode(std::string& s) {
+    unsigned cp = hex4();
+    if (cp >= 0xDC00 && cp <= 0xDFFF) fail("a lone low surrogate");
+    if (cp >= 0xD800 && cp <= 0xDBFF) {
+      if (!(i_ + 2 <= t_.size() && t_[i_] == '\\' && t_[i_ + 1] == 'u')) fail("a lone high surrogate");
+      i_ += 2;
+      const unsigned lo = hex4();
+      if (lo < 0xDC00 || lo > 0xDFFF) fail("a lone high surrogate");
+      cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
+    }
+    if (cp < 0x80) s += static_cast<char>(cp);
+    else if (cp < 0x800) { s += static_cast<char>(0xC0 | (cp >> 6)); s += static_cast<char>(0x80 | (cp & 0x3F)); }
+    else if (cp < 0x10000) { s += static_cast<char>(0xE0 | (cp >> 12)); s += static_cast<char>(0x80 | ((cp >> 6) & 0x3F)); s += static_cast<char>(0x80 | (cp & 0x3F)); }
+    else {
+      s += static_cast<char>(0xF0 | (cp >> 18));
+      s += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
+      s += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+      s += static_cast<char>(0x80 | (cp & 0x3F));
     }
   }
   const std::string& t_;

@@ -41,7 +41,16 @@ public:
   std::optional<bool> as_bool() const;
   std::optional<long long> as_integer() const;
   std::optional<double> as_number() const;
-  const value* find(const std::string& key) const;  // in an object
+  // The member `key` of an object.  find marks the member as read (see first_unread); peek and has
+  // do not (a reader that only tells kinds of documents apart).
+  const value* find(const std::string& key) const;
+  const value* peek(const std::string& key) const;
+  bool has(const std::string& key) const { return peek(key) != nullptr; }
+  // Reading is recorded so that a strict reader can refuse what it never looked at: find marks the
+  // member it returns; mark_read marks this value and everything below it (a subtree taken whole,
+  // such as provenance that is carried unchecked).
+  bool was_read() const { return read_; }
+  void mark_read() const;
   // Editing in place (tests that mutate certificates): a copy of a value shares its object or array.
   object* edit_object();
   array* edit_array();
@@ -50,11 +59,21 @@ public:
 private:
   void write(std::string& out, int indent, int depth) const;
   std::variant<std::nullptr_t, bool, long long, double, std::string, std::shared_ptr<object>, std::shared_ptr<array>> v_;
+  mutable bool read_ = false;
 };
+
+// The path ("a.b[3].c") of the first member of an object below v that was never read (found), where
+// every member of a read object and every element of a read array counts: a read array's objects are
+// walked too.  nullopt when everything was read.
+std::optional<std::string> first_unread(const value& v);
+// Every such path, at most `most` of them.
+std::vector<std::string> unread_paths(const value& v, size_t most = static_cast<size_t>(-1));
 
 std::string escape(const std::string& s);
 
-// Parses a JSON text; throws std::invalid_argument naming the offset of the first error.
+// Parses a JSON text (RFC 8259, strictly: a key repeated in one object, a leading zero, a control
+// character inside a string or a lone surrogate is an error); throws std::invalid_argument naming the
+// offset of the first error.
 value parse(const std::string& text);
 
 // Typed fields of an object for readers of certificates: a missing field or one of another type calls
