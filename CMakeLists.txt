@@ -82,13 +82,16 @@ add_library(diskcert_core STATIC
   src/map/map_route.cpp
   src/map/simulate.cpp
   src/proof/claim.cpp
+  src/proof/claim_limits.cpp
   src/check/checker.cpp
+  src/check/check_certify.cpp
   src/check/check_eval.cpp
   src/check/check_plane.cpp
   src/check/check_diagram.cpp
   src/check/check_dashed.cpp
   src/report/json.cpp
   src/report/certificate.cpp
+  src/report/certify_words.cpp
   src/report/claim_report.cpp
   src/report/report_index.cpp
   src/report/provenance.cpp

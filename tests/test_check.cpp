@@ -118,6 +118,7 @@ BOOST_AUTO_TEST_CASE(map_route_boxes_are_rechecked_by_their_route) {
   o.region = 2;
   o.range_lo = "1e5";
   o.range_hi = "2e5";
+  o.published = read_published(default_published_path());  // as `certify` reads them
   const std::string text = certify_json(certify_region(o)).dump();
   const check_result genuine = check_document(json::parse(text));
   BOOST_TEST(genuine.ok(), genuine.detail);

@@ -69,7 +69,7 @@ void check_diagram(const json::value& doc, const check_options& opts, int& items
     const long long l = need_integer(r, "region");
     if (l < 1 || l > max_region) fail(check_item::region, "region " + std::to_string(l));
     for (const json::value& chain : need_array(r, "chains")) check_chain(static_cast<int>(l), chain, opts.threads, items);
-    const certify_result c = check_certify(need(r, "resonance_certificate"), opts, items);
+    const certify_result c = check_certify(need(r, "resonance_certificate"), certify_expectation{}, opts, items);  // the diagram's curve compares no published value
     if (c.region != l) fail(check_item::region, "the resonance certificate of region " + std::to_string(l) + " is for region " + std::to_string(c.region));
   }
 }

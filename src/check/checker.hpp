@@ -45,6 +45,7 @@
 #include <memory>
 #include <string>
 
+#include "certify/certify.hpp"
 #include "report/json.hpp"
 
 namespace diskcert {
@@ -97,6 +98,9 @@ struct check_options {
   // The directory of the document (check_file sets it): files a certificate names (a plane claim's
   // box list) are read from there.
   std::string directory = ".";
+  // The published values a certify certificate must compare (with a claim's own printed values): read
+  // from this file, never from the certificate.
+  std::string published_file = default_published_path();
 };
 
 check_result check_document(const json::value& doc, const check_options& opts = {});

@@ -2,11 +2,14 @@
 // The checker's parts, one per certificate kind (see checker.hpp).  Each throws
 // check_detail::failure (reading.hpp) at the first item that fails; `items` counts those that held.
 // Not an API: check_document is the entry point.
+#include <optional>
+#include <vector>
+
+#include "certify/certify.hpp"
 #include "check/checker.hpp"
 #include "report/json.hpp"
 
 namespace diskcert {
-struct certify_result;
 struct plane_result;
 struct curve_box;
 }
@@ -39,6 +42,24 @@ void check_chain(int l, const json::value& chain, int threads, int& items);
 // Exact (hexadecimal) ends that must be doubles.
 double exact_double(const json::value& b, const std::string& key);
 curve_box exact_curve_box(const json::value& b);
-certify_result check_certify(const json::value& c, const check_options& opts, int& items);  // checker.cpp
+// What a certify certificate is checked against, from outside it: the published values it must compare
+// (the claim's and data/published_sections.csv's, never its own list), and whether its ends carry the
+// sixth-order test (an end_stability claim's do; unset: as the certificate records it).
+struct certify_expectation {
+  std::vector<published_endpoint> published;
+  std::optional<bool> higher_order;
+};
+// A certify certificate on its own (or a diagram's) compares the published values of the file for its region.
+certify_expectation bare_certify_expectation(const check_options& opts);
+certify_result check_certify(const json::value& c, const certify_expectation& e, const check_options& opts, int& items);  // check_certify.cpp
+// One zero of a certify certificate: re-proved whatever the file says (check_certify.cpp); `bracket`
+// receives its decimal bracket as printed.
+struct zero_check_args {
+  int l;
+  witness wit;
+  double width;
+  bool higher_order;
+};
+certified_root check_zero(const zero_check_args& a, const json::value& z, json::value& bracket, int& items);
 
 }  // namespace diskcert::check_detail

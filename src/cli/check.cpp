@@ -36,10 +36,11 @@ std::vector<std::string> certificate_files(const std::vector<std::string>& names
   return files;
 }
 
-int check_certificates(const std::vector<std::string>& files, int threads, std::ostream& out) {
+int check_certificates(const std::vector<std::string>& files, int threads, std::ostream& out, const std::string& published_file) {
   std::map<std::string, std::shared_ptr<const certify_result>> cache;
   check_options co;
   co.threads = threads;
+  co.published_file = published_file;
   co.cache = &cache;
   for (const auto& f : files) {
     check_result r;
@@ -65,9 +66,9 @@ int cmd_check(const std::vector<std::string>& args, std::ostream& out) {
     if (args[i].rfind("--", 0) == 0) { opts.assign(args.begin() + static_cast<long>(i), args.end()); break; }
     names.push_back(args[i]);
   }
-  if (names.empty()) throw usage_error("usage: diskcert check FILE.json...|DIR [--threads N]");
-  const option_map o(opts, {{"threads", true}});
-  return check_certificates(certificate_files(names), parse_threads(o), out);
+  if (names.empty()) throw usage_error("usage: diskcert check FILE.json...|DIR [--threads N] [--published FILE]");
+  const option_map o(opts, {{"threads", true}, {"published", true}});
+  return check_certificates(certificate_files(names), parse_threads(o), out, o.get("published").value_or(default_published_path()));
 }
 
 }  // namespace diskcert

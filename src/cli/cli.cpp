@@ -112,10 +112,14 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "                      (default: every digit the precision carries; JSON always keeps the full ends)\n"
        "  exit 0 every claim decided, 5 some undecided, 2 a malformed claim file (file:line), 4 a verification failure\n"},
       {"check",
-       "diskcert check FILE.json...|DIR [--threads N]\n"
+       "diskcert check FILE.json...|DIR [--threads N] [--published FILE]\n"
        "  recheck certificates from their JSON alone (claim reports; certify, derive, eval, physical JSON; diagram.json);\n"
+       "  every conclusion is derived again from what is re-proved and must be the one stated; a field the checker\n"
+       "  neither rechecks nor derives is refused (only provenance: software, run, timings, is carried unchecked)\n"
        "  DIR: every *.json but index.json (a plane claim's *.boxes.json is checked through its claim report)\n"
-       "  exit 0 every item holds, 7 an item fails (named), 2 a file that cannot be read or is not a certificate\n"},
+       "  --published FILE    the published values certify certificates must compare (default data/published_sections.csv)\n"
+       "  exit 0 every item holds, 7 an item fails (named), 2 a file that cannot be read, is not JSON (a key repeated\n"
+       "  in one object included) or is of no certificate kind diskcert writes\n"},
       {"simulate",
        "diskcert simulate --region L --b B [options] | diskcert simulate --region L --sweep LO,HI[,N] [options]\n"
        "  numerical evidence, not a proof: the exact impact map iterated in double precision from small tilts\n"

@@ -67,6 +67,6 @@ void set_plane_tile_driver(plane_tile_driver d);
 // The certificate files named (files, or folders of *.json but index.json), and their check:
 // 0 if every item holds, 7 at the first that fails (named on out).
 std::vector<std::string> certificate_files(const std::vector<std::string>& names);
-int check_certificates(const std::vector<std::string>& files, int threads, std::ostream& out);
+int check_certificates(const std::vector<std::string>& files, int threads, std::ostream& out, const std::string& published_file);
 
 }  // namespace diskcert

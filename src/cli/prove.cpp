@@ -51,21 +51,6 @@ std::vector<fs::path> claim_files(const std::vector<std::string>& names) {
   return files;
 }
 
-// The published values: those of the file, and a claim's own printed values that the file does not
-// list (a user checking a number of their own), noted as stated by that claim.
-std::vector<published_endpoint> published_values(const std::vector<claim>& claims, const std::string& path) {
-  std::vector<published_endpoint> published = read_published(path);
-  for (const auto& c : claims)
-    for (size_t i = 0; i < c.published.size(); ++i) {
-      const std::string& v = c.published[i];
-      const bool known = std::any_of(published.begin(), published.end(), [&](const published_endpoint& p) { return p.region == c.region && p.printed == v; });
-      if (known) continue;
-      const curve_fn side = (c.kind == claim_kind::endpoint || c.kind == claim_kind::end_stability) ? c.side : (i == 0 ? curve_fn::left : curve_fn::right);
-      published.push_back({c.region, side, v, "stated by " + c.file + " (not in " + path + ")"});
-    }
-  return published;
-}
-
 }  // namespace
 
 int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -81,7 +66,14 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
   const int threads = parse_threads(o);
   std::vector<claim> claims;
   for (const auto& f : claim_files(names)) claims.push_back(parse_claim(f.string()));  // all parsed before anything runs
-  const std::vector<published_endpoint> published = published_values(claims, o.get("published").value_or(default_published_path()));
+  const std::string published_file = o.get("published").value_or(default_published_path());
+  const std::vector<published_endpoint> published = read_published(published_file);
+  // one certify run per job, the claim's own printed values (those the file does not list) part of it
+  const auto job_key = [&](const claim& c) {
+    std::string k = certify_job_key(c);
+    for (const auto& p : own_printed_values(c, published)) k += "|" + p.printed;
+    return k;
+  };
   fs::create_directories(outdir);  // before any work: an output folder that cannot be made fails at once
 
   // distinct certify jobs one after the other, each using the threads (the reports do not depend on their number)
@@ -103,20 +95,14 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
       planes.emplace(c.name, plane_certify(po));
       continue;
     }
-    if (results.count(certify_job_key(c))) continue;
-    certify_options co = certify_job(c, published);
+    if (results.count(job_key(c))) continue;
+    certify_options co = certify_job(c, published_for(c, published));
     co.threads = threads;
     if (progress.enabled()) co.progress = [&, region = co.region](const std::string& m) { progress("region " + std::to_string(region) + ": " + m); };
-    results.emplace(certify_job_key(c), certify_region(co));
+    results.emplace(job_key(c), certify_region(co));
   }
   progress.clear();
 
-  // the whole resonance curve of a region, when a section claim of this run certified it
-  const auto curve_of_region = [&](int region) -> const certify_result* {
-    for (const auto& c : claims)
-      if (c.kind == claim_kind::section && c.region == region) return &results.at(certify_job_key(c));
-    return nullptr;
-  };
   json::array index_json;
   std::vector<claim_row> rows;
   std::ostringstream index_md;
@@ -127,13 +113,13 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
   for (const auto& c : claims) {
     const bool d = c.is_derivation(), p = c.kind == claim_kind::plane;
     const claim_verdict v = d ? judge_derivation(c, derivations.at(derivation_job_key(c)))
-                              : p ? judge_plane(c, planes.at(c.name), curve_of_region(c.region)) : judge(c, results.at(certify_job_key(c)));
+                              : p ? judge_plane(c, planes.at(c.name)) : judge(c, results.at(job_key(c)));
     if (v.outcome == claim_outcome::undecided) ++undecided;
-    json::value cert = d ? derivation_json(derivations.at(derivation_job_key(c))) : p ? plane_json(planes.at(c.name), false) : certify_json(results.at(certify_job_key(c)));
+    json::value cert = d ? derivation_json(derivations.at(derivation_job_key(c))) : p ? plane_json(planes.at(c.name), false) : certify_json(results.at(job_key(c)));
     const std::string cert_md = d ? derivation_markdown(derivations.at(derivation_job_key(c)))
                                   : p ? "#" + plane_markdown(planes.at(c.name)) + "\n![the boxes of S by kind](" + c.name + ".svg)\n\nEvery box, with the enclosures that decide it: `" +
                                             c.name + ".boxes.json`.\n"
-                                      : certify_markdown(results.at(certify_job_key(c)));
+                                      : certify_markdown(results.at(job_key(c)));
     if (p) {  // the box list beside the report (it can be large); the checker reads it from there
       write_atomically(outdir / (c.name + ".boxes.json"), plane_json(planes.at(c.name), true).dump() + "\n");
       write_atomically(outdir / (c.name + ".svg"), plane_svg(planes.at(c.name)));
@@ -156,7 +142,7 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
   std::vector<std::string> written;
   for (const auto& c : claims) written.push_back((outdir / (c.name + ".json")).string());
   std::ostringstream check_log;
-  if (check_certificates(written, threads, check_log) != 0) {
+  if (check_certificates(written, threads, check_log, published_file) != 0) {
     err << "diskcert prove: a certificate just written does not pass the checker:\n" << check_log.str();
     return 4;
   }

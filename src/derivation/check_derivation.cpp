@@ -418,7 +418,7 @@ json::value derivation_json(const derivation_result& r) {
   json::array checks, pts, skipped, steps;
   for (const auto& c : r.checks)
     checks.push_back(json::object{{"group", derivation_group_text(c.group)}, {"quantity", c.name}, {"compared_with", c.printed}, {"scale", c.scale}, {"verdict", check_outcome_text(c.verdict)},
-                                  {"samples", c.samples}, {"max_scaled_discrepancy_upper", c.max_discrepancy}, {"worst_point", c.worst_point},
+                                  {"samples", c.samples}, {"max_scaled_discrepancy_upper", format_upper(idouble(c.max_discrepancy), 17)}, {"worst_point", c.worst_point},
                                   {"derived_at_worst", c.derived_at_worst}, {"printed_at_worst", c.printed_at_worst}, {"note", c.note}});
   for (const auto& [a, b] : r.options.points) pts.push_back(json::object{{"a", a}, {"b", b}});
   for (const auto& s : r.skipped) skipped.push_back(s);

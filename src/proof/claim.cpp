@@ -154,11 +154,33 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
   return c;
 }
 
-// One certify run per distinct (region, range or endpoints-only, width, published values).
+std::vector<published_endpoint> own_printed_values(const claim& c, const std::vector<published_endpoint>& file) {
+  std::vector<published_endpoint> own;
+  for (size_t i = 0; i < c.published.size(); ++i) {
+    const std::string& v = c.published[i];
+    const bool known = std::any_of(file.begin(), file.end(), [&](const published_endpoint& p) { return p.region == c.region && p.printed == v; });
+    if (known) continue;
+    const curve_fn side = (c.kind == claim_kind::endpoint || c.kind == claim_kind::end_stability) ? c.side : (i == 0 ? curve_fn::left : curve_fn::right);
+    own.push_back({c.region, side, v, "stated by " + c.file + " (not in the published values file)"});
+  }
+  return own;
+}
+
+std::vector<published_endpoint> published_for(const claim& c, const std::vector<published_endpoint>& file) {
+  std::vector<published_endpoint> published;
+  for (const auto& p : file)
+    if (p.region == c.region) published.push_back(p);
+  for (const auto& p : own_printed_values(c, file)) published.push_back(p);
+  return published;
+}
+
+// One certify run per distinct (region, range or endpoints-only, width, witness, sixth-order test,
+// the claim's own printed values).
 std::string certify_job_key(const claim& c) {
   std::ostringstream k;
   k << c.region << "|" << (c.range_lo.empty() ? "endpoints" : c.range_lo + "," + c.range_hi) << "|" << c.width << "|" << witness_text(c.witnesses)
     << (c.kind == claim_kind::end_stability ? "|higher-order" : "");
+  for (const auto& v : c.published) k << "|" << v;
   return k.str();
 }
 
@@ -393,19 +415,7 @@ plane_options plane_job(const claim& c) {
   return o;
 }
 
-namespace {
-// Which certificate decides the points of the resonance curve A = 0 inside S.
-std::string resonance_points_text(const plane_options& o, const certify_result* curve) {
-  const std::string none = "not decided by this run (the section claim of region " + std::to_string(o.region) + " decides them)";
-  if (!curve || !curve->whole_curve || curve->region != o.region) return none;
-  if (!(curve->range_lo_exact <= mp_real(o.b_min) && curve->range_hi_exact >= mp_real(o.b_max))) return none + "; this run's curve certificate does not cover b in S";
-  if (!curve->whole_curve_certified) return "the resonance curve's certificate in this run is not certified";
-  return "decided by the resonance curve's certificate of this run, b in (" + curve->range_lo + ", " + curve->range_hi + "]: " +
-         std::to_string(curve->sections.size()) + " instability section(s), stable elsewhere (6.9)";
-}
-}  // namespace
-
-claim_verdict judge_plane(const claim& c, const plane_result& r, const certify_result* curve) {
+claim_verdict judge_plane(const claim& c, const plane_result& r) {
   claim_verdict v;
   const auto n = [&](plane_kind k) { return std::to_string(r.count[static_cast<size_t>(k)]); };
   const plane_options& o = r.options;
@@ -420,7 +430,7 @@ claim_verdict judge_plane(const claim& c, const plane_result& r, const certify_r
                       n(plane_kind::stable) + " / " + n(plane_kind::resonance) + " / " + n(plane_kind::zero_curve) + " / " + n(plane_kind::excluded) + " / " + n(plane_kind::outside)});
   v.checks.push_back({"undecided boxes", n(plane_kind::undecided)});
   v.checks.push_back({"delta = 0 chains, graphs over a", std::to_string(r.chains.size()) + ", " + std::to_string(graphs)});
-  v.checks.push_back({"points of A = 0 in S (not claimed by the plane)", resonance_points_text(o, curve)});
+  v.checks.push_back({"points of A = 0 in S (not claimed by the plane)", "decided by the section claim of region " + std::to_string(o.region) + " on its resonance curve (its own certificate)"});
   if (r.certified) {
     v.outcome = claim_outcome::certified;
     v.reasons.push_back("every box of S is stable, resonance or zero_curve (or excluded at the boundary of S), and " +

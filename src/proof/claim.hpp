@@ -59,6 +59,12 @@ claim parse_claim_text(const std::string& text, const std::string& file);
 // The statement of the claim in words, as the paper makes it.
 std::string claim_statement(const claim& c);
 
+// The published values a claim's certify run compares: those of the file (data/published_sections.csv
+// by default) and the claim's own printed values that the file does not list (a user checking a number
+// of their own), noted as stated by the claim.  The checker derives the same list from the claim.
+std::vector<published_endpoint> published_for(const claim& c, const std::vector<published_endpoint>& file);
+std::vector<published_endpoint> own_printed_values(const claim& c, const std::vector<published_endpoint>& file);  // the second part
+
 // The certify run a (non-derivation) claim needs, and a key shared by claims that need the same one.
 certify_options certify_job(const claim& c, const std::vector<published_endpoint>& published);
 std::string certify_job_key(const claim& c);
@@ -86,10 +92,9 @@ claim_verdict judge(const claim& c, const certify_result& r);
 // its judgement: certified when the plane is (no box undecided, every delta = 0 chain a graph),
 // otherwise undecided (a box certificate cannot refute the paper's sentence).
 plane_options plane_job(const claim& c);
-// curve: the whole resonance curve of the same region certified in the same run (a section claim's
-// certify_result), or null; it is named as what decides the points of A = 0 in S (the plane claims
-// only the points off it), and does not change the outcome.
-claim_verdict judge_plane(const claim& c, const plane_result& r, const certify_result* curve = nullptr);
+// The points of A = 0 in S are not claimed by the plane: its judgement names the section claim of the
+// region as what decides them (a claim report stands on its own certificate alone).
+claim_verdict judge_plane(const claim& c, const plane_result& r);
 // perturbed_hamiltonian: every check the chain rests on agrees; series_3_4: the printed (3.4) agrees.
 claim_verdict judge_derivation(const claim& c, const derivation_result& r);
 

@@ -4,6 +4,7 @@
 
 #include "interval/decimal.hpp"
 #include "report/assumptions.hpp"
+#include "report/certify_words.hpp"
 #include "report/enclosure.hpp"
 #include "report/provenance.hpp"
 
@@ -49,10 +50,8 @@ json::value root_json(const certify_result& r, size_t i, bool with_published) {
     o.emplace_back("correctly_rounded", pc ? opt_str(pc->correctly_rounded) : json::value(nullptr));
     if (pc) o.emplace_back("published_minus_certified", json::object{{"lo", pc->distance_lo}, {"hi", pc->distance_hi}});
   }
-  json::object proof{{"existence", std::string("certified opposite signs of ") + curve_fn_formula(c.kind) + " at the two exactly representable ends b_exact.lo, b_exact.hi"},
-                     {"value_at_lo", json::object{{"lo", c.g_at_lo_lo}, {"hi", c.g_at_lo_hi}}},
+  json::object proof{{"value_at_lo", json::object{{"lo", c.g_at_lo_lo}, {"hi", c.g_at_lo_hi}}},
                      {"value_at_hi", json::object{{"lo", c.g_at_hi_lo}, {"hi", c.g_at_hi_hi}}},
-                     {"uniqueness", std::string("the b-derivative of ") + curve_fn_formula(c.kind) + " over [b_exact.lo, b_exact.hi] excludes 0 (second-order centred form of forward-mode derivatives through a(b) and the integrals)"},
                      {"derivative", json::object{{"lo", c.derivative_lo}, {"hi", c.derivative_hi}}},
                      {"precision_bits", c.precision_bits},
                      {"stopped_because", c.stopped_because},
@@ -68,12 +67,9 @@ json::value root_json(const certify_result& r, size_t i, bool with_published) {
                                                 {"order", c.higher_order->order},
                                                 {"beta1_sign", c.higher_order->beta1_sign},
                                                 {"verdict", stability_text(c.higher_order->verdict)},
-                                                {"note", c.higher_order->note},
-                                                {"over", "the whole bracket [b_exact.lo, b_exact.hi]"}});
+                                                {"note", c.higher_order->note}});
   if (c.map)
-    o.emplace_back("map_witness", json::object{{"existence", std::string("certified opposite signs of ") + curve_fn_formula(c.kind) +
-                                                                 " at the same exact ends by the map route (the impact map's jets and normal form, no quadrature)"},
-                                               {"sign_change", c.map->sign_change},
+    o.emplace_back("map_witness", json::object{{"sign_change", c.map->sign_change},
                                                {"value_at_lo", json::object{{"lo", c.map->g_at_lo_lo}, {"hi", c.map->g_at_lo_hi}}},
                                                {"value_at_hi", json::object{{"lo", c.map->g_at_hi_lo}, {"hi", c.map->g_at_hi_hi}}},
                                                {"precision_bits", c.map->precision_bits},
@@ -95,24 +91,14 @@ json::value boxes_json(const certify_result& r) {
   json::array list;
   for (const auto& d : r.decided) {
     json::array fns;
-    for (int k = 0; k < 3; ++k) {
-      json::object f{{"function", curve_fn_formula(static_cast<curve_fn>(k))},
-                     {"sign", d.sign[k] == 0 ? json::value("one simple zero") : json::value(d.sign[k])},
-                     {"enclosure", json::object{{"lo", d.value_lo[k]}, {"hi", d.value_hi[k]}}}};
-      if (!d.derivative_lo[k].empty()) {
-        f.emplace_back("derivative", json::object{{"lo", d.derivative_lo[k]}, {"hi", d.derivative_hi[k]}});
-        f.emplace_back("by", "monotone on the box (derivative excludes 0); sign from certified point values at the box's ends");
-      } else {
-        f.emplace_back("by", "the enclosure over the box excludes 0");
-      }
-      fns.push_back(f);
-    }
+    for (int k = 0; k < 3; ++k)
+      fns.push_back(json::object{{"function", curve_fn_formula(static_cast<curve_fn>(k))},
+                                 {"sign", d.sign[k] == 0 ? json::value("one simple zero") : json::value(d.sign[k])}});
     list.push_back(json::object{{"b", json::object{{"lo", d.lo}, {"hi", d.hi}}}, {"arithmetic", d.arithmetic}, {"route", box_route_text(d.route)}, {"functions", fns}});
   }
   const int by_map = map_route_boxes(r).first;
-  return json::object{{"decided", r.boxes}, {"decided_by_map_route", by_map}, {"evaluated", r.boxes_evaluated}, {"evaluated_in_mpfr", r.boxes_mpfr},
-                                       {"note", "each decided box: exact ends (hexadecimal) and, per function, the enclosure over the box that fixes its sign, or for a box with one simple zero the derivative enclosure (signs at the ends are those of the neighbouring boxes' enclosures and of point evaluations)"},
-                                       {"list", list}};
+  return json::object{{"decided", static_cast<long long>(r.decided.size())}, {"decided_by_map_route", by_map}, {"evaluated", r.boxes_evaluated}, {"evaluated_in_mpfr", r.boxes_mpfr},
+                      {"list", list}};
 }
 
 // Every published comparison, also of several printed values with the same certified end.
@@ -130,16 +116,6 @@ json::value published_checks_json(const certify_result& r) {
                                 {"published_inside_section", opt_bool(p.inside_section)}});
   }
   return pubs;
-}
-
-json::value method_json() {
-  return json::object{
-      {"curve", "resonance curve a b + cot 2a = 0 of region l, a(b) by interval Newton; lambda = (2l-1)/4, n = 2l-1"},
-      {"functions", "left ends: zeros of delta + rho; right ends: zeros of delta - rho; unstable exactly where |delta| < rho (6.9)"},
-      {"whole_curve", "branch and bound over b: on every box each of delta + rho, delta - rho, delta has a certified sign or exactly one simple zero; each box records its route: paper (enclosures over the box by first/second-order centred forms of the quadrature and its b-derivatives; signs and simple zeros) or map (the exact impact map's normal form enclosed over the box, the flight written relative to the periodic bounce; signs only, used at large b)"},
-      {"arithmetic", "double intervals for the branch and bound (MPFR at 128/256 bits for boxes it cannot decide), MPFR intervals for the zeros"},
-      {"integrands", integrand_basis()},
-      {"model", model_basis()}};
 }
 
 // A zero's bracket for people: outward ends at display_digits() (or its own digits, at most `cap`),
@@ -165,45 +141,6 @@ json::array sections_json(const certify_result& r) {
   return sections;
 }
 
-// The sixth-order criterion at an end, in words (doc/higher-order.md).
-std::string end_criterion_text(const higher_order_result& h) {
-  return "Delta6 = h33 - 2 sgn(h22) Re(h51 conj h40)/|h40| of the impact map's Lie normal form at 1:4, enclosed over the bracket in [" +
-         h.value_lo + ", " + h.value_hi + "], sgn(beta1) = " + h.beta1_sign +
-         (h.verdict == stability::stable ? ": sgn(beta1) Delta6 > 0, the normal form of the fourth iterate is sign-definite to order 6 (stable)"
-                                         : ": sgn(beta1) Delta6 < 0, it changes sign on the directions where the fourth-order part vanishes (unstable)");
-}
-
-// The flagged points (the sections' ends: fourth order does not decide) and the decided ones.
-// Only the ends of the sections need higher-order terms: a crossing of delta = 0 lies on the
-// resonance curve, where (6.9) applies and gives |delta| = 0 < rho, unstable at fourth order.
-std::pair<json::array, json::array> flagged_and_decided_json(const certify_result& r) {
-  json::array flagged, decided_points;
-  for (const auto& c : r.roots) {
-    const int dg = root_digits(c);
-    const json::object b{{"lo", decimal_down(c.lo, dg)}, {"hi", decimal_up(c.hi, dg)}};
-    if (c.kind == curve_fn::delta)
-      decided_points.push_back(json::object{
-          {"b", b},
-          {"why", "delta = 0 (a dashed curve of Fig. 3 crosses the resonance curve); on the curve the resonant test (6.9) applies"},
-          {"verdict", "unstable"},
-          {"criterion", "(6.9): |delta| < rho, certified on every box around the crossing (it lies inside an instability section)"}});
-    else if (c.higher_order && c.higher_order->verdict != stability::undecided)
-      decided_points.push_back(json::object{
-          {"b", b},
-          {"why", "|delta| = rho (an end of an instability section): decided at sixth order"},
-          {"verdict", stability_text(c.higher_order->verdict)},
-          {"criterion", end_criterion_text(*c.higher_order)}});
-    else
-      flagged.push_back(json::object{
-          {"b", b},
-          {"why", "|delta| = rho (an end of an instability section): the resonant fourth-order test (6.9) does not decide" +
-                      std::string(c.higher_order ? "; the sixth-order test does not either (" + c.higher_order->note + ")" : "")},
-          {"higher_order_terms_needed", true},
-          {"next_order", c.higher_order ? 8 : 6}});
-  }
-  return {flagged, decided_points};
-}
-
 json::value tolerance_json(const certify_result& r) {
   bool met = true;
   for (const auto& c : r.roots) met = met && c.exists && c.unique;
@@ -211,28 +148,33 @@ json::value tolerance_json(const certify_result& r) {
                       {"width", r.width},
                       {"start_bits", r.start_bits},
                       {"cap_bits", r.cap_bits},
-                      {"met", met},
-                      {"note", "each zero is refined in MPFR from start_bits, doubling up to cap_bits, until its bracket is <= width; roots[].stopped_because says what ended it"}};
+                      {"met", met}};
 }
 
 json::value tail_json(const small_b_tail& t) {
-  return json::object{
-      {"range", json::object{{"lo", "0"}, {"hi", decimal_up(mp_real(t.b1), 17)}}},
-      {"b1_exact", exact_hex(mp_real(t.b1))},
-      {"open_at", "0"},
-      {"quantities", "Dl = (ab)^2 delta, Dd = (ab)^2 d, De = (ab)^2 e along the curve, from the coefficients times (ab)^2 (no division by b; analytic at b = 0)"},
-      {"form", "Taylor form at b = 0: for 0 < b <= b1, Dl(b) in Dl(0) + b Dl'([0, b1]), |Dd(b)| <= b max|Dd'([0, b1])|, |De(b)| likewise"},
-      {"leading", json::object{{"delta_scaled", t.leading_delta}, {"d_scaled", 0}, {"e_scaled", 0}}},
-      {"leading_note", "exact values at b = 0 (S = dS1/dv = 0 there, h20, h02, h22, h40 carry a factor ab): Dl(0) = -2 pi^2 lambda^2 / a^2 = -2"},
-      {"at_zero", json::object{{"delta_scaled", enclosure_json(t.at_zero_delta)}, {"d_scaled", enclosure_json(t.at_zero_d)}, {"e_scaled", enclosure_json(t.at_zero_e)}}},
-      {"slope_over_box", json::object{{"delta_scaled", enclosure_json(t.slope_delta)}, {"d_scaled", enclosure_json(t.slope_d)}, {"e_scaled", enclosure_json(t.slope_e)}}},
-      {"inequality", "margin = -Dl(0) - b1 max(0, Dl'.hi + R) > 0, R = (max|Dd'|^2 + max|De'|^2)^(1/2): then -Dl > (Dd^2 + De^2)^(1/2), i.e. delta < 0 and |delta| > rho, on all of (0, b1]"},
-      {"margin", enclosure_json(t.margin)},
-      {"arithmetic", "53 bits (double intervals)"},
-      {"status", tail_status_text(t.status)},
-      {"verdict", t.certified() ? "stable" : "undecided"},
-      {"note", t.note},
-      {"seconds", t.seconds}};
+  json::object o{{"range", json::object{{"lo", "0"}, {"hi", decimal_up(mp_real(t.b1), 17)}}}, {"b1_exact", exact_hex(mp_real(t.b1))}};
+  for (auto& w : tail_words()) o.push_back(std::move(w));
+  for (auto& kv : json::object{
+           {"leading", json::object{{"delta_scaled", t.leading_delta}, {"d_scaled", 0}, {"e_scaled", 0}}},
+           {"at_zero", json::object{{"delta_scaled", enclosure_json(t.at_zero_delta)}, {"d_scaled", enclosure_json(t.at_zero_d)}, {"e_scaled", enclosure_json(t.at_zero_e)}}},
+           {"slope_over_box", json::object{{"delta_scaled", enclosure_json(t.slope_delta)}, {"d_scaled", enclosure_json(t.slope_d)}, {"e_scaled", enclosure_json(t.slope_e)}}},
+           {"margin", enclosure_json(t.margin)},
+           {"status", tail_status_text(t.status)},
+           {"verdict", t.certified() ? "stable" : "undecided"},
+           {"note", t.note},
+           {"seconds", t.seconds}})
+    o.push_back(std::move(kv));
+  return o;
+}
+
+// The decimal bracket of each root, as the certificate prints it.
+std::vector<json::value> root_brackets(const certify_result& r) {
+  std::vector<json::value> v;
+  for (const auto& c : r.roots) {
+    const int dg = root_digits(c);
+    v.push_back(json::object{{"lo", decimal_down(c.lo, dg)}, {"hi", decimal_up(c.hi, dg)}});
+  }
+  return v;
 }
 
 }  // namespace
@@ -251,12 +193,12 @@ json::value certify_json(const certify_result& r) {
   o.emplace_back("published_checks", published_checks_json(r));
   o.emplace_back("delta_zero", dzero);
   o.emplace_back("sections", sections_json(r));
-  auto [flagged, decided_points] = flagged_and_decided_json(r);
+  auto [flagged, decided_points] = point_decisions_json(r.roots, root_brackets(r));
   o.emplace_back("flagged_points", std::move(flagged));
   o.emplace_back("decided_points", std::move(decided_points));
-  o.emplace_back("range", json::object{{"lo", r.range_lo}, {"hi", r.range_hi}});
   o.emplace_back("whole_curve_checked", r.whole_curve);
   if (r.whole_curve) {
+    o.emplace_back("range", json::object{{"lo", r.range_lo}, {"hi", r.range_hi}});
     o.emplace_back("range_exact", json::object{{"lo", exact_hex(r.range_lo_exact)}, {"hi", exact_hex(r.range_hi_exact)}});
     o.emplace_back("state_at_range_lo", range_end_state_text(r.at_range_lo));
     o.emplace_back("state_at_range_hi", range_end_state_text(r.at_range_hi));
@@ -277,7 +219,7 @@ json::value certify_json(const certify_result& r) {
   json::array timings;
   for (const auto& [step, s] : r.timings) timings.push_back(json::object{{"step", step}, {"seconds", s}});
   o.emplace_back("timings", timings);
-  o.emplace_back("method", method_json());
+  o.emplace_back("method", certify_method_json());
   o.emplace_back("software", software_json());
   o.emplace_back("run", run_json());
   o.emplace_back("seconds", r.seconds);

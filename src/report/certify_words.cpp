@@ -1,0 +1,75 @@
+#include "report/certify_words.hpp"
+
+#include "report/assumptions.hpp"
+
+namespace diskcert {
+
+json::value certify_method_json() {
+  return json::object{
+      {"curve", "resonance curve a b + cot 2a = 0 of region l, a(b) by interval Newton; lambda = (2l-1)/4, n = 2l-1"},
+      {"functions", "left ends: zeros of delta + rho; right ends: zeros of delta - rho; unstable exactly where |delta| < rho (6.9)"},
+      {"existence", "a zero exists in [b_exact.lo, b_exact.hi] when its function has certified opposite signs at the two exactly representable "
+                    "ends, evaluated at proof.precision_bits (proof.paper_sign_change: by the paper route; map_witness: by the exact impact map's "
+                    "jets and normal form, no quadrature)"},
+      {"uniqueness", "the b-derivative of the function over [b_exact.lo, b_exact.hi] excludes 0 (second-order centred form of forward-mode "
+                     "derivatives through a(b) and the integrals, in double intervals over the bracket rounded outward)"},
+      {"higher_order", "Delta6 of the impact map's Lie normal form at 1:4, enclosed over the whole bracket [b_exact.lo, b_exact.hi]"},
+      {"whole_curve", "branch and bound over b: on every box each of delta + rho, delta - rho, delta has a certified sign or exactly one simple "
+                      "zero; each box records its route: paper (enclosures over the box by first/second-order centred forms of the quadrature "
+                      "and its b-derivatives; signs and simple zeros) or map (the exact impact map's normal form enclosed over the box, the "
+                      "flight written relative to the periodic bounce; signs only, used at large b); a box's enclosures are not recorded: the "
+                      "checker evaluates each box again in its arithmetic by its route"},
+      {"arithmetic", "double intervals for the branch and bound (MPFR at 128/256 bits for boxes it cannot decide), MPFR intervals for the zeros"},
+      {"tolerance", "each zero is refined in MPFR from start_bits, doubling up to cap_bits, until its bracket is <= width"},
+      {"integrands", integrand_basis()},
+      {"model", model_basis()}};
+}
+
+json::object tail_words() {
+  return json::object{
+      {"open_at", "0"},
+      {"quantities", "Dl = (ab)^2 delta, Dd = (ab)^2 d, De = (ab)^2 e along the curve, from the coefficients times (ab)^2 (no division by b; analytic at b = 0)"},
+      {"form", "Taylor form at b = 0: for 0 < b <= b1, Dl(b) in Dl(0) + b Dl'([0, b1]), |Dd(b)| <= b max|Dd'([0, b1])|, |De(b)| likewise"},
+      {"leading_note", "exact values at b = 0 (S = dS1/dv = 0 there, h20, h02, h22, h40 carry a factor ab): Dl(0) = -2 pi^2 lambda^2 / a^2 = -2"},
+      {"inequality", "margin = -Dl(0) - b1 max(0, Dl'.hi + R) > 0, R = (max|Dd'|^2 + max|De'|^2)^(1/2): then -Dl > (Dd^2 + De^2)^(1/2), i.e. delta < 0 "
+                     "and |delta| > rho, on all of (0, b1]"},
+      {"arithmetic", "53 bits (double intervals)"}};
+}
+
+std::string end_criterion_text(const higher_order_result& h) {
+  return "Delta6 = h33 - 2 sgn(h22) Re(h51 conj h40)/|h40| of the impact map's Lie normal form at 1:4, enclosed over the bracket in [" + h.value_lo +
+         ", " + h.value_hi + "], sgn(beta1) = " + h.beta1_sign +
+         (h.verdict == stability::stable ? ": sgn(beta1) Delta6 > 0, the normal form of the fourth iterate is sign-definite to order 6 (stable)"
+                                         : ": sgn(beta1) Delta6 < 0, it changes sign on the directions where the fourth-order part vanishes (unstable)");
+}
+
+// Only the ends of the sections need higher-order terms: a crossing of delta = 0 lies on the
+// resonance curve, where (6.9) applies and gives |delta| = 0 < rho, unstable at fourth order.
+std::pair<json::array, json::array> point_decisions_json(const std::vector<certified_root>& roots, const std::vector<json::value>& brackets) {
+  json::array flagged, decided_points;
+  for (size_t i = 0; i < roots.size(); ++i) {
+    const certified_root& c = roots[i];
+    const json::value& b = brackets[i];
+    if (c.kind == curve_fn::delta)
+      decided_points.push_back(json::object{
+          {"b", b},
+          {"why", "delta = 0 (a dashed curve of Fig. 3 crosses the resonance curve); on the curve the resonant test (6.9) applies"},
+          {"verdict", "unstable"},
+          {"criterion", "(6.9): |delta| < rho, certified on every box around the crossing (it lies inside an instability section)"}});
+    else if (c.higher_order && c.higher_order->verdict != stability::undecided)
+      decided_points.push_back(json::object{{"b", b},
+                                            {"why", "|delta| = rho (an end of an instability section): decided at sixth order"},
+                                            {"verdict", stability_text(c.higher_order->verdict)},
+                                            {"criterion", end_criterion_text(*c.higher_order)}});
+    else
+      flagged.push_back(json::object{
+          {"b", b},
+          {"why", "|delta| = rho (an end of an instability section): the resonant fourth-order test (6.9) does not decide" +
+                      std::string(c.higher_order ? "; the sixth-order test does not either (" + c.higher_order->note + ")" : "")},
+          {"higher_order_terms_needed", true},
+          {"next_order", c.higher_order ? 8 : 6}});
+  }
+  return {flagged, decided_points};
+}
+
+}  // namespace diskcert
