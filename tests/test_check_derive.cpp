@@ -41,7 +41,7 @@ std::string report_text(const claim& c) {
 }
 
 const claim& section_claim() {
-  static const claim c = claim_of("claim: section\nregion: 1\npublished: 1.18188 1.26758\nrange: 1.0 1.4\nwidth: 1e-20\n", "proofs/region1-section.claim");
+  static const claim c = claim_of("claim: section\nregion: 1\npublished: 1.18188 1.26758\nrange: 1.0 1.4\nwidth: 1e-20\n", "not-a-file/region1-section.claim");
   return c;
 }
 const std::string& section_text() {
@@ -49,7 +49,7 @@ const std::string& section_text() {
   return t;
 }
 const std::string& endpoint_map_text() {
-  static const std::string t = report_text(claim_of("claim: endpoint\nregion: 1\nside: left\npublished: 1.18188\nwidth: 1e-30\nwitness: map\n", "proofs/left-map.claim"));
+  static const std::string t = report_text(claim_of("claim: endpoint\nregion: 1\nside: left\npublished: 1.18188\nwidth: 1e-30\nwitness: map\n", "not-a-file/left-map.claim"));
   return t;
 }
 
@@ -223,7 +223,9 @@ bool provenance_path(const std::string& p) {
     if (p == k || p.rfind(std::string(k) + ".", 0) == 0 || p.rfind(std::string(k) + "[]", 0) == 0 || p.find("." + std::string(k) + ".") != std::string::npos ||
         p.find("." + std::string(k) + "[]") != std::string::npos || p.ends_with("." + std::string(k)))
       return true;
-  return p.ends_with("proof.note");  // the search's note on how a refinement ended
+  // the search's note on how a refinement ended; the claim's file name, which is rechecked only where
+  // the file can be read (these claims are made in the test, not read from files)
+  return p.ends_with("proof.note") || p == "file";
 }
 
 struct leaf {
@@ -302,4 +304,23 @@ void random_edits(const std::string& genuine, int n, unsigned seed) {
 BOOST_AUTO_TEST_CASE(random_edits_are_refused) {
   random_edits(endpoint_map_text(), 80, 7);
   random_edits(section_text(), 40, 11);
+}
+
+// A report checked beside its claim file: the claim text must be the file's (a report cannot quote
+// the paper otherwise than its claim file does); away from it, the report rests on its own copy.
+BOOST_AUTO_TEST_CASE(the_claim_text_is_the_claim_file_where_it_can_be_read) {
+  const fs::path f = fs::temp_directory_path() / ("diskcert-claim-" + std::to_string(::getpid()) + ".claim");
+  const std::string text = "claim: endpoint\nregion: 2\nside: left\npublished: 0.61620\nwidth: 1e-20\n";
+  std::ofstream(f) << text;
+  const std::string genuine = report_text(claim_of(text, f.string()));
+  BOOST_TEST(checked(json::parse(genuine)).ok());
+  json::value v = json::parse(genuine);
+  std::string edited = text;
+  edited.replace(edited.find("width: 1e-20"), 12, "width: 2e-20");
+  at(v, "claim_text") = edited;
+  BOOST_TEST(checked(v).failed == check_item::verdict);
+  BOOST_TEST(checked(v).detail.find("is not that of") != std::string::npos);
+  fs::remove(f);
+  // the file gone: the edited width now differs from the certificate's instead
+  BOOST_TEST(checked(v).detail.find("not the one the claim asks for") != std::string::npos);
 }

@@ -216,6 +216,9 @@ range_end_state motion_at_range_lo(const certify_result& res);
 // Step 3 of certify_region: res.sections from res.roots (sorted) and, for a whole curve, the states at
 // the range's ends; returns a note if the zeros and those states do not fit together (empty if they do).
 std::string pair_sections(certify_result& res, bool whole_curve);
+// A value as a paper prints it: digits, optionally a point and digits; no sign, exponent or leading
+// zero (so its number of decimals, which the comparisons round to, is what is printed).
+bool is_printed_value(const std::string& t);
 // Step 4: a published value against the certified zeros and sections of res.
 published_check compare_published(const published_endpoint& p, const certify_result& res);
 // The decided and undecided boxes of res against its exact range.

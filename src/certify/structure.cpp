@@ -51,6 +51,17 @@ imp imp_box(const mp_real& lo, const mp_real& hi) {
   return imp(interval_traits<imp>::from_mpfr(lo.get(), MPFR_RNDD), interval_traits<imp>::from_mpfr(hi.get(), MPFR_RNDU));
 }
 
+bool is_printed_value(const std::string& t) {
+  size_t i = 0;
+  while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
+  if (i == 0 || (i > 1 && t[0] == '0')) return false;  // digits before the point, no leading zero
+  if (i == t.size()) return true;
+  if (t[i] != '.' || i + 1 == t.size()) return false;
+  for (size_t k = i + 1; k < t.size(); ++k)
+    if (t[k] < '0' || t[k] > '9') return false;
+  return true;
+}
+
 int decimals_of(const std::string& printed) {
   const auto dot = printed.find('.');
   return dot == std::string::npos ? 0 : static_cast<int>(printed.size() - dot - 1);
@@ -112,7 +123,7 @@ std::vector<published_endpoint> read_published(const std::string& path) {
     p.source = cols[3];
     if (p.region < 1) throw bad("region must be >= 1");
     if (cols[1] != "left" && cols[1] != "right") throw bad("side must be left or right");
-    if (!is_decimal_literal(p.printed)) throw bad("printed value is not a decimal");
+    if (!is_printed_value(p.printed)) throw bad("printed value is not a plain decimal as printed (digits, one point, digits: no sign, exponent or leading zero)");
     out.push_back(p);
   }
   return out;
@@ -160,6 +171,10 @@ std::string pair_sections(certify_result& res, bool whole_curve) {
   std::optional<size_t> open;
   for (size_t i = 0; i < res.roots.size(); ++i) {
     const auto& r = res.roots[i];
+    if (!(r.exists && r.unique)) {  // not a proved zero: it ends nothing, and a whole curve is then not decided
+      if (whole_curve) note = "a zero whose existence or uniqueness is not proved";
+      continue;
+    }
     if (r.kind == curve_fn::left) {
       if (inside && whole_curve) note = "two left ends without a right end between them";
       inside = true;
@@ -173,13 +188,17 @@ std::string pair_sections(certify_result& res, bool whole_curve) {
   }
   if (whole_curve) {
     if (inside) res.sections.push_back({open, std::nullopt});
+    if (!note.empty()) return note;
     if (res.at_range_lo == range_end_state::undecided || res.at_range_hi == range_end_state::undecided)
       note = "the state at an end of the range is not decided (an end of the range at or too near a zero)";
     else if (inside != (res.at_range_hi == range_end_state::unstable))
       note = "the zeros do not lead from the state at the range's lower end to the state at its upper end";
   } else if (open) {  // endpoints-only mode with a single left end: pair as printed
     for (size_t i = 0; i < res.roots.size(); ++i)
-      if (res.roots[i].kind == curve_fn::right && res.roots[i].lo > res.roots[*open].hi) { res.sections.push_back({open, i}); break; }
+      if (res.roots[i].kind == curve_fn::right && res.roots[i].exists && res.roots[i].unique && res.roots[i].lo > res.roots[*open].hi) {
+        res.sections.push_back({open, i});
+        break;
+      }
   }
   return note;
 }
@@ -192,7 +211,7 @@ published_check compare_published(const published_endpoint& p, const certify_res
   const imp pv = parse_interval<imp>(p.printed);
   std::optional<imp> best;
   for (size_t i = 0; i < res.roots.size(); ++i) {
-    if (res.roots[i].kind != p.side || !res.roots[i].exists) continue;
+    if (res.roots[i].kind != p.side || !res.roots[i].exists || !res.roots[i].unique) continue;
     const imp dist = abs(imp(res.roots[i].lo) - pv);
     if (!best || dist.upper() < best->lower()) { best = dist; pc.root = i; }
   }
@@ -201,7 +220,8 @@ published_check compare_published(const published_endpoint& p, const certify_res
   pc.correctly_rounded = round_decimals(r.lo, r.hi, decimals_of(p.printed));
   if (pc.correctly_rounded) pc.published_correctly_rounded = (*pc.correctly_rounded == p.printed);
   // distance printed - root, outward
-  precision_guard g(std::max(r.lo.precision(), r.hi.precision()) + 32);
+  // at a precision fixed by the exact ends alone, so that the checker's recomputation is the same
+  precision_guard g(std::max<mpfr_prec_t>({mpfr_min_prec(r.lo.get()), mpfr_min_prec(r.hi.get()), 64}) + 64);
   const imp d = parse_interval<imp>(p.printed) - imp_box(r.lo, r.hi);
   pc.distance_lo = format_lower(d, 20);
   pc.distance_hi = format_upper(d, 20);

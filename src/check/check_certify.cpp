@@ -48,6 +48,13 @@ void require_enclosure(const json::value& rec, const std::optional<I>& x, check_
   }
 }
 
+// A precision in bits, in 2 .. 2^16 (read as a whole number first: no conversion that could wrap).
+int need_precision(const json::value& v, const std::string& key) {
+  const long long p = need_integer(v, key);
+  if (p < 2 || p > (1 << 16)) fail(check_item::zero_precision, key + " " + std::to_string(p) + " is outside 2 .. 65536 bits");
+  return static_cast<int>(p);
+}
+
 void require_equal(bool stated, bool derived, check_item item, const std::string& what) {
   if (stated != derived) fail(item, what + " is " + (stated ? "true" : "false") + " in the file, " + (derived ? "true" : "false") + " when derived");
 }
@@ -79,7 +86,7 @@ std::optional<route_witness> check_map_witness(const zero_check& zc, const certi
   }
   if (!m) fail(check_item::zero_existence, name + ": the witness '" + witness_text(zc.wit) + "' needs the map route's sign change, which is not recorded");
   route_witness w;
-  w.precision_bits = static_cast<int>(need_integer(*m, "precision_bits"));
+  w.precision_bits = need_precision(*m, "precision_bits");
   if (w.precision_bits < 2 || w.precision_bits > 1 << 16 || mpfr_min_prec(cr.lo.get()) > w.precision_bits || mpfr_min_prec(cr.hi.get()) > w.precision_bits)
     fail(check_item::zero_precision, name + ": the map witness's precision cannot hold the exact ends");
   const route_witness again = map_witness(zc.l, cr.kind, cr.lo, cr.hi, w.precision_bits, w.precision_bits);
@@ -160,8 +167,7 @@ certified_root check_detail::check_zero(const zero_check_args& a, const json::va
   bracket = dec;
   ++items;
   const json::value& proof = need(z, "proof");
-  cr.precision_bits = static_cast<int>(need_integer(proof, "precision_bits"));
-  for (const char* k : {"stopped_because", "refinement_steps", "seconds", "note"}) provenance(proof, k);  // the search's history
+  cr.precision_bits = need_precision(proof, "precision_bits");
   if (cr.precision_bits < 2 || cr.precision_bits > 1 << 16 || mpfr_min_prec(cr.lo.get()) > cr.precision_bits || mpfr_min_prec(cr.hi.get()) > cr.precision_bits)
     fail(check_item::zero_precision, name + " near " + dlo + ": the exact ends are not representable at the recorded " + std::to_string(cr.precision_bits) + " bits");
   check_paper_route(zc, cr, proof, name, items);
@@ -231,9 +237,13 @@ bool box_gives(int l, const box_record& r) {
 }
 
 void check_box_signs(int l, const std::vector<box_record>& boxes, const check_options& opts) {
-  for (const auto& b : boxes)  // the box evaluated must be exactly the recorded one
+  for (const auto& b : boxes) {  // the box evaluated must be exactly the recorded one
     if (mpfr_min_prec(b.lo.get()) > b.bits || mpfr_min_prec(b.hi.get()) > b.bits || !(b.lo < b.hi))
       fail(check_item::box, "a box end is not representable in the box's recorded arithmetic (" + std::to_string(b.bits) + " bits)");
+    // the claims' limits say which numbers rest on which route: the map route decides boxes above b = 20 only
+    if (b.route == box_route::map && b.lo < mp_real(map_boxes_from_default))
+      fail(check_item::box, "a box below b = " + decimal_down(mp_real(map_boxes_from_default), 3) + " decided by the map route, which the search uses above it only");
+  }
   std::vector<char> good(boxes.size(), 0);
   parallel_for(boxes.size(), opts.threads, [&](size_t i) {
     const box_record& b = boxes[i];
@@ -274,8 +284,6 @@ void check_box_counts(const json::value& bx, const std::vector<box_record>& boxe
   const long long by_map = std::count_if(boxes.begin(), boxes.end(), [](const box_record& b) { return b.route == box_route::map; });
   if (need_integer(bx, "decided") != static_cast<long long>(boxes.size()) || need_integer(bx, "decided_by_map_route") != by_map)
     fail(check_item::structure, "the counts of decided boxes differ from the list");
-  provenance(bx, "evaluated");
-  provenance(bx, "evaluated_in_mpfr");
 }
 
 // Every decided box again, in its arithmetic; they and the undecided ones must tile the exact range;
@@ -297,7 +305,6 @@ void check_boxes(int l, const json::value& c, certify_result& r, const check_opt
     undecided_box ub{exact_of(need_string(e, "lo"), "undecided box end"), exact_of(need_string(e, "hi"), "undecided box end"), "", "", ""};
     if (!decimal_bounds(need_string(u, "lo"), imp_box(ub.b_lo, ub.b_lo), true) || !decimal_bounds(need_string(u, "hi"), imp_box(ub.b_hi, ub.b_hi), false))
       fail(check_item::cover, "an undecided box's decimal ends do not enclose its exact ends");
-    provenance(u, "why");  // the search's reason
     r.undecided.push_back(ub);
   }
   if (need_integer(c, "undecided_boxes") != static_cast<long long>(r.undecided.size())) fail(check_item::structure, "undecided_boxes differs from the list");
@@ -336,7 +343,6 @@ small_b_tail check_tail(int l, const json::value& t, const certify_result& r, in
   for (const auto& [k, x] : slopes)
     if (!recorded_contains(need(need(t, "slope_over_box"), k), *x)) fail(check_item::tail, std::string("the tail's slope_over_box.") + k + " does not contain the recomputed one");
   if (!recorded_contains(need(t, "margin"), again.margin)) fail(check_item::tail, "the tail's margin does not contain the recomputed one");
-  provenance(t, "seconds");
   ++items;
   return again;
 }
@@ -431,13 +437,16 @@ void check_settings(const json::value& c, certify_result& r) {
   r.width = mpfr_get_d(exact_of(need_string(c, "width_exact"), "width_exact").get(), MPFR_RNDN);
   const auto w = need(c, "width").as_number();
   if (!w || *w != r.width) fail(check_item::format, "width differs from width_exact");
-  const json::value& tol = need(c, "tolerance");
-  const bool met = std::all_of(r.roots.begin(), r.roots.end(), [](const certified_root& x) { return x.exists && x.unique; });
-  require_equal(need_bool(tol, "met"), met, check_item::structure, "tolerance.met");
-  require_same(need(tol, "width"), json::value(r.width), check_item::format, "tolerance.width");
-  for (const char* k : {"requested", "start_bits", "cap_bits"}) provenance(tol, k);
+  require_same(need(need(c, "tolerance"), "width"), json::value(r.width), check_item::format, "tolerance.width");
   require_same(need(c, "method"), certify_method_json(), check_item::format, "the method");
-  for (const char* k : {"timings", "software", "run", "seconds"}) provenance(c, k);
+}
+
+// What is carried unchecked: the certificate's list must be the canonical one, and only it is taken.
+void take_provenance(const json::value& c) {
+  json::array canonical;
+  for (const auto& p : certify_provenance_paths()) canonical.push_back(p);
+  require_same(need(c, "unchecked_provenance"), canonical, check_item::format, "unchecked_provenance");
+  for (const auto& p : certify_provenance_paths()) provenance_path(c, p);
 }
 
 }  // namespace
@@ -453,6 +462,7 @@ certify_result check_detail::check_certify(const json::value& c, const certify_e
   const auto w = witness_of(need_string(c, "witness"));
   if (!w) fail(check_item::format, "unknown witness '" + need_string(c, "witness") + "'");
   r.witnesses = *w;
+  take_provenance(c);
   check_settings(c, r);
   // with the sixth-order test at the ends: as the claim asks, or (a certificate on its own) as recorded on any end
   bool higher = e.higher_order.value_or(false);
@@ -468,6 +478,8 @@ certify_result check_detail::check_certify(const json::value& c, const certify_e
       if ((x.root.kind == curve_fn::delta) != (std::string(key) == "delta_zero")) fail(check_item::format, std::string("a zero of the wrong function in ") + key);
       zeros.push_back(std::move(x));
     }
+  if (!r.whole_curve && !need_array(c, "delta_zero").empty())
+    fail(check_item::structure, "zeros of delta in a certificate of brackets only (only a whole curve's boxes locate a crossing)");
   std::stable_sort(zeros.begin(), zeros.end(), [](const listed& x, const listed& y) { return x.root.lo < y.root.lo; });
   std::vector<json::value> brackets;
   for (auto& x : zeros) r.roots.push_back(x.root), brackets.push_back(x.bracket);
@@ -477,6 +489,8 @@ certify_result check_detail::check_certify(const json::value& c, const certify_e
   if (r.whole_curve) r.whole_curve_certified = r.undecided.empty() && r.cover.ok() && r.structure_note.empty();
   check_sections(c, r, brackets, items);
   check_published(c, e.published, r, items);
+  const bool met = std::all_of(r.roots.begin(), r.roots.end(), [](const certified_root& x) { return x.exists && x.unique; });
+  require_equal(need_bool(need(c, "tolerance"), "met"), met, check_item::structure, "tolerance.met");
   for (size_t i = 0; i < zeros.size(); ++i)
     if (zeros[i].root.kind != curve_fn::delta) check_endpoint_published(*zeros[i].z, r, i);
   return r;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 #include "certify/branch_and_bound.hpp"
@@ -146,16 +147,23 @@ void check_claim_words(const json::value& doc, const claim& cl, const claim_verd
   same("does_not_prove", limits);
 }
 
-void check_claim_report(const json::value& doc, const check_options& opts, int& items, bool& reused) {
+void check_claim_report(const json::value& doc, const check_options& opts, check_result& res) {
+  int& items = res.items;
+  bool& reused = res.reused;
   claim cl;
   try {
     cl = parse_claim_text(need_string(doc, "claim_text"), need_string(doc, "file"));
   } catch (const input_error& e) {
     fail(check_item::format, std::string("claim text: ") + e.what());
   }
+  // the claim text against its file, where that file can be read from here (a report checked beside
+  // its claims, as the README's main job does); elsewhere the report rests on its own copy of the text
+  if (const std::optional<std::string> t = try_read_text_file(cl.file); t && *t != cl.text)
+    fail(check_item::verdict, "the claim text is not that of " + cl.file);
   const json::value& cert = need(doc, "certificate");
   claim_verdict v;
   if (cl.kind == claim_kind::plane) {
+    res.box_list_file = need_string(cert, "box_list_file");
     const json::value boxes = read_box_list_file(cert, opts);
     v = judge_plane(cl, check_plane(boxes, opts, items));
     if (reads_strictly(certificate_kind::plane)) refuse_unread(boxes, need_string(cert, "box_list_file") + ": ");
@@ -172,6 +180,8 @@ void check_claim_report(const json::value& doc, const check_options& opts, int& 
     v = judge(cl, r);
   }
   check_claim_words(doc, cl, v);
+  res.claim = cl.name;
+  res.verdict = claim_outcome_text(v.outcome);
   ++items;
 }
 
@@ -242,7 +252,7 @@ check_result check_document(const json::value& doc, const check_options& opts) {
     if (!doc.as_object()) fail(check_item::not_a_certificate, "not a JSON object");
     const certificate_kind kind = kind_of(doc);
     switch (kind) {
-      case certificate_kind::claim_report: check_claim_report(doc, opts, res.items, res.reused); break;
+      case certificate_kind::claim_report: check_claim_report(doc, opts, res); break;
       case certificate_kind::derivation: check_derivation_doc(doc, nullptr, res.items); break;
       case certificate_kind::certify: check_certify(doc, bare_certify_expectation(opts), opts, res.items); break;
       case certificate_kind::diagram: check_diagram(doc, opts, res.items); break;
@@ -254,6 +264,36 @@ check_result check_document(const json::value& doc, const check_options& opts) {
         fail(check_item::not_a_certificate, "not a certificate diskcert writes (a claim report, certify, derive, eval, physical, diagram, plane or dashed JSON)");
     }
     if (reads_strictly(kind)) refuse_unread(doc, "");
+  } catch (const failure& f) {
+    res.failed = f.item;
+    res.detail = f.detail;
+  }
+  return res;
+}
+
+check_result check_index(const json::value& index, const std::map<std::string, check_result>& reports, const std::vector<std::string>& files) {
+  check_result res;
+  try {
+    std::map<std::string, int> listed;
+    std::set<std::string> box_lists;
+    for (const auto& e : need_array(index, "claims")) {
+      const std::string cert = need_string(e, "certificate");
+      const auto it = reports.find(cert);
+      if (it == reports.end() || it->second.claim.empty()) fail(check_item::verdict, "index.json lists " + cert + ", which is not a rechecked claim report of this folder");
+      const check_result& r = it->second;
+      if (need_string(e, "claim") != r.claim || need_string(e, "verdict") != r.verdict || need_string(e, "report") != r.claim + ".md")
+        fail(check_item::verdict, "index.json's entry for " + cert + " is not its rechecked claim and verdict");
+      if (++listed[cert] > 1) fail(check_item::verdict, "index.json lists " + cert + " twice");
+      if (!r.box_list_file.empty()) box_lists.insert(r.box_list_file);
+      ++res.items;
+    }
+    for (const auto& [file, r] : reports)
+      if (!r.claim.empty() && !listed.count(file)) fail(check_item::verdict, "index.json does not list the claim report " + file);
+    for (const auto& f : files)
+      if (f.size() > 11 && f.ends_with(".boxes.json") && !box_lists.count(f)) fail(check_item::unchecked_field, f + " is the box list of no claim report in this folder");
+    provenance(index, "software");
+    provenance(index, "run");
+    refuse_unread(index, "index.json: ");
   } catch (const failure& f) {
     res.failed = f.item;
     res.detail = f.detail;

@@ -44,6 +44,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "certify/certify.hpp"
 #include "report/json.hpp"
@@ -85,6 +86,8 @@ struct check_result {
   std::string detail;  // the first failing item, in words
   int items = 0;       // items checked
   bool reused = false;  // its certificate was rechecked with an earlier document of this run (check_options::cache)
+  // a claim report's name and verdict as derived (not read), and the box list file it names (plane claims)
+  std::string claim, verdict, box_list_file;
   bool ok() const { return failed == check_item::none; }
 };
 
@@ -104,6 +107,12 @@ struct check_options {
 };
 
 check_result check_document(const json::value& doc, const check_options& opts = {});
+
+// A folder's index.json (what `prove` writes beside its claim reports), against the reports of that
+// folder as rechecked (`reports`: file name -> its check_result): every entry names a rechecked report
+// with its derived claim name and verdict, every report is listed once, and every *.boxes.json of the
+// folder is the box list of a listed plane claim.  `files` are the folder's file names.
+check_result check_index(const json::value& index, const std::map<std::string, check_result>& reports, const std::vector<std::string>& files);
 
 // Reads and checks one file.  Throws std::invalid_argument if it cannot be read or is not JSON.
 check_result check_file(const std::string& path, const check_options& opts = {});

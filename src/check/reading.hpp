@@ -29,6 +29,20 @@ void refuse_unread(const json::value& doc, const std::string& where);
 inline void provenance(const json::value& v, const std::string& key) {
   if (const json::value* p = v.find(key)) p->mark_read();
 }
+// Provenance by path ("a.b": the member b of the member a; "a[].b": b of every element of the array a),
+// each part that is present taken whole.
+inline void provenance_path(const json::value& v, const std::string& path) {
+  const size_t dot = path.find('.');
+  const std::string head = path.substr(0, dot);
+  if (dot == std::string::npos) return provenance(v, head);
+  const std::string rest = path.substr(dot + 1);
+  if (head.size() > 2 && head.ends_with("[]")) {
+    if (const json::value* a = v.find(head.substr(0, head.size() - 2)); a && a->as_array())
+      for (const auto& e : *a->as_array()) provenance_path(e, rest);
+    return;
+  }
+  if (const json::value* m = v.find(head)) provenance_path(*m, rest);
+}
 
 // The typed fields of report/json.hpp, a missing or malformed one a failed format item.
 [[noreturn]] inline void format_failure(const std::string& d) { fail(check_item::format, d); }
@@ -44,7 +58,7 @@ inline mp_real exact_of(const std::string& hex, const std::string& what) {
   mpfr_ptr x = xs.v;
   char* end = nullptr;
   const int t = mpfr_strtofr(x, hex.c_str(), &end, 16, MPFR_RNDN);
-  const bool ok = end && *end == '\0' && !hex.empty() && t == 0 && mpfr_number_p(x);
+  const bool ok = end == hex.c_str() + hex.size() && !hex.empty() && t == 0 && mpfr_number_p(x);
   const mpfr_prec_t need_bits = ok ? std::max<mpfr_prec_t>(mpfr_min_prec(x), 2) : 2;
   mp_real r = mp_real::with_precision(need_bits);
   if (ok) mpfr_set(r.get(), x, MPFR_RNDN);  // exact: need_bits bits suffice
@@ -60,7 +74,7 @@ bool decimal_bounds(const std::string& dec, const I& x, bool below) {
   mpfr_scratch d(8192), e(53);
   char* end = nullptr;
   mpfr_strtofr(d.v, dec.c_str(), &end, 10, below ? MPFR_RNDU : MPFR_RNDD);
-  if (dec.empty() || !end || *end != '\0' || !mpfr_number_p(d.v)) fail(check_item::format, "'" + dec + "' is not a decimal number");
+  if (dec.empty() || end != dec.c_str() + dec.size() || !mpfr_number_p(d.v)) fail(check_item::format, "'" + dec + "' is not a decimal number");
   interval_traits<I>::to_mpfr(e.v, below ? x.lower() : x.upper());
   return below ? mpfr_lessequal_p(d.v, e.v) : mpfr_greaterequal_p(d.v, e.v);
 }

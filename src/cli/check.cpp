@@ -10,6 +10,7 @@
 #include "certify/certify.hpp"
 #include "check/checker.hpp"
 #include "cli/cli.hpp"
+#include "util/input.hpp"
 
 namespace fs = std::filesystem;
 
@@ -36,7 +37,8 @@ std::vector<std::string> certificate_files(const std::vector<std::string>& names
   return files;
 }
 
-int check_certificates(const std::vector<std::string>& files, int threads, std::ostream& out, const std::string& published_file) {
+int check_certificates(const std::vector<std::string>& files, int threads, std::ostream& out, const std::string& published_file,
+                       std::map<std::string, check_result>* results) {
   std::map<std::string, std::shared_ptr<const certify_result>> cache;
   check_options co;
   co.threads = threads;
@@ -54,9 +56,34 @@ int check_certificates(const std::vector<std::string>& files, int threads, std::
       out << f << ": FAILED at " << check_item_text(r.failed) << ": " << r.detail << "\n";
       return 7;
     }
+    if (results) results->emplace(f, r);
     out << f << ": ok (" << r.items << (r.items == 1 ? " item" : " items") << " rechecked"
         << (r.reused ? "; its certificate was rechecked with an earlier file" : "") << ")\n";
   }
+  return 0;
+}
+
+int check_folder_index(const std::string& dir, const std::map<std::string, check_result>& results, std::ostream& out, bool whole_folder) {
+  const fs::path index = fs::path(dir) / "index.json";
+  std::map<std::string, check_result> in_dir;
+  for (const auto& [path, r] : results)
+    if (fs::path(path).parent_path() == fs::path(dir)) in_dir.emplace(fs::path(path).filename().string(), r);
+  std::vector<std::string> names;
+  if (whole_folder)
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  const std::optional<std::string> text = try_read_text_file(index.string());
+  if (!text) return 0;  // a folder of certificates without an index
+  check_result r;
+  try {
+    r = check_index(json::parse(*text), in_dir, names);
+  } catch (const std::invalid_argument& e) {
+    throw usage_error(index.string() + ": " + e.what());
+  }
+  if (!r.ok()) {
+    out << index.string() << ": FAILED at " << check_item_text(r.failed) << ": " << r.detail << "\n";
+    return 7;
+  }
+  out << index.string() << ": ok (" << r.items << " entries, each the rechecked claim and verdict of its report)\n";
   return 0;
 }
 
@@ -68,7 +95,13 @@ int cmd_check(const std::vector<std::string>& args, std::ostream& out) {
   }
   if (names.empty()) throw usage_error("usage: diskcert check FILE.json...|DIR [--threads N] [--published FILE]");
   const option_map o(opts, {{"threads", true}, {"published", true}});
-  return check_certificates(certificate_files(names), parse_threads(o), out, o.get("published").value_or(default_published_path()));
+  std::map<std::string, check_result> results;
+  const std::vector<std::string> files = certificate_files(names);
+  if (const int rc = check_certificates(files, parse_threads(o), out, o.get("published").value_or(default_published_path()), &results)) return rc;
+  for (const auto& n : names)
+    if (fs::is_directory(n))
+      if (const int rc = check_folder_index(n, results, out, true)) return rc;
+  return 0;
 }
 
 }  // namespace diskcert

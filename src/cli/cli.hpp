@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "util/input.hpp"
+#include "check/checker.hpp"
 
 namespace diskcert {
 
@@ -67,6 +68,11 @@ void set_plane_tile_driver(plane_tile_driver d);
 // The certificate files named (files, or folders of *.json but index.json), and their check:
 // 0 if every item holds, 7 at the first that fails (named on out).
 std::vector<std::string> certificate_files(const std::vector<std::string>& names);
-int check_certificates(const std::vector<std::string>& files, int threads, std::ostream& out, const std::string& published_file);
+int check_certificates(const std::vector<std::string>& files, int threads, std::ostream& out, const std::string& published_file,
+                       std::map<std::string, check_result>* results = nullptr);
+// A folder's index.json rechecked against the folder's reports as rechecked (check_index): 0 when it
+// holds or there is none, 7 when it fails (named on out).  whole_folder: every *.boxes.json in it must
+// be a listed plane claim's box list (`check DIR`; `prove` checks only what it wrote).
+int check_folder_index(const std::string& dir, const std::map<std::string, check_result>& results, std::ostream& out, bool whole_folder);
 
 }  // namespace diskcert

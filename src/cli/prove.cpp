@@ -142,7 +142,8 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
   std::vector<std::string> written;
   for (const auto& c : claims) written.push_back((outdir / (c.name + ".json")).string());
   std::ostringstream check_log;
-  if (check_certificates(written, threads, check_log, published_file) != 0) {
+  std::map<std::string, check_result> checked;
+  if (check_certificates(written, threads, check_log, published_file, &checked) != 0 || check_folder_index(outdir.string(), checked, check_log, false) != 0) {
     err << "diskcert prove: a certificate just written does not pass the checker:\n" << check_log.str();
     return 4;
   }

@@ -95,7 +95,7 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
       c.side = val == "left" ? curve_fn::left : curve_fn::right;
     } else if (key == "published") {
       for (const auto& w : words)
-        if (!is_decimal_literal(w)) throw bad("published value '" + w + "' is not a decimal");
+        if (!is_printed_value(w)) throw bad("published value '" + w + "' is not a plain decimal as printed (digits, one point, digits: no sign, exponent or leading zero)");
       c.published = words;
     } else if (key == "range") {
       if (words.size() != 2) throw bad("range must be two decimals LO HI");

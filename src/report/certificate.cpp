@@ -223,6 +223,9 @@ json::value certify_json(const certify_result& r) {
   o.emplace_back("software", software_json());
   o.emplace_back("run", run_json());
   o.emplace_back("seconds", r.seconds);
+  json::array unchecked;
+  for (const auto& p : certify_provenance_paths()) unchecked.push_back(p);
+  o.emplace_back("unchecked_provenance", unchecked);
   return o;
 }
 

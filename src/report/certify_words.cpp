@@ -25,6 +25,16 @@ json::value certify_method_json() {
       {"model", model_basis()}};
 }
 
+const std::vector<std::string>& certify_provenance_paths() {
+  static const std::vector<std::string> paths = {
+      "software", "run", "timings", "seconds",
+      "endpoints[].proof.stopped_because", "endpoints[].proof.refinement_steps", "endpoints[].proof.seconds", "endpoints[].proof.note",
+      "delta_zero[].proof.stopped_because", "delta_zero[].proof.refinement_steps", "delta_zero[].proof.seconds", "delta_zero[].proof.note",
+      "boxes.evaluated", "boxes.evaluated_in_mpfr", "tolerance.requested", "tolerance.start_bits", "tolerance.cap_bits", "undecided[].why",
+      "small_b_tail.seconds"};
+  return paths;
+}
+
 json::object tail_words() {
   return json::object{
       {"open_at", "0"},
@@ -50,6 +60,7 @@ std::pair<json::array, json::array> point_decisions_json(const std::vector<certi
   for (size_t i = 0; i < roots.size(); ++i) {
     const certified_root& c = roots[i];
     const json::value& b = brackets[i];
+    if (!(c.exists && c.unique)) continue;  // not a proved zero: no point is decided or flagged there
     if (c.kind == curve_fn::delta)
       decided_points.push_back(json::object{
           {"b", b},

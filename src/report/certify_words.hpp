@@ -3,7 +3,9 @@
 // checker (check/checker.cpp), which requires them equal: each is a fixed text, or a pure function of
 // values the checker has re-proved (the roots, their sixth-order results).  Nothing here computes a
 // number or decides anything; a certificate whose words were edited is refused by the checker.
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "certify/certify.hpp"
 #include "report/json.hpp"
@@ -12,6 +14,12 @@ namespace diskcert {
 
 // The method block: how each item of the certificate was found and proved.
 json::value certify_method_json();
+
+// The fields of a certify certificate carried unchecked, as paths ("a.b", "list[].c": every element):
+// provenance (the build, the run, timings) and the search's own history.  The certificate lists them
+// under "unchecked_provenance"; the checker requires the list to be this one and reads nothing else
+// unchecked.
+const std::vector<std::string>& certify_provenance_paths();
 
 // The fixed words of the small-b tail's block (its quantities, form, inequality, arithmetic).
 json::object tail_words();

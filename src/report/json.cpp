@@ -324,6 +324,7 @@ private:
   // A \u escape (after the "\u"), a surrogate pair joined; UTF-8 appended to s.
   void unicode(std::string& s) {
     unsigned cp = hex4();
+    if (cp == 0) fail("a NUL character (\\u0000) in a string");
     if (cp >= 0xDC00 && cp <= 0xDFFF) fail("a lone low surrogate");
     if (cp >= 0xD800 && cp <= 0xDBFF) {
       if (!(i_ + 2 <= t_.size() && t_[i_] == '\\' && t_[i_ + 1] == 'u')) fail("a lone high surrogate");
