@@ -87,6 +87,7 @@ add_library(diskcert_core STATIC
   src/check/check_plane.cpp
   src/check/check_diagram.cpp
   src/check/check_dashed.cpp
+  src/check/derived.cpp
   src/report/json.cpp
   src/report/certificate.cpp
   src/report/claim_report.cpp

@@ -10,6 +10,10 @@
 #include "interval/decimal.hpp"
 #include "model/physical.hpp"
 #include "report/evaluation_report.hpp"
+#include "report/map_report.hpp"
+#include "check/derived.hpp"
+#include "util/input.hpp"
+#include <cmath>
 
 namespace diskcert::check_detail {
 
@@ -73,7 +77,17 @@ void in_recorded_arithmetic(const json::value& doc, F&& f) {
 bool is_evaluation_certificate(const json::value& doc) { return doc.has("mode") && doc.has("inputs") && doc.has("verdict"); }
 bool is_physical_certificate(const json::value& doc) { return doc.has("inputs") && doc.has("mapping") && doc.has("evaluation"); }
 
-void check_evaluation(const json::value& doc, int& items) {
+namespace {
+
+eval_route route_of(const json::value& doc) {
+  const std::string t = need_string(doc, "route");  // required: the blocks a certificate carries are its route's
+  for (eval_route r : {eval_route::paper, eval_route::map, eval_route::both})
+    if (t == eval_route_text(r)) return r;
+  fail(check_item::format, "unknown route '" + t + "' (paper, map or both)");
+}
+
+// The point asked for, from the recorded inputs (the evidence an evaluation is recomputed from).
+point_request request_of(const json::value& doc) {
   const json::value& in = need(doc, "inputs");
   point_request req;
   req.b_text = need_string(in, "b");
@@ -82,37 +96,83 @@ void check_evaluation(const json::value& doc, int& items) {
   else if (mode == "point") req.a_text = need_string(in, "a");
   else fail(check_item::format, "unknown mode '" + mode + "'");
   req.want = recorded_want(doc);
-  // route: absent or "paper" (the paper route), "map" (the map route's enclosures at the top level),
-  // "both" (the paper route at the top level, the map route under "map", and routes_agree)
-  const json::value* route_key = doc.find("route");
-  const std::string route = route_key ? need_string(doc, "route") : "paper";
-  if (route != "paper" && route != "map" && route != "both") fail(check_item::format, "unknown route '" + route + "'");
+  return req;
+}
+
+// The --tol record derived again: requested (evidence), met from the recomputed radii, the cap and why
+// the ladder stopped; the ladder itself (the runs at lower precisions, their estimates and times) is
+// provenance.
+template <class I>
+json::value derived_tolerance(const json::value& t, const evaluation<I>& ev, unsigned want) {
+  const std::string tol = need_string(t, "requested");
+  double below = 0;
+  try {
+    below = std::nextafter(parse_decimal(tol, 0, 1e300, "tolerance.requested"), 0.0);
+  } catch (const std::exception& e) {
+    fail(check_item::format, e.what());
+  }
+  const bool met = worst_radius(ev, want, below).second;
+  const long bits = static_cast<long>(interval_traits<I>::precision());
+  provenance(t, "ladder");
+  const json::value* ladder = t.peek("ladder");
+  return json::object{{"requested", tol}, {"cap_bits", eval_tolerance_cap_bits}, {"met", met}, {"stopped_because", tolerance_stop_text(met, tol, bits)},
+                      {"ladder", ladder ? *ladder : json::value(json::array{})}};
+}
+
+// The whole certificate of the recorded route, derived from the recomputed evaluations (the
+// enclosures, verdicts and routes_agree were compared with their items before).
+template <class I>
+json::value derived_evaluation(const json::value& doc, const point_request& req, eval_route route, const std::optional<evaluation<I>>& paper,
+                               const std::optional<map_evaluation<I>>& m) {
+  const json::value* t = doc.peek("tolerance");
+  const json::object tol = t && paper ? *derived_tolerance(*t, *paper, req.want).as_object() : json::object{};
+  switch (route) {
+    case eval_route::paper: return evaluation_json(*paper, req.want, req.b_text, req.a_text, 0.0, tol, {{"route", eval_route_text(route)}});
+    case eval_route::map:
+      return evaluation_json(m->ev, req.want & map_route_quantities, req.b_text, req.a_text, 0.0, tol, {{"route", eval_route_text(route)}, {"map", map_json(*m)}});
+    case eval_route::both:
+      return evaluation_json(*paper, req.want, req.b_text, req.a_text, 0.0, tol,
+                             {{"route", eval_route_text(route)}, {"map", map_json(*m)}, {"map_seconds", 0.0}, {"routes_agree", routes_agree(*paper, m->ev)}});
+  }
+  return {};
+}
+
+}  // namespace
+
+void check_evaluation(const json::value& doc, int& items) {
+  const point_request req = request_of(doc);
+  const eval_route route = route_of(doc);
   in_recorded_arithmetic(doc, [&]<class I>() {
+    std::optional<evaluation<I>> paper;
+    std::optional<map_evaluation<I>> m;
     try {
-      std::optional<evaluation<I>> paper;
-      if (route != "map") {
+      if (route != eval_route::map) {
         paper = evaluate_request<I>(req);
         compare(doc, *paper, items);
       }
-      if (route == "paper") return;
-      const map_evaluation<I> m = evaluate_map_request<I>(req);
-      compare(route == "map" ? doc : need(doc, "map"), m.ev, items);
-      if (route == "both") {
-        const bool agree = routes_agree(*paper, m.ev);
+      if (route != eval_route::paper) {
+        m = evaluate_map_request<I>(req);
+        compare(route == eval_route::map ? doc : need(doc, "map"), m->ev, items);
+      }
+      if (route == eval_route::both) {
+        const bool agree = routes_agree(*paper, m->ev);
         if (need(doc, "routes_agree").as_bool() != std::optional<bool>(agree)) fail(check_item::verdict, "routes_agree differs from the recomputed one");
         ++items;
       }
     } catch (const std::exception& e) {  // a failure{} of a comparison is no std::exception and passes through
       fail(check_item::enclosure, std::string("the point cannot be evaluated again: ") + e.what());
     }
+    require_derived(doc, derived_evaluation(doc, req, route, paper, m), "", {"software", "run", "timings", "seconds", "map_seconds"});
+    ++items;
   });
 }
 
 void check_physical(const json::value& doc, int& items) {
   const json::value& in = need(doc, "inputs");
   const json::value& evd = need(doc, "evaluation");
-  const std::string axis = need_string(in, "axis");
-  if (axis != "vertical" && axis != "horizontal") fail(check_item::format, "axis '" + axis + "'");
+  const std::string axis_text = need_string(in, "axis");
+  if (axis_text != "vertical" && axis_text != "horizontal") fail(check_item::format, "axis '" + axis_text + "'");
+  const spin_axis axis = axis_text == "vertical" ? spin_axis::vertical : spin_axis::horizontal;
   if (evd.is_null()) fail(check_item::format, "no evaluation recorded");
   if (need_string(evd, "arithmetic") != interval_traits<imp>::name) fail(check_item::format, "physical evaluations are in MPFR intervals");
   precision_guard g(static_cast<mpfr_prec_t>(std::clamp<long long>(need_integer(evd, "precision_bits"), 2, 1 << 16)));
@@ -125,8 +185,7 @@ void check_physical(const json::value& doc, int& items) {
   };
   physical_point<imp> pp;
   try {
-    pp = physical_parameters(input("radius_m"), input("spin_rad_per_s"), axis == "vertical" ? spin_axis::vertical : spin_axis::horizontal,
-                             input("height_m"), input("g_m_per_s2"));
+    pp = physical_parameters(input("radius_m"), input("spin_rad_per_s"), axis, input("height_m"), input("g_m_per_s2"));
   } catch (const std::invalid_argument& e) {
     fail(check_item::enclosure, e.what());
   }
@@ -140,6 +199,9 @@ void check_physical(const json::value& doc, int& items) {
   }
   compare(evd, ev, items);
   if (need_string(doc, "verdict") != stability_text(ev.verdict)) fail(check_item::verdict, "the verdict differs from the evaluation's");
+  const physical_inputs given{need_string(in, "radius_m"), need_string(in, "spin_rad_per_s"), axis_text, need_string(in, "height_m"), need_string(in, "g_m_per_s2")};
+  require_derived(doc, physical_json(given, axis, pp, ev, 0.0), "");
+  ++items;
 }
 
 }  // namespace diskcert::check_detail

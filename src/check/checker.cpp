@@ -411,6 +411,8 @@ certificate_kind check_detail::kind_of(const json::value& doc) {
 // The kinds whose every field the checker reads (refuse_unread); the others are rechecked item by item.
 bool check_detail::reads_strictly(certificate_kind k) {
   switch (k) {
+    case certificate_kind::evaluation:
+    case certificate_kind::physical: return true;
     default: return false;
   }
 }
@@ -447,6 +449,7 @@ const char* check_item_text(check_item i) {
     case check_item::plane_cover: return "plane cover";
     case check_item::dashed_box: return "dashed box";
     case check_item::dashed_special: return "dashed special point";
+    case check_item::derived: return "derived value";
     case check_item::verdict: return "verdict";
   }
   return "";

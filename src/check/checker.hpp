@@ -75,6 +75,7 @@ enum class check_item {
   plane_cover,   // the plane boxes do not tile their rectangle exactly
   dashed_box,    // a node of a dashed curve's tree does not give its recorded outcome, or the tree is broken
   dashed_special,  // a dashed curve's special point is not proved again as recorded
+  derived,       // a stated value differs from the one the checker derives from what it re-proves
   verdict        // the claim's recomputed verdict differs from the recorded one
 };
 const char* check_item_text(check_item i);

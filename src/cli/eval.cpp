@@ -66,22 +66,6 @@ eval_run<I> compute_eval(const option_map& o, unsigned want) {
   return r;
 }
 
-// log2 of the largest radius among the quantities asked for (that were computed): an estimate,
-// for the report; and whether every such radius is certainly <= t (radius_upper is rounded up).
-template <class I>
-std::pair<double, bool> worst_radius(const evaluation<I>& ev, unsigned want, double t) {
-  double worst = -std::numeric_limits<double>::infinity();
-  bool within = true;
-  for (const auto& [name, q] : quantity_names()) {
-    const auto* f = field(ev, q);
-    if (f && f->has_value() && (want & q) && q != q_a) {
-      worst = std::max(worst, log2_radius(**f));
-      within = within && radius_upper(**f) <= t;
-    }
-  }
-  return {worst, within};
-}
-
 // The --tol ladder for people: one line per precision tried, then whether T was met.
 std::string tolerance_text(const json::value& t) {
   if (!t.find("ladder")) return "";
@@ -101,12 +85,12 @@ std::string tolerance_text(const json::value& t) {
 
 template <class I>
 std::string render_eval(const eval_run<I>& r, const option_map& o, unsigned want, const std::string& format, const json::object& tol_info) {
-  if (format == "json") return evaluation_json(r.ev, want, *o.get("b"), r.a_text, r.seconds, tol_info).dump() + "\n";
+  if (format == "json")
+    return evaluation_json(r.ev, want, *o.get("b"), r.a_text, r.seconds, tol_info, json::object{{"route", eval_route_text(eval_route::paper)}}).dump() + "\n";
   return evaluation_text(r.ev, want, r.seconds) + tolerance_text(json::value(tol_info));
 }
 
-// The quantities the map route gives.
-constexpr unsigned map_quantities = q_a | q_A | q_abs_A | q_lambda | q_delta | q_rho;
+constexpr unsigned map_quantities = map_route_quantities;
 
 // --route map or both: the map route alone, or beside the paper route with routes_agree.
 template <class I>
@@ -118,14 +102,14 @@ std::string render_routes(const option_map& o, unsigned want, const std::string&
   agree = true;
   if (!both) {
     if (format == "json")
-      return evaluation_json(m.ev, want & map_quantities, req.b_text, req.a_text, map_seconds, {}, json::object{{"route", "map"}, {"map", map_json(m)}}).dump() + "\n";
+      return evaluation_json(m.ev, want & map_quantities, req.b_text, req.a_text, map_seconds, {}, json::object{{"route", eval_route_text(eval_route::map)}, {"map", map_json(m)}}).dump() + "\n";
     return evaluation_text(m.ev, want & map_quantities, map_seconds) + map_text(m);
   }
   const eval_run<I> p = compute_eval<I>(o, want);
   agree = routes_agree(p.ev, m.ev);
   if (format == "json")
     return evaluation_json(p.ev, want, req.b_text, req.a_text, p.seconds, {},
-                           json::object{{"route", "both"}, {"map", map_json(m)}, {"map_seconds", map_seconds}, {"routes_agree", agree}})
+                           json::object{{"route", eval_route_text(eval_route::both)}, {"map", map_json(m)}, {"map_seconds", map_seconds}, {"routes_agree", agree}})
                .dump() +
            "\n";
   std::ostringstream s;
@@ -184,7 +168,7 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out) {
   const double tol_below = std::nextafter(parse_decimal(tol_text, 0, 1e300, "--tol"), 0.0);
   json::array ladder;
   bool met = false;
-  std::string stopped = "precision cap of 4096 bits reached";
+  std::string stopped = tolerance_stop_text(false, "", 0);
   std::function<std::string(const json::object&)> render_last;  // the last rung that finished
   // One rung; a rung whose arithmetic cannot finish (overflow in double, the quadrature's work
   // limit) is recorded and the next precision is tried.
@@ -197,7 +181,7 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out) {
       const auto [w, within] = worst_radius(r.ev, want, tol_below);
       ladder.push_back(json::object{{"precision_bits", bits}, {"log2_worst_radius_estimate", w}, {"seconds", r.seconds}});
       met = within;
-      if (met) stopped = "radius <= " + tol_text + " reached at " + std::to_string(bits) + " bits";
+      if (met) stopped = tolerance_stop_text(true, tol_text, bits);
       render_last = [&o, want, &format, r, bits](const json::object& info) {
         precision_guard g(bits);
         return render_eval(r, o, want, format, info);
@@ -216,7 +200,7 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out) {
   }
   progress.clear();
   if (!render_last) throw std::runtime_error("no precision up to 4096 bits could evaluate this point");
-  rendered = render_last(json::object{{"requested", tol_text}, {"cap_bits", 4096}, {"met", met}, {"stopped_because", stopped}, {"ladder", ladder}});
+  rendered = render_last(json::object{{"requested", tol_text}, {"cap_bits", eval_tolerance_cap_bits}, {"met", met}, {"stopped_because", stopped}, {"ladder", ladder}});
   out << rendered;
   if (!met) std::cerr << "diskcert eval: --tol " << tol_text << " not reached at the cap of 4096 bits\n";
   return 0;

@@ -114,11 +114,7 @@ int cmd_physical(const std::vector<std::string>& args, std::ostream& out) {
     verdict = stability::undecided;
     reason = e.what();
   }
-  std::string plain;
-  if (verdict == stability::unstable_first_approximation) plain = "UNSTABLE already in the first approximation (|A| > 1): the periodic bounce is unstable";
-  else if (verdict == stability::stable) plain = "ORBITALLY STABLE: stable in the first approximation, and the fourth-order normal form decides (delta != 0, no resonance 4 lambda = n)";
-  else if (verdict == stability::unstable) plain = "UNSTABLE: on a resonance curve inside an instability section";
-  else plain = "UNDECIDED: " + reason;
+  const std::string plain = physical_plain_text(verdict, reason);
 
   json::object flagged;
   std::ostringstream ftext;
@@ -126,18 +122,11 @@ int cmd_physical(const std::vector<std::string>& args, std::ostream& out) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ostringstream s;
   if (format == "json") {
-    json::object j{{"inputs", json::object{{"radius_m", *o.get("radius")}, {"spin_rad_per_s", *o.get("spin")}, {"axis", axis}, {"height_m", *o.get("height")}, {"g_m_per_s2", g_text}}},
-                   {"mapping", axis == "vertical" ? "a = omega2 (2h/g)^(1/2), b = 4g/(omega2^2 R) (4.8), omega2 = spin"
-                                                  : "a = omega2 (2h/g)^(1/2), b = 4g/(omega2^2 R) (4.8) with omega2 = 2 omega1 (closing note), omega1 = spin"},
-                   {"a", enclosure_json(a)},
-                   {"b", enclosure_json(b)},
-                   {"verdict", stability_text(verdict)},
-                   {"verdict_reason", reason},
-                   {"plain", plain},
-                   {"evaluation", ev ? evaluation_json(*ev, q_all, format_lower(b, 20) + ".." + format_upper(b, 20), format_lower(a, 20) + ".." + format_upper(a, 20), seconds)
-                                     : json::value(nullptr)},
-                   {"nearest_flagged", flagged},
-                   {"seconds", seconds}};
+    // the nearest flagged points are a search's findings, not rechecked: text output only
+    const physical_inputs in{*o.get("radius"), *o.get("spin"), axis, *o.get("height"), g_text};
+    const json::value j = ev ? physical_json(in, axis == "vertical" ? spin_axis::vertical : spin_axis::horizontal, pp, *ev, seconds)
+                             : json::object{{"inputs", physical_inputs_json(in)}, {"mapping", physical_mapping_text(axis == "vertical" ? spin_axis::vertical : spin_axis::horizontal)}, {"a", enclosure_json(a)}, {"b", enclosure_json(b)}, {"verdict", stability_text(verdict)},
+                                            {"verdict_reason", reason}, {"plain", plain}, {"evaluation", nullptr}, {"seconds", seconds}};
     s << json::value(j).dump() << "\n";
   } else {
     s << "diskcert physical: " << axis << " spin axis, R = " << *o.get("radius") << " m, spin = " << *o.get("spin") << " rad/s, h = " << *o.get("height")

@@ -1,12 +1,16 @@
 #pragma once
 // The JSON and text renderings of one evaluation (model/evaluate.hpp), shared by `eval`, `physical`
 // and the checker.  Keys of the JSON are a contract (see README "JSON of eval"): add, never rename.
+#include <algorithm>
+#include <limits>
 #include <optional>
+#include <utility>
 #include <sstream>
 #include <string>
 
 #include "report/provenance.hpp"
 #include "model/evaluate.hpp"
+#include "model/physical.hpp"
 #include "report/assumptions.hpp"
 #include "report/enclosure.hpp"
 
@@ -29,6 +33,42 @@ inline const std::optional<I>* field(const evaluation<I>& ev, quantity q) {
     case q_rho: return &ev.rho;
     default: return nullptr;
   }
+}
+
+// The route an evaluation certificate records (its "route" key): the blocks it carries are those of
+// that route (paper: the paper route's enclosures at the top level; map: the map route's at the top
+// level and its normal form under "map"; both: the paper route's at the top level, the map route's
+// under "map", and routes_agree).
+enum class eval_route { paper, map, both };
+inline const char* eval_route_text(eval_route r) {
+  switch (r) {
+    case eval_route::paper: return "paper";
+    case eval_route::map: return "map";
+    case eval_route::both: return "both";
+  }
+  return "";
+}
+
+// --tol: the precision ladder's cap, and whether every radius asked for (a excepted) is certainly <= t
+// (radius_upper is rounded up), with log2 of the largest radius (an estimate, for the report).
+inline constexpr long eval_tolerance_cap_bits = 4096;
+template <class I>
+std::pair<double, bool> worst_radius(const evaluation<I>& ev, unsigned want, double t) {
+  double worst = -std::numeric_limits<double>::infinity();
+  bool within = true;
+  for (const auto& [name, q] : quantity_names()) {
+    const auto* f = field(ev, q);
+    if (f && f->has_value() && (want & q) && q != q_a) {
+      worst = std::max(worst, log2_radius(**f));
+      within = within && radius_upper(**f) <= t;
+    }
+  }
+  return {worst, within};
+}
+// Why the ladder stopped: the tolerance met at `bits`, or the cap reached.
+inline std::string tolerance_stop_text(bool met, const std::string& tol, long bits) {
+  return met ? "radius <= " + tol + " reached at " + std::to_string(bits) + " bits"
+             : "precision cap of " + std::to_string(eval_tolerance_cap_bits) + " bits reached";
 }
 
 template <class I>
@@ -115,6 +155,40 @@ inline std::string evaluation_text(const evaluation<I>& ev, unsigned want, doubl
   }
   s << "time: " << seconds << " s\n";
   return s.str();
+}
+
+// ---- physical --format json: the disk's SI inputs, (4.8) and the evaluation at (a, b) -------------
+
+struct physical_inputs {
+  std::string radius_m, spin_rad_per_s, axis, height_m, g_m_per_s2;  // as given
+};
+inline const char* physical_mapping_text(spin_axis axis) {
+  return axis == spin_axis::vertical ? "a = omega2 (2h/g)^(1/2), b = 4g/(omega2^2 R) (4.8), omega2 = spin"
+                                     : "a = omega2 (2h/g)^(1/2), b = 4g/(omega2^2 R) (4.8) with omega2 = 2 omega1 (closing note), omega1 = spin";
+}
+inline std::string physical_plain_text(stability verdict, const std::string& reason) {
+  switch (verdict) {
+    case stability::unstable_first_approximation: return "UNSTABLE already in the first approximation (|A| > 1): the periodic bounce is unstable";
+    case stability::stable:
+      return "ORBITALLY STABLE: stable in the first approximation, and the fourth-order normal form decides (delta != 0, no resonance 4 lambda = n)";
+    case stability::unstable: return "UNSTABLE: on a resonance curve inside an instability section";
+    default: return "UNDECIDED: " + reason;
+  }
+}
+inline json::value physical_inputs_json(const physical_inputs& in) {
+  return json::object{{"radius_m", in.radius_m}, {"spin_rad_per_s", in.spin_rad_per_s}, {"axis", in.axis}, {"height_m", in.height_m}, {"g_m_per_s2", in.g_m_per_s2}};
+}
+// The certificate of one disk (every key derived by the checker from the inputs, but seconds).
+inline json::value physical_json(const physical_inputs& in, spin_axis axis, const physical_point<imp>& pp, const evaluation<imp>& ev, double seconds) {
+  return json::object{{"inputs", physical_inputs_json(in)},
+                      {"mapping", physical_mapping_text(axis)},
+                      {"a", enclosure_json(pp.a)},
+                      {"b", enclosure_json(pp.b)},
+                      {"verdict", stability_text(ev.verdict)},
+                      {"verdict_reason", ev.verdict_reason},
+                      {"plain", physical_plain_text(ev.verdict, ev.verdict_reason)},
+                      {"evaluation", evaluation_json(ev, q_all, format_lower(pp.b, 20) + ".." + format_upper(pp.b, 20), format_lower(pp.a, 20) + ".." + format_upper(pp.a, 20), seconds)},
+                      {"seconds", seconds}};
 }
 
 }  // namespace diskcert

@@ -15,6 +15,9 @@ json::value complex_enclosure_json(const cinterval<I>& z) {
   return json::object{{"re", enclosure_json(z.re)}, {"im", enclosure_json(z.im)}};
 }
 
+// The quantities the map route gives (eval --route map shows these only).
+inline constexpr unsigned map_route_quantities = q_a | q_A | q_abs_A | q_lambda | q_delta | q_rho;
+
 inline const char* map_route_method() {
   return "the impact-to-impact map of (1.6)-(1.7) (section zeta = 0 after an impact, energy of the periodic bounce) as Taylor jets "
          "in (q0, p0) with interval coefficients, the impact time by Newton's method in jets; linear normalisation with the rotation "
