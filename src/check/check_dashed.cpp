@@ -16,8 +16,10 @@
 #include <tuple>
 
 #include "check/parts.hpp"
+#include "check/derived.hpp"
 #include "check/reading.hpp"
 #include "dashed/dashed.hpp"
+#include "report/dashed_report.hpp"
 #include "model/first_approximation.hpp"
 #include "util/parallel.hpp"
 
@@ -45,7 +47,17 @@ struct node {
   bool split = false;
   box_outcome outcome = box_outcome::undecided;
   curve_box tested{};
+  const json::value* recorded = nullptr;  // its leaf or split, required to be the one derived from its test
 };
+
+// The recorded leaf or split against the one derived from the box's test (the special and undecided
+// leaves are derived from their box and outcome alone).
+void require_node(const node& n, const curve_box& x, const dashed_box* t) {
+  dashed_box d = t ? *t : dashed_box{};
+  d.box = x;
+  if (!n.split) d.outcome = n.outcome;
+  require_derived(*n.recorded, n.split ? dashed_split_json(d) : dashed_leaf_json(d), where(x) + ": ");
+}
 using node_map = std::map<box_key, node>;
 
 // The special points' boxes, each proved again.
@@ -67,6 +79,7 @@ std::vector<curve_box> check_special_points(const json::value& doc, int threads,
       if (!recorded_contains(need(p, "value"), again[i].value)) fail(check_item::dashed_special, name + ": the recorded value does not contain the recomputed one");
       located.push_back(boxes[i]);
     }
+    require_derived(p, special_point_json(again[i]), "special_points[" + std::to_string(i) + "]");
     ++items;
   }
   return located;
@@ -87,12 +100,14 @@ std::array<long, 4> walk(const curve_box& root, const node_map& nodes, const std
     if (!n.split && n.outcome == box_outcome::special) {
       if (std::none_of(special.begin(), special.end(), [&](const curve_box& X) { return inside(x, X); }))
         fail(check_item::dashed_box, where(x) + ": recorded special, but inside no located special point's box");
+      require_node(n, x, nullptr);
       ++counts[static_cast<size_t>(box_outcome::special)];
       continue;
     }
     const dashed_box t = test_dashed_box(x);
     if (n.split) {
       if (t.outcome != box_outcome::undecided || !same(t.tested, n.tested)) fail(check_item::dashed_box, where(x) + ": recorded split, but the test gives " + box_outcome_text(t.outcome) + " or another tested part");
+      require_node(n, x, &t);
       const auto [first, second] = halves(t);
       stack.push_back(second);
       stack.push_back(first);
@@ -100,6 +115,7 @@ std::array<long, 4> walk(const curve_box& root, const node_map& nodes, const std
     }
     if (n.outcome != box_outcome::undecided && t.outcome != n.outcome) fail(check_item::dashed_box, where(x) + ": recorded " + box_outcome_text(n.outcome) + ", the test gives " + box_outcome_text(t.outcome));
     if (n.outcome == box_outcome::stable && !same(t.tested, n.tested)) fail(check_item::dashed_box, where(x) + ": the tested part differs");
+    require_node(n, x, n.outcome == box_outcome::undecided ? nullptr : &t);
     ++counts[static_cast<size_t>(n.outcome)];
   }
   return counts;
@@ -120,11 +136,21 @@ bool is_dashed_certificate(const json::value& doc) {
   return k && k->as_string() && *k->as_string() == "dashed";
 }
 
+// The counts, statement and method: derived from the walk and from the one place of their texts.
+void check_derived_totals(const json::value& doc, size_t leaves, long undecided) {
+  if (need_integer(doc, "boxes") != static_cast<long long>(leaves)) fail(check_item::structure, "boxes is not the number of leaves, " + std::to_string(leaves));
+  if (need_integer(doc, "undecided_boxes") != undecided) fail(check_item::structure, "undecided_boxes is not the recomputed " + std::to_string(undecided));
+  if (need_string(doc, "statement") != dashed_statement_text()) fail(check_item::derived, "the statement is not the one the checks prove");
+  if (need_string(doc, "method") != dashed_method_text()) fail(check_item::derived, "the method is not the one the boxes are tested by");
+  for (const char* key : provenance_keys) provenance(doc, key);
+}
+
 void check_dashed(const json::value& doc, const check_options& opts, int& items) {
+  need_string(doc, "certificate");  // "dashed": the kind (kind_of)
   const long long l = need_integer(doc, "region");
   if (l < 1 || l > max_region) fail(check_item::region, "region " + std::to_string(l));
   const json::value& chain = need(doc, "chain");
-  check_chain(static_cast<int>(l), chain, opts.threads, items);
+  check_chain(static_cast<int>(l), chain, chain_kind::delta_zero, opts.threads, items);
   bool all_located = true;
   const std::vector<curve_box> special = check_special_points(doc, opts.threads, all_located, items);
   // the tree: leaves and splits by their exact boxes
@@ -132,8 +158,9 @@ void check_dashed(const json::value& doc, const check_options& opts, int& items)
   const auto add = [&](const json::value& v, bool split) {
     node n;
     n.split = split;
+    n.recorded = &v;
     if (!split) n.outcome = outcome_of(need_string(v, "outcome"));
-    if (split || n.outcome != box_outcome::special) n.tested = exact_curve_box(need(v, "tested"));
+    if (split || n.outcome == box_outcome::stable || n.outcome == box_outcome::empty) n.tested = exact_curve_box(need(v, "tested"));
     if (!nodes.emplace(key_of(exact_curve_box(need(v, "box"))), n).second) fail(check_item::dashed_box, "a box is recorded twice");
   };
   for (const json::value& v : need_array(doc, "leaves")) add(v, false);
@@ -169,6 +196,7 @@ void check_dashed(const json::value& doc, const check_options& opts, int& items)
   const long long gaps = need_integer(chain, "gaps");
   if (gaps < 0 || gaps > 1000000) fail(check_item::format, "chain gaps " + std::to_string(gaps));
   const stability v = along_curve_verdict(roots.size(), static_cast<int>(gaps), total[static_cast<size_t>(box_outcome::undecided)], all_located);
+  check_derived_totals(doc, need_array(doc, "leaves").size(), total[static_cast<size_t>(box_outcome::undecided)]);
   if (need_string(doc, "verdict_along_curve") != stability_text(v)) fail(check_item::verdict, std::string("verdict_along_curve is not the recomputed ") + stability_text(v));
   ++items;
 }

@@ -5,7 +5,9 @@
 
 #include "certify/certify.hpp"
 #include "check/parts.hpp"
+#include "check/derived.hpp"
 #include "check/reading.hpp"
+#include <iterator>
 #include "diagram/trace.hpp"
 #include "model/first_approximation.hpp"
 #include "util/parallel.hpp"
@@ -34,9 +36,11 @@ chain_kind kind_of(const std::string& k) {
 
 }  // namespace
 
-void check_chain(int l, const json::value& chain, int threads, int& items) {
-  const chain_kind k = kind_of(need_string(chain, "kind"));
+void check_chain(int l, const json::value& chain, chain_kind k, int threads, int& items) {
+  if (kind_of(need_string(chain, "kind")) != k)
+    fail(check_item::derived, "a chain of kind '" + need_string(chain, "kind") + "' where the certificate's chain is of kind '" + chain_kind_text(k) + "'");
   const std::string name = "region " + std::to_string(l) + " " + chain_kind_text(k);
+  if (need_string(chain, "guarantee") != chain_guarantee_text(k, l)) fail(check_item::derived, name + ": the guarantee is not the one its boxes are proved to have");
   const json::array& boxes = need_array(chain, "boxes");
   std::vector<curve_box> bx;
   for (const json::value& b : boxes) bx.push_back(exact_curve_box(b));
@@ -64,12 +68,27 @@ bool is_diagram_certificate(const json::value& doc) {
   return k && k->as_string() && *k->as_string() == "diagram";
 }
 
+// A region's chains: the border, the resonance curve and delta = 0, in that order (their kinds derived).
+void check_region_chains(int l, const json::value& r, int threads, int& items) {
+  const json::array& chains = need_array(r, "chains");
+  constexpr chain_kind order[] = {chain_kind::border, chain_kind::resonance, chain_kind::delta_zero};
+  if (chains.size() != std::size(order)) fail(check_item::derived, "region " + std::to_string(l) + " has " + std::to_string(chains.size()) + " chains, not the border, resonance and delta_zero ones");
+  for (size_t k = 0; k < chains.size(); ++k) check_chain(l, chains[k], order[k], threads, items);
+}
+
 void check_diagram(const json::value& doc, const check_options& opts, int& items) {
+  need_string(doc, "kind");  // "diagram": the kind (kind_of)
+  if (need_string(doc, "box_arithmetic") != interval_traits<idouble>::name) fail(check_item::format, "the chains' boxes are rechecked in double intervals, not " + need_string(doc, "box_arithmetic"));
+  for (const char* key : provenance_keys) provenance(doc, key);
   for (const json::value& r : need_array(doc, "regions")) {
     const long long l = need_integer(r, "region");
     if (l < 1 || l > max_region) fail(check_item::region, "region " + std::to_string(l));
-    for (const json::value& chain : need_array(r, "chains")) check_chain(static_cast<int>(l), chain, opts.threads, items);
-    const certify_result c = check_certify(need(r, "resonance_certificate"), opts, items);
+    check_region_chains(static_cast<int>(l), r, opts.threads, items);
+    const json::value& rc = need(r, "resonance_certificate");
+    const certify_result c = check_certify(rc, opts, items);
+    // rechecked as a certify certificate is, and read as strictly: its unread fields are refused once
+    // certify certificates are read strictly (reads_strictly), and are those of a certify certificate until then
+    if (!reads_strictly(certificate_kind::certify)) rc.mark_read();
     if (c.region != l) fail(check_item::region, "the resonance certificate of region " + std::to_string(l) + " is for region " + std::to_string(c.region));
   }
 }

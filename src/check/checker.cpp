@@ -412,7 +412,9 @@ certificate_kind check_detail::kind_of(const json::value& doc) {
 bool check_detail::reads_strictly(certificate_kind k) {
   switch (k) {
     case certificate_kind::evaluation:
-    case certificate_kind::physical: return true;
+    case certificate_kind::physical:
+    case certificate_kind::dashed:
+    case certificate_kind::diagram: return true;
     default: return false;
   }
 }

@@ -9,6 +9,7 @@ namespace diskcert {
 struct certify_result;
 struct plane_result;
 struct curve_box;
+enum class chain_kind;
 }
 
 namespace diskcert::check_detail {
@@ -34,8 +35,11 @@ json::value read_box_list_file(const json::value& cert, const check_options& opt
 // A dashed-curve certificate (check_dashed.cpp): its chain, every node of every chain box's tree and every
 // special point recomputed, the counts and the verdict.
 void check_dashed(const json::value& doc, const check_options& opts, int& items);
-// A chain {kind, boxes (exact ends), gaps} of region l: every box's guarantee and the chain's order (check_diagram.cpp).
-void check_chain(int l, const json::value& chain, int threads, int& items);
+// A chain {kind, guarantee, boxes (exact ends), gaps} of region l whose kind k is derived from where it
+// stands (a dashed certificate's chain is of kind delta_zero; a diagram region's chains are border,
+// resonance, delta_zero in that order): the recorded kind and guarantee must be k's, every box has
+// k's guarantee, and the chain's order (check_diagram.cpp).
+void check_chain(int l, const json::value& chain, chain_kind k, int threads, int& items);
 // Exact (hexadecimal) ends that must be doubles.
 double exact_double(const json::value& b, const std::string& key);
 curve_box exact_curve_box(const json::value& b);

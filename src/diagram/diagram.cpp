@@ -232,13 +232,12 @@ json::value diagram_json(const diagram_result& d) {
       for (const auto& b : c->boxes)
         boxes.push_back(json::object{{"a_lo", exact_hex(mp_real(b.a_lo))}, {"a_hi", exact_hex(mp_real(b.a_hi))},
                                      {"b_lo", exact_hex(mp_real(b.b_lo))}, {"b_hi", exact_hex(mp_real(b.b_hi))}});
-      chains.push_back(json::object{{"kind", c->kind}, {"guarantee", c->guarantee}, {"gaps", c->gaps}, {"start", c->start_note},
-                                    {"end", c->end_note}, {"boxes", boxes}});
+      // the tracer's notes on where and why a chain stops are in diagram.md only: the checker derives neither
+      chains.push_back(json::object{{"kind", c->kind}, {"guarantee", c->guarantee}, {"gaps", c->gaps}, {"boxes", boxes}});
     }
     regions.push_back(json::object{{"region", r.region}, {"chains", chains}, {"resonance_certificate", certify_json(r.resonance_certificate)}});
   }
   return json::object{{"kind", "diagram"},
-                      {"options", json::object{{"regions", d.options.regions}, {"b_max", d.options.b_max}, {"cells", d.options.cells}}},
                       {"box_arithmetic", interval_traits<idouble>::name},
                       {"regions", regions},
                       {"software", software_json()},

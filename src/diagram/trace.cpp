@@ -97,6 +97,17 @@ int edge_sign(double lo, double hi, double b) {
 
 }  // namespace
 
+std::string chain_guarantee_text(chain_kind k, int l) {
+  switch (k) {
+    case chain_kind::border: return std::string("the graph of b = ") + (l % 2 ? "tan a / a" : "-cot a / a") + " (|A| = 1, (5.4)) over each a-cell lies in its box";
+    case chain_kind::resonance: return "the graph of b = -cot 2a / a (A = 0, 4 lambda = " + std::to_string(2 * l - 1) + ") over each a-cell lies in its box";
+    case chain_kind::delta_zero:
+      return "delta < 0 on the whole bottom edge and delta > 0 on the whole top edge of each box (double intervals, thick edges): "
+             "every vertical line of the box meets delta = 0";
+  }
+  return "";
+}
+
 const char* chain_kind_text(chain_kind k) {
   switch (k) {
     case chain_kind::border: return "border";
@@ -122,7 +133,7 @@ traced_curve trace_border(int l, double b_max) {
   traced_curve c = trace_explicit(explicit_curve(chain_kind::border, l), lo, hi, b_max);
   c.kind = chain_kind_text(chain_kind::border);
   c.region = l;
-  c.guarantee = std::string("the graph of b = ") + (l % 2 ? "tan a / a" : "-cot a / a") + " (|A| = 1, (5.4)) over each a-cell lies in its box";
+  c.guarantee = chain_guarantee_text(chain_kind::border, l);
   return c;
 }
 
@@ -131,7 +142,7 @@ traced_curve trace_resonance(int l, double b_max) {
   traced_curve c = trace_explicit(explicit_curve(chain_kind::resonance, l), lo, hi, b_max);
   c.kind = chain_kind_text(chain_kind::resonance);
   c.region = l;
-  c.guarantee = "the graph of b = -cot 2a / a (A = 0, 4 lambda = " + std::to_string(2 * l - 1) + ") over each a-cell lies in its box";
+  c.guarantee = chain_guarantee_text(chain_kind::resonance, l);
   return c;
 }
 
@@ -224,8 +235,7 @@ traced_curve trace_delta_zero(int l, double b_max, const progress_fn& progress, 
   traced_curve c;
   c.kind = chain_kind_text(chain_kind::delta_zero);
   c.region = l;
-  c.guarantee = "delta < 0 on the whole bottom edge and delta > 0 on the whole top edge of each box (double intervals, thick edges): "
-                "every vertical line of the box meets delta = 0";
+  c.guarantee = chain_guarantee_text(chain_kind::delta_zero, l);
   const auto t0 = std::chrono::steady_clock::now();
   const auto [s_lo, s_hi] = strip_inner(l);
   const double margin = (s_hi - s_lo) * 1e-3;

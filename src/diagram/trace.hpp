@@ -34,6 +34,9 @@ struct curve_box {
 enum class chain_kind { border, resonance, delta_zero };
 // The contract names: "border", "resonance", "delta_zero" (traced_curve::kind, the CSV's and JSON's kind).
 const char* chain_kind_text(chain_kind k);
+// What every box of a chain of kind k in region l guarantees, in words (the one text of the tracers,
+// the certificates and the checker, which requires a recorded chain's guarantee to be this one).
+std::string chain_guarantee_text(chain_kind k, int l);
 
 // Whether the box has the guarantee of its kind in region l (above), proved again from its exact
 // ends: what the tracers require of every box they keep, and what the checker asks of every box of

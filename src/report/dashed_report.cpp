@@ -11,12 +11,16 @@ namespace diskcert {
 
 namespace {
 
-json::value exact_box(const curve_box& x) {
+json::value exact_box(const curve_box& x) { return exact_box_json(x); }
+
+}  // namespace
+
+json::value exact_box_json(const curve_box& x) {
   return json::object{{"a_lo", exact_hex(mp_real(x.a_lo))}, {"a_hi", exact_hex(mp_real(x.a_hi))},
                       {"b_lo", exact_hex(mp_real(x.b_lo))}, {"b_hi", exact_hex(mp_real(x.b_hi))}};
 }
 
-json::value special_json(const special_point& p) {
+json::value special_point_json(const special_point& p) {
   json::object o{{"kind", special_kind_text(p.kind)},
                  {"located", p.located},
                  {"a", enclosure_json(idouble(p.box.a_lo, p.box.a_hi))},
@@ -34,12 +38,14 @@ json::value special_json(const special_point& p) {
                                          {"psi_on_left_edge", enclosure_json(p.psi_left)},
                                          {"psi_on_right_edge", enclosure_json(p.psi_right)},
                                          {"dpsi_along_curve_on_box", enclosure_json(p.psi_along)}});
+    if (!p.note.empty()) o.emplace_back("note", p.note);  // why its verdict is undecided
   } else {
     o.emplace_back("verdict", stability_text(stability::undecided));
   }
-  if (!p.note.empty()) o.emplace_back("note", p.note);
   return o;
 }
+
+namespace {
 
 const char* psi_text(special_kind k) {
   switch (k) {
@@ -105,51 +111,59 @@ std::string covered_end(const dashed_result& r, bool lower, int digits) {
 }
 }  // namespace
 
+const char* dashed_statement_text() {
+  return "every point of delta = 0 inside the chain's boxes and outside the special points' boxes is stable (beta2 != 0, A not 0, "
+                 "+-1/2, +-1); each special point is the only one of its kind in its box and decided by its own criterion; in a 1:6, 1:3 "
+                 "or beta2_zero box every point of delta = 0 is stable (the criterion holds over the whole box), in a crossing box only "
+                 "the crossing itself is decided (unstable, by (6.9)) and its other points are not";
+}
+
+const char* dashed_method_text() {
+  return "map route (the exact impact map's jets and their Lie normal form) in first-order linear models over each box, "
+         "double intervals with outward rounding; degree 3 for A and beta1, 5 for beta2 and g60, 7 for beta3";
+}
+
+// A leaf: its outcome and box; where beta1 = 0 can be in it (tested) unless special or undecided (an
+// undecided leaf claims nothing; why it stayed undecided is in the text and Markdown); a stable leaf's A
+// and beta2 over its tested part.
+json::value dashed_leaf_json(const dashed_box& x) {
+  json::object l{{"outcome", box_outcome_text(x.outcome)}, {"box", exact_box(x.box)}};
+  if (x.outcome == box_outcome::stable || x.outcome == box_outcome::empty) l.emplace_back("tested", exact_box(x.tested));
+  if (x.outcome == box_outcome::stable) {
+    l.emplace_back("A", enclosure_json(x.A));
+    l.emplace_back("beta2", enclosure_json(x.beta2));
+  }
+  return l;
+}
+
+json::value dashed_split_json(const dashed_box& x) {
+  return json::object{{"box", exact_box(x.box)}, {"tested", exact_box(x.tested)}, {"direction", x.split == 0 ? "a" : (x.split == 1 ? "b" : "longer")}};
+}
+
 json::value dashed_json(const dashed_result& r) {
   json::object o{{"certificate", "dashed"}, {"region", r.options.region}};
   o.emplace_back("boxes", static_cast<long>(r.boxes.size()));
   o.emplace_back("undecided_boxes", r.undecided_boxes);
   o.emplace_back("box_counts", json::object{{"stable", r.stable_boxes}, {"empty", r.empty_boxes}, {"special", r.special_boxes}, {"undecided", r.undecided_boxes}});
   json::array specials;
-  for (const auto& p : r.special_points) specials.push_back(special_json(p));
+  for (const auto& p : r.special_points) specials.push_back(special_point_json(p));
   o.emplace_back("special_points", specials);
   o.emplace_back("verdict_along_curve", stability_text(r.verdict_along_curve));
   o.emplace_back("covered", json::object{{"lo", covered_end(r, true, 17)}, {"hi", covered_end(r, false, 17)}});
-  o.emplace_back("statement",
-                 "every point of delta = 0 inside the chain's boxes and outside the special points' boxes is stable (beta2 != 0, A not 0, "
-                 "+-1/2, +-1); each special point is the only one of its kind in its box and decided by its own criterion; in a 1:6, 1:3 "
-                 "or beta2_zero box every point of delta = 0 is stable (the criterion holds over the whole box), in a crossing box only "
-                 "the crossing itself is decided (unstable, by (6.9)) and its other points are not");
+  o.emplace_back("statement", dashed_statement_text());
   json::array chain_boxes;
   for (const curve_box& b : r.chain.boxes) chain_boxes.push_back(exact_box(b));
   o.emplace_back("chain", json::object{{"kind", chain_kind_text(chain_kind::delta_zero)},
-                                       {"cells", r.options.cells},
-                                       {"b_max", r.options.b_max},
                                        {"boxes", chain_boxes},
                                        {"gaps", r.chain.gaps},
-                                       {"guarantee", r.chain.guarantee},
-                                       {"start_note", r.chain.start_note},
-                                       {"end_note", r.chain.end_note}});
+                                       {"guarantee", chain_guarantee_text(chain_kind::delta_zero, r.options.region)}});
   json::array leaves;
-  for (const auto& x : r.boxes) {
-    json::object l{{"outcome", box_outcome_text(x.outcome)}, {"box", exact_box(x.box)}};
-    if (x.outcome != box_outcome::special) l.emplace_back("tested", exact_box(x.tested));
-    if (x.outcome == box_outcome::stable) {
-      l.emplace_back("A", enclosure_json(x.A));
-      l.emplace_back("beta2", enclosure_json(x.beta2));
-    }
-    if (x.outcome == box_outcome::undecided) l.emplace_back("why", x.note);
-    leaves.push_back(l);
-  }
+  for (const auto& x : r.boxes) leaves.push_back(dashed_leaf_json(x));
   o.emplace_back("leaves", leaves);
   json::array splits;
-  for (const auto& x : r.splits)
-    splits.push_back(json::object{{"box", exact_box(x.box)}, {"tested", exact_box(x.tested)}, {"direction", x.split == 0 ? "a" : (x.split == 1 ? "b" : "longer")}});
+  for (const auto& x : r.splits) splits.push_back(dashed_split_json(x));
   o.emplace_back("splits", splits);
-  o.emplace_back("max_depth", r.options.max_depth);
-  o.emplace_back("method",
-                 "map route (the exact impact map's jets and their Lie normal form) in first-order linear models over each box, "
-                 "double intervals with outward rounding; degree 3 for A and beta1, 5 for beta2 and g60, 7 for beta3");
+  o.emplace_back("method", dashed_method_text());
   o.emplace_back("timings", json::array{json::object{{"step", "trace the chain"}, {"seconds", r.trace_seconds}},
                                         json::object{{"step", "special points"}, {"seconds", r.special_seconds}},
                                         json::object{{"step", "boxes"}, {"seconds", r.boxes_seconds}}});
