@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "check/parts.hpp"
+#include "check/derived.hpp"
 #include "check/reading.hpp"
 #include "plane/cover.hpp"
 #include "plane/plane.hpp"
@@ -29,6 +30,35 @@ json::value read_box_list_file(const json::value& cert, const check_options& opt
   }
 }
 
+namespace {
+
+bool same(const idouble& x, const idouble& y) { return x.lower() == y.lower() && x.upper() == y.upper(); }
+
+// The a-range a result covers, derived: a tile's from its index and count (its share of the columns, as
+// plane_certify and plane merge cut them), the whole rectangle's otherwise; the recorded one must be it.
+void require_tile_range(const plane_result& r, const plane_rectangle& R) {
+  idouble derived = R.a;
+  if (r.options.tiles > 1) {
+    const std::vector<idouble> cols = plane_columns(R, r.options.tiles);
+    const auto [first, last] = tile_columns(cols.size(), r.options.tiles, r.options.tile);
+    derived = idouble(cols[first].lower(), cols[last - 1].upper());
+  }
+  if (!same(derived, r.tile_a))
+    fail(check_item::derived, "the a-range of tile " + std::to_string(r.options.tile) + " of " + std::to_string(r.options.tiles) +
+                                  " is not its share of the columns (a tile's a-range is derived from its index and count)");
+}
+
+// The counts by kind, the number of chains and the verdict, each with its own message.
+void require_tally(const json::value& doc, const plane_result& r) {
+  const json::value& counts = need(doc, "boxes");
+  for (size_t k = 0; k < r.count.size(); ++k)
+    if (need_integer(counts, plane_kind_text(static_cast<plane_kind>(k))) != r.count[k]) fail(check_item::verdict, std::string("the count of ") + plane_kind_text(static_cast<plane_kind>(k)) + " boxes differs");
+  if (static_cast<size_t>(need_array(doc, "chains").size()) != r.chains.size()) fail(check_item::verdict, "the number of delta = 0 chains differs");
+  if (need_string(doc, "verdict") != (r.certified ? "certified" : "undecided")) fail(check_item::verdict, "the plane's verdict computed again differs");
+}
+
+}  // namespace
+
 plane_result check_plane(const json::value& doc, const check_options& opts, int& items) {
   plane_result r;
   try {
@@ -37,8 +67,8 @@ plane_result check_plane(const json::value& doc, const check_options& opts, int&
     fail(check_item::format, e.what());
   }
   const plane_rectangle R = plane_rectangle_of(r.options.region, r.options.b_min, r.options.b_max);
-  const auto same = [](const idouble& x, const idouble& y) { return x.lower() == y.lower() && x.upper() == y.upper(); };
   if (!same(R.a, r.a_range) || !same(R.b, r.b_range)) fail(check_item::plane_cover, "the rectangle is not the one of the region and set");
+  require_tile_range(r, R);
   std::vector<cover_box> cover;
   for (const auto& x : r.boxes) cover.push_back({x.a.lower(), x.a.upper(), x.b.lower(), x.b.upper()});
   const plane_cover_result c = check_plane_cover(cover, {r.tile_a.lower(), r.tile_a.upper(), R.b.lower(), R.b.upper()});
@@ -52,11 +82,10 @@ plane_result check_plane(const json::value& doc, const check_options& opts, int&
   }
   items += static_cast<int>(r.boxes.size());
   plane_tally(r);
-  const json::value& counts = need(doc, "boxes");
-  for (size_t k = 0; k < r.count.size(); ++k)
-    if (need_integer(counts, plane_kind_text(static_cast<plane_kind>(k))) != r.count[k]) fail(check_item::verdict, std::string("the count of ") + plane_kind_text(static_cast<plane_kind>(k)) + " boxes differs");
-  if (static_cast<size_t>(need_array(doc, "chains").size()) != r.chains.size()) fail(check_item::verdict, "the number of delta = 0 chains differs");
-  if (need_string(doc, "verdict") != (r.certified ? "certified" : "undecided")) fail(check_item::verdict, "the plane's verdict computed again differs");
+  require_tally(doc, r);
+  // everything else derived from the set and the proved boxes: the set's decimals, the chains, the
+  // areas, the texts; provenance and the run's statistics carried
+  require_derived(doc, plane_json(r, true), "", {"software", "run", "timings", "seconds", "evaluated", "max_boxes", "merged_from_tiles"}, enclosure_match::exact);
   ++items;
   return r;
 }

@@ -370,7 +370,11 @@ void check_claim_report(const json::value& doc, const check_options& opts, int& 
   const json::value& cert = need(doc, "certificate");
   claim_verdict v;
   if (cl.kind == claim_kind::plane) {
-    v = judge_plane(cl, check_plane(read_box_list_file(cert, opts), opts, items));
+    // -- the box list, from its own file, read as strictly as a plane certificate (check_plane.cpp)
+    const json::value list = read_box_list_file(cert, opts);
+    v = judge_plane(cl, check_plane(list, opts, items));
+    if (reads_strictly(certificate_kind::plane)) refuse_unread(list, need_string(cert, "box_list_file") + ": ");
+    // --
   } else if (cl.is_derivation()) {
     if (!is_derivation_certificate(cert)) fail(check_item::format, "a derivation claim needs a derivation certificate");
     v = judge_derivation(cl, check_derivation_doc(cert, &cl.derivation, items));
@@ -414,7 +418,8 @@ bool check_detail::reads_strictly(certificate_kind k) {
     case certificate_kind::evaluation:
     case certificate_kind::physical:
     case certificate_kind::dashed:
-    case certificate_kind::diagram: return true;
+    case certificate_kind::diagram:
+    case certificate_kind::plane: return true;
     default: return false;
   }
 }

@@ -38,37 +38,41 @@ bool is_enclosure(const json::value& v) {
   fail(check_item::derived, "'" + path + "' " + what + " (the checker derives it from what it re-proves)");
 }
 
-void compare(const json::value& rec, const json::value& der, const std::string& path, carried_keys carried);
+struct rules {
+  carried_keys carried;
+  enclosure_match enclosures;
+};
+void compare(const json::value& rec, const json::value& der, const std::string& path, const rules& how);
 
-void compare_objects(const json::value& rec, const json::value& der, const std::string& path, carried_keys carried) {
+void compare_objects(const json::value& rec, const json::value& der, const std::string& path, const rules& how) {
   if (!rec.as_object()) differs(path, "is not an object");
   for (const auto& [key, d] : *der.as_object()) {
     const std::string p = path.empty() ? key : path + "." + key;
-    if (is_carried(key, carried)) {
+    if (is_carried(key, how.carried)) {
       if (const json::value* r = rec.find(key)) r->mark_read();
       continue;
     }
     const json::value* r = rec.find(key);
     if (!r) differs(p, "is missing");
-    compare(*r, d, p, carried);
+    compare(*r, d, p, how);
   }
   for (const auto& [key, r] : *rec.as_object())
-    if (!der.peek(key) && !is_carried(key, carried)) differs(path.empty() ? key : path + "." + key, "is not part of the certificate derived");
+    if (!der.peek(key) && !is_carried(key, how.carried)) differs(path.empty() ? key : path + "." + key, "is not part of the certificate derived");
 }
 
-void compare(const json::value& rec, const json::value& der, const std::string& path, carried_keys carried) {
-  if (is_enclosure(der)) {
+void compare(const json::value& rec, const json::value& der, const std::string& path, const rules& how) {
+  if (how.enclosures == enclosure_match::containing && is_enclosure(der)) {
     if (!is_enclosure(rec)) differs(path, "is not an enclosure {lo, hi}");
     rec.mark_read();  // both of its ends compared below
     if (!decimal_at_most(*rec.peek("lo")->as_string(), *der.peek("lo")->as_string()) || !decimal_at_most(*der.peek("hi")->as_string(), *rec.peek("hi")->as_string()))
       fail(check_item::enclosure, "the recorded enclosure '" + path + "' does not contain the recomputed one");
     return;
   }
-  if (der.as_object()) return compare_objects(rec, der, path, carried);
+  if (der.as_object()) return compare_objects(rec, der, path, how);
   if (const json::array* da = der.as_array()) {
     const json::array* ra = rec.as_array();
     if (!ra || ra->size() != da->size()) differs(path, "has not the derived number of elements (" + std::to_string(da->size()) + ")");
-    for (size_t i = 0; i < da->size(); ++i) compare((*ra)[i], (*da)[i], path + "[" + std::to_string(i) + "]", carried);
+    for (size_t i = 0; i < da->size(); ++i) compare((*ra)[i], (*da)[i], path + "[" + std::to_string(i) + "]", how);
     return;
   }
   rec.mark_read();
@@ -77,9 +81,9 @@ void compare(const json::value& rec, const json::value& der, const std::string& 
 
 }  // namespace
 
-void require_derived(const json::value& recorded, const json::value& derived, const std::string& where, carried_keys carried) {
+void require_derived(const json::value& recorded, const json::value& derived, const std::string& where, carried_keys carried, enclosure_match m) {
   const json::value d = json::parse(derived.dump(-1));  // numbers as a certificate's reader sees them
-  compare(recorded, d, where, carried);
+  compare(recorded, d, where, rules{carried, m});
 }
 
 }  // namespace diskcert::check_detail

@@ -65,21 +65,24 @@ plane_result parsed_tile(const std::string& text, const std::string& where) {
   }
 }
 
-// The merge of tile results (plane/merge.hpp): the merged certificate written to `target`, printed;
-// exit 0 certified, 5 undecided, 7 refused (what fails on out).
+// The merge of tile results (plane/merge.hpp), every box proved again on `threads` threads: the merged
+// certificate written to `target`, printed; exit 0 certified, 5 undecided, 7 refused (what fails on out).
 // Where a merged certificate is written: the file itself, or plane_regionL.json and .svg in a directory.
 struct merge_target {
   enum class kind { file, directory } into;
   std::string path;
 };
 
-int merge_and_print(std::vector<plane_result> tiles, const std::optional<merge_target>& target, const std::string& format, std::ostream& out) {
-  const plane_merge_result m = plane_merge(std::move(tiles));
+int merge_and_print(std::vector<plane_result> tiles, const std::optional<merge_target>& target, const std::string& format, int threads, std::ostream& out) {
+  const plane_merge_result m = plane_merge(std::move(tiles), threads);
   if (!m.ok()) {
     std::ostringstream why;
     why << "diskcert plane merge: refused: " << plane_merge_status_text(m.status);
     if (m.tile >= 0) why << " (tile " << m.tile << ")";
     if (m.status == plane_merge_status::cover_fails) why << ": " << plane_cover_text(m.cover.status) << " near a = " << exact_hex(mp_real(m.cover.a)) << ", b = " << exact_hex(mp_real(m.cover.b));
+    if (m.box)
+      why << ": the " << plane_kind_text(m.box->kind) << " box a in [" << exact_hex(mp_real(m.box->a.lower())) << ", " << exact_hex(mp_real(m.box->a.upper())) << "], b in ["
+          << exact_hex(mp_real(m.box->b.lower())) << ", " << exact_hex(mp_real(m.box->b.upper())) << "]";
     out << why.str() << "\n";
     return 7;
   }
@@ -98,7 +101,8 @@ int merge_and_print(std::vector<plane_result> tiles, const std::optional<merge_t
 int cmd_plane_merge(const std::vector<std::string>& args, std::ostream& out) {
   if (args.size() < 2 || args[1].rfind("--", 0) == 0) throw usage_error("plane merge DIR: the directory of tile certificates is required");
   const std::string dir = args[1];
-  const option_map o(std::vector<std::string>(args.begin() + 2, args.end()), {{"out", true}, {"format", true}});
+  const option_map o(std::vector<std::string>(args.begin() + 2, args.end()), {{"out", true}, {"format", true}, {"threads", true}});
+  const int threads = parse_threads(o);
   const std::string format = checked_format(o);
   if (!std::filesystem::is_directory(dir)) throw usage_error("plane merge: '" + dir + "' is not a directory");
   const std::regex name(R"(plane_region[0-9]+_tile[0-9]+of[0-9]+\.json)");
@@ -108,8 +112,8 @@ int cmd_plane_merge(const std::vector<std::string>& args, std::ostream& out) {
   std::sort(files.begin(), files.end());
   std::vector<plane_result> tiles;
   for (const auto& f : files) tiles.push_back(parsed_tile(read_text_file(f.string()), f.string()));
-  if (o.has("out")) return merge_and_print(std::move(tiles), merge_target{merge_target::kind::file, *o.get("out")}, format, out);
-  return merge_and_print(std::move(tiles), merge_target{merge_target::kind::directory, dir}, format, out);
+  if (o.has("out")) return merge_and_print(std::move(tiles), merge_target{merge_target::kind::file, *o.get("out")}, format, threads, out);
+  return merge_and_print(std::move(tiles), merge_target{merge_target::kind::directory, dir}, format, threads, out);
 }
 
 plane_tile_driver& tile_driver() {
@@ -139,7 +143,7 @@ int run_driven(plane_options po, const option_map& o, const std::string& format,
   }
   std::optional<merge_target> target;
   if (o.has("out")) target = merge_target{merge_target::kind::directory, *o.get("out")};
-  return merge_and_print(std::move(tiles), target, format, out);
+  return merge_and_print(std::move(tiles), target, format, po.threads, out);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@ const char* plane_merge_status_text(plane_merge_status s) {
     case plane_merge_status::missing_tile: return "a tile is missing";
     case plane_merge_status::wrong_tile_range: return "a tile's a-range is not its share of the columns";
     case plane_merge_status::cover_fails: return "the boxes do not tile the rectangle";
+    case plane_merge_status::unproved_box: return "a box does not have the guarantee of its kind when proved again";
   }
   return "";
 }
@@ -26,7 +27,7 @@ bool same_set(const plane_result& x, const plane_result& y) {
 }
 }  // namespace
 
-plane_merge_result plane_merge(std::vector<plane_result> tiles) {
+plane_merge_result plane_merge(std::vector<plane_result> tiles, int threads) {
   plane_merge_result m;
   if (tiles.empty()) return m;
   for (const auto& t : tiles)
@@ -68,6 +69,11 @@ plane_merge_result plane_merge(std::vector<plane_result> tiles) {
   }
   m.cover = check_plane_cover(cover, {R.a.lower(), R.a.upper(), R.b.lower(), R.b.upper()});
   if (m.cover.status != plane_cover_status::tiles) { m.status = plane_merge_status::cover_fails; return m; }
+  if (const auto k = first_unproved_box(r, threads)) {  // nothing of a tile is taken on trust
+    m.box = r.boxes[*k];
+    m.status = plane_merge_status::unproved_box;
+    return m;
+  }
   plane_tally(r);
   m.status = plane_merge_status::merged;
   return m;

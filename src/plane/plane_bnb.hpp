@@ -325,7 +325,8 @@ int edge_sign(const F& f, const I& a, double b, int depth) {
 //   outside: |A| > 1 - eta on it; excluded: A not certainly inside and one corner certainly inside, one
 //   certainly outside; stable / resonance: A certainly inside (stable: and 0 not in A), and delta != 0
 //   by the box form, or d delta/db != 0 and the edges of one certified sign; zero_curve: A certainly
-//   inside, d delta/db != 0, the bottom edge of sign bottom_sign and the top edge of the other;
+//   inside, d delta/db != 0, the bottom edge of sign bottom_sign and the top edge of the other, and
+//   meets_resonance exactly when the enclosure of A over the box contains 0 (as the search decides it);
 //   undecided: nothing to check (true).
 template <class I, class F>
 bool verify_plane_box(const F& f, const plane_box<I>& x, double eta) {
@@ -342,6 +343,7 @@ bool verify_plane_box(const F& f, const plane_box<I>& x, double eta) {
     default: break;
   }
   if (!certainly_inside(A, eta) || (x.kind == plane_kind::stable && boost::numeric::zero_in(A))) return false;
+  if (x.kind == plane_kind::zero_curve && x.meets_resonance != boost::numeric::zero_in(A)) return false;
   try {
     const plane_enclosure<I> e = f.delta(x.a, x.b);
     if (x.kind != plane_kind::zero_curve && sign_of(e.value) != 0) return true;

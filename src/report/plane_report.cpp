@@ -26,7 +26,6 @@ json::value end_json(const plane_chain_end& e) {
                       {"next_to", e.next_to.empty() ? json::value("the rectangle's edge") : json::value(next)}};
 }
 
-const char* const taylor_form = "Taylor form (second order)";
 const char* const method_text =
     "2-D branch and bound in double intervals: A (5.3) by its mean value form in a and b over each box; kappa^4 delta by "
     "Taylor's theorem to second order (gradient at the midpoint, Hessian over the box by second-order forward differentiation "
@@ -34,18 +33,12 @@ const char* const method_text =
     "top edge enclosures (second order in a); zero_curve: d(kappa^4 delta)/db != 0 on the box and opposite certified signs on its "
     "bottom and top edges";
 
+// A box: its exact ends and kind; a zero_curve box also the sign of kappa^4 delta on its bottom edge and
+// whether A = 0 may meet it.  Its deciding enclosures are not written: the checker and plane merge prove
+// every kind again from the box's ends alone (verify_plane_box), which also gives those two.
 json::value box_json(const plane_box<idouble>& x) {
-  json::object o{{"a", exact_pair(x.a)}, {"b", exact_pair(x.b)}, {"kind", plane_kind_text(x.kind)}, {"A", enclosure_json(x.A)}};
-  if (x.kind == plane_kind::stable || x.kind == plane_kind::resonance) {
-    o.emplace_back("kappa4_delta", enclosure_json(x.value));
-    o.emplace_back("kappa4_delta_by", x.by_edges ? "hull of the edges (monotone in b)" : taylor_form);
-  }
-  if (x.by_edges || x.kind == plane_kind::zero_curve) {
-    o.emplace_back("kappa4_delta_bottom", enclosure_json(x.bottom));
-    o.emplace_back("kappa4_delta_top", enclosure_json(x.top));
-  }
+  json::object o{{"a", exact_pair(x.a)}, {"b", exact_pair(x.b)}, {"kind", plane_kind_text(x.kind)}};
   if (x.kind == plane_kind::zero_curve) {
-    o.emplace_back("d_kappa4_delta_db", enclosure_json(x.value));
     o.emplace_back("bottom_sign", x.bottom_sign);
     o.emplace_back("meets_resonance", x.meets_resonance);
   }
@@ -213,15 +206,6 @@ idouble exact_pair_of(const json::value& v, const std::string& key) {
   if (!(lo <= hi)) bad(key + ": lo above hi");
   return idouble(lo, hi);
 }
-// An outward decimal enclosure {lo, hi}, enclosed again in doubles (lo rounded down, hi up).
-idouble decimal_pair_of(const json::value& v, const std::string& key) {
-  const json::value& p = field(v, key);
-  try {
-    return idouble(parse_interval<idouble>(text_of(p, "lo")).lower(), parse_interval<idouble>(text_of(p, "hi")).upper());
-  } catch (const std::invalid_argument&) {
-    bad(key + ": not a decimal enclosure");
-  }
-}
 plane_kind kind_of(const std::string& k) {
   for (int i = 0; i < 6; ++i)
     if (k == plane_kind_text(static_cast<plane_kind>(i))) return static_cast<plane_kind>(i);
@@ -230,17 +214,7 @@ plane_kind kind_of(const std::string& k) {
 plane_box<idouble> box_of(const json::value& v) {
   plane_box<idouble> x{exact_pair_of(v, "a"), exact_pair_of(v, "b")};
   x.kind = kind_of(text_of(v, "kind"));
-  x.A = decimal_pair_of(v, "A");
-  if (x.kind == plane_kind::stable || x.kind == plane_kind::resonance) {
-    x.value = decimal_pair_of(v, "kappa4_delta");
-    x.by_edges = text_of(v, "kappa4_delta_by") != taylor_form;
-  }
-  if (x.by_edges || x.kind == plane_kind::zero_curve) {
-    x.bottom = decimal_pair_of(v, "kappa4_delta_bottom");
-    x.top = decimal_pair_of(v, "kappa4_delta_top");
-  }
   if (x.kind == plane_kind::zero_curve) {
-    x.value = decimal_pair_of(v, "d_kappa4_delta_db");
     x.bottom_sign = static_cast<int>(integer_of(v, "bottom_sign"));
     const auto m = field(v, "meets_resonance").as_bool();
     if (!m || (x.bottom_sign != 1 && x.bottom_sign != -1)) bad("a zero_curve box without bottom_sign +-1 or meets_resonance");
@@ -270,6 +244,11 @@ plane_result read_plane_certificate(const json::value& j) {
     o.tile = static_cast<int>(index);
     o.tiles = static_cast<int>(of);
     r.tile_a = exact_pair_of(*t, "a");
+  }
+  if (const json::value* m = j.find("merged_from_tiles")) {
+    const auto n = m->as_integer();
+    if (!n || *n < 1 || *n > 100000) bad("merged_from_tiles out of 1..100000");
+    r.merged_tiles = static_cast<int>(*n);
   }
   r.evaluated = integer_of(j, "evaluated");
   if (const auto sec = field(j, "seconds").as_number()) r.seconds = *sec;

@@ -10,7 +10,9 @@ namespace diskcert {
 // JSON keys: region, set {eta, b_min, b_max, definition}, rectangle, boxes (counts by kind),
 // undecided_boxes, chains (each: boxes, a {lo, hi}, graph), area (certified_stable = the stable boxes, and by kind; rounded up), verdict
 // (certified | undecided), evaluated, method, software, seconds; with_list adds box_list (each box: exact
-// ends, kind, the enclosures that decide it).
+// ends and kind; a zero_curve box its bottom edge's sign and meets_resonance).  Every key is derived by
+// the checker from the set and the boxes (plane_json of the rechecked result), but the provenance:
+// software, seconds, and the run's statistics evaluated, max_boxes and merged_from_tiles.
 json::value plane_json(const plane_result& r, bool with_list);
 std::string plane_text(const plane_result& r);
 // The certificate in words (Markdown): the set, the verdict, the boxes by kind with what each proves,
@@ -21,9 +23,9 @@ std::string plane_markdown(const plane_result& r);
 std::string plane_svg(const plane_result& r);
 
 // A plane certificate written by plane_json(r, true) read back: options (region, the exact set,
-// tile), rectangle, evaluated, seconds and every box with its kind and deciding enclosures (decimal
-// enclosures widened to doubles outward).  Counts, areas, chains and the verdict are not read: they
-// are recomputed from the boxes (plane_tally).  input_error on anything malformed.
+// tile), rectangle, evaluated, merged_from_tiles, seconds and every box with its kind (and a zero_curve
+// box's bottom_sign and meets_resonance).  Counts, areas, chains and the verdict are not read: they are
+// recomputed from the boxes (plane_tally).  input_error on anything malformed.
 plane_result read_plane_certificate(const json::value& j);
 
 }  // namespace diskcert
