@@ -244,7 +244,10 @@ BOOST_AUTO_TEST_CASE(physical_parameters_map_by_4_8) {
   BOOST_TEST_REQUIRE(std::regex_search(v.out, mv, verdict));
   BOOST_TEST_REQUIRE(std::regex_search(h.out, mh, verdict));
   BOOST_TEST(mv[1].str() == mh[1].str());
-  BOOST_TEST(v.out.find("nearest_flagged") != std::string::npos);
+  // the nearest flagged points are a search's findings, which check cannot derive: in the text only
+  BOOST_TEST(v.out.find("nearest_flagged") == std::string::npos);
+  const auto t = run({"physical", "--radius", "0.08", "--spin", "30", "--axis", "vertical", "--height", "0.04", "--g", "9.81"});
+  BOOST_TEST(t.out.find("resonance curve") != std::string::npos, t.out);
   for (const auto& args : std::vector<std::vector<std::string>>{{"physical", "--radius", "0.1", "--spin", "10", "--height", "0.05"},
                                                                {"physical", "--radius", "-0.1", "--spin", "10", "--axis", "vertical", "--height", "0.05"},
                                                                {"physical", "--radius", "0.1", "--spin", "nan", "--axis", "vertical", "--height", "0.05"},

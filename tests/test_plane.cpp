@@ -292,7 +292,7 @@ BOOST_AUTO_TEST_CASE(tiles_merge_to_the_untiled_cover_and_a_broken_tile_set_is_r
   std::vector<plane_result> tiles;
   o.tiles = 3;
   for (o.tile = 0; o.tile < 3; ++o.tile) tiles.push_back(read_plane_certificate(json::parse(plane_json(plane_certify(o), true).dump())));
-  const plane_merge_result m = plane_merge(tiles);
+  const plane_merge_result m = plane_merge(tiles, 2);
   BOOST_TEST_REQUIRE(m.ok(), plane_merge_status_text(m.status));
   BOOST_TEST(m.merged.certified == whole.certified);
   BOOST_TEST(m.merged.count == whole.count);
@@ -300,7 +300,7 @@ BOOST_AUTO_TEST_CASE(tiles_merge_to_the_untiled_cover_and_a_broken_tile_set_is_r
   for (size_t i = 0; i < whole.boxes.size(); ++i) {
     const auto &x = m.merged.boxes[i], &y = whole.boxes[i];
     BOOST_TEST((x.a.lower() == y.a.lower() && x.a.upper() == y.a.upper() && x.b.lower() == y.b.lower() && x.b.upper() == y.b.upper() && x.kind == y.kind));
-    BOOST_TEST((x.A.lower() <= y.A.lower() && y.A.upper() <= x.A.upper()));  // read back outward
+    BOOST_TEST((x.kind != plane_kind::zero_curve || (x.bottom_sign == y.bottom_sign && x.meets_resonance == y.meets_resonance)));
   }
   const auto status = [&](auto change) { auto t = tiles; change(t); return plane_merge(t).status; };
   BOOST_TEST((status([](auto& t) { t.erase(t.begin() + 1); }) == plane_merge_status::missing_tile));

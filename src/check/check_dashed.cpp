@@ -121,10 +121,16 @@ std::array<long, 4> walk(const curve_box& root, const node_map& nodes, const std
   return counts;
 }
 
-// The covered a-range: recorded inward of the chain's ends.
+// The covered a-range: recorded inward of the chain's ends; [0, 0] (nothing) without a chain.
 void check_covered(const json::value& doc, const std::vector<curve_box>& roots) {
-  if (roots.empty()) return;
   const json::value& c = need(doc, "covered");
+  if (roots.empty()) {
+    const idouble zero(0);
+    for (const char* end : {"lo", "hi"})
+      if (!decimal_bounds(need_string(c, end), zero, true) || !decimal_bounds(need_string(c, end), zero, false))
+        fail(check_item::chain_cover, "covered is not [0, 0] (nothing) for a chain without boxes");
+    return;
+  }
   if (!decimal_bounds(need_string(c, "lo"), idouble(roots.front().a_lo), false) || !decimal_bounds(need_string(c, "hi"), idouble(roots.back().a_hi), true))
     fail(check_item::chain_cover, "covered is not inside the chain's a-range");
 }

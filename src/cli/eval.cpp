@@ -86,7 +86,7 @@ std::string tolerance_text(const json::value& t) {
 template <class I>
 std::string render_eval(const eval_run<I>& r, const option_map& o, unsigned want, const std::string& format, const json::object& tol_info) {
   if (format == "json")
-    return evaluation_json(r.ev, want, *o.get("b"), r.a_text, r.seconds, tol_info, json::object{{"route", eval_route_text(eval_route::paper)}}).dump() + "\n";
+    return evaluation_json(r.ev, want, *o.get("b"), r.a_text, r.seconds, tol_info).dump() + "\n";
   return evaluation_text(r.ev, want, r.seconds) + tolerance_text(json::value(tol_info));
 }
 
@@ -102,14 +102,14 @@ std::string render_routes(const option_map& o, unsigned want, const std::string&
   agree = true;
   if (!both) {
     if (format == "json")
-      return evaluation_json(m.ev, want & map_quantities, req.b_text, req.a_text, map_seconds, {}, json::object{{"route", eval_route_text(eval_route::map)}, {"map", map_json(m)}}).dump() + "\n";
+      return evaluation_json(m.ev, want & map_quantities, req.b_text, req.a_text, map_seconds, {}, json::object{{"map", map_json(m)}}, eval_route::map).dump() + "\n";
     return evaluation_text(m.ev, want & map_quantities, map_seconds) + map_text(m);
   }
   const eval_run<I> p = compute_eval<I>(o, want);
   agree = routes_agree(p.ev, m.ev);
   if (format == "json")
     return evaluation_json(p.ev, want, req.b_text, req.a_text, p.seconds, {},
-                           json::object{{"route", eval_route_text(eval_route::both)}, {"map", map_json(m)}, {"map_seconds", map_seconds}, {"routes_agree", agree}})
+                           json::object{{"map", map_json(m)}, {"map_seconds", map_seconds}, {"routes_agree", agree}}, eval_route::both)
                .dump() +
            "\n";
   std::ostringstream s;

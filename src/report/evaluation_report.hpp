@@ -74,7 +74,7 @@ inline std::string tolerance_stop_text(bool met, const std::string& tol, long bi
 template <class I>
 inline json::value evaluation_json(const evaluation<I>& ev, unsigned want, const std::string& b_text,
                             const std::optional<std::string>& a_text, double seconds, const json::object& tolerance = {},
-                            const json::object& extra = {}) {
+                            const json::object& extra = {}, eval_route route = eval_route::paper) {
   json::object o;
   o.emplace_back("mode", ev.on_resonance_curve ? "resonance_curve" : "point");
   json::object inputs{{"b", b_text}};
@@ -120,6 +120,7 @@ inline json::value evaluation_json(const evaluation<I>& ev, unsigned want, const
   for (const auto& t : ev.timings) timings.push_back(json::object{{"step", t.step}, {"seconds", t.seconds}});
   o.emplace_back("timings", timings);
   if (!tolerance.empty()) o.emplace_back("tolerance", tolerance);
+  o.emplace_back("route", eval_route_text(route));  // the route whose blocks follow (extra: the map route's)
   for (const auto& kv : extra) o.push_back(kv);
   o.emplace_back("software", software_json());
   o.emplace_back("run", run_json());
