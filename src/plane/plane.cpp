@@ -64,7 +64,12 @@ std::pair<size_t, size_t> tile_columns(size_t columns, int tiles, int tile) {
   return {i * columns / t, (i + 1) * columns / t};
 }
 
+// The boxes are put in order first, so that the areas (sums rounded up) are the same for every order the
+// boxes came in: the search's, a merge's and the checker's, which reads them in the written order.
 void plane_tally(plane_result& r) {
+  std::stable_sort(r.boxes.begin(), r.boxes.end(), [](const auto& x, const auto& y) {
+    return x.a.lower() < y.a.lower() || (x.a.lower() == y.a.lower() && x.b.lower() < y.b.lower());
+  });
   r.count.fill(0);
   r.area.fill(0);
   for (const auto& x : r.boxes) {
@@ -72,9 +77,6 @@ void plane_tally(plane_result& r) {
     ++r.count[kind];
     r.area[kind] = (idouble(r.area[kind]) + (idouble(x.a.upper()) - idouble(x.a.lower())) * (idouble(x.b.upper()) - idouble(x.b.lower()))).upper();
   }
-  std::stable_sort(r.boxes.begin(), r.boxes.end(), [](const auto& x, const auto& y) {
-    return x.a.lower() < y.a.lower() || (x.a.lower() == y.a.lower() && x.b.lower() < y.b.lower());
-  });
   r.chains = zero_curve_chains(r.boxes);
   r.certified = plane_verdict(r.count, r.chains);
 }
