@@ -10,10 +10,12 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <random>
 
 #include "check/checker.hpp"
 #include "dashed/dashed.hpp"
 #include "diagram/diagram.hpp"
+#include "interval/decimal.hpp"
 #include "plane/merge.hpp"
 #include "plane/plane.hpp"
 #include "report/dashed_report.hpp"
@@ -278,6 +280,9 @@ BOOST_AUTO_TEST_CASE(a_dashed_chains_kind_is_derived) {
   at(v, "leaves") = leaves;
   at(v, "splits") = json::array{};
   BOOST_TEST(checked(v) == check_item::derived);
+  json::value w = json::parse(v.dump());  // the same with the delta = 0 guarantee: refused for its kind
+  at(at(w, "chain"), "guarantee") = chain_guarantee_text(chain_kind::delta_zero, 1);
+  BOOST_TEST(checked(w) == check_item::derived);
 }
 
 BOOST_AUTO_TEST_CASE(dashed_fields_shown_are_derived) {
@@ -294,6 +299,17 @@ BOOST_AUTO_TEST_CASE(dashed_fields_shown_are_derived) {
   BOOST_TEST(refused([](json::value& v) { at(first(at(v, "special_points")), "order") = 8; }) == check_item::derived);
   BOOST_TEST(refused([](json::value& v) { at(v, "statement") = std::string("every point is stable"); }) == check_item::derived);
   BOOST_TEST(refused([](json::value& v) { at(at(v, "chain"), "guarantee") = std::string("trust me"); }) == check_item::derived);
+  BOOST_TEST(refused([](json::value& v) {  // a split's direction changed
+    json::value& d = at(first(at(v, "splits")), "direction");
+    d = std::string(*d.as_string() == "a" ? "b" : "a");
+  }) == check_item::derived);
+  BOOST_TEST(refused([](json::value& v) {  // a stable leaf's beta2 narrowed to its lower end
+    for (json::value& l : *at(v, "leaves").edit_array())
+      if (*l.find("outcome")->as_string() == "stable") {
+        at(at(l, "beta2"), "hi") = *at(at(l, "beta2"), "lo").as_string();
+        return;
+      }
+  }) == check_item::enclosure);
 }
 
 // A diagram's chains are the border, the resonance curve and delta = 0, in that order; a field the
@@ -306,4 +322,123 @@ BOOST_AUTO_TEST_CASE(diagram_chains_kinds_are_derived_and_nothing_unread_is_acce
   json::value w = json::parse(diagram_text());
   chains(w)[2].edit_object()->emplace_back("start", "from a = 0.8");
   BOOST_TEST(checked(w) == check_item::unchecked_field);
+}
+
+// A plane claim report's box list, read from its own file, is read as strictly as a plane certificate:
+// a field put into it is refused when the claim report is checked.
+BOOST_AUTO_TEST_CASE(a_plane_claims_box_list_is_read_strictly) {
+  const std::string dir = testing_support::temp_dir("check_kinds_claim");
+  std::ofstream(dir + "/small-plane.claim") << "claim: plane\nregion: 1\neta: 1e-3\nb_min: 0.3\nb_max: 0.31\nsource: a small set for the checker's tests\n";
+  const auto r = run({"prove", dir + "/small-plane.claim", "--out", dir + "/out", "--threads", "2"});
+  BOOST_TEST_REQUIRE(r.code == 0, r.err + r.out);
+  const std::string report = dir + "/out/small-plane.json", list = dir + "/out/small-plane.boxes.json";
+  BOOST_TEST(check_file(report).ok());
+  json::value v = json::parse(testing_support::file_text(list));
+  first(at(v, "box_list")).edit_object()->emplace_back("A", json::parse(R"({"lo": "-1", "hi": "1"})"));
+  std::ofstream(list) << v.dump();
+  BOOST_TEST(check_file(report).failed == check_item::derived);
+  std::filesystem::remove_all(dir);
+}
+
+// ---- random edits ---------------------------------------------------------------------------------
+
+namespace {
+
+// One place of a certificate an edit can reach: the value, its path, and whether it is an enclosure
+// end (lo or hi of an object of exactly lo and hi) or inside provenance.
+struct site {
+  json::value* v;
+  std::string path;
+  int end = 0;  // -1 an enclosure's lo, +1 its hi, 0 neither
+};
+
+bool is_enclosure_object(const json::value& v) {
+  const json::object* o = v.as_object();
+  return o && o->size() == 2 && v.peek("lo") && v.peek("hi");
+}
+
+void sites_below(json::value& v, const std::string& path, std::vector<site>& out, std::vector<std::pair<json::value*, std::string>>& members) {
+  if (json::object* o = v.edit_object()) {
+    const bool enc = is_enclosure_object(v);
+    for (auto& [key, m] : *o) {
+      if (key == "software" || key == "run" || key == "timings" || key == "seconds" || key == "map_seconds" || key == "ladder" || key == "evaluated" ||
+          key == "max_boxes" || key == "merged_from_tiles" || key == "resonance_certificate")
+        continue;  // provenance: carried, never used (a diagram's certify certificate: as certify certificates are read)
+      members.push_back({&v, key});
+      out.push_back({&m, path + "." + key, enc ? (key == "lo" ? -1 : 1) : 0});
+      sites_below(m, path + "." + key, out, members);
+    }
+  } else if (json::array* a = v.edit_array()) {
+    for (size_t i = 0; i < a->size(); ++i) sites_below((*a)[i], path + "[" + std::to_string(i) + "]", out, members);
+  }
+}
+
+// The decimal x compared with y (4096 bits, enough to tell the writers' decimals apart).
+int decimal_compare(const std::string& x, const std::string& y) {
+  testing_support::mp a(4096), b(4096);
+  mpfr_set_str(a.v, x.c_str(), 10, MPFR_RNDN);
+  mpfr_set_str(b.v, y.c_str(), 10, MPFR_RNDN);
+  return mpfr_cmp(a.v, b.v);
+}
+
+// A digit of s changed (or, without digits, a letter appended).
+std::string changed(const std::string& s, std::mt19937_64& rng) {
+  std::vector<size_t> digits;
+  for (size_t i = 0; i < s.size(); ++i)
+    if (s[i] >= '0' && s[i] <= '9') digits.push_back(i);
+  if (digits.empty()) return s + "x";
+  std::string t = s;
+  const size_t i = digits[rng() % digits.size()];
+  t[i] = static_cast<char>('0' + (t[i] - '0' + 1 + static_cast<int>(rng() % 9)) % 10);
+  return t;
+}
+
+// Edits n random places of the genuine text: a scalar changed (a digit, a boolean flipped, an integer
+// moved by one) or a member removed.  Each must be refused, but for an enclosure widened or a quantity's
+// enclosure removed (a weaker statement, still true), and for a change of evidence the checker proves
+// again as it stands (`reproved`, parts of the path: the precision an evaluation is recomputed at, a
+// diagram chain box's exact ends, which may hold their guarantee after the edit too).
+void random_edits_are_refused(const std::string& text, const std::string& what, int n, std::mt19937_64& rng, const std::vector<std::string>& reproved = {"precision_bits"}) {
+  for (int k = 0; k < n; ++k) {
+    json::value v = json::parse(text);
+    std::vector<site> sites;
+    std::vector<std::pair<json::value*, std::string>> members;
+    sites_below(v, "", sites, members);
+    BOOST_TEST_REQUIRE(!sites.empty());
+    std::string edit;
+    bool weaker = false;
+    if (rng() % 4 == 0) {  // a member removed
+      const auto [parent, key] = members[rng() % members.size()];
+      weaker = is_enclosure_object(*parent->peek(key)) && what.rfind("eval", 0) == 0 && parent == &v;
+      erase(*parent, key);
+      edit = "removed " + key;
+    } else {
+      site s = sites[rng() % sites.size()];
+      if (s.v->as_object() || s.v->as_array() || s.v->is_null()) continue;
+      if (const auto b = s.v->as_bool()) *s.v = !*b;
+      else if (const auto i = s.v->as_integer()) *s.v = *i + 1;
+      else if (const std::string* t = s.v->as_string()) {
+        const std::string before = *t, after = changed(before, rng);
+        *s.v = after;
+        weaker = s.end != 0 && is_decimal_literal(after) && decimal_compare(after, before) * s.end >= 0;
+      } else continue;
+      edit = "changed " + s.path;
+      for (const std::string& part : reproved) weaker = weaker || s.path.find(part) != std::string::npos;
+    }
+    const check_result r = check_document(v);
+    if (!weaker) BOOST_TEST(!r.ok(), what << ": " << edit << " accepted");
+  }
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(random_edits_of_every_strict_kind_are_refused) {
+  std::mt19937_64 rng(testing_support::test_seed());
+  random_edits_are_refused(eval_both(), "eval --route both", 30, rng);
+  random_edits_are_refused(eval_paper(), "eval", 30, rng);
+  random_edits_are_refused(output_of({"physical", "--radius", "0.05", "--spin", "20", "--axis", "vertical", "--height", "0.01", "--format", "json"}), "physical", 20, rng);
+  random_edits_are_refused(plane_chain_text(), "plane", 20, rng);
+  random_edits_are_refused(plane_tile_text(1, 3), "plane tile", 10, rng);
+  random_edits_are_refused(dashed_text(), "dashed", 15, rng);
+  random_edits_are_refused(diagram_text(), "diagram", 15, rng, {"].boxes["});
 }
