@@ -26,14 +26,26 @@
 //     rechecked certificate (proof/claim.hpp); the outcome must be the recorded verdict;
 //   eval and physical certificates (check_eval.cpp): the point is evaluated again from its recorded
 //     input texts (certify/point_eval.hpp; physical: (4.8) from the SI inputs) in the recorded
-//     arithmetic and precision; every recorded enclosure must contain the recomputed one (exact
-//     comparison of its decimal ends) and the verdict must be the recomputed one;
+//     arithmetic and precision, by the recorded route (required); every recorded enclosure must contain
+//     the recomputed one (exact comparison of its decimal ends), the verdicts and routes_agree must be
+//     the recomputed ones, and the whole certificate must be the one derived from the recomputation
+//     (check/derived.hpp: region, n, reasons, proof, the map block, the --tol record; only the blocks of
+//     the recorded route);
 //   diagram certificates (check_diagram.cpp): every box of every chain has its guarantee, proved again
-//     from its exact ends (chain_box_holds, diagram/trace.hpp); a chain's boxes are consecutive in a
-//     except at its recorded gaps; the resonance curve's certify certificate is rechecked as above;
-//   dashed certificates (check_dashed.cpp): the chain as a diagram's, every special point's box proved
-//     again (existence, uniqueness, verdict), every chain box's tree of tests walked and each node tested
-//     again, the counts and verdict_along_curve recomputed.
+//     from its exact ends (chain_box_holds, diagram/trace.hpp); a region's chains are the border, the
+//     resonance curve and delta = 0 in that order (kinds and guarantee texts derived); a chain's boxes
+//     are consecutive in a except at its recorded gaps; the resonance curve's certify certificate is
+//     rechecked as above;
+//   plane certificates (check_plane.cpp): every box proved again from its ends, the exact cover of the
+//     rectangle or of the tile's a-range (derived from its index and count), and the whole certificate
+//     derived from the set and the boxes (counts, chains, areas, the set's decimals, texts);
+//   dashed certificates (check_dashed.cpp): the chain as a diagram's (of kind delta_zero), every special
+//     point's box proved again and its record derived from the proof, every chain box's tree walked and
+//     each node tested again and its record derived from the test, the counts and verdict_along_curve
+//     recomputed.
+// Eval, physical, plane, dashed and diagram certificates are read strictly (reads_strictly): a field
+// the checker never read fails (unchecked_field); provenance (software, run, timings, seconds) is
+// carried unchecked.
 // The first item that fails ends the check and is named in the result.
 //
 // What it calls: the evaluator (model/, certify/point_eval.hpp), the diagram box predicate, the curve functions and the per-box decision
