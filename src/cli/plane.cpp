@@ -127,6 +127,7 @@ plane_tile_driver& tile_driver() {
 int run_driven(plane_options po, const option_map& o, const std::string& format, std::ostream& out) {
   if (o.has("tile")) throw usage_error("--tile I is for one tile run alone; under an MPI launcher the tiles are handed out (give --tiles N only)");
   po.tiles = o.has("tiles") ? static_cast<int>(parse_integer(*o.get("tiles"), 1, 100000, "--tiles")) : 32;
+  const int merge_threads = parse_threads(o);  // the merge proves every box again: every core (or --threads) of the merging process
   if (!o.has("threads")) po.threads = 1;  // one process per core
   const auto tile = [po](int i) {
     plane_options t = po;
@@ -143,7 +144,7 @@ int run_driven(plane_options po, const option_map& o, const std::string& format,
   }
   std::optional<merge_target> target;
   if (o.has("out")) target = merge_target{merge_target::kind::directory, *o.get("out")};
-  return merge_and_print(std::move(tiles), target, format, po.threads, out);
+  return merge_and_print(std::move(tiles), target, format, merge_threads, out);
 }
 
 }  // namespace
