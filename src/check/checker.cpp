@@ -163,11 +163,12 @@ void check_claim_report(const json::value& doc, const check_options& opts, check
   const json::value& cert = need(doc, "certificate");
   claim_verdict v;
   if (cl.kind == claim_kind::plane) {
+    // the box list, from its own file, read as strictly as a plane certificate (check_plane.cpp)
     res.box_list_file = need_string(cert, "box_list_file");
-    const json::value boxes = read_box_list_file(cert, opts);
-    v = judge_plane(cl, check_plane(boxes, opts, items));
-    if (reads_strictly(certificate_kind::plane)) refuse_unread(boxes, need_string(cert, "box_list_file") + ": ");
-    same_as_box_list(cert, boxes);
+    const json::value list = read_box_list_file(cert, opts);
+    v = judge_plane(cl, check_plane(list, opts, items));
+    refuse_unread(list, res.box_list_file + ": ");
+    same_as_box_list(cert, list);
   } else if (cl.is_derivation()) {
     if (!is_derivation_certificate(cert)) fail(check_item::format, "a derivation claim needs a derivation certificate");
     v = judge_derivation(cl, check_derivation_doc(cert, &cl.derivation, items));
@@ -199,13 +200,11 @@ certificate_kind check_detail::kind_of(const json::value& doc) {
   return certificate_kind::none;
 }
 
-// The kinds whose every field the checker reads (refuse_unread); the others are rechecked item by item.
+// The kinds whose every field the checker reads (refuse_unread): every kind it knows.
 bool check_detail::reads_strictly(certificate_kind k) {
   switch (k) {
-    case certificate_kind::claim_report:
-    case certificate_kind::certify:
-    case certificate_kind::derivation: return true;
-    default: return false;
+    case certificate_kind::none: return false;
+    default: return true;
   }
 }
 
@@ -241,6 +240,7 @@ const char* check_item_text(check_item i) {
     case check_item::plane_cover: return "plane cover";
     case check_item::dashed_box: return "dashed box";
     case check_item::dashed_special: return "dashed special point";
+    case check_item::derived: return "derived value";
     case check_item::verdict: return "verdict";
   }
   return "";
