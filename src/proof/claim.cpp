@@ -424,6 +424,10 @@ claim_verdict judge_plane(const claim& c, const plane_result& r) {
     v.reasons.push_back("the plane certificate is not of the set the claim states");
     return v;
   }
+  if (o.tiles > 1 && r.merged_tiles == 0) {  // one tile covers a strip of S only
+    v.reasons.push_back("the plane certificate is one tile of S (" + std::to_string(o.tile) + " of " + std::to_string(o.tiles) + "), not all of it");
+    return v;
+  }
   size_t graphs = 0;
   for (const auto& ch : r.chains) graphs += ch.graph;
   v.checks.push_back({"boxes covering the rectangle exactly (stable / resonance / zero_curve / excluded / outside)",
