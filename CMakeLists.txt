@@ -101,7 +101,8 @@ add_library(diskcert_core STATIC
   src/diagram/trace.cpp
   src/diagram/diagram.cpp
   src/dashed/dashed.cpp
-  src/util/input.cpp)
+  src/util/input.cpp
+  src/util/output.cpp)
 target_include_directories(diskcert_core PUBLIC src ${CMAKE_BINARY_DIR}/generated ${MPFR_INCLUDE_DIR})
 target_link_libraries(diskcert_core PUBLIC Boost::boost Eigen3::Eigen diskcert_mpfr Threads::Threads)
 target_compile_definitions(diskcert_core PUBLIC EIGEN_MPL2_ONLY DISKCERT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -27,6 +27,7 @@
 #include "report/provenance.hpp"
 #include "report/svg_plot.hpp"
 #include "util/parallel.hpp"
+#include "util/output.hpp"
 
 namespace diskcert {
 
@@ -176,6 +177,7 @@ void render_results(const std::vector<bench_point>& points, const std::vector<la
 int bench_error(const std::vector<std::string>& args, std::ostream& out) {
   const option_map o(args, {{"out", true}, {"repeat", true}, {"threads", true}, {"max-bits", true}});
   const std::string dir = o.get("out").value_or("reports/bench");
+  prepare_output_dir(dir);  // before the work
   const int repeat = static_cast<int>(parse_integer(o.get("repeat").value_or("5"), 1, 1000, "--repeat"));
   const int threads = parse_threads(o);
   const long max_bits = parse_integer(o.get("max-bits").value_or("1024"), 53, 4096, "--max-bits");
@@ -208,9 +210,8 @@ int bench_error(const std::vector<std::string>& args, std::ostream& out) {
   ax.y_label = "radius of delta, rho / width of the endpoint bracket";
   ax.x_log10 = ax.y_log10 = true;
   fit_axes(ax, r.series);
-  std::filesystem::create_directories(dir);
-  write_file_atomically(dir + "/error_vs_time.csv", r.csv.str());
-  write_file_atomically(dir + "/error_vs_time.svg", render_line_plot(ax, r.series));
+  write_output_file(dir + "/error_vs_time.csv", r.csv.str());
+  write_output_file(dir + "/error_vs_time.svg", render_line_plot(ax, r.series));
   const double total = std::chrono::duration<double>(clock_type::now() - t_all).count();
   r.txt << "wrote " << dir << "/error_vs_time.csv and " << dir << "/error_vs_time.svg (" << total << " s)\n";
   out << r.txt.str();

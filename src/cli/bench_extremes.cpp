@@ -16,6 +16,8 @@
 #include "model/evaluate.hpp"
 #include "report/svg_plot.hpp"
 #include "util/parallel.hpp"
+#include "util/output.hpp"
+#include "report/report_index.hpp"
 
 namespace diskcert {
 
@@ -80,7 +82,7 @@ std::string thick_box_table(int threads) {
       std::snprintf(line, sizeof line, "| %d | %g | %g | 1e%.1f | 1e%.1f | %s | %.4f |\n", c.l, c.b, c.w, rel(v.delta), rel(v.rho),
                     v.g[1].lower() > 0 ? "yes" : "no", sec);
     } catch (const std::exception& e) {
-      std::snprintf(line, sizeof line, "| %d | %g | %g | - | - | failed: %s | - |\n", c.l, c.b, c.w, e.what());
+      std::snprintf(line, sizeof line, "| %d | %g | %g | - | - | failed: %s | - |\n", c.l, c.b, c.w, md_cell(e.what()).c_str());
     }
     rows[i] = line;
   });
@@ -97,6 +99,7 @@ std::string thick_box_table(int threads) {
 int bench_extremes(const std::vector<std::string>& args, std::ostream& out) {
   const option_map o(args, {{"out", true}, {"threads", true}});
   const std::string dir = o.get("out").value_or("reports/bench");
+  prepare_output_dir(dir);  // before the work
   const int threads = parse_threads(o);
   std::vector<extreme_case> cases;
   for (const char* b : {"1e-2", "1e-4", "1e-6", "1e-8"})
@@ -130,16 +133,15 @@ int bench_extremes(const std::vector<std::string>& args, std::ostream& out) {
     const auto& r = rows[i];
     char s[32];
     std::snprintf(s, sizeof s, "%.3f", r.seconds);
-    md << "| " << c.family << " | " << (c.region.empty() ? "-" : c.region) << " | " << (c.a.empty() ? "on the curve" : c.a) << " | " << c.b
-       << " | " << r.arithmetic << " | " << r.delta << " | " << r.rel_delta << " | " << r.rho << " | " << r.rel_rho << " | " << r.verdict
-       << " | " << s << " | " << r.extra << " |\n";
+    md << "| " << md_cell(c.family) << " | " << (c.region.empty() ? "-" : c.region) << " | " << (c.a.empty() ? "on the curve" : c.a) << " | " << c.b
+       << " | " << r.arithmetic << " | " << md_cell(r.delta) << " | " << r.rel_delta << " | " << md_cell(r.rho) << " | " << r.rel_rho << " | " << r.verdict
+       << " | " << s << " | " << md_cell(r.extra) << " |\n";
     csv << "\"" << c.family << "\"," << c.region << "," << c.a << "," << c.b << "," << r.arithmetic << ",\"" << r.delta << "\"," << r.rel_delta
         << ",\"" << r.rho << "\"," << r.rel_rho << "," << r.verdict << "," << s << ",\"" << r.extra << "\"\n";
   }
   md << thick_box_table(threads);
-  std::filesystem::create_directories(dir);
-  write_file_atomically(dir + "/extremes.md", md.str());
-  write_file_atomically(dir + "/extremes.csv", csv.str());
+  write_output_file(dir + "/extremes.md", md.str());
+  write_output_file(dir + "/extremes.csv", csv.str());
   out << md.str() << "wrote " << dir << "/extremes.md and " << dir << "/extremes.csv\n";
   return 0;
 }

@@ -15,6 +15,7 @@
 
 #include "diskcert_version.hpp"
 #include "util/input.hpp"
+#include "util/output.hpp"
 #include "interval/decimal.hpp"
 #include "interval/selftest.hpp"
 
@@ -54,10 +55,8 @@ void apply_digits(const option_map& o) {
 }
 
 void write_into(const std::string& dir, const std::string& name, const std::string& text) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw io_error("cannot create " + dir + ": " + ec.message());
-  write_file_atomically(dir + "/" + name, text);
+  prepare_output_dir(dir);
+  write_output_file(dir + "/" + name, text);
 }
 
 int parse_threads(const option_map& o) {

@@ -4,8 +4,9 @@
 //
 // Exit codes: 0 success; 2 bad input or usage (one line on stderr); 3 the rounding
 // self-test failed, nothing is certified; 4 a verification step failed unexpectedly; 5 undecided
-// (prove); 6 an input/output error (a file that cannot be written, a full disk); 7 a certificate
-// item fails (check).
+// (prove, certify, plane, dashed, derive, diagram; and any command stopped by a work limit,
+// "outside this release"); 6 an input/output error (a file that cannot be written, a full disk); 7 a certificate
+// item fails (check, plane merge).
 #include <functional>
 #include <map>
 #include <optional>
@@ -37,7 +38,8 @@ private:
 int parse_threads(const option_map& o);
 // --digits N: the significant digits of enclosures in text and Markdown (report/enclosure.hpp display_digits).
 void apply_digits(const option_map& o);
-// Writes `text` to DIR/name (atomically), creating DIR; io_error (exit 6) if DIR cannot be created.
+// Writes `text` to DIR/name (util/output.hpp: prepare_output_dir, then write_output_file); io_error (exit 6)
+// if DIR is not a writable directory or cannot be created, or the file cannot be written.
 void write_into(const std::string& dir, const std::string& name, const std::string& text);
 
 // The name among `names` nearest to `given` (edit distance < 3), or empty.

@@ -10,6 +10,7 @@
 #include "report/dashed_report.hpp"
 #include "util/input.hpp"
 #include "util/progress.hpp"
+#include "util/output.hpp"
 
 namespace diskcert {
 
@@ -18,18 +19,14 @@ int cmd_dashed(const std::vector<std::string>& args, std::ostream& out) {
   apply_digits(o);
   if (!o.has("region")) throw usage_error("dashed: --region L is required");
   dashed_options d;
-  d.region = static_cast<int>(parse_integer(*o.get("region"), 1, 12, "--region"));
+  d.region = static_cast<int>(parse_integer(*o.get("region"), 1, 12, "--region (this release follows the delta = 0 curves of regions 1 to 12)"));
   const std::string format = o.get("format").value_or("text");
   if (format != "json" && format != "md" && format != "text") throw usage_error("--format must be json, md or text, got '" + format + "'");
   d.threads = parse_threads(o);
   d.cells = static_cast<int>(parse_integer(o.get("cells").value_or("160"), 4, 4096, "--cells"));
   d.b_max = parse_decimal(o.get("b-max").value_or("2.5"), 0.1, std::nextafter(20.0, 21.0), "--b-max");
   d.max_depth = static_cast<int>(parse_integer(o.get("max-depth").value_or("24"), 0, 60, "--max-depth"));
-  if (o.has("out")) {  // a directory that cannot be made fails before the work
-    std::error_code ec;
-    std::filesystem::create_directories(*o.get("out"), ec);
-    if (ec) throw io_error("cannot create " + *o.get("out") + ": " + ec.message());
-  }
+  if (o.has("out")) prepare_output_dir(*o.get("out"));  // a folder that cannot be written fails before the work
   progress_line progress("diskcert dashed");
   if (progress.enabled()) d.progress = [&](const std::string& m) { progress(m); };
   const dashed_result r = follow_dashed(d);

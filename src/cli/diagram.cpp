@@ -16,6 +16,7 @@
 #include "report/svg_plot.hpp"
 #include "util/input.hpp"
 #include "util/progress.hpp"
+#include "util/output.hpp"
 
 namespace fs = std::filesystem;
 
@@ -58,14 +59,14 @@ int cmd_diagram(const std::vector<std::string>& args, std::ostream& out) {
   progress_line progress("diskcert diagram");
   if (progress.enabled()) d.progress = [&](const std::string& m) { progress(m); };
   const std::vector<plane_shading> planes = o.has("plane") ? plane_shadings(*o.get("plane")) : std::vector<plane_shading>{};  // bad input: nothing written
-  fs::create_directories(dir);  // before any work
+  prepare_output_dir(dir.string());  // before any work
   diagram_result r = make_diagram(d);
   r.planes = planes;
   progress.clear();
-  write_file_atomically((dir / "diagram.svg").string(), diagram_svg(r));
-  write_file_atomically((dir / "diagram_boxes.csv").string(), diagram_csv(r));
-  write_file_atomically((dir / "diagram.md").string(), diagram_markdown(r));
-  write_file_atomically((dir / "diagram.json").string(), diagram_json(r).dump(-1) + "\n");  // compact: thousands of boxes
+  write_output_file((dir / "diagram.svg").string(), diagram_svg(r));
+  write_output_file((dir / "diagram_boxes.csv").string(), diagram_csv(r));
+  write_output_file((dir / "diagram.md").string(), diagram_markdown(r));
+  write_output_file((dir / "diagram.json").string(), diagram_json(r).dump(-1) + "\n");  // compact: thousands of boxes
   // PNG where a converter is installed (optional: the SVG is the figure)
   bool png = false;
   if (std::system("command -v rsvg-convert >/dev/null 2>&1") == 0) {

@@ -13,6 +13,7 @@
 #include "report/provenance.hpp"
 #include "report/svg_plot.hpp"
 #include "util/input.hpp"
+#include "util/output.hpp"
 
 namespace diskcert {
 
@@ -88,7 +89,7 @@ int merge_and_print(std::vector<plane_result> tiles, const std::optional<merge_t
     write_into(target->path, stem + ".json", plane_json(m.merged, true).dump() + "\n");
     write_into(target->path, stem + ".svg", plane_svg(m.merged));
   } else if (target) {
-    write_file_atomically(target->path, plane_json(m.merged, true).dump() + "\n");
+    write_output_file(target->path, plane_json(m.merged, true).dump() + "\n");
   }
   out << rendered(m.merged, format);
   return m.merged.certified ? 0 : 5;
@@ -153,6 +154,7 @@ int cmd_plane(const std::vector<std::string>& args, std::ostream& out) {
   const std::string format = checked_format(o);
   if (tile_driver()) return run_driven(parse_plane_set(o), o, format, out);
   const plane_options po = parse_plane_options(o);
+  if (o.has("out")) prepare_output_dir(*o.get("out"));  // before the work
   const plane_result r = plane_certify(po);
   if (o.has("out")) {
     const std::string whole = "plane_region" + std::to_string(po.region);

@@ -21,6 +21,7 @@
 #include "report/report_index.hpp"
 #include "report/svg_plot.hpp"
 #include "util/progress.hpp"
+#include "util/output.hpp"
 
 namespace fs = std::filesystem;
 
@@ -28,7 +29,7 @@ namespace diskcert {
 
 namespace {
 
-void write_atomically(const fs::path& path, const std::string& content) { write_file_atomically(path.string(), content); }
+void write_atomically(const fs::path& path, const std::string& content) { write_output_file(path.string(), content); }
 
 // The claim files named on the command line: each a .claim file or a folder of them (sorted).
 std::vector<fs::path> claim_files(const std::vector<std::string>& names) {
@@ -82,7 +83,7 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
   std::vector<claim> claims;
   for (const auto& f : claim_files(names)) claims.push_back(parse_claim(f.string()));  // all parsed before anything runs
   const std::vector<published_endpoint> published = published_values(claims, o.get("published").value_or(default_published_path()));
-  fs::create_directories(outdir);  // before any work: an output folder that cannot be made fails at once
+  prepare_output_dir(outdir.string());  // before any work: an output folder that cannot be written fails at once
 
   // distinct certify jobs one after the other, each using the threads (the reports do not depend on their number)
   std::map<std::string, certify_result> results;

@@ -14,6 +14,7 @@
 #include "report/enclosure.hpp"
 #include "report/provenance.hpp"
 #include "report/svg_plot.hpp"
+#include "util/output.hpp"
 
 namespace diskcert {
 
@@ -132,6 +133,7 @@ int simulate_sweep_command(const option_map& o, const simulation_options& so, st
   const double hi = parse_decimal(spec.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1), 1e-300, 1e300, "--sweep HI");
   const int n = c2 == std::string::npos ? 21 : static_cast<int>(parse_integer(spec.substr(c2 + 1), 2, 10000, "--sweep N"));
   if (!(lo < hi)) throw usage_error("--sweep needs LO < HI, got '" + spec + "'");
+  if (o.has("out")) prepare_output_dir(*o.get("out"));  // before the work
   const std::vector<simulation_result> rs = simulate_sweep(so, lo, hi, n, parse_threads(o));
   std::vector<published_endpoint> ends;
   for (const auto& p : read_published(default_published_path()))
@@ -167,6 +169,7 @@ int cmd_simulate(const std::vector<std::string>& args, std::ostream& out) {
   so.b = parse_decimal(*o.get("b"), 1e-300, 1e300, "--b");
   const std::string format = o.get("format").value_or("text");
   if (format != "text" && format != "json") throw usage_error("--format must be text or json, got '" + format + "'");
+  if (o.has("out")) prepare_output_dir(*o.get("out"));  // before the work
   const simulation_result r = simulate_map(so);
   if (o.has("out")) {
     write_into(*o.get("out"), "simulation.csv", simulation_csv(r));

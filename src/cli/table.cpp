@@ -14,6 +14,7 @@
 #include "model/evaluate.hpp"
 #include "report/svg_plot.hpp"
 #include "util/parallel.hpp"
+#include "util/output.hpp"
 
 namespace diskcert {
 
@@ -75,7 +76,7 @@ int cmd_table(const std::vector<std::string>& args, std::ostream& out) {
   for (const auto& r : rows) s << r;
   if (o.has("out")) {
     const std::string path = *o.get("out");
-    write_file_atomically(path, s.str());
+    write_output_file(path, s.str());
     out << "wrote " << n << " rows to " << path << "\n";
   } else {
     out << s.str();

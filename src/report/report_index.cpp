@@ -12,6 +12,7 @@
 #include "report/report_summary.hpp"
 #include "report/svg_plot.hpp"
 #include "util/input.hpp"
+#include "util/output.hpp"
 
 namespace fs = std::filesystem;
 
@@ -63,7 +64,7 @@ void write_report_index(const std::string& dir_text) {
   // the report stands on its own: the tables and figures it links are copied into DIR/data/
   const auto rel = [&](const fs::path& p) {
     fs::create_directories(dir / "data");
-    fs::copy_file(p, dir / "data" / p.filename(), fs::copy_options::overwrite_existing);
+    write_output_file((dir / "data" / p.filename()).string(), read_text_file(p.string()));
     return "data/" + p.filename().generic_string();
   };
   const std::vector<claim_row> claims = read_claims(dir / "claims.tsv");
@@ -117,7 +118,7 @@ void write_report_index(const std::string& dir_text) {
   section("Diagram", diagram, "(not in this directory: run `diskcert diagram --out DIR`)");
   section("Curve tables", tables, "(none found in data/)");
   section("Error against time, extreme cases", figures, "(none found in data/benchmarks/)");
-  write_file_atomically((dir / "index.md").string(), md.str());
+  write_output_file((dir / "index.md").string(), md.str());
   // every Markdown page of the report also as HTML (links between pages point at the HTML)
   for (const fs::path& d : {dir, dir / "data"}) {
     if (!fs::is_directory(d)) continue;
@@ -129,7 +130,7 @@ void write_report_index(const std::string& dir_text) {
       title.erase(std::remove(title.begin(), title.end(), '`'), title.end());
       fs::path html = e.path();
       html.replace_extension(".html");
-      write_file_atomically(html.string(), markdown_html(page, title));
+      write_output_file(html.string(), markdown_html(page, title));
     }
   }
 }

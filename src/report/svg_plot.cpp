@@ -1,5 +1,6 @@
 #include "report/svg_plot.hpp"
 #include "util/input.hpp"
+#include "util/output.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,22 +26,7 @@ std::string xml_escape(const std::string& s) {
   return r;
 }
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    f.close();
-    if (!f) {
-      std::remove(tmp.c_str());
-      throw io_error("cannot write " + path);
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw io_error("cannot write " + path);
-  }
-}
+void write_file_atomically(const std::string& path, const std::string& text) { write_output_file(path, text); }
 
 void fit_axes(svg_axes& ax, const std::vector<svg_series>& series) {
   double xl = std::numeric_limits<double>::infinity(), xh = -xl, yl = xl, yh = -xl;

@@ -60,7 +60,7 @@ struct svg_panel {
 };
 std::string compose_svg(const std::vector<svg_panel>& panels, double width, double height);
 
-// Writes text to path via a temporary file and a rename: never half a file.
+// Writes text to path: util/output.hpp write_output_file (this name is kept for its callers).
 void write_file_atomically(const std::string& path, const std::string& text);
 
 std::string xml_escape(const std::string& s);
