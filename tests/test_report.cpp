@@ -144,3 +144,55 @@ BOOST_AUTO_TEST_CASE(the_summary_reads_limits_and_uniqueness) {
   BOOST_TEST(s.ends[1].certified.find("existence only") != std::string::npos);
   fs::remove_all(d);
 }
+
+namespace {
+// The cells of a Markdown table row: split at every '|' not escaped as "\|".
+size_t cell_count(const std::string& row) {
+  size_t n = 0;
+  for (size_t i = 0; i < row.size(); ++i) {
+    if (row[i] == '\\' && i + 1 < row.size() && row[i + 1] == '|') { ++i; continue; }
+    if (row[i] == '|') ++n;
+  }
+  return n;
+}
+// The table rows of a Markdown text (outside code blocks) with another number of cells than their
+// table's header row, each with its line number.
+std::vector<std::string> broken_table_rows(const std::string& md) {
+  std::vector<std::string> broken;
+  std::istringstream in(md);
+  std::string line;
+  size_t header = 0;
+  bool code = false;
+  for (int no = 1; std::getline(in, line); ++no) {
+    if (line.rfind("```", 0) == 0) code = !code;
+    if (code || line.rfind("|", 0) != 0) {
+      header = 0;
+      continue;
+    }
+    if (header == 0) header = cell_count(line);
+    else if (cell_count(line) != header) broken.push_back(std::to_string(no) + ": " + line);
+  }
+  return broken;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_bar_in_a_markdown_table_cell_is_escaped) {
+  BOOST_TEST(broken_table_rows("| a | b |\n|---|---|\n| \\|A\\| | 1 |\n").empty());
+  BOOST_TEST(broken_table_rows("| a | b |\n|---|---|\n| |A| | 1 |\n").size() == 1u);  // the check itself can fail
+  // generated pages whose cells say |A| or |delta|: a plane certificate, the summary of the ends
+  const auto p = run({"plane", "--region", "1", "--b-min", "0.3", "--b-max", "0.31", "--format", "md"});
+  BOOST_TEST_REQUIRE(p.code == 0);
+  BOOST_TEST(p.out.find("\\|A\\|") != std::string::npos);
+  for (const auto& b : broken_table_rows(p.out)) BOOST_TEST(b.empty(), "plane --format md: " << b);
+  report_summary s;
+  s.ends.push_back({1, "left", "1.18188", "[1.1|8187, 1.18188]", "1.18187", "no", "|yes|"});
+  for (const auto& b : broken_table_rows(summary_markdown(s))) BOOST_TEST(b.empty(), "summary: " << b);
+  // the hand-written and committed pages of the source tree
+  const fs::path src = DISKCERT_SOURCE_DIR;
+  std::vector<fs::path> pages = {src / "README.md"};
+  for (const char* d : {"doc", "data/benchmarks"})
+    for (const auto& e : fs::directory_iterator(src / d))
+      if (e.path().extension() == ".md") pages.push_back(e.path());
+  for (const auto& f : pages)
+    for (const auto& b : broken_table_rows(read(f))) BOOST_TEST(b.empty(), f.string() << ":" << b);
+}

@@ -6,6 +6,7 @@
 #include "certify/certify.hpp"
 #include "report/enclosure.hpp"
 #include "report/provenance.hpp"
+#include "report/report_index.hpp"
 
 namespace diskcert {
 
@@ -189,11 +190,11 @@ std::string dashed_markdown(const dashed_result& r) {
   s << "| kind | a | b | criterion | value | order | verdict |\n|---|---|---|---|---|---|---|\n";
   for (const auto& p : r.special_points) {
     if (!p.located) {
-      s << "| " << special_kind_text(p.kind) << " | | | not located: " << p.note << " | | | undecided |\n";
+      s << "| " << special_kind_text(p.kind) << " | | | not located: " << md_cell(p.note) << " | | | undecided |\n";
       continue;
     }
     s << "| " << special_kind_text(p.kind) << " | " << enclosure_display(idouble(p.box.a_lo, p.box.a_hi)) << " | "
-      << enclosure_display(idouble(p.box.b_lo, p.box.b_hi)) << " | " << p.criterion << " | " << enclosure_display(p.value) << " | " << p.order << " | "
+      << enclosure_display(idouble(p.box.b_lo, p.box.b_hi)) << " | " << md_cell(p.criterion) << " | " << enclosure_display(p.value) << " | " << p.order << " | "
       << stability_text(p.verdict) << " |\n";
   }
   s << "\nCriteria:\n\n";

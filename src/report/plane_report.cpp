@@ -9,6 +9,7 @@
 #include "report/enclosure.hpp"
 #include "report/svg_plot.hpp"
 #include "util/input.hpp"
+#include "report/report_index.hpp"
 
 namespace diskcert {
 
@@ -149,13 +150,13 @@ std::string plane_markdown(const plane_result& r) {
                          "meets the boundary of S (at the boundary resolution): not claimed",
                          "none of these at the smallest width or within the work limit"};
   for (size_t k = 0; k < r.count.size(); ++k)
-    s << "| " << plane_kind_text(static_cast<plane_kind>(k)) << " | " << r.count[k] << " | " << decimal_up(mp_real(r.area[k]), 6) << " | " << what[k] << " |\n";
+    s << "| " << plane_kind_text(static_cast<plane_kind>(k)) << " | " << r.count[k] << " | " << decimal_up(mp_real(r.area[k]), 6) << " | " << md_cell(what[k]) << " |\n";
   s << "\n## delta = 0 in S: " << r.chains.size() << " chain(s)\n\n";
   if (!r.chains.empty()) {
     s << "| boxes | a from | a to | a graph over a | left end next to | right end next to |\n|---|---|---|---|---|---|\n";
     for (const auto& c : r.chains)
-      s << "| " << c.boxes << " | " << down(c.a_lo) << " | " << up(c.a_hi) << " | " << (c.graph ? "yes" : "**no**") << " | " << ends_text(c.left) << " | "
-        << ends_text(c.right) << " |\n";
+      s << "| " << c.boxes << " | " << down(c.a_lo) << " | " << up(c.a_hi) << " | " << (c.graph ? "yes" : "**no**") << " | " << md_cell(ends_text(c.left)) << " | "
+        << md_cell(ends_text(c.right)) << " |\n";
     s << "\n";
   }
   s << "**What lies outside S** is not claimed: |A| > 1 - eta (the first approximation's instability, |A| > 1, and the strip 1 - eta < |A| <= 1 "

@@ -13,6 +13,7 @@
 #include "report/enclosure.hpp"
 #include "report/json.hpp"
 #include "util/input.hpp"
+#include "report/report_index.hpp"
 
 namespace fs = std::filesystem;
 
@@ -103,8 +104,8 @@ std::string summary_markdown(const report_summary& s) {
     md << "| region | end | printed | certified (existence and uniqueness proved unless marked) | certified, rounded to the printed digits | printed correctly rounded? | printed value inside the certified section? |\n"
           "|---|---|---|---|---|---|---|\n";
     for (const auto& e : s.ends)
-      md << "| " << e.region << " | " << e.side << " | " << e.printed << " | " << e.certified << " | " << e.rounded << " | " << e.correctly_rounded << " | "
-         << e.inside_section << " |\n";
+      md << "| " << e.region << " | " << e.side << " | " << md_cell(e.printed) << " | " << md_cell(e.certified) << " | " << md_cell(e.rounded) << " | "
+         << md_cell(e.correctly_rounded) << " | " << md_cell(e.inside_section) << " |\n";
     md << "\n";
     if (!s.inner_regions.empty()) {
       md << "**Finding:** in region" << (s.inner_regions.size() > 1 ? "s" : "");
