@@ -4,6 +4,7 @@
 #define BOOST_TEST_MODULE cli
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <regex>
 #include <sstream>
 
@@ -242,4 +243,27 @@ BOOST_AUTO_TEST_CASE(help_version_and_exit_codes) {
   const auto io = run({"table", "--region", "1", "--points", "2", "--out", "/nonexistent-dir/x.csv"});
   BOOST_TEST(io.code == 6, io.err);
   BOOST_TEST(run({"certify", "--region", "4", "--endpoints-only"}).err.find("nothing to certify") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(help_opens_with_one_line_per_command_and_each_sub_command_has_its_own) {
+  const auto h = run({"--help"});
+  BOOST_TEST(h.code == 0);
+  const long lines = std::count(h.out.begin(), h.out.end(), '\n');
+  BOOST_TEST(lines <= 25, h.out);
+  for (const char* c : {"eval", "certify", "prove", "check", "simulate", "plane", "table", "derive", "diagram", "dashed", "physical", "bench", "version"})
+    BOOST_TEST(std::regex_search(h.out, std::regex(std::string("\n  ") + c + " +[A-Za-z]")), c);
+  BOOST_TEST(h.out.find("diskcert COMMAND --help") != std::string::npos);
+  BOOST_TEST(h.out.find("--threads") == std::string::npos);  // no options: they are in each command's help
+  const auto merge = run({"plane", "merge", "--help"});
+  BOOST_TEST(merge.code == 0);
+  BOOST_TEST(merge.out.rfind("diskcert plane merge DIR", 0) == 0, merge.out);
+  BOOST_TEST(merge.out.find("--eta") == std::string::npos);
+  BOOST_TEST(run({"plane", "--help"}).out.find("--eta") != std::string::npos);
+  const auto error = run({"bench", "error", "--help"});
+  BOOST_TEST(error.out.rfind("diskcert bench error", 0) == 0, error.out);
+  BOOST_TEST(error.out.find("--arith") == std::string::npos);
+  BOOST_TEST(run({"bench", "extremes", "-h"}).out.rfind("diskcert bench extremes", 0) == 0);
+  BOOST_TEST(run({"bench", "certify", "--help"}).out.rfind("diskcert bench certify", 0) == 0);
+  BOOST_TEST(run({"help", "plane", "merge"}).out == merge.out);
+  BOOST_TEST(run({"help", "eval"}).out == run({"eval", "--help"}).out);
 }

@@ -65,10 +65,16 @@ int parse_threads(const option_map& o) {
 
 namespace {
 
+// A command's help: its name ("plane merge" for a sub-command), what it does in one line (listed by
+// diskcert --help; empty for a sub-command, listed in its parent's help), and its usage with every option.
+struct help_entry {
+  std::string name, summary, text;
+};
+
 // Each command's usage: every option with its default and units.
-const std::vector<std::pair<std::string, std::string>>& command_help() {
-  static const std::vector<std::pair<std::string, std::string>> help = {
-      {"eval",
+const std::vector<help_entry>& command_help() {
+  static const std::vector<help_entry> help = {
+      {"eval", "rigorous enclosures and the verdict at one point (a, b)",
        "diskcert eval --region L --b B | --a A --b B [options]\n"
        "  rigorous enclosures of a, A, |A|, lambda, kappa, c20, c11, c02, delta, d, e, rho and the verdict at one point\n"
        "  --region L          a point of the resonance curve of region L (1..100000) ...\n"
@@ -83,7 +89,7 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  --route R           paper (default): the paper's reduction and quadrature; map: the exact impact map of\n"
        "                      (1.6)-(1.7) and its normal form (a, A, |A|, lambda, delta, rho); both: both, with\n"
        "                      routes_agree (disjoint enclosures are a defect: exit 4)\n"},
-      {"certify",
+      {"certify", "certified ends of the instability sections of one resonance curve",
        "diskcert certify --region L [options]\n"
        "  certified ends of the instability sections of the resonance curve of region L (1..100000)\n"
        "  --range LO,HI       the b-range of the whole-curve check (default 0.05,20); LO = 0: the small-b tail (0, b1] by\n"
@@ -101,7 +107,7 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  --format text|md|json  default text\n"
        "  --digits N          significant digits of enclosures in text and Markdown, 1..1000, rounded outward\n"
        "                      (default: every digit the precision carries; JSON always keeps the full ends)\n"},
-      {"prove",
+      {"prove", "rerun the paper's claims (proofs/), write and recheck a certificate per claim (the main job)",
        "diskcert prove DIR|FILE.claim... [options]\n"
        "  rerun every claim (DIR/*.claim or the files given), write a certificate per claim, recheck them\n"
        "  --out REPORTS       output folder (default reports)\n"
@@ -110,12 +116,12 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  --digits N          significant digits of enclosures in text and Markdown, 1..1000, rounded outward\n"
        "                      (default: every digit the precision carries; JSON always keeps the full ends)\n"
        "  exit 0 every claim decided, 5 some undecided, 2 a malformed claim file (file:line), 4 a verification failure\n"},
-      {"check",
+      {"check", "recheck certificates from their JSON files alone (the separate checker)",
        "diskcert check FILE.json...|DIR [--threads N]\n"
        "  recheck certificates from their JSON alone (claim reports; certify, derive, eval, physical JSON; diagram.json);\n"
        "  DIR: every *.json but index.json (a plane claim's *.boxes.json is checked through its claim report)\n"
        "  exit 0 every item holds, 7 an item fails (named), 2 a file that cannot be read or is not a certificate\n"},
-      {"simulate",
+      {"simulate", "numerical evidence (not a proof): the impact map iterated from small tilts",
        "diskcert simulate --region L --b B [options] | diskcert simulate --region L --sweep LO,HI[,N] [options]\n"
        "  numerical evidence, not a proof: the exact impact map iterated in double precision from small tilts\n"
        "  --sweep LO,HI[,N]   N values of b (default 21) evenly on [LO, HI] along the resonance curve: the growth\n"
@@ -127,11 +133,12 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  --directions K      initial directions, 1..1000 (default 24)\n"
        "  --out DIR           also write simulation.csv, simulation.svg, simulation.json\n"
        "  --format text|json  default text\n"},
-      {"plane",
+      {"plane", "the plane of one region certified box by box (stable, resonance, delta = 0 curve)",
        "diskcert plane --region L [options] | diskcert plane merge DIR [--out FILE] [--format text|json|md]\n"
        "  the plane of region L certified box by box on S = {|A| <= 1 - eta, b_min <= b <= b_max}: each box outside S,\n"
        "  stable (delta != 0), resonance (delta != 0, A = 0 may meet it), zero_curve (one zero of delta on each vertical\n"
        "  line), excluded (meets the boundary of S) or undecided; double intervals\n"
+       "  --region L          1..1000 (this release)\n"
        "  --eta E             default 1e-3\n"
        "  --b-min B, --b-max B  default 1e-3 and 20\n"
        "  --max-boxes N       work limit, boxes evaluated per column (default 4000000)\n"
@@ -143,16 +150,22 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  mpirun -n K diskcert plane --region L [--tiles N] [--out DIR] ...: the N tiles (default 32) handed out over\n"
        "                      MPI (built when Open MPI is found), merged as plane merge does; one thread per process\n"
        "  exit 0 certified (no box undecided, every delta = 0 chain a graph), 5 undecided, 2 bad input\n"
-       "  merge DIR: the tile certificates in DIR checked to be one complete tile set whose boxes tile the rectangle\n"
-       "  exactly, chains joined across tiles; writes DIR/plane_regionL.json (or FILE); exit 7 when refused\n"},
-      {"table",
+       "  diskcert plane merge --help: merging the tiles\n"},
+      {"plane merge", "",
+       "diskcert plane merge DIR [--out FILE] [--format text|json|md]\n"
+       "  the tile certificates in DIR (plane --tiles N --tile I --out DIR) checked to be one complete tile set whose\n"
+       "  boxes tile the rectangle exactly, chains joined across tiles, merged into one plane certificate\n"
+       "  --out FILE          write the merged certificate there (default: DIR/plane_regionL.json and .svg)\n"
+       "  --format text|json|md  default text\n"
+       "  exit 0 certified, 5 undecided, 7 refused (the reason on standard output), 2 bad input\n"},
+      {"table", "CSV of enclosures along one resonance curve",
        "diskcert table --region L [options]\n"
        "  CSV of enclosures of a, |A|, lambda, delta, rho along the resonance curve of region L\n"
        "  --points N          2..100000 rows, b spaced logarithmically (default 60)\n"
        "  --range LO,HI       b-range (default 0.05,20)\n"
        "  --out FILE          write there (default: standard output)\n"
        "  --threads N         1..256 (default: every core; the file does not depend on it)\n"},
-      {"derive",
+      {"derive", "the paper's Hamiltonian (4.4)-(4.7) and (3.4) re-derived from the model (1.6) at sample points",
        "diskcert derive [options]\n"
        "  check (4.4)-(4.7), (3.4), (4.1) and the linear theory from the Hamiltonian (1.6) at sample points\n"
        "  --points 'A B; ...' sample points (default: two in each of regions 1-3)\n"
@@ -160,7 +173,7 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  --prec BITS         53 (double intervals) or 64..4096 (default 128)\n"
        "  --tol T             tolerance on every scaled discrepancy, 0 < T < 1 (default 1e-25)\n"
        "  --format md|json    default md\n"},
-      {"diagram",
+      {"diagram", "the paper's Fig. 3 redrawn from certified box chains",
        "diskcert diagram [options]\n"
        "  Fig. 3 from certified box chains: diagram.svg (+ diagram.png with rsvg-convert), diagram_boxes.csv, diagram.md\n"
        "  --regions L         regions 1..L drawn, L <= 12 (the figure's scale; default 3)\n"
@@ -170,18 +183,19 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  --threads N         1..256 (default: every core)\n"
        "  --plane DIR         shade the stable boxes of every plane certificate in DIR (a plane claim's NAME.boxes.json,\n"
        "                      plane --out's plane_regionL.json; tiles are left to their merged certificate)\n"},
-      {"dashed",
+      {"dashed", "one delta = 0 curve decided beyond fourth order, with its special points",
        "diskcert dashed --region L [options]\n"
        "  the delta = 0 curve of region L (the diagram's chain) decided box by box beyond fourth order: stable where the\n"
        "  sixth-order twist beta2 != 0, and its special points (crossing, 1:6, 1:3, beta2_zero) located with existence\n"
        "  and uniqueness and decided by their own criteria (doc/higher-order.md, section 5)\n"
+       "  --region L          1..12 (this release)\n"
        "  --format text|md|json  default text\n"
        "  --out DIR           also write DIR/dashed_regionL.json and .md\n"
        "  --cells N           a-cells of the chain, 4..4096 (default 160)   --b-max B  0.1 < B <= 20 (default 2.5)\n"
        "  --max-depth N       bisections of a chain box, 0..60 (default 24)\n"
        "  --threads N         1..256 (default: every core; the result does not depend on it)\n"
        "  exit 0 stable along the curve (every box decided, every special point located), 5 undecided, 2 bad input\n"},
-      {"physical",
+      {"physical", "a disk in SI units: its (a, b), verdict and certificate",
        "diskcert physical --radius R --spin W --axis vertical|horizontal --height H [options]\n"
        "  a disk in SI units: (a, b) by (4.8), the verdict, its certificate and the nearest flagged points\n"
        "  --radius R          disk radius, m            --spin W    angular velocity, rad/s\n"
@@ -190,26 +204,59 @@ const std::vector<std::pair<std::string, std::string>>& command_help() {
        "  --format text|json  default text\n"
        "  --digits N          significant digits of enclosures in text and Markdown, 1..1000, rounded outward\n"
        "                      (default: every digit the precision carries; JSON always keeps the full ends)\n"},
-      {"bench",
+      {"bench", "timings: one evaluation, the six endpoints, precision ladder, extreme cases",
        "diskcert bench [--repeat N] [--arith all|double|mpfr]   median time and radius of one (delta, rho) evaluation\n"
        "diskcert bench certify [--repeat N]                     the six published endpoints, width 1e-30\n"
        "diskcert bench error [--out DIR] [--repeat N] [--threads N] [--max-bits B]   precision ladder, CSV + SVG\n"
-       "diskcert bench extremes [--out DIR] [--threads N]       the extreme and stiff cases as a table\n"},
-      {"version", "diskcert version | --version | -V   version, commit, tree state, compiler, build type, flags, MPFR\n"}};
+       "diskcert bench extremes [--out DIR] [--threads N]       the extreme and stiff cases as a table\n"
+       "  diskcert bench certify|error|extremes --help: each one's options\n"},
+      {"bench certify", "",
+       "diskcert bench certify [--repeat N]\n"
+       "  wall time to certify the six published endpoints of regions 1-3 (width <= 1e-30, existence and uniqueness)\n"
+       "  --repeat N          runs of each, 1..1000 (default 3), the median printed\n"},
+      {"bench error", "",
+       "diskcert bench error [--out DIR] [--repeat N] [--threads N] [--max-bits B]\n"
+       "  radius of delta and rho, and width of an endpoint bracket, against wall time, up a ladder of precisions\n"
+       "  --out DIR           write DIR/error_vs_time.csv and .svg (default reports/bench)\n"
+       "  --repeat N          runs of each rung, 1..1000 (default 5), the median taken\n"
+       "  --threads N         1..256 (default: every core)\n"
+       "  --max-bits B        the top of the ladder 53, 64, 128, ..., 4096 bits, 53..4096 (default 1024)\n"},
+      {"bench extremes", "",
+       "diskcert bench extremes [--out DIR] [--threads N]\n"
+       "  the extreme cases (b -> 0, b -> infinity, high regions, the borders |A| = 1 and a = l pi/2, thick boxes) as a table\n"
+       "  --out DIR           write DIR/extremes.md and .csv (default reports/bench)\n"
+       "  --threads N         1..256 (default: every core)\n"},
+      {"version", "version, commit, compiler, flags, MPFR", "diskcert version | --version | -V   version, commit, tree state, compiler, build type, flags, MPFR\n"}};
   return help;
 }
 
 std::string usage() {
-  std::string s = "usage: diskcert <command> [options]   (diskcert <command> --help for its options)\n\n";
-  for (const auto& [name, text] : command_help()) s += text + "\n";
-  s += "exit codes: 0 success, 2 bad input or usage, 3 the rounding self-test failed, 4 a verification failure,\n"
-       "            5 undecided (prove), 6 an input/output error, 7 a certificate item fails (check)\n";
+  std::string s = "usage: diskcert COMMAND [options]\n\ncommands:\n";
+  for (const auto& h : command_help())
+    if (!h.summary.empty()) s += "  " + h.name + std::string(10 - std::min<size_t>(h.name.size(), 9), ' ') + h.summary + "\n";
+  s += "\nEach command's usage and options: diskcert COMMAND --help (also diskcert plane merge --help, diskcert bench error --help).\n"
+       "exit codes: 0 success, 2 bad input or usage, 3 the rounding self-test failed, 4 a verification failure,\n"
+       "            5 undecided (a claim, curve, box or check not decided; or a work limit: outside this release),\n"
+       "            6 an input/output error, 7 a certificate item fails (check, plane merge)\n";
   return s;
 }
 
 std::string version_text() {
   return std::string("diskcert ") + DISKCERT_VERSION + "\ncommit " + DISKCERT_GIT_COMMIT + " (tree " + DISKCERT_GIT_TREE + " when configured)\n" +
          "compiler g++ " + __VERSION__ + "\nbuild " + DISKCERT_BUILD_TYPE + ", flags " + DISKCERT_CXX_FLAGS + "\nMPFR " + mpfr_get_version() + "\n";
+}
+
+// Whether args ask for help (--help or -h first or last, or `diskcert help CMD`), and whose: the
+// sub-command's ("plane merge") where its name follows the command, else the command's; nullptr if none.
+const help_entry* asked_help(const std::string& cmd, const std::vector<std::string>& rest) {
+  const auto is_help = [](const std::string& a) { return a == "--help" || a == "-h"; };
+  if (rest.empty() || !(is_help(rest.front()) || is_help(rest.back()))) return nullptr;
+  const help_entry* found = nullptr;
+  for (const auto& h : command_help()) {
+    if (h.name == cmd && !found) found = &h;
+    if (rest.size() > 1 && h.name == cmd + " " + rest.front()) return &h;
+  }
+  return found;
 }
 
 // Edit distance, for "did you mean".
@@ -239,6 +286,11 @@ std::string nearest_name(const std::string& given, const std::vector<std::string
 }
 
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  if (args.size() > 1 && args[0] == "help") {  // diskcert help CMD [SUB]: the same as diskcert CMD [SUB] --help
+    std::vector<std::string> asked(args.begin() + 1, args.end());
+    asked.push_back("--help");
+    return run_cli(asked, out, err);
+  }
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     (args.empty() ? err : out) << usage();
     return args.empty() ? 2 : 0;
@@ -249,11 +301,10 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     out << version_text();
     return 0;
   }
-  for (const auto& [name, text] : command_help())
-    if (name == cmd && !rest.empty() && (rest.back() == "--help" || rest.back() == "-h" || rest.front() == "--help" || rest.front() == "-h")) {
-      out << text;
-      return 0;
-    }
+  if (const help_entry* h = asked_help(cmd, rest)) {
+    out << h->text;
+    return 0;
+  }
   const std::string failure = rounding_self_test();
   if (!failure.empty()) {
     err << "diskcert: rounding self-test failed, refusing to certify: " << failure << "\n";
@@ -273,7 +324,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     if (cmd == "simulate") return cmd_simulate(rest, out);
     if (cmd == "plane") return cmd_plane(rest, out);
     std::vector<std::string> names;
-    for (const auto& h : command_help()) names.push_back(h.first);
+    for (const auto& h : command_help())
+      if (!h.summary.empty()) names.push_back(h.name);
     const std::string near = nearest_name(cmd, names);
     throw usage_error("unknown command '" + cmd + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; try diskcert --help");
   } catch (const usage_error& e) {
