@@ -196,3 +196,29 @@ BOOST_AUTO_TEST_CASE(a_bar_in_a_markdown_table_cell_is_escaped) {
   for (const auto& f : pages)
     for (const auto& b : broken_table_rows(read(f))) BOOST_TEST(b.empty(), f.string() << ":" << b);
 }
+
+BOOST_AUTO_TEST_CASE(numbers_for_people_are_the_decimals_as_stated_and_stay_outward) {
+  const double eta_down = std::nextafter(1e-3, 0.0);  // 1e-3 enclosed from below, as plane encloses eta
+  BOOST_TEST(decimal_for_people(0.3, MPFR_RNDU) == "0.3");
+  BOOST_TEST(decimal_for_people(20.0, MPFR_RNDD) == "20");
+  BOOST_TEST(decimal_for_people(1.5, MPFR_RNDD) == "1.5");
+  BOOST_TEST(decimal_for_people(0.25, MPFR_RNDD) == "0.25");  // not 0.2: within one ulp of x
+  BOOST_TEST(decimal_for_people(eta_down, MPFR_RNDU) == "0.001");
+  BOOST_TEST(decimal_for_people(1e-9, MPFR_RNDD) == "1e-9");  // the double of 1e-9 lies above it: rounded up it needs 17 digits
+  BOOST_TEST(decimal_for_people(1e-9, MPFR_RNDU) == "1.0000000000000001e-9");
+  BOOST_TEST(decimal_for_people(-0.3, MPFR_RNDD) == "-0.3");
+  // outward: d >= x rounded up, d <= x rounded down, for values that are no short decimal
+  for (const double x : {0.11044661672861171, 1.5692623460070119, std::nextafter(0.3, 1.0), 2.0 / 3.0, 1e300 / 3}) {
+    testing_support::mp v(64), d(4000);
+    mpfr_set_d(v.v, x, MPFR_RNDN);
+    mpfr_set_str(d.v, decimal_for_people(x, MPFR_RNDU).c_str(), 10, MPFR_RNDD);
+    BOOST_TEST(mpfr_cmp(d.v, v.v) >= 0, x);
+    mpfr_set_str(d.v, decimal_for_people(x, MPFR_RNDD).c_str(), 10, MPFR_RNDU);
+    BOOST_TEST(mpfr_cmp(d.v, v.v) <= 0, x);
+  }
+  // a plane page states its set as asked for; its JSON keeps the machine digits
+  const auto p = run({"plane", "--region", "1", "--b-min", "0.3", "--b-max", "0.31", "--format", "md"});
+  BOOST_TEST(p.out.find("with eta <= 0.001, b_min <= 0.3, b_max >= 0.31 ") != std::string::npos, p.out.substr(0, 600));
+  const auto j = run({"plane", "--region", "1", "--b-min", "0.3", "--b-max", "0.31", "--format", "json"});
+  BOOST_TEST(j.out.find("2.9999999999999998") != std::string::npos);
+}

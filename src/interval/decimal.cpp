@@ -115,6 +115,40 @@ std::string format_mpfr(mpfr_srcptr x, int digits, mpfr_rnd_t rnd) {
   return out;
 }
 
+namespace {
+// "d.ddde[+-]N" (format_mpfr) in plain notation when -5 <= N <= 6, trailing zeros of a fraction dropped.
+std::string plain_notation(const std::string& sci) {
+  const size_t e = sci.find('e');
+  if (e == std::string::npos) return sci;
+  const long exp10 = std::stol(sci.substr(e + 1));
+  std::string mant = sci.substr(0, e), sign;
+  if (!mant.empty() && mant[0] == '-') { sign = "-"; mant.erase(0, 1); }
+  std::string digits;
+  for (char c : mant)
+    if (c != '.') digits += c;
+  while (digits.size() > 1 && digits.back() == '0') digits.pop_back();
+  if (exp10 < -5 || exp10 > 6) return sign + digits.substr(0, 1) + (digits.size() > 1 ? "." + digits.substr(1) : "") + "e" + std::to_string(exp10);
+  if (exp10 < 0) return sign + "0." + std::string(static_cast<size_t>(-exp10 - 1), '0') + digits;
+  const size_t whole = static_cast<size_t>(exp10) + 1;
+  if (digits.size() <= whole) return sign + digits + std::string(whole - digits.size(), '0');
+  return sign + digits.substr(0, whole) + "." + digits.substr(whole);
+}
+}  // namespace
+
+std::string decimal_for_people(double x, mpfr_rnd_t rnd) {
+  scratch xv(64), d(256);
+  mpfr_set_d(xv.v, x, MPFR_RNDN);  // exact: 64 >= 53 bits
+  if (!std::isfinite(x) || x == 0) return format_mpfr(xv.v, 17, rnd);
+  const bool up = rnd == MPFR_RNDU;
+  const double bound = std::nextafter(x, up ? HUGE_VAL : -HUGE_VAL);  // d must not pass the neighbouring double
+  for (int n = 1; n <= 17; ++n) {
+    const std::string s = format_mpfr(xv.v, n, up ? MPFR_RNDU : MPFR_RNDD);  // d >= x (resp. <= x): the bound holds
+    mpfr_set_str(d.v, s.c_str(), 10, up ? MPFR_RNDU : MPFR_RNDD);           // d read outward: a conservative test
+    if (up ? mpfr_cmp_d(d.v, bound) <= 0 : mpfr_cmp_d(d.v, bound) >= 0) return plain_notation(s);
+  }
+  return plain_notation(format_mpfr(xv.v, 17, up ? MPFR_RNDU : MPFR_RNDD));
+}
+
 // Both ends of x as MPFR numbers (exact).
 template <class I>
 struct ends {

@@ -37,6 +37,12 @@ std::string format_upper(const I& x, int digits);
 // Decimal string of an MPFR number rounded in direction rnd.
 std::string format_mpfr(mpfr_srcptr x, int digits, mpfr_rnd_t rnd);
 
+// A double for people, as the decimal it was most likely stated as: the shortest decimal d with
+// x <= d <= the next double above x (rnd = MPFR_RNDU) or the previous double below x <= d <= x
+// (MPFR_RNDD), so "b <= d" (resp. ">= d") stays true and d is x to within one ulp: 0.3 for the double
+// nearest 0.3, 20 for 20.  Plain notation for exponents -5..6 ("0.001", "20"), else "d.ddde-N".
+std::string decimal_for_people(double x, mpfr_rnd_t rnd);
+
 // True if text is a plain decimal number: [+-]digits[.digits][e[+-]digits] (or .digits).
 bool is_decimal_literal(std::string_view text);
 

@@ -98,8 +98,8 @@ json::value plane_json(const plane_result& r, bool with_list) {
 std::string plane_text(const plane_result& r) {
   std::ostringstream s;
   // the printed set lies inside the one certified: eta and b_min rounded up, b_max down
-  s << "diskcert plane: region " << r.options.region << ", S = {|A| <= 1 - " << decimal_up(mp_real(r.options.eta), 8) << ", "
-    << decimal_up(mp_real(r.options.b_min), 8) << " <= b <= " << decimal_down(mp_real(r.options.b_max), 8) << "}: " << (r.certified ? "certified" : "undecided")
+  s << "diskcert plane: region " << r.options.region << ", S = {|A| <= 1 - " << decimal_for_people(r.options.eta, MPFR_RNDU) << ", "
+    << decimal_for_people(r.options.b_min, MPFR_RNDU) << " <= b <= " << decimal_for_people(r.options.b_max, MPFR_RNDD) << "}: " << (r.certified ? "certified" : "undecided")
     << "\n";
   if (r.merged_tiles > 0) s << "  merged from " << r.merged_tiles << " tiles (exact cover of the rectangle checked)\n";
   else if (r.options.tiles > 1)
@@ -133,8 +133,8 @@ std::string plane_markdown(const plane_result& r) {
   const plane_options& o = r.options;
   std::ostringstream s;
   s << "# Certificate: the plane of region " << o.region << "\n\n";
-  s << "S = {(a, b) in region " << o.region << " : |A(a, b)| <= 1 - eta, b_min <= b <= b_max} with eta <= " << up(o.eta) << ", b_min <= " << up(o.b_min)
-    << ", b_max >= " << down(o.b_max) << " (the decimals asked for were enclosed so that S only grows). **Verdict: "
+  s << "S = {(a, b) in region " << o.region << " : |A(a, b)| <= 1 - eta, b_min <= b <= b_max} with eta <= " << decimal_for_people(o.eta, MPFR_RNDU) << ", b_min <= " << decimal_for_people(o.b_min, MPFR_RNDU)
+    << ", b_max >= " << decimal_for_people(o.b_max, MPFR_RNDD) << " (the decimals asked for were enclosed so that S only grows). **Verdict: "
     << (r.certified ? "certified" : "undecided") << "**: "
     << (r.certified ? "every box of S is stable (delta != 0: orbitally stable by (6.8)), on a resonance curve's box, or crossed by a delta = 0 curve that "
                       "is the graph of one function of a per chain; only boxes meeting the boundary of S are excluded."
