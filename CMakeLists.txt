@@ -148,6 +148,14 @@ else()
   message(STATUS "diskcert: no MPI found, diskcert-mpi not built (plane tiles run through any scheduler with --tiles N --tile I)")
 endif()
 
+# `programs`: what the main job runs (the README's first command builds only this): diskcert and, where
+# MPI was found, diskcert-mpi.  The tests are built by the second command.
+add_custom_target(programs)
+add_dependencies(programs diskcert)
+if(TARGET diskcert-mpi)
+  add_dependencies(programs diskcert-mpi)
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
