@@ -267,3 +267,29 @@ BOOST_AUTO_TEST_CASE(help_opens_with_one_line_per_command_and_each_sub_command_h
   BOOST_TEST(run({"help", "plane", "merge"}).out == merge.out);
   BOOST_TEST(run({"help", "eval"}).out == run({"eval", "--help"}).out);
 }
+
+// What the documentation says, item by item: each either works or is refused saying what lies outside
+// this release (and with the documented exit code).
+BOOST_AUTO_TEST_CASE(documented_limits_are_refused_saying_what_is_outside_this_release) {
+  const auto under = run({"eval", "--region", "1", "--b", "1e-400"});
+  BOOST_TEST(under.code == 2);
+  BOOST_TEST(under.err.find("underflows") != std::string::npos, under.err);
+  BOOST_TEST(run({"eval", "--region", "1", "--b", "0"}).err.find("must be > 0") != std::string::npos);
+  const auto sim = run({"simulate", "--region", "3", "--a", "0.8", "--b", "1", "--iterates", "10"});
+  BOOST_TEST(sim.code == 2);
+  BOOST_TEST(sim.err.find("lies in region 1, not in region 3") != std::string::npos, sim.err);
+  BOOST_TEST(run({"simulate", "--region", "1", "--a", "0.8", "--b", "1", "--iterates", "10", "--directions", "2"}).code == 0);
+  const auto plane = run({"plane", "--region", "1001"});
+  BOOST_TEST(plane.code == 2);
+  BOOST_TEST(plane.err.find("regions 1 to 1000") != std::string::npos, plane.err);
+  const auto dashed = run({"dashed", "--region", "13"});
+  BOOST_TEST(dashed.code == 2);
+  BOOST_TEST(dashed.err.find("regions 1 to 12") != std::string::npos, dashed.err);
+  // certify: "NOT certified" is exit 5 (undecided), a certified curve exit 0
+  const auto cut = run({"certify", "--region", "1", "--range", "1.1818744040863,1.1818744040864"});  // a range around a section end
+  BOOST_TEST(cut.out.find("NOT certified") != std::string::npos, cut.out);
+  BOOST_TEST(cut.code == 5);
+  const auto whole = run({"certify", "--region", "1", "--range", "1.19,1.2"});
+  BOOST_TEST(whole.out.find("NOT certified") == std::string::npos);
+  BOOST_TEST(whole.code == 0);
+}

@@ -6,6 +6,8 @@
 #include "model/first_approximation.hpp"
 #include "util/input.hpp"
 
+#include <limits>
+
 namespace diskcert {
 
 namespace {
@@ -18,6 +20,10 @@ I parse_input(const std::string& text, const std::string& what) {
   } catch (const std::invalid_argument& e) {
     throw input_error(what + ": " + e.what());
   }
+  // a positive decimal below the smallest positive double encloses as [0, tiny]: say so, not "must be > 0"
+  if (!(x.lower() > 0) && x.upper() > 0 && x.upper() < std::numeric_limits<double>::min())
+    throw input_error(what + " = '" + text + "' underflows: in double intervals it is below the smallest positive double (about 4.9e-324), "
+                      "which this release does not evaluate");
   if (!(x.lower() > 0)) throw input_error(what + " must be > 0, got '" + text + "'");
   return x;
 }

@@ -52,6 +52,12 @@ certify_options parse_certify_options(const option_map& o) {
   return c;
 }
 
+namespace {
+// 0 when what was asked is certified; 5 (undecided) when the whole curve was asked for and is not
+// certified (an undecided box, tail or cover: the output says "NOT certified" and why).
+int certify_exit_code(const certify_result& r) { return r.whole_curve && !r.whole_curve_certified ? 5 : 0; }
+}  // namespace
+
 int cmd_certify(const std::vector<std::string>& args, std::ostream& out) {
   const option_map o(args, {{"region", true}, {"width", true}, {"format", true}, {"range", true}, {"endpoints-only", false}, {"published", true}, {"threads", true}, {"tol", true}, {"digits", true}, {"witness", true}, {"higher-order", false}, {"large-b-route", true}});
   apply_digits(o);
@@ -68,7 +74,7 @@ int cmd_certify(const std::vector<std::string>& args, std::ostream& out) {
   else if (format == "md") rendered = certify_markdown(r) + "\n" + provenance_markdown();
   else rendered = certify_text(r);
   out << rendered;
-  return 0;
+  return certify_exit_code(r);
 }
 
 }  // namespace diskcert

@@ -337,6 +337,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   } catch (const std::filesystem::filesystem_error& e) {
     err << "diskcert " << cmd << ": " << e.what() << "\n";
     return 6;
+  } catch (const std::length_error& e) {  // a work limit (the quadrature's panels): nothing decided, nothing wrong
+    err << "diskcert " << cmd << ": undecided, outside this release: " << e.what() << "\n";
+    return 5;
   } catch (const std::exception& e) {
     err << "diskcert " << cmd << ": verification failed: " << e.what() << "\n";
     return 4;

@@ -27,7 +27,7 @@ std::string tile_file_name(const plane_options& o) {
 plane_options parse_plane_set(const option_map& o) {
   if (!o.has("region")) throw usage_error("--region L is required");
   plane_options po;
-  po.region = static_cast<int>(parse_integer(*o.get("region"), 1, 1000, "--region"));
+  po.region = static_cast<int>(parse_integer(*o.get("region"), 1, 1000, "--region (this release certifies the plane of regions 1 to 1000)"));
   set_plane_set(po, o.get("eta").value_or("1e-3"), o.get("b-min").value_or("1e-3"), o.get("b-max").value_or("20"));
   if (!(po.b_min < po.b_max)) throw usage_error("--b-min must be below --b-max");
   po.threads = parse_threads(o);

@@ -161,7 +161,15 @@ int cmd_simulate(const std::vector<std::string>& args, std::ostream& out) {
   if (o.has("sweep") && (o.has("a") || o.has("format"))) throw usage_error("--sweep follows the resonance curve and prints text: no --a, no --format");
   simulation_options so;
   so.region = static_cast<int>(parse_integer(*o.get("region"), 1, max_region, "--region"));
-  if (o.has("a")) so.a = parse_decimal(*o.get("a"), 1e-300, 1e300, "--a");
+  if (o.has("a")) {  // the point's own region must be the one named: the labels and the curve's data are region L's
+    so.a = parse_decimal(*o.get("a"), 1e-300, 1e300, "--a");
+    const std::optional<int> strip = strip_of(idouble(*so.a));
+    if (!strip) throw usage_error("--a " + *o.get("a") + " lies on a region border a = k pi/2 (no region to simulate in)");
+    if (*strip != so.region)
+      throw usage_error("--a " + *o.get("a") + " lies in region " + std::to_string(*strip) + ", not in region " + std::to_string(so.region) +
+                        " given by --region: give --region " + std::to_string(*strip) + " (or no --a, for the resonance curve of region " +
+                        std::to_string(so.region) + ")");
+  }
   so.amplitude = parse_decimal(o.get("amplitude").value_or("0.01"), 1e-12, 0.5, "--amplitude");
   so.iterates = parse_integer(o.get("iterates").value_or("10000"), 1, 100000000, "--iterates");
   so.directions = static_cast<int>(parse_integer(o.get("directions").value_or("24"), 1, 1000, "--directions"));
