@@ -74,6 +74,13 @@ BOOST_AUTO_TEST_CASE(a_report_folder_stands_on_its_own) {
   }
   BOOST_TEST((s.inner_regions == std::vector<long>{1}));
   BOOST_TEST(read(d / "rep" / "index.html").find("inner approximations") != std::string::npos);
+  // which paper: its title in the index and, with the section and equations, on every claim page
+  const std::string title = "An investigation of the stability of the periodic motion of a rigid body when there are collisions with a horizontal plane";
+  BOOST_TEST(read(d / "rep" / "index.html").find(title) != std::string::npos);
+  for (const char* page : {"r1.md", "r1r.html"}) {
+    BOOST_TEST(read(d / "rep" / page).find(title) != std::string::npos, page);
+    BOOST_TEST(read(d / "rep" / page).find("(6.9)") != std::string::npos, page);
+  }
   // provenance and limits in the certificate
   const json::value j = json::parse(read(d / "rep" / "r1.json"));
   const json::value* run_info = j.find("certificate")->find("run");

@@ -118,12 +118,28 @@ std::string demoted(const std::string& md) {
   return out;
 }
 
+namespace {
+// The paper's equations a claim of this kind rests on.
+const char* paper_equations(claim_kind k) {
+  switch (k) {
+    case claim_kind::endpoint:
+    case claim_kind::section:
+    case claim_kind::delta_zero_inside_section: return "(5.3) (the resonance curves), (6.3)-(6.7) (delta, d, e) and the test (6.9)";
+    case claim_kind::end_stability: return "(5.3), (6.9) (undecided at the ends, |delta| = rho) and the sixth-order test of doc/higher-order.md";
+    case claim_kind::plane: return "(5.4) (the region borders |A| = 1), (6.3) and the test (6.8) off the resonance curves";
+    case claim_kind::perturbed_hamiltonian: return "(1.6) (the model) and (4.4)-(4.7) (the Hamiltonian of perturbed motion)";
+    case claim_kind::series_3_4: return "(3.4) (the series of the change of variables that simplifies the boundary conditions, Section 3)";
+  }
+  return "";
+}
+}  // namespace
+
 std::string claim_report_markdown(const claim& c, const claim_verdict& v, const std::string& certificate_md) {
   std::ostringstream md;
   md << "# Claim `" << c.name << "`: " << v.said() << "\n\n**Statement (" << (c.kind == claim_kind::end_stability ? "diskcert's, where the paper is silent"
                                                                                  : c.kind == claim_kind::plane ? "the paper's sentence, on the set the claim states" : "as printed")
      << "):** " << claim_statement(c) << ".\n\n";
-  if (!c.source.empty()) md << "**Source:** " << c.source << "\n\n";
+  md << "**Paper:** *" << paper_title << "*" << (c.source.empty() ? "" : ", " + c.source) << "; equations " << paper_equations(c.kind) << ".\n\n";
   md << "**Verdict:** " << v.said() << ": ";
   for (const auto& s : v.reasons) md << s << ". ";
   md << "\n\n> **What this does not prove**\n>\n";

@@ -13,6 +13,10 @@
 
 namespace diskcert {
 
+// The paper whose claims diskcert certifies, by its title (as printed; no author is printed with it).
+inline constexpr const char* paper_title =
+    "An investigation of the stability of the periodic motion of a rigid body when there are collisions with a horizontal plane";
+
 void set_command_line(const std::vector<std::string>& argv);
 json::value run_json();
 // One line for Markdown and text reports: "command `...`, 2026-12-16T10:00:00Z, host h (cpu), n hardware threads".

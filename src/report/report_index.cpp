@@ -9,6 +9,7 @@
 
 #include "diskcert_version.hpp"
 #include "report/markdown_html.hpp"
+#include "report/provenance.hpp"
 #include "report/report_summary.hpp"
 #include "report/svg_plot.hpp"
 #include "util/input.hpp"
@@ -87,7 +88,10 @@ void write_report_index(const std::string& dir_text) {
 
   std::ostringstream md;
   const std::string software = std::string("diskcert ") + DISKCERT_VERSION + " (" + DISKCERT_GIT_COMMIT + "), g++ " + __VERSION__ + ", MPFR " + mpfr_get_version();
-  md << "# diskcert report\n\nEverything below was computed by " << software
+  md << "# diskcert report\n\nCertificates for the claims of the paper *" << paper_title
+     << "*: its instability sections and their ends (Section 6, the test (6.9) on the resonance curves (5.3)), the stability elsewhere "
+        "(Section 6, the last sentence, the test (6.8)), the Hamiltonian (4.4)-(4.7) and the series (3.4), and its Fig. 3.\n\n"
+     << "Everything below was computed by " << software
      << ". Each enclosure in the linked files is rigorous unless it is labelled an estimate; every certificate can be rechecked "
         "from its file alone with `diskcert check`.\n\n";
   std::vector<std::string> names;
