@@ -149,6 +149,16 @@ BOOST_AUTO_TEST_CASE(the_summary_reads_limits_and_uniqueness) {
   BOOST_TEST_REQUIRE(s.ends.size() == 2u);
   BOOST_TEST(s.ends[0].certified.find("existence only") == std::string::npos);
   BOOST_TEST(s.ends[1].certified.find("existence only") != std::string::npos);
+  // the limits grouped by claim, each item once: c and e share theirs (one group), b has its own
+  report("e", 2, "rest_of_curve", true);
+  const report_summary g = read_summary(d.string(), {"a", "b", "c", "e"});
+  BOOST_TEST_REQUIRE(g.not_proved_by_claim.size() == 2u);
+  BOOST_TEST((g.not_proved_by_claim[0].claims == std::vector<std::string>{"b"}));
+  BOOST_TEST((g.not_proved_by_claim[1].claims == std::vector<std::string>{"c", "e"}));
+  BOOST_TEST((g.not_proved_by_claim[1].texts == std::vector<std::string>{"rest_of_curve 2"}));
+  const std::string md = summary_markdown(g);
+  BOOST_TEST(md.find("> **Claims [c](c.md), [e](e.md)**:") != std::string::npos, md);
+  BOOST_TEST(md.find("rest_of_curve 2") == md.rfind("rest_of_curve 2"));  // once
   fs::remove_all(d);
 }
 

@@ -51,7 +51,7 @@ void read_one(const json::value& doc, report_summary& s, std::set<std::string>& 
     for (const auto& l : *n->as_array()) {
       const std::string kind = str(l, "kind");
       if (kind == "beyond_range") s.whole_range_regions.insert(region);
-      s.limits.push_back({region, kind, str(l, "text")});
+      s.limits.push_back({region, kind, str(l, "text"), str(doc, "claim")});
     }
   const json::value* pubs = cert ? cert->find("published_checks") : nullptr;
   if (!pubs || !pubs->as_array()) return;
@@ -88,8 +88,17 @@ report_summary read_summary(const std::string& dir, const std::vector<std::strin
   }
   std::sort(s.ends.begin(), s.ends.end(), [](const summary_end& a, const summary_end& b) { return std::tie(a.region, a.side) < std::tie(b.region, b.side); });
   // a region's "rest of the curve" is not a limit of the folder when a whole-range claim of that region is in it
+  std::map<std::string, std::vector<std::string>> claims_of;  // each item's claims
   for (const auto& l : s.limits)
-    if (!(l.kind == "rest_of_curve" && s.whole_range_regions.count(l.region))) add_once(s.not_proved, l.text);
+    if (!(l.kind == "rest_of_curve" && s.whole_range_regions.count(l.region))) {
+      add_once(s.not_proved, l.text);
+      add_once(claims_of[l.text], l.claim);
+    }
+  for (const auto& t : s.not_proved) {
+    auto g = std::find_if(s.not_proved_by_claim.begin(), s.not_proved_by_claim.end(), [&](const auto& x) { return x.claims == claims_of[t]; });
+    if (g == s.not_proved_by_claim.end()) g = s.not_proved_by_claim.insert(g, {claims_of[t], {}});
+    g->texts.push_back(t);
+  }
   std::map<long, int> inside;
   for (const auto& e : s.ends) inside[e.region] += e.inside_section == "yes" ? 1 : 0;
   for (const auto& [r, n] : inside)
@@ -123,9 +132,14 @@ std::string summary_markdown(const report_summary& s) {
   list("Certified", s.certified);
   list("Refuted (the certificate contradicts the printed statement)", s.refuted);
   list("Undecided", s.undecided);
-  if (!s.not_proved.empty()) {
-    md << "> **What these certificates do not prove**\n>\n";
-    for (const auto& x : s.not_proved) md << "> - " << x << "\n";
+  if (!s.not_proved_by_claim.empty()) {
+    md << "> **What these certificates do not prove**, claim by claim (each item once; every claim's page has its whole list)\n";
+    for (const auto& g : s.not_proved_by_claim) {
+      md << ">\n> **" << (g.claims.size() == 1 ? "Claim" : "Claims");
+      for (size_t i = 0; i < g.claims.size(); ++i) md << (i ? ", " : " ") << "[" << g.claims[i] << "](" << g.claims[i] << ".md)";
+      md << "**:\n>\n";
+      for (const auto& x : g.texts) md << "> - " << x << "\n";
+    }
     md << "\n";
   }
   return md.str();

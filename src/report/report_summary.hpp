@@ -23,8 +23,14 @@ struct report_summary {
   // as read: every item with its claim's region and kind, and the regions with a whole-range claim
   struct limit_item {
     long region;
-    std::string kind, text;
+    std::string kind, text, claim;
   };
+  // not_proved grouped by claim: each group the claims (in folder order) that share exactly these items,
+  // each item once, in the order first read
+  struct limit_group {
+    std::vector<std::string> claims, texts;
+  };
+  std::vector<limit_group> not_proved_by_claim;
   std::vector<limit_item> limits;
   std::set<long> whole_range_regions;
 };
