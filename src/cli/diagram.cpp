@@ -89,7 +89,6 @@ int cmd_diagram(const std::vector<std::string>& args, std::ostream& out) {
   for (const auto& p : r.planes)
     s << "region " << p.region << ": certified-stable area shaded from " << p.source << " (" << p.boxes << " boxes, " << (p.certified ? "certified" : "undecided") << ")\n";
   s << "wrote " << (dir / "diagram.svg").string() << (png ? " (+ .png)" : "") << ", diagram_boxes.csv, diagram.md, diagram.json, index.md, index.html in " << r.seconds << " s\n";
-  if (!png) s << "no diagram.png: rsvg-convert is not installed (apt-get install librsvg2-bin); the SVG is the figure\n";
   out << s.str();
   for (const auto& g : r.regions)
     if (!g.whole_curve_certified) return 5;
