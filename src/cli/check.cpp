@@ -4,11 +4,13 @@
 // Exit codes: 0 every item of every certificate holds; 7 an item fails (the first one is named);
 // 2 a file that cannot be read or is not a certificate.
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 
 #include "certify/certify.hpp"
 #include "check/checker.hpp"
 #include "cli/cli.hpp"
+#include "util/progress.hpp"
 
 namespace fs = std::filesystem;
 
@@ -40,13 +42,21 @@ int check_certificates(const std::vector<std::string>& files, int threads, std::
   check_options co;
   co.threads = threads;
   co.cache = &cache;
-  for (const auto& f : files) {
+  progress_line progress("diskcert check");  // stderr, on a terminal only
+  const auto start = std::chrono::steady_clock::now();
+  for (size_t i = 0; i < files.size(); ++i) {
+    const std::string& f = files[i];
+    if (progress.enabled()) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      progress("file " + std::to_string(i + 1) + " of " + std::to_string(files.size()) + ", " + std::to_string(static_cast<long>(s)) + " s: " + f);
+    }
     check_result r;
     try {
       r = check_file(f, co);
     } catch (const std::invalid_argument& e) {
       throw usage_error(f + ": " + e.what());
     }
+    progress.clear();
     if (!r.ok()) {
       out << f << ": FAILED at " << check_item_text(r.failed) << ": " << r.detail << "\n";
       return 7;

@@ -1,5 +1,6 @@
 // diskcert plane: the plane of one stability region certified box by box (plane/plane.hpp), one tile
 // of it (--tiles N --tile I), or the merge of a directory of tile certificates (plane/merge.hpp).
+#include <chrono>
 #include <filesystem>
 #include <regex>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include "report/svg_plot.hpp"
 #include "util/input.hpp"
 #include "util/output.hpp"
+#include "util/progress.hpp"
 
 namespace diskcert {
 
@@ -153,9 +155,20 @@ int cmd_plane(const std::vector<std::string>& args, std::ostream& out) {
                             {"out", true}, {"max-boxes", true}, {"tiles", true}, {"tile", true}});
   const std::string format = checked_format(o);
   if (tile_driver()) return run_driven(parse_plane_set(o), o, format, out);
-  const plane_options po = parse_plane_options(o);
+  plane_options po = parse_plane_options(o);
   if (o.has("out")) prepare_output_dir(*o.get("out"));  // before the work
+  progress_line progress("diskcert plane");
+  const auto start = std::chrono::steady_clock::now();
+  if (progress.enabled())
+    po.bnb.progress = [&](double share, long boxes) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::ostringstream m;
+      m << boxes << " boxes, " << static_cast<int>(100 * share) << " % of the area decided";
+      if (share > 0.01) m << ", about " << static_cast<long>(s * (1 - share) / share) << " s left (estimate)";
+      progress(m.str());
+    };
   const plane_result r = plane_certify(po);
+  progress.clear();
   if (o.has("out")) {
     const std::string whole = "plane_region" + std::to_string(po.region);
     write_into(*o.get("out"), po.tiles > 1 ? tile_file_name(po) : whole + ".json", plane_json(r, true).dump() + "\n");

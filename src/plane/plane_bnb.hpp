@@ -35,6 +35,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -85,6 +86,9 @@ struct plane_bnb_options {
   double min_a_width = 1e-7, min_b_rel_width = 1e-7;  // below these a box is not split further
   double boundary_a_width = 0x1p-9, boundary_b_rel_width = 0x1p-6;  // boxes meeting the boundary of S
   long max_boxes = 4000000;
+  // Called now and then (every 256 boxes, under the workers' lock) with the share of the rectangle's area
+  // in finished boxes (an estimate in double arithmetic, for a progress line only) and the boxes evaluated.
+  std::function<void(double done_share, long evaluated)> progress;
 };
 
 namespace detail {
@@ -411,6 +415,9 @@ std::vector<std::vector<plane_box<I>>> plane_branch_and_bound_columns(const F& f
   evaluated.assign(columns.size(), 0);
   std::vector<item> stack;
   for (size_t k = columns.size(); k-- > 0;) stack.push_back({k, {columns[k], b}});
+  double total_area = 0, done_area = 0;  // estimates, for o.progress only
+  long steps = 0;
+  for (const auto& c : columns) total_area += (c.upper() - c.lower()) * (b.upper() - b.lower());
   std::mutex mu;
   std::condition_variable cv;
   int busy = 0;
@@ -441,7 +448,11 @@ std::vector<std::vector<plane_box<I>>> plane_branch_and_bound_columns(const F& f
       }
       lock.lock();
       --busy;
-      for (auto& x : done) out[it.column].push_back(std::move(x));
+      for (auto& x : done) {
+        done_area += (x.a.upper() - x.a.lower()) * (x.b.upper() - x.b.lower());
+        out[it.column].push_back(std::move(x));
+      }
+      if (o.progress && ++steps % 256 == 0) o.progress(total_area > 0 ? done_area / total_area : 0, steps);
       if (!error)
         for (auto q = parts.rbegin(); q != parts.rend(); ++q) stack.push_back({it.column, *q});
       cv.notify_all();
