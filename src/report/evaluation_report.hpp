@@ -1,6 +1,6 @@
 #pragma once
 // The JSON and text renderings of one evaluation (model/evaluate.hpp), shared by `eval`, `physical`
-// and the checker.  Keys of the JSON are a contract (see README "JSON of eval"): add, never rename.
+// and the checker.  Keys of the JSON are a contract (see doc/reference.md, "JSON of eval"): add, never rename.
 #include <optional>
 #include <sstream>
 #include <string>

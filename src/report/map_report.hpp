@@ -1,6 +1,6 @@
 #pragma once
 // The map route in reports: the "map" object of eval's JSON and its text lines.  Keys are a
-// contract (README "JSON of eval"): add, never rename.
+// contract (doc/reference.md, "JSON of eval"): add, never rename.
 #include <sstream>
 #include <string>
 
