@@ -10,6 +10,7 @@
 
 #include "diagram/diagram.hpp"
 #include "diagram/trace.hpp"
+#include "report/svg_plot.hpp"
 #include "interval/decimal.hpp"
 #include "model/delta_slope.hpp"
 #include "model/evaluate.hpp"
@@ -151,6 +152,18 @@ BOOST_AUTO_TEST_CASE(delta_zero_chain_changes_sign_across_each_box) {
   }
 }
 
+// One colour per meaning, told apart also in grey scale: the luminances of any two differ by >= 0.1.
+BOOST_AUTO_TEST_CASE(the_palette_is_told_apart_in_grey_scale) {
+  const auto luminance = [](const std::string& hex) {
+    const auto channel = [&](int i) { return std::stoi(hex.substr(1 + 2 * i, 2), nullptr, 16) / 255.0; };
+    return 0.2126 * channel(0) + 0.7152 * channel(1) + 0.0722 * channel(2);
+  };
+  const std::vector<std::string> colours = {palette::stable, palette::delta_zero, palette::resonance, palette::section, palette::border, palette::excluded};
+  for (size_t i = 0; i < colours.size(); ++i)
+    for (size_t j = i + 1; j < colours.size(); ++j)
+      BOOST_TEST(std::abs(luminance(colours[i]) - luminance(colours[j])) >= 0.1, colours[i] << " vs " << colours[j]);
+}
+
 BOOST_AUTO_TEST_CASE(diagram_files_and_report_index) {
   const fs::path d = fs::temp_directory_path() / ("diskcert-diagram-" + std::to_string(::getpid()));
   fs::remove_all(d);
@@ -160,6 +173,10 @@ BOOST_AUTO_TEST_CASE(diagram_files_and_report_index) {
   const std::string svg = slurp(d / "diagram.svg"), csv = slurp(d / "diagram_boxes.csv"), md = slurp(d / "index.md"), html = slurp(d / "index.html");
   BOOST_TEST(svg.find("<svg") == 0u);
   BOOST_TEST(svg.find("hatch0") != std::string::npos);
+  // the boxes of a kind are one path each, not a rectangle per box; in the palette's colours
+  BOOST_TEST(svg.find("fill-opacity=\"0.35\" stroke=\"none\"/>") == std::string::npos);
+  for (const char* c : {palette::resonance, palette::delta_zero}) BOOST_TEST(svg.find(std::string("<path fill=\"") + c) != std::string::npos, c);
+  BOOST_TEST(svg.find(std::string("stroke=\"") + palette::section) != std::string::npos);
   for (const char* kind : {"\nborder,1,", "\nresonance,2,", "\ndelta_zero,1,", "\ndelta_zero,2,", "\nsection_end,1,", "\ncrossing,2,"})
     BOOST_TEST(csv.find(kind) != std::string::npos, kind);
   // every CSV line has 6 fields and lo <= hi

@@ -118,7 +118,7 @@ struct diagram_layers {
 diagram_layers layers_of(const diagram_result& d, bool legend) {
   diagram_layers g;
   for (size_t i = 0; i < d.planes.size(); ++i)
-    g.boxes.push_back({legend && i == 0 ? "certified stable, delta != 0 (plane certificates)" : "", "#7fbf3f", d.planes[i].rects});
+    g.boxes.push_back({legend && i == 0 ? "certified stable, delta != 0 (plane certificates)" : "", palette::stable, d.planes[i].rects});
   const double top = d.options.b_max * 1.1;
   for (const auto& r : d.regions) {
     const bool lab = legend && r.region == 1;
@@ -139,14 +139,14 @@ diagram_layers layers_of(const diagram_result& d, bool legend) {
       g.polys.push_back(hatch);
     }
     g.boxes.push_back({lab ? "boxes of the border |A| = 1" : "", "#000000", as_rects(r.border)});
-    g.boxes.push_back({lab ? "boxes of the resonance curve A = 0" : "", "#1f5fbf", as_rects(r.resonance)});
-    g.boxes.push_back({lab ? "boxes meeting delta = 0 on every vertical" : "", "#3fae55", as_rects(r.delta_zero)});
+    g.boxes.push_back({lab ? "boxes of the resonance curve A = 0" : "", palette::resonance, as_rects(r.resonance)});
+    g.boxes.push_back({lab ? "boxes meeting delta = 0 on every vertical" : "", palette::delta_zero, as_rects(r.delta_zero)});
     g.lines.push_back({lab ? "|A| = 1 (region border)" : "", "#000000", "", false, centres(r.border), 1.4});
-    g.lines.push_back({lab ? "resonance curve A = 0 (4 lambda = 2l - 1)" : "", "#1f5fbf", "", false, centres(r.resonance), 1.4});
-    g.lines.push_back({lab ? "delta = 0, joining box centres (dashed)" : "", "#0b5d1e", "6,4", false, centres(r.delta_zero), 1.4});
+    g.lines.push_back({lab ? "resonance curve A = 0 (4 lambda = 2l - 1)" : "", palette::resonance, "", false, centres(r.resonance), 1.4});
+    g.lines.push_back({lab ? "delta = 0, joining box centres (dashed)" : "", palette::delta_zero_line, "6,4", false, centres(r.delta_zero), 1.4});
     g.lines.push_back({"", "#000000", "", false, {{r.region * M_PI / 2, 0.0}, {r.region * M_PI / 2, top}}, 1.0});
     for (const auto& pts : r.section_points) {
-      svg_series sec{lab ? "instability section (certified)" : "", "#d62728", "", false, {}, 4.0};
+      svg_series sec{lab ? "instability section (certified)" : "", palette::section, "", false, {}, 4.0};
       for (const auto& p : pts) sec.points.emplace_back(p.a, p.b);
       g.lines.push_back(sec);
     }

@@ -340,7 +340,9 @@ bool verify_plane_box(const F& f, const plane_box<I>& x, double eta) {
     case plane_kind::excluded: {
       if (certainly_inside(A, eta)) return false;
       plane_box<I> y{x.a, x.b};
-      classify_at_boundary(f, y, plane_bnb_options{eta}, true);
+      plane_bnb_options at;
+      at.eta = eta;
+      classify_at_boundary(f, y, at, true);
       return y.kind == plane_kind::excluded;
     }
     default: break;

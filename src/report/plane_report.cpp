@@ -178,7 +178,7 @@ std::string plane_svg(const plane_result& r) {
   ax.x_hi = r.a_range.upper();
   ax.y_lo = std::log10(r.b_range.lower());
   ax.y_hi = std::log10(r.b_range.upper());
-  const char* colour[6] = {"#ffffff", "#a6d96a", "#74add1", "#d7191c", "#bdbdbd", "#000000"};
+  const char* colour[6] = {"#ffffff", palette::stable, palette::resonance, palette::delta_zero, palette::excluded, palette::border};
   const char* label[6] = {"", "stable (delta != 0)", "resonance box", "zero_curve (delta = 0 crosses)", "excluded (boundary of S)", "undecided"};
   std::vector<svg_boxes> layers;
   for (size_t k = 1; k < 6; ++k) {

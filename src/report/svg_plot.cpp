@@ -53,6 +53,38 @@ std::string num(double x) {
   std::snprintf(b, sizeof b, "%.2f", x);
   return b;
 }
+// A tenth of a pixel without trailing zeros ("1", "5.4", "362.2"): coordinates of a box path.
+std::string short_num(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f", x);
+  std::string t = b;
+  while (t.back() == '0') t.pop_back();
+  if (t.back() == '.') t.pop_back();
+  return t == "-0" ? "0" : t;
+}
+// Boxes in pixels (x, y of the top left corner, width, height; at least 1 px each way), those of one
+// column (the same x and width to a tenth of a pixel) that touch or overlap vertically merged into one:
+// the union drawn is the same.
+template <class FX, class FY>
+std::vector<std::array<double, 4>> merged_pixel_boxes(const std::vector<std::array<double, 4>>& boxes, const FX& X, const FY& Y) {
+  std::vector<std::array<double, 4>> px;  // x0, x1, y0, y1 (y0 < y1: pixels grow downwards)
+  for (const auto& b : boxes) {
+    const double x0 = std::round(X(b[0]) * 10) / 10, y0 = Y(b[3]);
+    px.push_back({x0, x0 + std::max(1.0, std::round((X(b[1]) - X(b[0])) * 10) / 10), y0, y0 + std::max(1.0, Y(b[2]) - y0)});
+  }
+  std::sort(px.begin(), px.end());
+  std::vector<std::array<double, 4>> merged;
+  for (const auto& p : px) {
+    if (!merged.empty() && merged.back()[0] == p[0] && merged.back()[1] == p[1] && p[2] <= merged.back()[3] + 0.05)
+      merged.back()[3] = std::max(merged.back()[3], p[3]);
+    else
+      merged.push_back(p);
+  }
+  std::vector<std::array<double, 4>> out;
+  for (const auto& q : merged) out.push_back({q[0], q[2], q[1] - q[0], q[3] - q[2]});
+  return out;
+}
+
 std::string tick_label(double v, bool log10) {
   char b[32];
   if (log10) std::snprintf(b, sizeof b, "1e%d", static_cast<int>(std::lround(v)));
@@ -127,13 +159,15 @@ std::string render_plot(const svg_axes& ax, const std::vector<svg_polygon>& poly
     const std::string fill = polygons[i].hatched ? "url(#" + ax.id + "hatch" + std::to_string(i) + ")" : polygons[i].fill;
     s << "<polygon fill=\"" << fill << "\" stroke=\"none\" points=\"" << pts << "\"/>\n";
   }
-  for (const auto& bx : boxes)
-    for (const auto& b : bx.boxes) {
-      const double x0 = X(b[0]), x1 = X(b[1]), y0 = Y(b[3]), y1 = Y(b[2]);
-      const double w = std::max(1.0, x1 - x0), h = std::max(1.0, y1 - y0);
-      s << "<rect x=\"" << num(x0) << "\" y=\"" << num(y0) << "\" width=\"" << num(w) << "\" height=\"" << num(h) << "\" fill=\"" << bx.colour
-        << "\" fill-opacity=\"0.35\" stroke=\"none\"/>\n";
-    }
+  // the boxes of one kind as one path (a rectangle per box, at least 1 px wide and high): overlapping
+  // boxes are filled once, and the file stays small
+  for (const auto& bx : boxes) {
+    if (bx.boxes.empty()) continue;
+    s << "<path fill=\"" << bx.colour << "\" fill-opacity=\"0.35\" stroke=\"none\" d=\"";
+    for (const auto& [x0, y0, w, h] : merged_pixel_boxes(bx.boxes, X, Y))
+      s << "M" << short_num(x0) << " " << short_num(y0) << "h" << short_num(w) << "v" << short_num(h) << "h-" << short_num(w) << "z";
+    s << "\"/>\n";
+  }
   for (const auto& se : series) {
     std::string pts;
     for (const auto& [x, y] : se.points)

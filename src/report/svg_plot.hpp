@@ -60,6 +60,19 @@ struct svg_panel {
 };
 std::string compose_svg(const std::vector<svg_panel>& panels, double width, double height);
 
+// One colour per meaning, the same in every figure, told apart also in grey scale (luminance from
+// light to dark: stable, delta = 0, excluded, resonance, section, the border black; any two differ by
+// at least 0.1 in luminance).
+namespace palette {
+inline constexpr const char* stable = "#b8e186";      // certified stable (delta != 0): light green
+inline constexpr const char* delta_zero = "#e69f00";  // delta = 0: its boxes and the dashed curve: orange
+inline constexpr const char* delta_zero_line = "#995f00";
+inline constexpr const char* resonance = "#0072b2";   // the resonance curves A = 0 and their boxes: blue
+inline constexpr const char* section = "#a50026";     // instability sections (certified): dark red, thick
+inline constexpr const char* border = "#000000";      // |A| = 1 and the undecided boxes: black
+inline constexpr const char* excluded = "#808080";    // boxes at the boundary of S: grey
+}  // namespace palette
+
 // Writes text to path: util/output.hpp write_output_file (this name is kept for its callers).
 void write_file_atomically(const std::string& path, const std::string& text);
 
