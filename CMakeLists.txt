@@ -105,7 +105,8 @@ add_library(diskcert_core STATIC
   src/diagram/trace.cpp
   src/diagram/diagram.cpp
   src/dashed/dashed.cpp
-  src/util/input.cpp)
+  src/util/input.cpp
+  src/util/output.cpp)
 target_include_directories(diskcert_core PUBLIC src ${CMAKE_BINARY_DIR}/generated ${MPFR_INCLUDE_DIR})
 target_link_libraries(diskcert_core PUBLIC Boost::boost Eigen3::Eigen diskcert_mpfr Threads::Threads)
 target_compile_definitions(diskcert_core PUBLIC EIGEN_MPL2_ONLY DISKCERT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -149,6 +150,14 @@ if(MPI_CXX_FOUND)
   message(STATUS "diskcert: MPI ${MPI_CXX_VERSION} found, building diskcert-mpi")
 else()
   message(STATUS "diskcert: no MPI found, diskcert-mpi not built (plane tiles run through any scheduler with --tiles N --tile I)")
+endif()
+
+# `programs`: what the main job runs (the README's first command builds only this): diskcert and, where
+# MPI was found, diskcert-mpi.  The tests are built by the second command.
+add_custom_target(programs)
+add_dependencies(programs diskcert)
+if(TARGET diskcert-mpi)
+  add_dependencies(programs diskcert-mpi)
 endif()
 
 include(CTest)

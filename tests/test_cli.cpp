@@ -4,6 +4,7 @@
 #define BOOST_TEST_MODULE cli
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <regex>
 #include <sstream>
 
@@ -242,4 +243,53 @@ BOOST_AUTO_TEST_CASE(help_version_and_exit_codes) {
   const auto io = run({"table", "--region", "1", "--points", "2", "--out", "/nonexistent-dir/x.csv"});
   BOOST_TEST(io.code == 6, io.err);
   BOOST_TEST(run({"certify", "--region", "4", "--endpoints-only"}).err.find("nothing to certify") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(help_opens_with_one_line_per_command_and_each_sub_command_has_its_own) {
+  const auto h = run({"--help"});
+  BOOST_TEST(h.code == 0);
+  const long lines = std::count(h.out.begin(), h.out.end(), '\n');
+  BOOST_TEST(lines <= 25, h.out);
+  for (const char* c : {"eval", "certify", "prove", "check", "simulate", "plane", "table", "derive", "diagram", "dashed", "physical", "bench", "version"})
+    BOOST_TEST(std::regex_search(h.out, std::regex(std::string("\n  ") + c + " +[A-Za-z]")), c);
+  BOOST_TEST(h.out.find("diskcert COMMAND --help") != std::string::npos);
+  BOOST_TEST(h.out.find("--threads") == std::string::npos);  // no options: they are in each command's help
+  const auto merge = run({"plane", "merge", "--help"});
+  BOOST_TEST(merge.code == 0);
+  BOOST_TEST(merge.out.rfind("diskcert plane merge DIR", 0) == 0, merge.out);
+  BOOST_TEST(merge.out.find("--eta") == std::string::npos);
+  BOOST_TEST(run({"plane", "--help"}).out.find("--eta") != std::string::npos);
+  const auto error = run({"bench", "error", "--help"});
+  BOOST_TEST(error.out.rfind("diskcert bench error", 0) == 0, error.out);
+  BOOST_TEST(error.out.find("--arith") == std::string::npos);
+  BOOST_TEST(run({"bench", "extremes", "-h"}).out.rfind("diskcert bench extremes", 0) == 0);
+  BOOST_TEST(run({"bench", "certify", "--help"}).out.rfind("diskcert bench certify", 0) == 0);
+  BOOST_TEST(run({"help", "plane", "merge"}).out == merge.out);
+  BOOST_TEST(run({"help", "eval"}).out == run({"eval", "--help"}).out);
+}
+
+// What the documentation says, item by item: each either works or is refused saying what lies outside
+// this release (and with the documented exit code).
+BOOST_AUTO_TEST_CASE(documented_limits_are_refused_saying_what_is_outside_this_release) {
+  const auto under = run({"eval", "--region", "1", "--b", "1e-400"});
+  BOOST_TEST(under.code == 2);
+  BOOST_TEST(under.err.find("underflows") != std::string::npos, under.err);
+  BOOST_TEST(run({"eval", "--region", "1", "--b", "0"}).err.find("must be > 0") != std::string::npos);
+  const auto sim = run({"simulate", "--region", "3", "--a", "0.8", "--b", "1", "--iterates", "10"});
+  BOOST_TEST(sim.code == 2);
+  BOOST_TEST(sim.err.find("lies in region 1, not in region 3") != std::string::npos, sim.err);
+  BOOST_TEST(run({"simulate", "--region", "1", "--a", "0.8", "--b", "1", "--iterates", "10", "--directions", "2"}).code == 0);
+  const auto plane = run({"plane", "--region", "1001"});
+  BOOST_TEST(plane.code == 2);
+  BOOST_TEST(plane.err.find("regions 1 to 1000") != std::string::npos, plane.err);
+  const auto dashed = run({"dashed", "--region", "13"});
+  BOOST_TEST(dashed.code == 2);
+  BOOST_TEST(dashed.err.find("regions 1 to 12") != std::string::npos, dashed.err);
+  // certify: "NOT certified" is exit 5 (undecided), a certified curve exit 0
+  const auto cut = run({"certify", "--region", "1", "--range", "1.1818744040863,1.1818744040864"});  // a range around a section end
+  BOOST_TEST(cut.out.find("NOT certified") != std::string::npos, cut.out);
+  BOOST_TEST(cut.code == 5);
+  const auto whole = run({"certify", "--region", "1", "--range", "1.19,1.2"});
+  BOOST_TEST(whole.out.find("NOT certified") == std::string::npos);
+  BOOST_TEST(whole.code == 0);
 }

@@ -74,6 +74,13 @@ BOOST_AUTO_TEST_CASE(a_report_folder_stands_on_its_own) {
   }
   BOOST_TEST((s.inner_regions == std::vector<long>{1}));
   BOOST_TEST(read(d / "rep" / "index.html").find("inner approximations") != std::string::npos);
+  // which paper: its title in the index and, with the section and equations, on every claim page
+  const std::string title = "An investigation of the stability of the periodic motion of a rigid body when there are collisions with a horizontal plane";
+  BOOST_TEST(read(d / "rep" / "index.html").find(title) != std::string::npos);
+  for (const char* page : {"r1.md", "r1r.html"}) {
+    BOOST_TEST(read(d / "rep" / page).find(title) != std::string::npos, page);
+    BOOST_TEST(read(d / "rep" / page).find("(6.9)") != std::string::npos, page);
+  }
   // provenance and limits in the certificate
   const json::value j = json::parse(read(d / "rep" / "r1.json"));
   const json::value* run_info = j.find("certificate")->find("run");
@@ -142,5 +149,93 @@ BOOST_AUTO_TEST_CASE(the_summary_reads_limits_and_uniqueness) {
   BOOST_TEST_REQUIRE(s.ends.size() == 2u);
   BOOST_TEST(s.ends[0].certified.find("existence only") == std::string::npos);
   BOOST_TEST(s.ends[1].certified.find("existence only") != std::string::npos);
+  // the limits grouped by claim, each item once: c and e share theirs (one group), b has its own
+  report("e", 2, "rest_of_curve", true);
+  const report_summary g = read_summary(d.string(), {"a", "b", "c", "e"});
+  BOOST_TEST_REQUIRE(g.not_proved_by_claim.size() == 2u);
+  BOOST_TEST((g.not_proved_by_claim[0].claims == std::vector<std::string>{"b"}));
+  BOOST_TEST((g.not_proved_by_claim[1].claims == std::vector<std::string>{"c", "e"}));
+  BOOST_TEST((g.not_proved_by_claim[1].texts == std::vector<std::string>{"rest_of_curve 2"}));
+  const std::string md = summary_markdown(g);
+  BOOST_TEST(md.find("> **Claims [c](c.md), [e](e.md)**:") != std::string::npos, md);
+  BOOST_TEST(md.find("rest_of_curve 2") == md.rfind("rest_of_curve 2"));  // once
   fs::remove_all(d);
+}
+
+namespace {
+// The cells of a Markdown table row: split at every '|' not escaped as "\|".
+size_t cell_count(const std::string& row) {
+  size_t n = 0;
+  for (size_t i = 0; i < row.size(); ++i) {
+    if (row[i] == '\\' && i + 1 < row.size() && row[i + 1] == '|') { ++i; continue; }
+    if (row[i] == '|') ++n;
+  }
+  return n;
+}
+// The table rows of a Markdown text (outside code blocks) with another number of cells than their
+// table's header row, each with its line number.
+std::vector<std::string> broken_table_rows(const std::string& md) {
+  std::vector<std::string> broken;
+  std::istringstream in(md);
+  std::string line;
+  size_t header = 0;
+  bool code = false;
+  for (int no = 1; std::getline(in, line); ++no) {
+    if (line.rfind("```", 0) == 0) code = !code;
+    if (code || line.rfind("|", 0) != 0) {
+      header = 0;
+      continue;
+    }
+    if (header == 0) header = cell_count(line);
+    else if (cell_count(line) != header) broken.push_back(std::to_string(no) + ": " + line);
+  }
+  return broken;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_bar_in_a_markdown_table_cell_is_escaped) {
+  BOOST_TEST(broken_table_rows("| a | b |\n|---|---|\n| \\|A\\| | 1 |\n").empty());
+  BOOST_TEST(broken_table_rows("| a | b |\n|---|---|\n| |A| | 1 |\n").size() == 1u);  // the check itself can fail
+  // generated pages whose cells say |A| or |delta|: a plane certificate, the summary of the ends
+  const auto p = run({"plane", "--region", "1", "--b-min", "0.3", "--b-max", "0.31", "--format", "md"});
+  BOOST_TEST_REQUIRE(p.code == 0);
+  BOOST_TEST(p.out.find("\\|A\\|") != std::string::npos);
+  for (const auto& b : broken_table_rows(p.out)) BOOST_TEST(b.empty(), "plane --format md: " << b);
+  report_summary s;
+  s.ends.push_back({1, "left", "1.18188", "[1.1|8187, 1.18188]", "1.18187", "no", "|yes|"});
+  for (const auto& b : broken_table_rows(summary_markdown(s))) BOOST_TEST(b.empty(), "summary: " << b);
+  // the hand-written and committed pages of the source tree
+  const fs::path src = DISKCERT_SOURCE_DIR;
+  std::vector<fs::path> pages = {src / "README.md"};
+  for (const char* d : {"doc", "data/benchmarks"})
+    for (const auto& e : fs::directory_iterator(src / d))
+      if (e.path().extension() == ".md") pages.push_back(e.path());
+  for (const auto& f : pages)
+    for (const auto& b : broken_table_rows(read(f))) BOOST_TEST(b.empty(), f.string() << ":" << b);
+}
+
+BOOST_AUTO_TEST_CASE(numbers_for_people_are_the_decimals_as_stated_and_stay_outward) {
+  const double eta_down = std::nextafter(1e-3, 0.0);  // 1e-3 enclosed from below, as plane encloses eta
+  BOOST_TEST(decimal_for_people(0.3, MPFR_RNDU) == "0.3");
+  BOOST_TEST(decimal_for_people(20.0, MPFR_RNDD) == "20");
+  BOOST_TEST(decimal_for_people(1.5, MPFR_RNDD) == "1.5");
+  BOOST_TEST(decimal_for_people(0.25, MPFR_RNDD) == "0.25");  // not 0.2: within one ulp of x
+  BOOST_TEST(decimal_for_people(eta_down, MPFR_RNDU) == "0.001");
+  BOOST_TEST(decimal_for_people(1e-9, MPFR_RNDD) == "1e-9");  // the double of 1e-9 lies above it: rounded up it needs 17 digits
+  BOOST_TEST(decimal_for_people(1e-9, MPFR_RNDU) == "1.0000000000000001e-9");
+  BOOST_TEST(decimal_for_people(-0.3, MPFR_RNDD) == "-0.3");
+  // outward: d >= x rounded up, d <= x rounded down, for values that are no short decimal
+  for (const double x : {0.11044661672861171, 1.5692623460070119, std::nextafter(0.3, 1.0), 2.0 / 3.0, 1e300 / 3}) {
+    testing_support::mp v(64), d(4000);
+    mpfr_set_d(v.v, x, MPFR_RNDN);
+    mpfr_set_str(d.v, decimal_for_people(x, MPFR_RNDU).c_str(), 10, MPFR_RNDD);
+    BOOST_TEST(mpfr_cmp(d.v, v.v) >= 0, x);
+    mpfr_set_str(d.v, decimal_for_people(x, MPFR_RNDD).c_str(), 10, MPFR_RNDU);
+    BOOST_TEST(mpfr_cmp(d.v, v.v) <= 0, x);
+  }
+  // a plane page states its set as asked for; its JSON keeps the machine digits
+  const auto p = run({"plane", "--region", "1", "--b-min", "0.3", "--b-max", "0.31", "--format", "md"});
+  BOOST_TEST(p.out.find("with eta <= 0.001, b_min <= 0.3, b_max >= 0.31 ") != std::string::npos, p.out.substr(0, 600));
+  const auto j = run({"plane", "--region", "1", "--b-min", "0.3", "--b-max", "0.31", "--format", "json"});
+  BOOST_TEST(j.out.find("2.9999999999999998") != std::string::npos);
 }

@@ -1,5 +1,6 @@
 // diskcert plane: the plane of one stability region certified box by box (plane/plane.hpp), one tile
 // of it (--tiles N --tile I), or the merge of a directory of tile certificates (plane/merge.hpp).
+#include <chrono>
 #include <filesystem>
 #include <regex>
 #include <sstream>
@@ -13,6 +14,8 @@
 #include "report/provenance.hpp"
 #include "report/svg_plot.hpp"
 #include "util/input.hpp"
+#include "util/output.hpp"
+#include "util/progress.hpp"
 
 namespace diskcert {
 
@@ -26,7 +29,7 @@ std::string tile_file_name(const plane_options& o) {
 plane_options parse_plane_set(const option_map& o) {
   if (!o.has("region")) throw usage_error("--region L is required");
   plane_options po;
-  po.region = static_cast<int>(parse_integer(*o.get("region"), 1, 1000, "--region"));
+  po.region = static_cast<int>(parse_integer(*o.get("region"), 1, 1000, "--region (this release certifies the plane of regions 1 to 1000)"));
   set_plane_set(po, o.get("eta").value_or("1e-3"), o.get("b-min").value_or("1e-3"), o.get("b-max").value_or("20"));
   if (!(po.b_min < po.b_max)) throw usage_error("--b-min must be below --b-max");
   po.threads = parse_threads(o);
@@ -91,7 +94,7 @@ int merge_and_print(std::vector<plane_result> tiles, const std::optional<merge_t
     write_into(target->path, stem + ".json", plane_json(m.merged, true).dump() + "\n");
     write_into(target->path, stem + ".svg", plane_svg(m.merged));
   } else if (target) {
-    write_file_atomically(target->path, plane_json(m.merged, true).dump() + "\n");
+    write_output_file(target->path, plane_json(m.merged, true).dump() + "\n");
   }
   out << rendered(m.merged, format);
   return m.merged.certified ? 0 : 5;
@@ -157,8 +160,20 @@ int cmd_plane(const std::vector<std::string>& args, std::ostream& out) {
                             {"out", true}, {"max-boxes", true}, {"tiles", true}, {"tile", true}});
   const std::string format = checked_format(o);
   if (tile_driver()) return run_driven(parse_plane_set(o), o, format, out);
-  const plane_options po = parse_plane_options(o);
+  plane_options po = parse_plane_options(o);
+  if (o.has("out")) prepare_output_dir(*o.get("out"));  // before the work
+  progress_line progress("diskcert plane");
+  const auto start = std::chrono::steady_clock::now();
+  if (progress.enabled())
+    po.bnb.progress = [&](double share, long boxes) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::ostringstream m;
+      m << boxes << " boxes, " << static_cast<int>(100 * share) << " % of the area decided";
+      if (share > 0.01) m << ", about " << static_cast<long>(s * (1 - share) / share) << " s left (estimate)";
+      progress(m.str());
+    };
   const plane_result r = plane_certify(po);
+  progress.clear();
   if (o.has("out")) {
     const std::string whole = "plane_region" + std::to_string(po.region);
     write_into(*o.get("out"), po.tiles > 1 ? tile_file_name(po) : whole + ".json", plane_json(r, true).dump() + "\n");

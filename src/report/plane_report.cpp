@@ -9,6 +9,7 @@
 #include "report/enclosure.hpp"
 #include "report/svg_plot.hpp"
 #include "util/input.hpp"
+#include "report/report_index.hpp"
 
 namespace diskcert {
 
@@ -90,8 +91,8 @@ json::value plane_json(const plane_result& r, bool with_list) {
 std::string plane_text(const plane_result& r) {
   std::ostringstream s;
   // the printed set lies inside the one certified: eta and b_min rounded up, b_max down
-  s << "diskcert plane: region " << r.options.region << ", S = {|A| <= 1 - " << decimal_up(mp_real(r.options.eta), 8) << ", "
-    << decimal_up(mp_real(r.options.b_min), 8) << " <= b <= " << decimal_down(mp_real(r.options.b_max), 8) << "}: " << (r.certified ? "certified" : "undecided")
+  s << "diskcert plane: region " << r.options.region << ", S = {|A| <= 1 - " << decimal_for_people(r.options.eta, MPFR_RNDU) << ", "
+    << decimal_for_people(r.options.b_min, MPFR_RNDU) << " <= b <= " << decimal_for_people(r.options.b_max, MPFR_RNDD) << "}: " << (r.certified ? "certified" : "undecided")
     << "\n";
   if (r.merged_tiles > 0) s << "  merged from " << r.merged_tiles << " tiles (exact cover of the rectangle checked)\n";
   else if (r.options.tiles > 1)
@@ -125,8 +126,8 @@ std::string plane_markdown(const plane_result& r) {
   const plane_options& o = r.options;
   std::ostringstream s;
   s << "# Certificate: the plane of region " << o.region << "\n\n";
-  s << "S = {(a, b) in region " << o.region << " : |A(a, b)| <= 1 - eta, b_min <= b <= b_max} with eta <= " << up(o.eta) << ", b_min <= " << up(o.b_min)
-    << ", b_max >= " << down(o.b_max) << " (the decimals asked for were enclosed so that S only grows). **Verdict: "
+  s << "S = {(a, b) in region " << o.region << " : |A(a, b)| <= 1 - eta, b_min <= b <= b_max} with eta <= " << decimal_for_people(o.eta, MPFR_RNDU) << ", b_min <= " << decimal_for_people(o.b_min, MPFR_RNDU)
+    << ", b_max >= " << decimal_for_people(o.b_max, MPFR_RNDD) << " (the decimals asked for were enclosed so that S only grows). **Verdict: "
     << (r.certified ? "certified" : "undecided") << "**: "
     << (r.certified ? "every box of S is stable (delta != 0: orbitally stable by (6.8)), on a resonance curve's box, or crossed by a delta = 0 curve that "
                       "is the graph of one function of a per chain; only boxes meeting the boundary of S are excluded."
@@ -142,13 +143,13 @@ std::string plane_markdown(const plane_result& r) {
                          "meets the boundary of S (at the boundary resolution): not claimed",
                          "none of these at the smallest width or within the work limit"};
   for (size_t k = 0; k < r.count.size(); ++k)
-    s << "| " << plane_kind_text(static_cast<plane_kind>(k)) << " | " << r.count[k] << " | " << decimal_up(mp_real(r.area[k]), 6) << " | " << what[k] << " |\n";
+    s << "| " << plane_kind_text(static_cast<plane_kind>(k)) << " | " << r.count[k] << " | " << decimal_up(mp_real(r.area[k]), 6) << " | " << md_cell(what[k]) << " |\n";
   s << "\n## delta = 0 in S: " << r.chains.size() << " chain(s)\n\n";
   if (!r.chains.empty()) {
     s << "| boxes | a from | a to | a graph over a | left end next to | right end next to |\n|---|---|---|---|---|---|\n";
     for (const auto& c : r.chains)
-      s << "| " << c.boxes << " | " << down(c.a_lo) << " | " << up(c.a_hi) << " | " << (c.graph ? "yes" : "**no**") << " | " << ends_text(c.left) << " | "
-        << ends_text(c.right) << " |\n";
+      s << "| " << c.boxes << " | " << down(c.a_lo) << " | " << up(c.a_hi) << " | " << (c.graph ? "yes" : "**no**") << " | " << md_cell(ends_text(c.left)) << " | "
+        << md_cell(ends_text(c.right)) << " |\n";
     s << "\n";
   }
   s << "**What lies outside S** is not claimed: |A| > 1 - eta (the first approximation's instability, |A| > 1, and the strip 1 - eta < |A| <= 1 "
@@ -170,7 +171,7 @@ std::string plane_svg(const plane_result& r) {
   ax.x_hi = r.a_range.upper();
   ax.y_lo = std::log10(r.b_range.lower());
   ax.y_hi = std::log10(r.b_range.upper());
-  const char* colour[6] = {"#ffffff", "#a6d96a", "#74add1", "#d7191c", "#bdbdbd", "#000000"};
+  const char* colour[6] = {"#ffffff", palette::stable, palette::resonance, palette::delta_zero, palette::excluded, palette::border};
   const char* label[6] = {"", "stable (delta != 0)", "resonance box", "zero_curve (delta = 0 crosses)", "excluded (boundary of S)", "undecided"};
   std::vector<svg_boxes> layers;
   for (size_t k = 1; k < 6; ++k) {

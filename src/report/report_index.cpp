@@ -9,9 +9,11 @@
 
 #include "diskcert_version.hpp"
 #include "report/markdown_html.hpp"
+#include "report/provenance.hpp"
 #include "report/report_summary.hpp"
 #include "report/svg_plot.hpp"
 #include "util/input.hpp"
+#include "util/output.hpp"
 
 namespace fs = std::filesystem;
 
@@ -63,7 +65,7 @@ void write_report_index(const std::string& dir_text) {
   // the report stands on its own: the tables and figures it links are copied into DIR/data/
   const auto rel = [&](const fs::path& p) {
     fs::create_directories(dir / "data");
-    fs::copy_file(p, dir / "data" / p.filename(), fs::copy_options::overwrite_existing);
+    write_output_file((dir / "data" / p.filename()).string(), read_text_file(p.string()));
     return "data/" + p.filename().generic_string();
   };
   const std::vector<claim_row> claims = read_claims(dir / "claims.tsv");
@@ -86,7 +88,10 @@ void write_report_index(const std::string& dir_text) {
 
   std::ostringstream md;
   const std::string software = std::string("diskcert ") + DISKCERT_VERSION + " (" + DISKCERT_GIT_COMMIT + "), g++ " + __VERSION__ + ", MPFR " + mpfr_get_version();
-  md << "# diskcert report\n\nEverything below was computed by " << software
+  md << "# diskcert report\n\nCertificates for the claims of the paper *" << paper_title
+     << "*: its instability sections and their ends (Section 6, the test (6.9) on the resonance curves (5.3)), the stability elsewhere "
+        "(Section 6, the last sentence, the test (6.8)), the Hamiltonian (4.4)-(4.7) and the series (3.4), and its Fig. 3.\n\n"
+     << "Everything below was computed by " << software
      << ". Each enclosure in the linked files is rigorous unless it is labelled an estimate; every certificate can be rechecked "
         "from its file alone with `diskcert check`.\n\n";
   std::vector<std::string> names;
@@ -117,7 +122,7 @@ void write_report_index(const std::string& dir_text) {
   section("Diagram", diagram, "(not in this directory: run `diskcert diagram --out DIR`)");
   section("Curve tables", tables, "(none found in data/)");
   section("Error against time, extreme cases", figures, "(none found in data/benchmarks/)");
-  write_file_atomically((dir / "index.md").string(), md.str());
+  write_output_file((dir / "index.md").string(), md.str());
   // every Markdown page of the report also as HTML (links between pages point at the HTML)
   for (const fs::path& d : {dir, dir / "data"}) {
     if (!fs::is_directory(d)) continue;
@@ -129,7 +134,7 @@ void write_report_index(const std::string& dir_text) {
       title.erase(std::remove(title.begin(), title.end(), '`'), title.end());
       fs::path html = e.path();
       html.replace_extension(".html");
-      write_file_atomically(html.string(), markdown_html(page, title));
+      write_output_file(html.string(), markdown_html(page, title));
     }
   }
 }
