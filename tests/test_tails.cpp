@@ -100,6 +100,7 @@ BOOST_AUTO_TEST_CASE(the_tail_and_the_computed_boxes_tile_the_range) {
   o.region = 1;
   o.range_lo = "0";
   o.range_hi = "0.5";
+  o.published = read_published(default_published_path());  // as `certify` reads them
   const certify_result r = certify_region(o);
   BOOST_TEST_REQUIRE(r.tail.has_value());
   BOOST_TEST(r.tail->certified());
@@ -126,5 +127,7 @@ BOOST_AUTO_TEST_CASE(the_tail_and_the_computed_boxes_tile_the_range) {
   BOOST_TEST(check_document(v).failed == check_item::tail);
   v = json::parse(text);
   *v.edit("small_b_tail")->edit("b1_exact") = json::value(exact_hex(mp_real(r.tail->b1 / 2)));
-  BOOST_TEST(check_document(v).failed == check_item::cover);
+  // refused at the tail: its form recomputed on the shorter (0, b1] is not the recorded one (the gap it
+  // would leave before the first box is the cover's, tested above)
+  BOOST_TEST(check_document(v).failed == check_item::tail);
 }

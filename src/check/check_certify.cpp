@@ -348,8 +348,11 @@ small_b_tail check_tail(int l, const json::value& t, const certify_result& r, in
 }
 
 void check_range(int l, const json::value& c, certify_result& r, int& items) {
-  if (!r.whole_curve) return;  // a certificate of brackets only has no range: its other fields are unread, and refused
   const json::value& range = need(c, "range");
+  if (!r.whole_curve) {  // a certificate of brackets only checks no range
+    if (!range.is_null()) fail(check_item::range, "a range in a certificate of brackets only");
+    return;
+  }
   r.range_lo = need_string(range, "lo");
   r.range_hi = need_string(range, "hi");
   const json::value& ex = need(c, "range_exact");

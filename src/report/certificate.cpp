@@ -197,8 +197,9 @@ json::value certify_json(const certify_result& r) {
   o.emplace_back("flagged_points", std::move(flagged));
   o.emplace_back("decided_points", std::move(decided_points));
   o.emplace_back("whole_curve_checked", r.whole_curve);
+  // a certificate of brackets only checks no range: null
+  o.emplace_back("range", r.whole_curve ? json::value(json::object{{"lo", r.range_lo}, {"hi", r.range_hi}}) : json::value(nullptr));
   if (r.whole_curve) {
-    o.emplace_back("range", json::object{{"lo", r.range_lo}, {"hi", r.range_hi}});
     o.emplace_back("range_exact", json::object{{"lo", exact_hex(r.range_lo_exact)}, {"hi", exact_hex(r.range_hi_exact)}});
     o.emplace_back("state_at_range_lo", range_end_state_text(r.at_range_lo));
     o.emplace_back("state_at_range_hi", range_end_state_text(r.at_range_hi));
