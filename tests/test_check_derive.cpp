@@ -324,3 +324,16 @@ BOOST_AUTO_TEST_CASE(the_claim_text_is_the_claim_file_where_it_can_be_read) {
   // the file gone: the edited width now differs from the certificate's instead
   BOOST_TEST(checked(v).detail.find("not the one the claim asks for") != std::string::npos);
 }
+
+// A printed value the published values file does not list is the claim's own: its report says so beside
+// the verdict (a report cannot pass a number of its own off as the paper's), and the checker derives it.
+BOOST_AUTO_TEST_CASE(a_claims_own_value_is_said_to_be_its_own) {
+  const std::string text = report_text(claim_of("claim: endpoint\nregion: 2\nside: left\npublished: 0.61621\nwidth: 1e-20\n", "not-a-file/own.claim"));
+  const json::value v = json::parse(text);
+  BOOST_TEST(checked(v).ok());
+  const json::array& reasons = *v.find("reasons")->as_array();
+  BOOST_TEST(std::any_of(reasons.begin(), reasons.end(), [](const json::value& r) { return r.as_string()->find("0.61621 is the claim's own value") != std::string::npos; }));
+  json::value w = json::parse(text);
+  at(w, "reasons").edit_array()->pop_back();
+  BOOST_TEST(checked(w).failed == check_item::verdict);
+}

@@ -35,6 +35,7 @@ struct published_endpoint {
   curve_fn side = curve_fn::left;  // left | right
   std::string printed;  // exactly as printed, e.g. "1.18188"
   std::string source;   // where it is printed
+  bool in_published_file = true;  // false: a claim's own value, which the published values file does not list
 };
 
 // Reads data/published_sections.csv-style files: region,side,printed,source (header line,

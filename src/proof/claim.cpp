@@ -161,7 +161,7 @@ std::vector<published_endpoint> own_printed_values(const claim& c, const std::ve
     const bool known = std::any_of(file.begin(), file.end(), [&](const published_endpoint& p) { return p.region == c.region && p.printed == v; });
     if (known) continue;
     const curve_fn side = (c.kind == claim_kind::endpoint || c.kind == claim_kind::end_stability) ? c.side : (i == 0 ? curve_fn::left : curve_fn::right);
-    own.push_back({c.region, side, v, "stated by " + c.file + " (not in the published values file)"});
+    own.push_back({c.region, side, v, "stated by " + c.file + " (not in the published values file)", false});
   }
   return own;
 }
@@ -293,7 +293,8 @@ claim_verdict judge_end_stability(const claim& c, const certify_result& r) {
 }
 }  // namespace
 
-claim_verdict judge(const claim& c, const certify_result& r) {
+namespace {
+claim_verdict judge_curve_claim(const claim& c, const certify_result& r) {
   if (c.kind == claim_kind::end_stability) return judge_end_stability(c, r);
   claim_verdict v;
   const auto check = [&](const std::string& what, const std::string& result) { v.checks.push_back({what, result}); };
@@ -347,6 +348,17 @@ claim_verdict judge(const claim& c, const certify_result& r) {
   v.outcome = (inside > 0 && outside == 0) ? claim_outcome::certified : claim_outcome::refuted;
   v.reasons.push_back(v.outcome == claim_outcome::certified ? "every crossing of a delta = 0 curve lies inside the instability section"
                                             : "not every crossing of delta = 0 lies inside an instability section");
+  return v;
+}
+}  // namespace
+
+claim_verdict judge(const claim& c, const certify_result& r) {
+  claim_verdict v = judge_curve_claim(c, r);
+  // a printed value that the published values file does not list is the claim's own, not the paper's:
+  // said beside the verdict, where a reader meets it
+  for (const auto& p : r.published)
+    if (!p.pub.in_published_file && std::find(c.published.begin(), c.published.end(), p.pub.printed) != c.published.end())
+      v.reasons.push_back(p.pub.printed + " is the claim's own value: the published values file does not list it");
   return v;
 }
 
