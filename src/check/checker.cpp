@@ -75,29 +75,28 @@ derivation_result check_derivation_doc(const json::value& d, const derivation_op
 
 bool is_derivation_certificate(const json::value& c) { return c.has("checks") && c.has("v_samples"); }
 
-}  // namespace
-
-certify_expectation check_detail::bare_certify_expectation(const check_options& opts) {
-  certify_expectation e;
+// The published values file of the check (never the certificate's own list); a file that cannot be
+// read fails the published item.
+std::vector<published_endpoint> published_values_of(const check_options& opts) {
   try {
-    e.published = read_published(opts.published_file);
+    return read_published(opts.published_file);
   } catch (const std::invalid_argument& x) {
     fail(check_item::published, std::string("the published values file: ") + x.what());
   }
-  return e;
 }
 
-namespace {
+// A certify certificate on its own compares the published values of the file for its region.
+certify_expectation bare_certify_expectation(const check_options& opts) {
+  certify_expectation e;
+  e.published = published_values_of(opts);
+  return e;
+}
 
 // The certificate of a certify claim, rechecked against what the claim and the published values file
 // expect (once per run for claims sharing it: the cache is keyed by its text and that expectation).
 certify_result checked_certify(const json::value& cert, const claim& cl, const check_options& opts, int& items, bool& reused) {
   certify_expectation e;
-  try {
-    e.published = published_for(cl, read_published(opts.published_file));
-  } catch (const std::invalid_argument& x) {
-    fail(check_item::published, std::string("the published values file: ") + x.what());
-  }
+  e.published = published_for(cl, published_values_of(opts));
   e.higher_order = cl.kind == claim_kind::end_stability;
   std::string key;
   if (opts.cache) {

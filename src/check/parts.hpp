@@ -53,8 +53,6 @@ struct certify_expectation {
   std::vector<published_endpoint> published;
   std::optional<bool> higher_order;
 };
-// A certify certificate on its own (or a diagram's) compares the published values of the file for its region.
-certify_expectation bare_certify_expectation(const check_options& opts);
 certify_result check_certify(const json::value& c, const certify_expectation& e, const check_options& opts, int& items);  // check_certify.cpp
 // One zero of a certify certificate: re-proved whatever the file says (check_certify.cpp); `bracket`
 // receives its decimal bracket as printed.
