@@ -29,6 +29,7 @@ diskcert_test(test_tails)
 diskcert_test(test_plane)
 diskcert_test(test_dashed)
 diskcert_test(test_output)
+diskcert_test(test_sign)
 
 # The published claims, rerun on every test run (the README's test command): exit 0 means every
 # claim was decided (certified or refuted); an undecided or failing proof fails the suite.

@@ -296,6 +296,10 @@ BOOST_AUTO_TEST_CASE(dashed_fields_shown_are_derived) {
   BOOST_TEST(refused([](json::value& v) { at(first(at(v, "special_points")), "a") = json::parse(R"({"lo": "0.1", "hi": "0.2"})"); }) == check_item::enclosure);
   BOOST_TEST(refused([](json::value& v) { at(first(at(v, "special_points")), "b") = json::parse(R"({"lo": "1", "hi": "1.0001"})"); }) == check_item::enclosure);
   BOOST_TEST(refused([](json::value& v) { at(first(at(v, "special_points")), "criterion") = std::string("beta3"); }) == check_item::derived);
+  BOOST_TEST(refused([](json::value& v) {  // a special point's value narrowed to its lower end (inside the recomputed one)
+    json::value& value = at(first(at(v, "special_points")), "value");
+    at(value, "hi") = *at(value, "lo").as_string();
+  }) == check_item::dashed_special);
   BOOST_TEST(refused([](json::value& v) { at(first(at(v, "special_points")), "order") = 8; }) == check_item::derived);
   BOOST_TEST(refused([](json::value& v) { at(v, "statement") = std::string("every point is stable"); }) == check_item::derived);
   BOOST_TEST(refused([](json::value& v) { at(at(v, "chain"), "guarantee") = std::string("trust me"); }) == check_item::derived);

@@ -141,7 +141,7 @@ stability six_verdict(const C& mu, int order, double beta2, double g60, idouble*
   const twist_values<idouble> v = twist_of(nf, idouble(0), twist_level::beta2, order);
   const idouble x = resonance_six_value(*v.beta2, modulus(v.g60));
   if (value) *value = x;
-  return resonance_six_verdict(x);
+  return verdict_of_sign(x);
 }
 
 }  // namespace

@@ -31,16 +31,9 @@
 #include <vector>
 
 #include "interval/interval.hpp"
+#include "interval/sign.hpp"
 
 namespace diskcert {
-
-// +1 / -1 if the enclosure is certainly positive / negative, 0 if it contains 0.
-template <class I>
-int certain_sign(const I& x) {
-  if (x.lower() > 0) return 1;
-  if (x.upper() < 0) return -1;
-  return 0;
-}
 
 template <class I, size_t K>
 struct box_enclosure {
@@ -87,7 +80,7 @@ std::optional<box_sign> decide_component(const I& value, const I& derivative, co
                                          box_failure& why) {
   const int s = certain_sign(value);
   if (s != 0) return static_cast<box_sign>(s);
-  if (boost::numeric::zero_in(derivative)) { why = box_failure::derivative_encloses_zero; return std::nullopt; }
+  if (possibly_zero(derivative)) { why = box_failure::derivative_encloses_zero; return std::nullopt; }
   if (!at_lo || !at_hi) { why = box_failure::end_evaluation_failed; return std::nullopt; }
   const int s_lo = certain_sign(*at_lo), s_hi = certain_sign(*at_hi);
   if (s_lo == 0 || s_hi == 0) { why = box_failure::end_sign_undecided; return std::nullopt; }
@@ -113,7 +106,7 @@ std::optional<box_proof<I, F::components>> decide_box(const F& f, const I& B, in
     p.value[k] = s.value[k];
     p.derivative[k] = s.derivative[k];
     std::optional<I> at_lo, at_hi;
-    if (certain_sign(s.value[k]) == 0 && !boost::numeric::zero_in(s.derivative[k])) {
+    if (certain_sign(s.value[k]) == 0 && certainly_nonzero(s.derivative[k])) {
       if (!ends_tried) {
         ends_tried = true;
         try { lo = f.at_point(I(B.lower())); hi = f.at_point(I(B.upper())); } catch (const std::exception&) { lo.reset(); hi.reset(); }

@@ -83,7 +83,7 @@ curve_box_sample<I> curve_sample(int l, const I& B, int quad_bits = 0, int order
   const I rho = rho_of(d, e);
   curve_box_sample<I> s;
   s.value = make_values(delta, rho);
-  if ((sq(d) + sq(e)).lower() > 0) {
+  if (certainly_positive(sq(d) + sq(e))) {
     const I drho = (d * dd + e * de) / rho;
     s.derivative = {ddelta + drho, ddelta - drho, ddelta};
   } else {

@@ -40,8 +40,8 @@ void tighten_on_box(evaluation<I>& ev, int l, const I& b) {
   ev.rho = boost::numeric::intersect(*ev.rho, s.value.rho);
   // |delta| - rho from g- = delta + rho and g+ = delta - rho where the sign of delta is certain
   I margin = abs(*ev.delta) - *ev.rho;
-  if (ev.delta->upper() < 0) margin = boost::numeric::intersect(margin, -(s.value.g[0]));
-  if (ev.delta->lower() > 0) margin = boost::numeric::intersect(margin, s.value.g[1]);
+  if (certainly_negative(*ev.delta)) margin = boost::numeric::intersect(margin, -(s.value.g[0]));
+  if (certainly_positive(*ev.delta)) margin = boost::numeric::intersect(margin, s.value.g[1]);
   set_resonant_verdict(ev, margin, "on the whole b-box (second-order form in b)");
 }
 

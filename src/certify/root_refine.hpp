@@ -54,7 +54,7 @@ struct root_result {
 template <class I, class F>
 bool prove_unique_zero(const F& f, const I& X, I& derivative) {
   derivative = f.derivative(X);
-  return !boost::numeric::zero_in(derivative);
+  return certainly_nonzero(derivative);
 }
 
 namespace detail {

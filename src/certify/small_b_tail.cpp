@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "interval/sign.hpp"
 #include "model/curve_jet.hpp"
 
 namespace diskcert {
@@ -48,16 +49,26 @@ small_b_tail small_b_tail_on(int l, double b1, double leading_delta) {
   } catch (const std::exception& e) {
     return done(tail_status::evaluation_failed, e.what());
   }
+  decide_small_b_tail(t);
+  t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return t;
+}
+
+void decide_small_b_tail(small_b_tail& t) {
+  const auto done = [&](tail_status s, std::string note) {
+    t.status = s;
+    t.note = std::move(note);
+  };
   using boost::numeric::in;
-  if (!in(leading_delta, t.at_zero_delta) || !in(0.0, t.at_zero_d) || !in(0.0, t.at_zero_e))
+  if (!in(t.leading_delta, t.at_zero_delta) || !in(0.0, t.at_zero_d) || !in(0.0, t.at_zero_e))
     return done(tail_status::leading_mismatch, "the enclosures at b = 0 do not contain the exact values used by the form");
   const idouble R = sqrt(sq(magnitude(t.slope_d)) + sq(magnitude(t.slope_e)));
   const idouble growth = idouble(t.slope_delta.upper()) + R;
-  const idouble worst = growth.upper() > 0 ? growth : idouble(0);
+  const idouble worst = possibly_positive(growth) ? growth : idouble(0);
   // the form starts from -leading_delta = |Dl(0)|
-  t.margin = idouble(-leading_delta) - idouble(b1) * worst;
-  if (!(t.margin.lower() > 0)) return done(tail_status::margin_not_positive, "2 - b1 (slope + R) is not certainly positive");
-  return done(tail_status::certified, "");
+  t.margin = idouble(-t.leading_delta) - idouble(t.b1) * worst;
+  if (!certainly_positive(t.margin)) return done(tail_status::margin_not_positive, "2 - b1 (slope + R) is not certainly positive");
+  done(tail_status::certified, "");
 }
 
 small_b_tail certify_small_b_tail(int l, double b_cap) {

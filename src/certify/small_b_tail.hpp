@@ -50,6 +50,12 @@ struct small_b_tail {
 // refused by the check at b = 0 (the tests pass a wrong one to see that).
 small_b_tail small_b_tail_on(int l, double b1, double leading_delta = -2);
 
+// The form's decision from t's enclosures (at_zero_*, slope_*, over [0, t.b1]) and t.leading_delta:
+// sets t.margin, t.status and t.note (leading_mismatch if an enclosure at b = 0 misses its exact
+// value; margin_not_positive unless the margin is certainly > 0).  small_b_tail_on computes the
+// enclosures and calls it; the checker and the tests call it on enclosures they supply.
+void decide_small_b_tail(small_b_tail& t);
+
 // The largest b1 = 2^-k, k = 1 .. 12, with b1 <= b_cap, whose Taylor form is certified; if none is,
 // the attempt at the smallest b1 (not certified).  A cap below 2^-12 gives the largest power of two
 // not above it.  b_cap > 0.

@@ -127,8 +127,7 @@ void check_paper_route(const zero_check& zc, certified_root& cr, const json::val
     precision_guard g(cr.precision_bits);
     const curve_root_function<imp> f{zc.l, cr.kind};
     const imp a = f.value(imp(cr.lo)), b = f.value(imp(cr.hi));
-    const int s_lo = certain_sign(a), s_hi = certain_sign(b);
-    sign_change = s_lo != 0 && s_hi != 0 && s_lo != s_hi && width_at_most(cr.lo, cr.hi, zc.width);
+    sign_change = certainly_opposite(a, b) && width_at_most(cr.lo, cr.hi, zc.width);
     if (sign_change) g_lo = a, g_hi = b;
   }
   cr.paper_sign_change = sign_change;

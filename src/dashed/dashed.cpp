@@ -45,8 +45,6 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-int sign_of(const idouble& x) { return x.lower() > 0 ? 1 : (x.upper() < 0 ? -1 : 0); }
-bool opposite(const idouble& x, const idouble& y) { return sign_of(x) * sign_of(y) < 0; }
 
 // The linear models of a and b over the box: centre m (any double) and radius r rounded up, so that
 // [m - r, m + r] contains [lo, hi].
@@ -72,13 +70,6 @@ T psi_of(special_kind k, const twist_values<T>& v) {
 }
 twist_level psi_level(special_kind k) { return k == special_kind::beta2_zero ? twist_level::beta2 : twist_level::beta1; }
 int psi_order(special_kind k) { return k == special_kind::beta2_zero ? 0 : 4; }
-
-// A excludes 0, +-1/2 and lies in (-1, 1): the map is elliptic and non-resonant to order 6 on the box.
-bool non_resonant_to_six(const idouble& A) {
-  for (double c : {0.0, 0.5, -0.5})
-    if (!(A.lower() > c || A.upper() < c)) return false;
-  return A.lower() > -1 && A.upper() < 1;
-}
 
 // |z| over the box: in the linear model where its square is certainly positive, else from the ranges.
 idouble modulus_range(const cinterval<LM>& z) {
@@ -111,9 +102,8 @@ void decide_special(special_point& p, const LM& a, const LM& b) {
       // the box's other points of the curve are decided by the same value (|beta2| > 2 |g60| >= 0 is
       // beta2 != 0) when A keeps off 0, the other of +-1/2 and +-1 there: A of one sign, |A| < 1
       const idouble A = v.A.range();
-      const bool apart = (six ? A.lower() > 0 : A.upper() < 0) && A.lower() > -1 && A.upper() < 1;
-      p.verdict = apart ? resonance_six_verdict(p.value) : stability::undecided;
-      if (!apart) p.note = "A may be 0 or +-1 on the box";
+      p.verdict = resonance_box_verdict(A, p.value, six);
+      if (!resonance_box_apart(A, six)) p.note = "A may be 0 or +-1 on the box";
       else if (p.verdict == stability::undecided) p.note = "|beta2| - 2 |g60| may be 0 on the box: order 8 is needed";
       return;
     }
@@ -122,13 +112,10 @@ void decide_special(special_point& p, const LM& a, const LM& b) {
       p.criterion = "beta3";
       p.order = 8;
       p.value = v.beta3->range();
-      // Moser's theorem with beta3 needs mu^N != 1 for the N that act at degree <= 8 in an odd map
-      // (N = 1, 2, 3, 4, 6, 8; an odd N >= 5 acts first at degree 2N >= 10): A not 0, +-1/2, +-sqrt(2)/2, +-1
-      const idouble A = v.A.range(), root = sqrt(idouble(2)) / idouble(2);
-      const bool non_resonant = non_resonant_to_six(A) && (A.lower() > root.upper() || A.upper() < root.lower()) &&
-                                (A.lower() > (-root).upper() || A.upper() < (-root).lower());
-      p.verdict = non_resonant ? beta3_verdict(p.value) : stability::undecided;
-      if (!non_resonant) p.note = "A may be at a resonance of order at most 8 on the box";
+      // Moser's theorem with beta3 needs mu^N != 1 for the N that act at degree <= 8 (map/twist.hpp)
+      const idouble A = v.A.range();
+      p.verdict = beta3_box_verdict(A, p.value);
+      if (!non_resonant_to_eight(A)) p.note = "A may be at a resonance of order at most 8 on the box";
       else if (p.verdict == stability::undecided) p.note = "beta3 may be 0 on the box: order 10 is needed";
       return;
     }
@@ -173,9 +160,9 @@ std::optional<curve_box> narrowed(const curve_box& x, const LM& beta1, const LM&
   const idouble one(-1, 1), rest = -(beta1.c + beta1.e);
   idouble ta = one, tb = one;
   const auto solve = [](const idouble& num, const idouble& g, idouble& t) {
-    if (!(g.lower() > 0 || g.upper() < 0)) return true;  // no information
+    if (!certainly_nonzero(g)) return true;  // no information
     const idouble s = num / g;
-    if (s.lower() > t.upper() || s.upper() < t.lower()) return false;
+    if (certainly_above(s, t) || certainly_below(s, t)) return false;
     t = idouble(std::max(s.lower(), t.lower()), std::min(s.upper(), t.upper()));
     return true;
   };
@@ -221,7 +208,7 @@ dashed_box test_dashed_box(const curve_box& x) {
     r.A = w.A.range();
     r.beta2 = w.beta2->range();
     r.split = steepest(*w.beta2);
-    if (sign_of(r.beta2) != 0) r.outcome = box_outcome::stable;
+    if (certain_sign(r.beta2) != 0) r.outcome = box_outcome::stable;
     else {
       r.reason = undecided_reason::beta2_may_vanish;
       r.note = "beta2 may be 0 on the box";
@@ -254,12 +241,12 @@ special_point prove_special_point(special_kind kind, const curve_box& X) {
     const twist_values<DLM> da = twist_at(DLM(a, LM(1)), DLM(b, LM(0)), level, order);
     const twist_values<DLM> db = twist_at(DLM(a, LM(0)), DLM(b, LM(1)), level, order);
     p.beta1_b = db.beta1.d.range();
-    if (!opposite(p.beta1_bottom, p.beta1_top)) p.note = "beta1 has no certain opposite signs on the bottom and top edges";
-    else if (sign_of(p.beta1_b) == 0) p.note = "d beta1 / db may be 0 on the box";
-    else if (!opposite(p.psi_left, p.psi_right)) p.note = "psi has no certain opposite signs on the left and right edges";
+    if (!certainly_opposite(p.beta1_bottom, p.beta1_top)) p.note = "beta1 has no certain opposite signs on the bottom and top edges";
+    else if (certain_sign(p.beta1_b) == 0) p.note = "d beta1 / db may be 0 on the box";
+    else if (!certainly_opposite(p.psi_left, p.psi_right)) p.note = "psi has no certain opposite signs on the left and right edges";
     if (!p.note.empty()) return p;
     p.psi_along = psi_of(kind, da).d.range() - psi_of(kind, db).d.range() * da.beta1.d.range() / p.beta1_b;
-    if (sign_of(p.psi_along) == 0) {
+    if (certain_sign(p.psi_along) == 0) {
       p.note = "d/da psi along the curve may be 0 on the box";
       return p;
     }

@@ -8,6 +8,7 @@
 
 #include "interval/decimal.hpp"
 #include "interval/interval.hpp"
+#include "interval/sign.hpp"
 #include "model/delta_slope.hpp"
 #include "model/evaluate.hpp"
 #include "model/first_approximation.hpp"
@@ -49,7 +50,7 @@ traced_curve trace_explicit(const std::function<I(const I&)>& f, double a0, doub
     if (above) return;
     const I B(f(I(lo)).lower(), f(I(hi)).upper());
     c.evaluations += 2;
-    if (B.lower() > b_max) { above = true; return; }
+    if (certainly_above(B, b_max)) { above = true; return; }
     if (B.upper() - B.lower() > tol && depth < 30) {
       const double mid = lo + (hi - lo) / 2;
       cell(lo, mid, depth + 1);
@@ -89,7 +90,7 @@ std::pair<double, double> explicit_domain(chain_kind k, int l) {
 int edge_sign(double lo, double hi, double b) {
   try {
     const I d = delta_on_a_box(I(lo, hi), I(b));
-    return d.lower() > 0 ? 1 : d.upper() < 0 ? -1 : 0;
+    return certain_sign(d);
   } catch (const std::exception&) {
     return 0;
   }
@@ -125,7 +126,7 @@ bool chain_box_holds(chain_kind k, int l, const curve_box& b) {
   }
   const auto [d_lo, d_hi] = explicit_domain(k, l);
   const auto f = explicit_curve(k, l);
-  return b.a_lo >= d_lo && b.a_hi <= d_hi && f(I(b.a_lo)).lower() >= b.b_lo && f(I(b.a_hi)).upper() <= b.b_hi;
+  return b.a_lo >= d_lo && b.a_hi <= d_hi && certainly_at_least(f(I(b.a_lo)), b.b_lo) && certainly_at_most(f(I(b.a_hi)), b.b_hi);
 }
 
 traced_curve trace_border(int l, double b_max) {
@@ -162,7 +163,7 @@ struct delta_zero_tracer {
     try {
       const evaluation<I> ev = evaluate_point(I(a), I(b), q_delta);
       if (!ev.delta) return 0;
-      return ev.delta->lower() > 0 ? 1 : ev.delta->upper() < 0 ? -1 : 0;
+      return certain_sign(*ev.delta);
     } catch (const std::exception&) {
       return 0;
     }

@@ -172,13 +172,13 @@ lie_normal_form<I> lie_normalise_map(const jet<I>& X1, const jet<I>& X2, int ord
 template <class I>
 I delta6(const lie_normal_form<I>& nf) {
   const I b1 = nf.h(2, 2).re;
-  if (!(b1.lower() > 0 || b1.upper() < 0)) throw std::domain_error("Delta6: the sign of beta1 = h22 is not certified");
+  if (!certainly_nonzero(b1)) throw std::domain_error("Delta6: the sign of beta1 = h22 is not certified");
   const cinterval<I>& g40 = nf.h(4, 0);
   const cinterval<I>& g51 = nf.h(5, 1);
   const I modulus = sqrt(square(g40.re) + square(g40.im));
-  if (!(modulus.lower() > 0)) throw std::domain_error("Delta6: |g40| > 0 is not certified");
+  if (!certainly_positive(modulus)) throw std::domain_error("Delta6: |g40| > 0 is not certified");
   const I re = g51.re * g40.re + g51.im * g40.im;  // Re(g51 conj(g40))
-  return nf.h(3, 3).re - I(b1.lower() > 0 ? 2 : -2) * re / modulus;
+  return nf.h(3, 3).re - I(certainly_positive(b1) ? 2 : -2) * re / modulus;
 }
 
 }  // namespace diskcert

@@ -38,6 +38,7 @@
 #include "autodiff/jet.hpp"
 #include "interval/complex_interval.hpp"
 #include "interval/interval.hpp"
+#include "interval/sign.hpp"
 
 namespace diskcert {
 
@@ -97,12 +98,12 @@ cjet<I> map_in_w(const jet<I>& X1, const jet<I>& X2, map_normal_form<I>& nf) {
   const I m11 = X1.coefficient({1, 0}), m12 = X1.coefficient({0, 1}), m21 = X2.coefficient({1, 0}), m22 = X2.coefficient({0, 1});
   // the construction of u below uses det DF = 1 (area preservation at the linear level): checked
   const I det_minus_1 = m11 * m22 - m12 * m21 - I(1);
-  if (det_minus_1.lower() > 0 || det_minus_1.upper() < 0) throw std::domain_error("map normal form: det DF excludes 1 (the map does not preserve area)");
+  if (certainly_nonzero(det_minus_1)) throw std::domain_error("map normal form: det DF excludes 1 (the map does not preserve area)");
   nf.A = (m11 + m22) / I(2);
-  if (!(nf.A.lower() > -1 && nf.A.upper() < 1)) throw std::domain_error("map normal form: |tr DF / 2| < 1 is not certified (not elliptic)");
-  if (!(m12.lower() > 0 || m12.upper() < 0)) throw std::domain_error("map normal form: the sign of DF_12 is not certified");
+  if (!certainly_between(nf.A, -1, 1)) throw std::domain_error("map normal form: |tr DF / 2| < 1 is not certified (not elliptic)");
+  if (!certainly_nonzero(m12)) throw std::domain_error("map normal form: the sign of DF_12 is not certified");
   const I root = sqrt((I(1) - nf.A) * (I(1) + nf.A));
-  nf.sin_theta = m12.lower() > 0 ? root : -root;
+  nf.sin_theta = certainly_positive(m12) ? root : -root;
   nf.mu = cinterval<I>(nf.A, nf.sin_theta);
   const I scale = sqrt(m12 * nf.sin_theta);
   const cinterval<I> u1 = (nf.mu - m22) / scale, u2 = cinterval<I>(m12 / scale);
@@ -160,7 +161,7 @@ map_normal_form<I> normalise_map(const jet<I>& X1, const jet<I>& X2, int order) 
     if (S.weight(m) >= 2 && detail::resonant(j, k, order)) nf.terms.push_back({j, k, G[m] / nf.mu});
   }
   // an area-preserving F has Re c21 = 0: an enclosure excluding 0 means the input is not one
-  if (nf.c(2, 1).re.lower() > 0 || nf.c(2, 1).re.upper() < 0) throw std::domain_error("map normal form: Re c21 excludes 0 (the map does not preserve area)");
+  if (certainly_nonzero(nf.c(2, 1).re)) throw std::domain_error("map normal form: Re c21 excludes 0 (the map does not preserve area)");
   return nf;
 }
 

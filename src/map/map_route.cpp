@@ -9,6 +9,7 @@
 #include "interval/integers.hpp"
 #include "map/impact_map.hpp"
 #include "map/lie_normal_form.hpp"
+#include "map/twist.hpp"
 #include "model/first_approximation.hpp"
 #include "util/input.hpp"
 #include "model/stopwatch.hpp"
@@ -22,11 +23,11 @@ template <class I>
 void set_lambda(map_evaluation<I>& m, int l) {
   const I two_pi = I(2) * constant_pi<I>();
   const I t = acos(m.nf->A) / two_pi;
-  const bool positive = m.nf->sin_theta.lower() > 0;
+  const bool positive = certainly_positive(m.nf->sin_theta);
   m.lambda_mod_1 = positive ? t : I(1) - t;
   const I lam = *m.lambda_mod_1 + I(positive ? (l - 1) / 2 : (l - 2) / 2);
   const I lo = I(l - 1) / I(2), hi = I(l) / I(2);  // exact (small integers halved)
-  if (!(lam.lower() > lo.upper() && lam.upper() < hi.lower()))
+  if (!certainly_between(lam, lo, hi))
     throw std::logic_error("map route: the rotation of the map disagrees with region " + std::to_string(l));
   m.ev.lambda = lam;
 }
@@ -61,7 +62,7 @@ map_evaluation<I> evaluate_map(const I& a, const I& b, int l, bool on_curve, int
   const I A = (P.q1.coefficient({1, 0}) + P.p1.coefficient({0, 1})) / I(2);
   ev.A = A;
   ev.abs_A = abs(A);
-  if (A.lower() > 1 || A.upper() < -1) {
+  if (certainly_above(A, 1) || certainly_below(A, -1)) {
     ev.verdict = stability::unstable_first_approximation;
     ev.verdict_reason = "|tr DP / 2| > 1 certified (the map's monodromy; (5.3))";
     return m;
@@ -70,7 +71,7 @@ map_evaluation<I> evaluate_map(const I& a, const I& b, int l, bool on_curve, int
   if (!on_curve) {
     // 4 lambda in (2(l-1), 2l): the only integer it may equal is 2l - 1 (A = 0), else none
     candidates.clear();
-    if (boost::numeric::zero_in(A)) candidates.push_back(2 * l - 1);
+    if (possibly_zero(A)) candidates.push_back(2 * l - 1);
   }
   try {
     m.nf = normalise_map(P.q1, P.p1, candidates.empty() ? 0 : 4);
@@ -150,14 +151,14 @@ higher_order_result higher_order_at_end(int l, const mp_real& lo, const mp_real&
     const impact_map_jets<imp> P = impact_map(*where.a, b, 5);
     const lie_normal_form<imp> nf = lie_normalise_map(P.q1, P.p1, 4);
     const imp d6 = delta6(nf);
-    const bool positive = nf.h(2, 2).re.lower() > 0;
+    const bool positive = certainly_positive(nf.h(2, 2).re);
     const int digits = output_digits(bits);
     h.value = d6;
     h.value_lo = format_lower(d6, digits);
     h.value_hi = format_upper(d6, digits);
     h.beta1_sign = positive ? "+" : "-";
     const imp s = positive ? d6 : -d6;
-    h.verdict = s.lower() > 0 ? stability::stable : (s.upper() < 0 ? stability::unstable : stability::undecided);
+    h.verdict = verdict_of_sign(s);
     if (h.verdict == stability::undecided) h.note = "the enclosure of Delta6 contains 0: order 8 is needed";
   } catch (const std::exception& e) {
     h.note = e.what();

@@ -19,6 +19,7 @@
 // not decide a step (the box is too large).
 #include <optional>
 
+#include "interval/sign.hpp"
 #include "map/impact_map.hpp"
 #include "map/lie_normal_form.hpp"
 #include "model/evaluate.hpp"
@@ -70,14 +71,43 @@ T modulus(const cinterval<T>& z) { return sqrt(square(z.re) + square(z.im)); }
 template <class I>
 I crossing_value(const I& beta1, const I& g40_modulus) { return abs(beta1) - I(2) * g40_modulus; }
 template <class I>
-stability crossing_verdict(const I& value) { return value.upper() < 0 ? stability::unstable : stability::undecided; }
+stability crossing_verdict(const I& value) { return certainly_negative(value) ? stability::unstable : stability::undecided; }
 template <class I>
 I resonance_six_value(const I& beta2, const I& g60_modulus) { return abs(beta2) - I(2) * g60_modulus; }
 template <class I>
-stability resonance_six_verdict(const I& value) {
-  return value.lower() > 0 ? stability::stable : (value.upper() < 0 ? stability::unstable : stability::undecided);
+stability beta3_verdict(const I& beta3) { return certainly_nonzero(beta3) ? stability::stable : stability::undecided; }
+
+// The resonances that the decisions over a box must keep off, on an enclosure of A = tr DF / 2 over it.
+// Elliptic and non-resonant to order 6: A in (-1, 1) and A != 0, +-1/2 (mu^4 != 1, mu^6 != 1, mu^3 != 1).
+template <class I>
+bool non_resonant_to_six(const I& A) {
+  for (double c : {0.0, 0.5, -0.5})
+    if (!certainly_apart(A, c)) return false;
+  return certainly_between(A, -1, 1);
+}
+// Non-resonant to order 8 in an odd map (N = 1, 2, 3, 4, 6, 8 act at degree <= 8; an odd N >= 5
+// acts first at degree 2N >= 10): in addition A != +-sqrt(2)/2.
+template <class I>
+bool non_resonant_to_eight(const I& A) {
+  const I root = sqrt(I(2)) / I(2);
+  return non_resonant_to_six(A) && certainly_apart(A, root) && certainly_apart(A, -root);
+}
+// At 1:6 (six) or 1:3 the value |beta2| - 2 |g60| decides the box's other points of the curve (where
+// |beta2| > 2 |g60| >= 0 is beta2 != 0) only if A keeps off 0, the other of +-1/2 and +-1 there: A of
+// one sign (positive at 1:6, negative at 1:3) and |A| < 1.
+template <class I>
+bool resonance_box_apart(const I& A, bool six) {
+  return (six ? certainly_positive(A) : certainly_negative(A)) && certainly_between(A, -1, 1);
+}
+// The verdicts over a box at a 1:6 / 1:3 point and at a beta3 point: undecided unless A keeps off
+// the resonances named above on the whole box.
+template <class I>
+stability resonance_box_verdict(const I& A, const I& value, bool six) {
+  return resonance_box_apart(A, six) ? verdict_of_sign(value) : stability::undecided;
 }
 template <class I>
-stability beta3_verdict(const I& beta3) { return beta3.lower() > 0 || beta3.upper() < 0 ? stability::stable : stability::undecided; }
+stability beta3_box_verdict(const I& A, const I& beta3) {
+  return non_resonant_to_eight(A) ? beta3_verdict(beta3) : stability::undecided;
+}
 
 }  // namespace diskcert

@@ -106,14 +106,14 @@ evaluation<I> evaluate_resonant(int l, const I& b, unsigned want) {
 template <class I>
 void set_point_verdict(evaluation<I>& ev, const std::vector<int>& candidates) {
   if (!ev.delta) return;
-  const bool delta_nonzero = !boost::numeric::zero_in(*ev.delta);
+  const bool delta_nonzero = certainly_nonzero(*ev.delta);
   if (candidates.empty()) {
     ev.verdict = delta_nonzero ? stability::stable : stability::undecided;
     ev.verdict_reason = delta_nonzero ? "4 lambda is not an integer and delta != 0 certified (6.8)"
                                       : "the enclosure of delta contains 0 (6.8): fourth-order terms do not decide";
   } else if (candidates.size() == 1 && ev.rho) {
     ev.stability_margin = abs(*ev.delta) - *ev.rho;
-    if (delta_nonzero && ev.stability_margin->lower() > 0) {
+    if (delta_nonzero && certainly_positive(*ev.stability_margin)) {
       ev.verdict = stability::stable;
       ev.verdict_reason = "4 lambda may be the integer n; both delta != 0 (6.8) and |delta| > rho (6.9) certified";
     } else {
@@ -143,12 +143,12 @@ evaluation<I> evaluate_point(const I& a, const I& b, unsigned want) {
   ev.A = A;
   ev.abs_A = abs(A);
   sw.lap("A");
-  if (A.lower() > 1 || A.upper() < -1) {
+  if (certainly_above(A, 1) || certainly_below(A, -1)) {
     ev.verdict = stability::unstable_first_approximation;
     ev.verdict_reason = "|A| > 1 certified (5.3)";
     return ev;
   }
-  if (!(A.lower() > -1 && A.upper() < 1)) {
+  if (!certainly_between(A, -1, 1)) {
     ev.verdict = stability::undecided;
     ev.verdict_reason = "the enclosure of A contains -1 or 1: on the border of the stability region";
     return ev;

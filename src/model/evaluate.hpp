@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "interval/interval.hpp"
+#include "interval/sign.hpp"
 #include "quadrature/validated_integral.hpp"
 
 namespace diskcert {
@@ -53,6 +54,13 @@ enum class stability {
   unstable,
   undecided
 };
+// A criterion of the form "stable where X > 0, unstable where X < 0" on an enclosure of X: stable
+// when it is certainly positive, unstable when certainly negative, undecided when it may be 0.  Used
+// for |delta| - rho (6.9), sgn(beta1) Delta6 at a section end and |beta2| - 2 |g60| at 1:6 / 1:3.
+template <class I>
+stability verdict_of_sign(const I& x) {
+  return certainly_positive(x) ? stability::stable : (certainly_negative(x) ? stability::unstable : stability::undecided);
+}
 // The contract names ("stable", ...; empty for not_asked), used by every report.
 inline const char* stability_text(stability s) {
   switch (s) {
@@ -88,14 +96,12 @@ struct evaluation {
 template <class I>
 void set_resonant_verdict(evaluation<I>& ev, const I& margin, const std::string& where) {
   ev.stability_margin = margin;
-  if (margin.lower() > 0) {
-    ev.verdict = stability::stable;
+  ev.verdict = verdict_of_sign(margin);
+  if (ev.verdict == stability::stable) {
     ev.verdict_reason = "|delta| - rho > 0 certified " + where + " (6.9)";
-  } else if (margin.upper() < 0) {
-    ev.verdict = stability::unstable;
+  } else if (ev.verdict == stability::unstable) {
     ev.verdict_reason = "|delta| - rho < 0 certified " + where + " (6.9)";
   } else {
-    ev.verdict = stability::undecided;
     ev.verdict_reason = "the enclosure of |delta| - rho " + where + " contains 0: fourth-order terms do not decide";
   }
 }

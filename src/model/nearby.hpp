@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "model/evaluate.hpp"
+#include "interval/sign.hpp"
 #include "model/first_approximation.hpp"
 
 namespace diskcert {
@@ -20,7 +21,7 @@ inline std::optional<std::pair<double, double>> nearest_delta_zero(int l, const 
   const auto sign = [&](double bb) {
     try {
       const auto e = evaluate_point<idouble>(a, idouble(bb), q_delta);
-      return e.delta ? (e.delta->lower() > 0 ? 1 : e.delta->upper() < 0 ? -1 : 0) : 0;
+      return e.delta ? certain_sign(*e.delta) : 0;
     } catch (const std::exception&) {
       return 0;
     }

@@ -23,6 +23,7 @@
 #include <string>
 
 #include "interval/interval.hpp"
+#include "interval/sign.hpp"
 
 namespace diskcert {
 
@@ -84,7 +85,7 @@ resonance_root<I> resonance_abscissa(int l, const I& b) {
   bool ok = false;
   for (int attempt = 0; attempt < 60 && !ok; ++attempt, r *= 4) {
     X = m0 + I(-r, r);
-    if (!(X.lower() > strip_lo.upper() && X.upper() < branch_hi.lower())) {
+    if (!certainly_between(X, strip_lo, branch_hi)) {
       // keep the box inside the open strip
       X = I(std::max(X.lower(), strip_lo.upper()), std::min(X.upper(), branch_hi.lower()));
     }
@@ -92,9 +93,9 @@ resonance_root<I> resonance_abscissa(int l, const I& b) {
     // phi(m0) to a root in X only then), X non-degenerate
     if (!(X.lower() < X.upper() && boost::numeric::in(m0.lower(), X) && boost::numeric::in(m0.upper(), X))) continue;
     const I d = resonance_phi_derivative(X, b);
-    if (boost::numeric::zero_in(d)) continue;
+    if (possibly_zero(d)) continue;
     const I N = m0 - resonance_phi(m0, b) / d;
-    if (N.lower() > X.lower() && N.upper() < X.upper()) {
+    if (inside_interior(N, X)) {
       out.X0 = X;
       X = N;
       ok = true;

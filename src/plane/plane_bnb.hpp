@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "interval/interval.hpp"
+#include "interval/sign.hpp"
 
 namespace diskcert {
 
@@ -97,11 +98,9 @@ namespace detail {
 // end with it are exact decisions, since a double below fl(1 - eta) is at most fl(1 - eta) - ulp <
 // 1 - eta, and a double above it is > 1 - eta likewise.
 template <class I>
-bool certainly_outside(const I& A, double eta) { return A.lower() > 1 - eta || A.upper() < -(1 - eta); }
+bool certainly_outside(const I& A, double eta) { return certainly_above(A, 1 - eta) || certainly_below(A, -(1 - eta)); }
 template <class I>
-bool certainly_inside(const I& A, double eta) { return A.upper() < 1 - eta && A.lower() > -(1 - eta); }
-template <class I>
-int sign_of(const I& x) { return x.lower() > 0 ? 1 : (x.upper() < 0 ? -1 : 0); }
+bool certainly_inside(const I& A, double eta) { return certainly_between(A, -(1 - eta), 1 - eta); }
 template <class I>
 double magnitude(const I& x) { return std::max(-x.lower(), x.upper()); }
 
@@ -146,12 +145,12 @@ void estimate_curve(plane_box<I>& x, const plane_enclosure<I>& e) {
 template <class I, class F>
 void classify_monotone(const F& f, plane_box<I>& x, bool may_resonate) {
   const auto edge = [&](I& e, double b) {
-    if (sign_of(e) != 0) return;
+    if (certain_sign(e) != 0) return;
     try { e = f.delta_edge(x.a, I(b)); } catch (const std::exception&) { e = I(-1, 1); }
   };
   edge(x.bottom, x.b.lower());
   edge(x.top, x.b.upper());
-  const int sb = sign_of(x.bottom), st = sign_of(x.top);
+  const int sb = certain_sign(x.bottom), st = certain_sign(x.top);
   if (sb != 0 && st == -sb) {
     x.kind = plane_kind::zero_curve;
     x.bottom_sign = sb;
@@ -180,17 +179,17 @@ plane_box<I> classify(const F& f, const plane_pending<I>& p, const plane_bnb_opt
   if (certainly_outside(x.A, o.eta)) { x.kind = plane_kind::outside; return x; }
   // 1 - eta <= 1 - 2^-60 is required so that |A| < 1 holds wherever |A| <= 1 - eta (delta exists there)
   if (!certainly_inside(x.A, o.eta)) { classify_at_boundary(f, x, o, smallest); return x; }
-  const bool may_resonate = boost::numeric::zero_in(x.A);
+  const bool may_resonate = possibly_zero(x.A);
   try {
     const plane_enclosure<I> e = f.delta(p.a, p.b);
     x.value = e.value;
     x.share_a = magnitude(e.da) * (p.a.upper() - p.a.lower());
     x.share_b = magnitude(e.db) * (p.b.upper() - p.b.lower());
-    if (sign_of(x.value) != 0) {
+    if (certain_sign(x.value) != 0) {
       x.kind = may_resonate ? plane_kind::resonance : plane_kind::stable;
       return x;
     }
-    x.monotone = !boost::numeric::zero_in(e.db);
+    x.monotone = certainly_nonzero(e.db);
     estimate_curve(x, e);
     if (!x.monotone) return x;
     classify_monotone(f, x, may_resonate);
@@ -209,7 +208,7 @@ template <class I, class F>
 std::optional<I> signed_edge(const F& f, const I& a, double b) {
   try {
     const I e = f.delta_edge(a, I(b));
-    if (sign_of(e) != 0) return e;
+    if (certain_sign(e) != 0) return e;
   } catch (const std::exception&) {
   }
   return std::nullopt;
@@ -314,7 +313,7 @@ std::vector<plane_pending<I>> cut(const F& f, const plane_box<I>& x, const plane
 template <class I, class F>
 int edge_sign(const F& f, const I& a, double b, int depth) {
   try {
-    const int s = sign_of(f.delta_edge(a, I(b)));
+    const int s = certain_sign(f.delta_edge(a, I(b)));
     if (s != 0 || depth == 0) return s;
   } catch (const std::exception&) {
     if (depth == 0) return 0;
@@ -348,12 +347,12 @@ bool verify_plane_box(const F& f, const plane_box<I>& x, double eta) {
     }
     default: break;
   }
-  if (!certainly_inside(A, eta) || (x.kind == plane_kind::stable && boost::numeric::zero_in(A))) return false;
-  if (x.kind == plane_kind::zero_curve && x.meets_resonance != boost::numeric::zero_in(A)) return false;
+  if (!certainly_inside(A, eta) || (x.kind == plane_kind::stable && possibly_zero(A))) return false;
+  if (x.kind == plane_kind::zero_curve && x.meets_resonance != possibly_zero(A)) return false;
   try {
     const plane_enclosure<I> e = f.delta(x.a, x.b);
-    if (x.kind != plane_kind::zero_curve && sign_of(e.value) != 0) return true;
-    if (boost::numeric::zero_in(e.db)) return false;
+    if (x.kind != plane_kind::zero_curve && certain_sign(e.value) != 0) return true;
+    if (possibly_zero(e.db)) return false;
     const int sb = edge_sign(f, x.a, x.b.lower(), 6), st = edge_sign(f, x.a, x.b.upper(), 6);
     if (x.kind == plane_kind::zero_curve) return sb != 0 && sb == x.bottom_sign && st == -sb;
     return sb != 0 && st == sb;

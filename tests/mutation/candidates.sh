@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Lists the candidates for mutants: every line of src/ that turns an enclosure into a yes or a no
+# (a sign predicate of interval/sign.hpp, certain_sign, zero_in, contains, or a bare comparison of an
+# enclosure's end), each with the mutants of mutants.txt whose text lies on that line.  Lines without
+# a mutant are marked '-'; the summary counts both.  Fast (grep only):
+#   bash tests/mutation/candidates.sh [--uncovered]
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+top=$(cd "$here/../.." && pwd)
+uncovered_only=false
+[ "${1:-}" = "--uncovered" ] && uncovered_only=true
+cd "$top"
+python3 - "$uncovered_only" <<'EOF'
+import re, sys, pathlib
+only_uncovered = sys.argv[1] == "true"
+mutants = []
+for line in pathlib.Path("tests/mutation/mutants.txt").read_text().splitlines():
+    if not line.strip() or line.startswith("#"):
+        continue
+    f = [x.replace("\x1e", "|") for x in line.replace("\\|", "\x1e").split(" | ")]
+    mutants.append((f[0].strip(), f[1].strip(), f[2]))
+pattern = re.compile(r"\b(certainly_\w+|possibly_\w+|certain_sign|inside_interior|zero_in|contains)\s*\(|"
+                     r"\.(lower|upper)\(\)\s*[<>]=?\s*[-\w(]")
+total = covered = 0
+for path in sorted(pathlib.Path("src").rglob("*")):
+    if path.suffix not in (".hpp", ".cpp") or path.as_posix() == "src/interval/sign.hpp":
+        continue
+    text = path.read_text()
+    for number, line in enumerate(text.splitlines(), 1):
+        code = line.split("//")[0]
+        if not pattern.search(code):
+            continue
+        total += 1
+        ids = [m[0] for m in mutants if m[1] == path.as_posix() and
+               (m[2].strip() in line or (line.strip() and line.strip() in m[2]))]
+        covered += bool(ids)
+        if ids and only_uncovered:
+            continue
+        print(f"{path}:{number}: {','.join(ids) or '-'}: {line.strip()}")
+print(f"{total} candidate lines, {covered} with a mutant, {total - covered} without")
+EOF

@@ -1,0 +1,336 @@
+// Every verdict from a certain sign: the sign predicates (interval/sign.hpp) on enclosures that touch
+// or straddle their thresholds, and each function that turns an enclosure into a verdict or an
+// acceptance fed the case where the honest answer is "cannot tell" (it must say undecided or refuse).
+#define BOOST_TEST_MODULE sign
+#include <boost/test/included/unit_test.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "certify/curve_functions.hpp"
+#include "certify/small_b_tail.hpp"
+#include "check/reading.hpp"
+#include "diagram/trace.hpp"
+#include "interval/sign.hpp"
+#include "map/map_route.hpp"
+#include "map/twist.hpp"
+#include "model/first_approximation.hpp"
+#include "model/resonance.hpp"
+#include "plane/plane_bnb.hpp"
+#include "report/json.hpp"
+#include "test_support.hpp"
+
+using namespace diskcert;
+
+namespace diskcert {
+inline std::ostream& operator<<(std::ostream& o, tail_status s) { return o << tail_status_text(s); }
+inline std::ostream& operator<<(std::ostream& o, plane_kind k) { return o << plane_kind_text(k); }
+}  // namespace diskcert
+
+namespace {
+
+// Any pair of ends, NaN included (the predicates are generic over lower() / upper()).
+struct raw_ends {
+  double lo, hi;
+  double lower() const { return lo; }
+  double upper() const { return hi; }
+};
+
+const double tiny = std::numeric_limits<double>::denorm_min();
+const double nan_value = std::numeric_limits<double>::quiet_NaN();
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_predicates_hold_only_for_every_point) {
+  // touching the threshold is not being past it
+  BOOST_TEST(!certainly_positive(idouble(0, 1)));
+  BOOST_TEST(!certainly_negative(idouble(-1, 0)));
+  BOOST_TEST(certainly_positive(idouble(tiny, 1)));
+  BOOST_TEST(certainly_negative(idouble(-1, -tiny)));
+  BOOST_TEST(!certainly_nonzero(idouble(-tiny, tiny)));
+  BOOST_TEST(possibly_zero(idouble(0)));
+  BOOST_TEST(certainly_nonnegative(idouble(0, 1)));
+  BOOST_TEST(!certainly_nonnegative(idouble(-tiny, 1)));
+  BOOST_TEST(certainly_nonpositive(idouble(-1, 0)));
+  BOOST_TEST(!certainly_nonpositive(idouble(-1, tiny)));
+  BOOST_TEST(possibly_positive(idouble(-1, tiny)));
+  BOOST_TEST(!possibly_positive(idouble(-1, 0)));
+  BOOST_TEST(possibly_negative(idouble(-tiny, 1)));
+  BOOST_TEST(!possibly_negative(idouble(0, 1)));
+  // thresholds that are numbers and thresholds that are enclosures
+  BOOST_TEST(!certainly_above(idouble(0.5, 2), 0.5));
+  BOOST_TEST(certainly_above(idouble(std::nextafter(0.5, 1.0), 2), 0.5));
+  BOOST_TEST(!certainly_below(idouble(0, 0.5), 0.5));
+  BOOST_TEST(!certainly_above(idouble(1.5, 2), idouble(1, 1.5)));
+  BOOST_TEST(certainly_above(idouble(std::nextafter(1.5, 2.0), 2), idouble(1, 1.5)));
+  BOOST_TEST(!certainly_below(idouble(0, 1), idouble(1, 2)));
+  BOOST_TEST(certainly_at_least(idouble(1, 2), 1.0));
+  BOOST_TEST(!certainly_at_least(idouble(std::nextafter(1.0, 0.0), 2), 1.0));
+  BOOST_TEST(certainly_at_most(idouble(0, 1), idouble(1, 3)));
+  BOOST_TEST(!certainly_at_most(idouble(0, 1), idouble(std::nextafter(1.0, 0.0), 3)));
+  BOOST_TEST(!certainly_apart(idouble(-1, 1), 0.0));
+  BOOST_TEST(certainly_apart(idouble(-2, -1), idouble(-1 + 1e-16, 5)));
+  BOOST_TEST(!certainly_between(idouble(-1, 0.5), -1.0, 1.0));
+  BOOST_TEST(!certainly_between(idouble(-0.5, 1), -1.0, 1.0));
+  BOOST_TEST(certainly_between(idouble(-0.5, 0.5), -1.0, 1.0));
+  BOOST_TEST(inside_interior(idouble(1.25, 1.75), idouble(1, 2)));
+  BOOST_TEST(!inside_interior(idouble(1, 1.75), idouble(1, 2)));
+  BOOST_TEST(!inside_interior(idouble(1.25, 2), idouble(1, 2)));
+  BOOST_TEST(certain_sign(idouble(0, 1)) == 0);
+  BOOST_TEST(certain_sign(idouble(-2, -1)) == -1);
+  BOOST_TEST(certainly_opposite(idouble(-2, -1), idouble(1, 2)));
+  BOOST_TEST(!certainly_opposite(idouble(-2, 0), idouble(1, 2)));
+  BOOST_TEST(!certainly_opposite(idouble(1, 3), idouble(1, 2)));
+  // the same in MPFR intervals, one bit past the threshold
+  precision_guard g(200);
+  const imp third = imp(1) / imp(3);
+  BOOST_TEST(!certainly_above(third, third));
+  BOOST_TEST(!certainly_below(third, third));
+  BOOST_TEST(possibly_zero(third - third));
+  BOOST_TEST(certainly_positive(imp(1) / imp(3) - imp(0.3333)));
+}
+
+BOOST_AUTO_TEST_CASE(a_nan_end_decides_nothing) {
+  for (const raw_ends x : {raw_ends{nan_value, 1}, raw_ends{1, nan_value}, raw_ends{-1, nan_value}, raw_ends{nan_value, nan_value}}) {
+    BOOST_TEST(!certainly_positive(x));
+    BOOST_TEST(!certainly_negative(x));
+    BOOST_TEST(!certainly_nonzero(x));
+    BOOST_TEST(possibly_zero(x));
+    BOOST_TEST(!certainly_between(x, -10.0, 10.0));
+    BOOST_TEST(certain_sign(x) == 0);
+    BOOST_TEST(!certainly_at_least(x, -10.0));
+    BOOST_TEST(!certainly_at_most(x, 10.0));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(sign_verdicts_are_undecided_where_the_sign_is_not_certain) {
+  // sgn(beta1) Delta6 at a section end, |beta2| - 2 |g60| at 1:6 / 1:3, |delta| - rho (6.9)
+  BOOST_TEST(verdict_of_sign(idouble(tiny, 1)) == stability::stable);
+  BOOST_TEST(verdict_of_sign(idouble(-1, -tiny)) == stability::unstable);
+  BOOST_TEST(verdict_of_sign(idouble(0, 1)) == stability::undecided);
+  BOOST_TEST(verdict_of_sign(idouble(-1, 0)) == stability::undecided);
+  BOOST_TEST(verdict_of_sign(idouble(-1e-300, 1)) == stability::undecided);
+  BOOST_TEST(verdict_of_sign(idouble(-1, 1e-300)) == stability::undecided);
+  // the crossing (6.9): unstable only when |beta1| - 2 |g40| < 0 is certain
+  BOOST_TEST(crossing_verdict(idouble(-1, -tiny)) == stability::unstable);
+  BOOST_TEST(crossing_verdict(idouble(-1, 0)) == stability::undecided);
+  BOOST_TEST(crossing_verdict(idouble(tiny, 1)) == stability::undecided);
+  BOOST_TEST(beta3_verdict(idouble(0, 1)) == stability::undecided);
+  BOOST_TEST(beta3_verdict(idouble(-1, -tiny)) == stability::stable);
+  // set_resonant_verdict: the verdict of an evaluation on the curve
+  evaluation<idouble> ev;
+  set_resonant_verdict(ev, idouble(-1e-300, 2), "here");
+  BOOST_TEST(ev.verdict == stability::undecided);
+  set_resonant_verdict(ev, idouble(1e-300, 2), "here");
+  BOOST_TEST(ev.verdict == stability::stable);
+}
+
+BOOST_AUTO_TEST_CASE(special_points_keep_off_their_resonances_on_the_whole_box) {
+  const idouble decisive(1, 2);  // a value that decides, so that only A can make the verdict undecided
+  // 1:6 (A = 1/2): A must be positive and below 1 on the box
+  BOOST_TEST(resonance_box_verdict(idouble(0.4, 0.6), decisive, true) == stability::stable);
+  BOOST_TEST(resonance_box_verdict(idouble(0, 0.6), decisive, true) == stability::undecided);
+  BOOST_TEST(resonance_box_verdict(idouble(-1e-300, 0.6), decisive, true) == stability::undecided);
+  BOOST_TEST(resonance_box_verdict(idouble(0.4, 1), decisive, true) == stability::undecided);
+  BOOST_TEST(resonance_box_verdict(idouble(-0.6, -0.4), decisive, true) == stability::undecided);
+  // 1:3 (A = -1/2): A negative and above -1
+  BOOST_TEST(resonance_box_verdict(idouble(-0.6, -0.4), -decisive, false) == stability::unstable);
+  BOOST_TEST(resonance_box_verdict(idouble(-0.6, 0), decisive, false) == stability::undecided);
+  BOOST_TEST(resonance_box_verdict(idouble(-1, -0.4), decisive, false) == stability::undecided);
+  // an undecided value stays undecided however far A keeps off
+  BOOST_TEST(resonance_box_verdict(idouble(0.4, 0.6), idouble(-1, 1), true) == stability::undecided);
+  // beta3 (order 8): A keeps off 0, +-1/2, +-sqrt(2)/2 and +-1
+  const double r = std::sqrt(0.5);
+  BOOST_TEST(beta3_box_verdict(idouble(0.55, 0.65), decisive) == stability::stable);
+  BOOST_TEST(beta3_box_verdict(idouble(r - 1e-9, r + 1e-9), decisive) == stability::undecided);
+  BOOST_TEST(beta3_box_verdict(idouble(-r - 1e-9, -r + 1e-9), decisive) == stability::undecided);
+  BOOST_TEST(beta3_box_verdict(idouble(0.45, 0.55), decisive) == stability::undecided);
+  BOOST_TEST(beta3_box_verdict(idouble(-0.55, -0.45), decisive) == stability::undecided);
+  BOOST_TEST(beta3_box_verdict(idouble(-0.1, 0.1), decisive) == stability::undecided);
+  BOOST_TEST(beta3_box_verdict(idouble(0.75, 1), decisive) == stability::undecided);
+  BOOST_TEST(beta3_box_verdict(idouble(-1, -0.75), decisive) == stability::undecided);
+  BOOST_TEST(beta3_box_verdict(idouble(0.75, 0.9), decisive) == stability::stable);
+  BOOST_TEST(non_resonant_to_six(idouble(0.75, 0.9)));
+  BOOST_TEST(!non_resonant_to_eight(idouble(0.7, 0.71)));
+}
+
+BOOST_AUTO_TEST_CASE(the_small_b_tail_needs_a_certainly_positive_margin) {
+  // synthetic enclosures: R = |(3, 4)| = 5 exactly, growth = -1 + 5 = 4, margin = 2 - b1 * 4
+  small_b_tail t;
+  t.leading_delta = -2;
+  t.at_zero_delta = idouble(-2.5, -1.5);
+  t.at_zero_d = t.at_zero_e = idouble(-1e-9, 1e-9);
+  t.slope_delta = idouble(-100, -1);
+  t.slope_d = idouble(-3, 3);
+  t.slope_e = idouble(4);
+  t.b1 = 0.5;  // margin exactly [0, 0]: touching is not positive
+  decide_small_b_tail(t);
+  BOOST_TEST(!certainly_positive(t.margin));
+  BOOST_TEST(t.status == tail_status::margin_not_positive);
+  t.b1 = std::nextafter(0.5, 0.0);  // margin a few ulps above 0
+  decide_small_b_tail(t);
+  BOOST_TEST(t.status == tail_status::certified);
+  t.slope_delta = idouble(-100, std::nextafter(-1.0, 0.0));  // margin straddles 0 at the same b1
+  t.b1 = 0.5;
+  decide_small_b_tail(t);
+  BOOST_TEST(t.status == tail_status::margin_not_positive);
+  // an enclosure at b = 0 that misses the exact value the form starts from is refused
+  t.slope_delta = idouble(-100, -1);
+  t.b1 = 0.25;
+  t.at_zero_d = idouble(tiny, 1e-9);
+  decide_small_b_tail(t);
+  BOOST_TEST(t.status == tail_status::leading_mismatch);
+  t.at_zero_d = idouble(-1e-9, 1e-9);
+  t.at_zero_delta = idouble(-1.9, -1.5);
+  decide_small_b_tail(t);
+  BOOST_TEST(t.status == tail_status::leading_mismatch);
+}
+
+namespace {
+
+// A plane function whose enclosures are set by the test: every box sees the same A and delta, the
+// bottom edge (b below 1.5) `bottom`, the top edge `top`.
+struct fixed_plane {
+  idouble A, value, da, db, bottom, top;
+  idouble first_approximation(const idouble&, const idouble&) const { return A; }
+  plane_enclosure<idouble> delta(const idouble&, const idouble&) const { return {value, da, db, value}; }
+  idouble delta_edge(const idouble&, const idouble& b) const { return b.lower() < 1.5 ? bottom : top; }
+};
+
+bool holds(const fixed_plane& f, plane_kind k, bool meets_resonance = false, int bottom_sign = 0) {
+  plane_box<idouble> x{idouble(1, 1.1), idouble(1, 2)};
+  x.kind = k;
+  x.meets_resonance = meets_resonance;
+  x.bottom_sign = bottom_sign;
+  return detail::verify_plane_box(f, x, 1e-3);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(plane_boxes_are_accepted_only_on_certain_signs) {
+  const double in = 1 - 1e-3;
+  fixed_plane f{idouble(0.1, 0.5), idouble(1, 2), idouble(-1, 1), idouble(-1, 1), idouble(1, 2), idouble(1, 2)};
+  BOOST_TEST(holds(f, plane_kind::stable));
+  // A reaching 1 - eta: not certainly in S
+  f.A = idouble(0.1, in);
+  BOOST_TEST(!holds(f, plane_kind::stable));
+  BOOST_TEST(!holds(f, plane_kind::outside));
+  f.A = idouble(std::nextafter(in, 1.0), 1);
+  BOOST_TEST(holds(f, plane_kind::outside));
+  f.A = idouble(in, 1);
+  BOOST_TEST(!holds(f, plane_kind::outside));
+  f.A = idouble(-1, -in);
+  BOOST_TEST(!holds(f, plane_kind::outside));
+  // A that may be 0: a resonance box, not a stable one
+  f.A = idouble(-1e-300, 0.5);
+  BOOST_TEST(!holds(f, plane_kind::stable));
+  BOOST_TEST(holds(f, plane_kind::resonance));
+  // delta that may be 0 and not monotone in b: nothing but undecided
+  f.A = idouble(0.1, 0.5);
+  f.value = idouble(-1e-300, 2);
+  f.bottom = f.top = idouble(-1e-300, 2);
+  BOOST_TEST(!holds(f, plane_kind::stable));
+  BOOST_TEST(!holds(f, plane_kind::zero_curve, false, -1));
+  BOOST_TEST(holds(f, plane_kind::undecided));
+  // monotone in b with edges of one certain sign: stable; an edge that may be 0: not
+  f.db = idouble(tiny, 1);
+  f.bottom = idouble(tiny, 1);
+  f.top = idouble(1, 2);
+  BOOST_TEST(holds(f, plane_kind::stable));
+  f.bottom = idouble(0, 1);
+  BOOST_TEST(!holds(f, plane_kind::stable));
+  // a zero curve: certain opposite signs on the edges, d delta/db != 0, the bottom sign as recorded
+  f.bottom = idouble(-1, -tiny);
+  BOOST_TEST(holds(f, plane_kind::zero_curve, false, -1));
+  BOOST_TEST(!holds(f, plane_kind::zero_curve, false, 1));
+  BOOST_TEST(!holds(f, plane_kind::zero_curve, true, -1));  // meets_resonance must match A
+  f.db = idouble(0, 1);
+  BOOST_TEST(!holds(f, plane_kind::zero_curve, false, -1));
+  f.db = idouble(tiny, 1);
+  f.top = idouble(0, 2);
+  BOOST_TEST(!holds(f, plane_kind::zero_curve, false, -1));
+  // the search's own classification agrees on the uncertain case
+  f.value = idouble(-1e-300, 2);
+  f.db = idouble(-1, 1);
+  plane_bnb_options o;
+  const plane_box<idouble> c = detail::classify(f, detail::plane_pending<idouble>{idouble(1, 1.1), idouble(1, 2)}, o, false);
+  BOOST_TEST(c.kind == plane_kind::undecided);
+}
+
+BOOST_AUTO_TEST_CASE(a_recorded_enclosure_one_ulp_short_is_refused) {
+  const auto exact = [](double x) {
+    char buf[1100];
+    std::snprintf(buf, sizeof buf, "%.1074g", x);  // every double's decimal expansion is finite: exact
+    return std::string(buf);
+  };
+  const auto record = [&](double lo, double hi) { return json::parse("{\"lo\": \"" + exact(lo) + "\", \"hi\": \"" + exact(hi) + "\"}"); };
+  const idouble x(0.1, 0.7);
+  BOOST_TEST(check_detail::recorded_contains(record(0.1, 0.7), x));
+  BOOST_TEST(!check_detail::recorded_contains(record(std::nextafter(0.1, 1.0), 0.7), x));
+  BOOST_TEST(!check_detail::recorded_contains(record(0.1, std::nextafter(0.7, 0.0)), x));
+  BOOST_TEST(check_detail::recorded_contains(record(std::nextafter(0.1, 0.0), std::nextafter(0.7, 1.0)), x));
+}
+
+BOOST_AUTO_TEST_CASE(the_resonance_abscissa_over_a_thick_b_box_contains_every_point_root) {
+  // The Newton inclusion must be proved before a box is used.  Over a wide b-box the first radius
+  // tried is too small (it comes from the slope at the midpoint); the box returned must hold a(b) for
+  // every b in the b-box, or the evaluation must refuse.
+  // Where phi' = b - 2 / sin^2 2a may vanish on the box (b > 2 somewhere in it) the inclusion cannot
+  // be proved at all and the evaluation refuses; for b <= 1 it must succeed.
+  int verified = 0;
+  for (const auto& [lo, hi] : {std::pair{0.5, 0.6}, std::pair{0.01, 1.0}, std::pair{1e-6, 1.0}, std::pair{0.01, 10.0},
+                               std::pair{1.0, 100.0}, std::pair{1e-6, 1e6}}) {
+    resonance_root<idouble> box;
+    try {
+      box = resonance_abscissa<idouble>(1, idouble(lo, hi));
+    } catch (const std::runtime_error& e) {
+      BOOST_TEST_MESSAGE("[" << lo << ", " << hi << "]: refused (" << e.what() << ")");
+      continue;
+    }
+    BOOST_TEST_MESSAGE("[" << lo << ", " << hi << "]: verified");
+    BOOST_TEST(box.existence_and_uniqueness);
+    ++verified;
+    for (const double b : {lo, std::sqrt(lo * hi), (lo + hi) / 2, hi}) {
+      precision_guard g(128);
+      const imp a = resonance_abscissa<imp>(1, imp(b)).a;
+      BOOST_TEST(boost::numeric::subset(outward<idouble>(a), box.a), "[" << lo << ", " << hi << "] at b = " << b);
+    }
+  }
+  BOOST_TEST(verified >= 3);  // the three boxes with b <= 1
+}
+
+BOOST_AUTO_TEST_CASE(a_curve_function_derivative_over_a_wide_box_holds_at_its_points) {
+  // the derivative over a bracket (the uniqueness proof's) must hold at every point of it
+  const idouble X(1.1, 1.4);
+  for (const curve_fn k : {curve_fn::left, curve_fn::right, curve_fn::delta}) {
+    const curve_root_function<idouble> f{1, k};
+    const idouble D = f.derivative(X);
+    for (const double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+      const double x = X.lower() + t * (X.upper() - X.lower());
+      BOOST_TEST(boost::numeric::overlap(D, f.derivative(idouble(x))), curve_fn_name(k) << " at b = " << x);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_section_end_over_a_wide_box_is_undecided) {
+  // sgn(beta1) Delta6 over a box that holds both signs of |delta| - rho: no verdict for the box
+  const higher_order_result h = higher_order_at_end(1, mp_real(1.0), mp_real(1.4), 53);
+  BOOST_TEST(h.verdict == stability::undecided, "note: " << h.note);
+}
+
+BOOST_AUTO_TEST_CASE(border_and_resonance_boxes_must_hold_their_curve) {
+  // the border b = tan a / a of region 1 over [1, 1.01]: a box exactly around its end values holds, one
+  // whose bottom lies one step above the lower enclosure of the curve at a_lo does not
+  const double a0 = 1, a1 = 1.01;
+  const idouble f0 = region_border_b(1, idouble(a0)), f1 = region_border_b(1, idouble(a1));
+  BOOST_TEST(chain_box_holds(chain_kind::border, 1, curve_box{a0, a1, f0.lower(), f1.upper()}));
+  BOOST_TEST(!chain_box_holds(chain_kind::border, 1, curve_box{a0, a1, std::nextafter(f0.lower(), 10.0), f1.upper()}));
+  BOOST_TEST(!chain_box_holds(chain_kind::border, 1, curve_box{a0, a1, f0.lower(), std::nextafter(f1.upper(), 0.0)}));
+  // the resonance b = -cot 2a / a of region 1 over [0.9, 0.91]
+  const double r0 = 0.9, r1 = 0.91;
+  const idouble g0 = resonance_curve_b(idouble(r0)), g1 = resonance_curve_b(idouble(r1));
+  BOOST_TEST(chain_box_holds(chain_kind::resonance, 1, curve_box{r0, r1, g0.lower(), g1.upper()}));
+  BOOST_TEST(!chain_box_holds(chain_kind::resonance, 1, curve_box{r0, r1, std::nextafter(g0.lower(), 10.0), g1.upper()}));
+  BOOST_TEST(!chain_box_holds(chain_kind::resonance, 1, curve_box{r0, r1, g0.lower(), std::nextafter(g1.upper(), 0.0)}));
+}
