@@ -30,11 +30,14 @@ diskcert_test(test_plane)
 diskcert_test(test_dashed)
 diskcert_test(test_output)
 diskcert_test(test_sign)
+diskcert_test(test_schemas)
 
 # The published claims, rerun on every test run (the README's test command): exit 0 means every
 # claim was decided (certified or refuted); an undecided or failing proof fails the suite.
 add_test(NAME prove_published_claims COMMAND diskcert prove ${CMAKE_SOURCE_DIR}/proofs --out ${CMAKE_BINARY_DIR}/reports)
 set_tests_properties(prove_published_claims PROPERTIES FIXTURES_SETUP fresh_reports)
+# the schemas of doc/schemas hold for every JSON file the proofs write (and for fresh outputs of every kind)
+set_tests_properties(test_schemas PROPERTIES ENVIRONMENT DISKCERT_REPORTS_DIR=${CMAKE_BINARY_DIR}/reports FIXTURES_REQUIRED fresh_reports)
 # The committed snapshot data/report (readable without running anything) must not be stale.
 add_test(NAME report_snapshot_current
          COMMAND ${CMAKE_COMMAND} -DFRESH=${CMAKE_BINARY_DIR}/reports/claims.tsv -DSNAPSHOT=${CMAKE_SOURCE_DIR}/data/report/claims.tsv

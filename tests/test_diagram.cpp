@@ -7,6 +7,7 @@
 #include <fstream>
 #include <random>
 #include <regex>
+#include <sstream>
 
 #include "diagram/diagram.hpp"
 #include "diagram/trace.hpp"
@@ -277,3 +278,39 @@ BOOST_AUTO_TEST_CASE(physical_parameters_map_by_4_8) {
     BOOST_TEST(!b.err.empty());
   }
 }
+
+// What the frame clips away is not written, and everything that meets the frame is: a box inside, one
+// straddling the frame and one outside give two rectangles; a polygon half outside is cut at the frame;
+// a line that leaves and re-enters the frame is two polylines.
+BOOST_AUTO_TEST_CASE(the_plot_writes_only_what_its_frame_shows) {
+  svg_axes ax;
+  ax.id = "t";
+  ax.x_lo = 0, ax.x_hi = 1, ax.y_lo = 0, ax.y_hi = 1;
+  svg_boxes bx;
+  bx.boxes = {{0.2, 0.3, 0.2, 0.3}, {0.9, 1.2, 0.5, 0.6}, {5, 6, 5, 6}};
+  svg_polygon poly;
+  poly.points = {{0.5, 0.5}, {3, 0.5}, {3, 0.8}, {0.5, 0.8}};
+  svg_series line;
+  line.markers = false;
+  line.points = {{0.1, 0.1}, {0.2, 0.2}, {5, 5}, {6, 6}, {0.3, 0.3}, {0.4, 0.4}};
+  const std::string svg = render_plot(ax, {poly}, {bx}, {line}, {});
+  const auto count = [&](const std::string& what) {
+    size_t n = 0;
+    for (size_t at = svg.find(what); at != std::string::npos; at = svg.find(what, at + 1)) ++n;
+    return n;
+  };
+  const size_t path = svg.find("<path fill=");
+  BOOST_REQUIRE(path != std::string::npos);
+  const std::string d = svg.substr(path, svg.find("/>", path) - path);
+  BOOST_TEST(std::count(d.begin(), d.end(), 'z') == 2);  // two rectangles in the box path
+  BOOST_TEST(count("<polyline") == 2u);
+  BOOST_TEST(count("<polygon") == 1u);
+  // the polygon's vertices lie within a pixel of the frame (x from 80 to 80 + 510 by default)
+  const size_t p = svg.find("<polygon");
+  const std::string pts = svg.substr(svg.find("points=\"", p) + 8, svg.find('"', svg.find("points=\"", p) + 8) - svg.find("points=\"", p) - 8);
+  std::istringstream in(pts);
+  double x, y;
+  char comma;
+  while (in >> x >> comma >> y) BOOST_TEST(x <= 80 + 510 + 1 + 1e-9);
+}
+

@@ -14,6 +14,7 @@
 
 #include "interval/eigen_support.hpp"
 #include "interval/interval.hpp"
+#include "interval/sign.hpp"
 
 namespace diskcert {
 
@@ -82,8 +83,8 @@ template <class T> dual<T> log(const dual<T>& x) { return {log(x.v), x.d / x.v};
 template <class T> dual<T> square(const dual<T>& x) { return {square(x.v), T(2) * x.v * x.d}; }
 // |x| where the sign of x is certain (throws otherwise: |x| is not differentiable at 0).
 template <class T> dual<T> abs(const dual<T>& x) {
-  if (x.v.lower() > 0) return x;
-  if (x.v.upper() < 0) return -x;
+  if (certainly_positive(x.v)) return x;
+  if (certainly_negative(x.v)) return -x;
   throw std::domain_error("abs of a dual number whose value may be 0");
 }
 

@@ -188,7 +188,7 @@ void endpoint_boxes(int l, const std::vector<published_endpoint>& pubs, int brac
   for (const auto& p : pubs) {
     const curve_fn k = p.side;
     const idouble B = parse_interval<idouble>(p.printed + "+-" + std::to_string(bracket_units) + "e-" + std::to_string(decimals_of(p.printed)));
-    if (!(B.lower() > 0)) {
+    if (!certainly_positive(B)) {
       res.undecided.push_back({to_mp<idouble>(B.lower()), to_mp<idouble>(B.upper()), format_lower(B, 20), format_upper(B, 20),
                                "the bracket around " + p.printed + " leaves b > 0: no point of the curve there"});
       continue;

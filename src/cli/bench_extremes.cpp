@@ -80,7 +80,7 @@ std::string thick_box_table(int threads) {
       const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const auto rel = [&](const idouble& x) { return (log2_radius(x) - log2_magnitude(v.delta)) * std::log10(2.0); };
       std::snprintf(line, sizeof line, "| %d | %g | %g | 1e%.1f | 1e%.1f | %s | %.4f |\n", c.l, c.b, c.w, rel(v.delta), rel(v.rho),
-                    v.g[1].lower() > 0 ? "yes" : "no", sec);
+                    certainly_positive(v.g[1]) ? "yes" : "no", sec);
     } catch (const std::exception& e) {
       std::snprintf(line, sizeof line, "| %d | %g | %g | - | - | failed: %s | - |\n", c.l, c.b, c.w, md_cell(e.what()).c_str());
     }

@@ -60,7 +60,7 @@ void flagged_points_near(const evaluation<imp>& ev, const imp& a, const imp& b, 
     ftext << "no zero of delta found on the line a = a0 below the region border (delta keeps one certified sign on the samples)\n";
   }
   const idouble res_b = resonance_curve_b(ad);
-  if (ad.lower() > (idouble(2 * l - 1) * constant_pi<idouble>() / idouble(4)).upper() && res_b.lower() > 0) {
+  if (certainly_above(ad, idouble(2 * l - 1) * constant_pi<idouble>() / idouble(4)) && certainly_positive(res_b)) {
     std::string rv = "not evaluated";
     try {
       rv = stability_text(evaluate_resonant<idouble>(l, idouble(mid_estimate(res_b)), q_delta | q_rho).verdict);

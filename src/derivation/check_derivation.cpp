@@ -53,7 +53,7 @@ struct accumulator {
     const I D = (derived - printed) / I(S);
     const double m = magnitude_upper(D);
     ++c.samples;
-    const bool excl = D.lower() > 0 || D.upper() < 0;
+    const bool excl = certainly_nonzero(D);
     if (excl) excludes_zero = true;
     if (!(m <= tolerance)) too_wide = true;
     if (c.samples == 1 || m > c.max_discrepancy || (excl && c.worst_point.empty())) {
@@ -347,7 +347,7 @@ derivation_result run(const derivation_options& o) {
     // the linear normal form needs the point inside a stability region
     const I A = monodromy_half_trace(a, b);
     const auto strip = strip_of(a);
-    const bool stable = strip && abs(A).upper() < 1;
+    const bool stable = strip && certainly_below(abs(A), 1);
     std::optional<I> lambda, kappa;
     if (stable) {
       lambda = characteristic_exponent(A, *strip);

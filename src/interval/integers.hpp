@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "interval/interval.hpp"
+#include "interval/sign.hpp"
 
 namespace diskcert {
 
@@ -44,7 +45,7 @@ template <class I>
 std::optional<long long> strict_floor_in(const I& x, long long lo, long long hi) {
   if (!detail::placeable(x)) return std::nullopt;
   const double k = std::floor(mid_estimate(I(x.lower())));
-  if (!(x.lower() > I(k).upper() && x.upper() < I(k + 1).lower())) return std::nullopt;
+  if (!certainly_between(x, I(k), I(k + 1))) return std::nullopt;
   if (k < static_cast<double>(lo) || k > static_cast<double>(hi)) return std::nullopt;
   return static_cast<long long>(k);
 }

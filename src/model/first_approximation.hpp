@@ -34,7 +34,7 @@ constexpr int max_region = 100000;
 // (std::invalid_argument): the index is proved in range before it becomes an int.
 template <class I>
 std::optional<int> strip_of(const I& a) {
-  if (!(a.lower() > 0)) return std::nullopt;
+  if (!certainly_positive(a)) return std::nullopt;
   const I q = I(2) * a / constant_pi<I>();
   const auto fl = strict_floor_in(q, 0, (1LL << 52));
   if (!fl) {

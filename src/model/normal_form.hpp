@@ -87,7 +87,7 @@ struct model_params {
     {
       const auto& ab0 = value_part(ab);
       using B = std::decay_t<decltype(ab0)>;
-      form = (ab0 - B(large_ab_threshold)).lower() >= 0 ? integrand_form::large_ab : integrand_form::direct;
+      form = certainly_nonnegative(ab0 - B(large_ab_threshold)) ? integrand_form::large_ab : integrand_form::direct;
     }
     a2b2 = sq(ab);
     a2b = a * a * b;

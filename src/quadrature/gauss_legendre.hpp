@@ -28,6 +28,7 @@
 
 #include "interval/ddball.hpp"
 #include "interval/interval.hpp"
+#include "interval/sign.hpp"
 
 namespace diskcert {
 
@@ -83,7 +84,7 @@ struct legendre_recurrence {
   // over X widens like 3^m * width(X); this form like width(X) times a fixed bound.
   I derivative_near(const I& dc, const I& c, const I& X) const {
     const I H = boost::numeric::hull(X, c);
-    const I second = H.lower() >= -1 && H.upper() <= 1 ? I(-second_bound.upper(), second_bound.upper()) : second_derivative(H);
+    const I second = certainly_at_least(H, -1) && certainly_at_most(H, 1) ? I(-second_bound.upper(), second_bound.upper()) : second_derivative(H);
     return dc + second * (X - c);
   }
   I second_bound = I(0);  // P_m''(1), set by the constructor
@@ -153,7 +154,7 @@ std::optional<verified_root<I>> newton_verified_root(const legendre_recurrence<I
     const I dX = legendre.derivative_near(dt, t, X);
     if (boost::numeric::zero_in(dX)) continue;
     const I N = t - pt / dX;
-    if (N.lower() > X.lower() && N.upper() < X.upper()) return verified_root<I>{N, legendre.derivative_near(dt, t, N)};
+    if (inside_interior(N, X)) return verified_root<I>{N, legendre.derivative_near(dt, t, N)};
   }
   return std::nullopt;
 }

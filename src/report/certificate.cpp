@@ -82,7 +82,7 @@ std::pair<int, std::string> map_route_boxes(const certify_result& r) {
   int n = 0;
   std::string from;
   for (const auto& d : r.decided)
-    if (d.route == box_route::map && n++ == 0) from = decimal_down(d.b_lo, 17);
+    if (d.route == box_route::map && n++ == 0) from = decimal_for_people(mpfr_get_d(d.b_lo.get(), MPFR_RNDD), MPFR_RNDD);  // for people: <= the first box's end
   return {n, from};
 }
 
@@ -275,7 +275,7 @@ std::string certify_text(const certify_result& r) {
 
 std::string tail_markdown(const small_b_tail& t) {
   std::ostringstream s;
-  const std::string b1 = decimal_up(mp_real(t.b1), 17);
+  const std::string b1 = decimal_for_people(t.b1, MPFR_RNDU);  // for people: >= b1 (b1 a power of two: exact)
   s << "**Small-b tail, b in (0, " << b1 << "]: " << (t.certified() ? "stable (certified)" : "not certified") << "**. b = 0 is not a point of the "
     << "model, so the tail is proved in scaled form: Dl = (ab)^2 delta, Dd = (ab)^2 d, De = (ab)^2 e along the curve are analytic at b = 0, "
     << "with the exact values Dl(0) = " << t.leading_delta << ", Dd(0) = De(0) = 0 (the computed enclosures at b = 0, " << enclosure_text(t.at_zero_delta)

@@ -65,12 +65,67 @@ std::string short_num(double x) {
 // Boxes in pixels (x, y of the top left corner, width, height; at least 1 px each way), those of one
 // column (the same x and width to a tenth of a pixel) that touch or overlap vertically merged into one:
 // the union drawn is the same.
+// The plot's frame in pixels, widened by a pixel: what lies wholly outside it is clipped away by the
+// frame's clipPath, so it is not written (the picture is the same, the file smaller).
+struct pixel_frame {
+  double x0, x1, y0, y1;
+  bool meets(double a0, double a1, double b0, double b1) const {
+    return std::max(a0, a1) >= x0 && std::min(a0, a1) <= x1 && std::max(b0, b1) >= y0 && std::min(b0, b1) <= y1;
+  }
+  bool inside(double x, double y, int edge) const {
+    switch (edge) {
+      case 0: return x >= x0;
+      case 1: return x <= x1;
+      case 2: return y >= y0;
+      default: return y <= y1;
+    }
+  }
+};
+
+// A polygon clipped to the frame (Sutherland-Hodgman: exact for any polygon against a rectangle, the
+// result possibly with zero-width edges along the frame, which fill nothing).
+std::vector<std::pair<double, double>> clip_polygon(std::vector<std::pair<double, double>> poly, const pixel_frame& f) {
+  for (int edge = 0; edge < 4 && !poly.empty(); ++edge) {
+    std::vector<std::pair<double, double>> out;
+    for (size_t i = 0; i < poly.size(); ++i) {
+      const auto p = poly[i], q = poly[(i + 1) % poly.size()];
+      const bool pin = f.inside(p.first, p.second, edge), qin = f.inside(q.first, q.second, edge);
+      if (pin) out.push_back(p);
+      if (pin != qin) {
+        const double c = edge == 0 ? f.x0 : edge == 1 ? f.x1 : edge == 2 ? f.y0 : f.y1;
+        const double t = edge < 2 ? (c - p.first) / (q.first - p.first) : (c - p.second) / (q.second - p.second);
+        out.push_back({p.first + t * (q.first - p.first), p.second + t * (q.second - p.second)});
+      }
+    }
+    poly = std::move(out);
+  }
+  return poly;
+}
+
+// A polyline cut into the runs of its segments that meet the frame (a segment whose bounding box misses
+// the frame is invisible).
+std::vector<std::vector<std::pair<double, double>>> clip_polyline(const std::vector<std::pair<double, double>>& pts, const pixel_frame& f) {
+  std::vector<std::vector<std::pair<double, double>>> runs;
+  bool open = false;
+  for (size_t i = 0; i + 1 < pts.size(); ++i) {
+    const auto p = pts[i], q = pts[i + 1];
+    if (!f.meets(p.first, q.first, p.second, q.second)) { open = false; continue; }
+    if (!open) runs.push_back({p});
+    runs.back().push_back(q);
+    open = true;
+  }
+  if (pts.size() == 1 && f.meets(pts[0].first, pts[0].first, pts[0].second, pts[0].second)) runs.push_back(pts);
+  return runs;
+}
+
 template <class FX, class FY>
-std::vector<std::array<double, 4>> merged_pixel_boxes(const std::vector<std::array<double, 4>>& boxes, const FX& X, const FY& Y) {
+std::vector<std::array<double, 4>> merged_pixel_boxes(const std::vector<std::array<double, 4>>& boxes, const FX& X, const FY& Y,
+                                                       const pixel_frame& frame) {
   std::vector<std::array<double, 4>> px;  // x0, x1, y0, y1 (y0 < y1: pixels grow downwards)
   for (const auto& b : boxes) {
     const double x0 = std::round(X(b[0]) * 10) / 10, y0 = Y(b[3]);
-    px.push_back({x0, x0 + std::max(1.0, std::round((X(b[1]) - X(b[0])) * 10) / 10), y0, y0 + std::max(1.0, Y(b[2]) - y0)});
+    const std::array<double, 4> q{x0, x0 + std::max(1.0, std::round((X(b[1]) - X(b[0])) * 10) / 10), y0, y0 + std::max(1.0, Y(b[2]) - y0)};
+    if (frame.meets(q[0], q[1], q[2], q[3])) px.push_back(q);  // a box outside the frame is clipped away: not written
   }
   std::sort(px.begin(), px.end());
   std::vector<std::array<double, 4>> merged;
@@ -153,9 +208,14 @@ std::string render_plot(const svg_axes& ax, const std::vector<svg_polygon>& poly
   s << "<text x=\"" << num(L + W / 2) << "\" y=\"" << num(ax.height - 18) << "\" text-anchor=\"middle\">" << xml_escape(ax.x_label) << "</text>\n";
   s << "<text transform=\"translate(20," << num(T + H / 2) << ") rotate(-90)\" text-anchor=\"middle\">" << xml_escape(ax.y_label) << "</text>\n";
   s << "<g clip-path=\"url(#" << ax.id << "frame)\">\n";
+  const pixel_frame frame{L - 1, L + W + 1, T - 1, T + H + 1}, marker_frame{L - 3, L + W + 3, T - 3, T + H + 3};
   for (size_t i = 0; i < polygons.size(); ++i) {
+    std::vector<std::pair<double, double>> px;
+    for (const auto& [x, y] : polygons[i].points) px.push_back({X(x), Y(y)});
+    px = clip_polygon(std::move(px), frame);
+    if (px.size() < 3) continue;
     std::string pts;
-    for (const auto& [x, y] : polygons[i].points) pts += num(X(x)) + "," + num(Y(y)) + " ";
+    for (const auto& [x, y] : px) pts += num(x) + "," + num(y) + " ";
     const std::string fill = polygons[i].hatched ? "url(#" + ax.id + "hatch" + std::to_string(i) + ")" : polygons[i].fill;
     s << "<polygon fill=\"" << fill << "\" stroke=\"none\" points=\"" << pts << "\"/>\n";
   }
@@ -164,19 +224,23 @@ std::string render_plot(const svg_axes& ax, const std::vector<svg_polygon>& poly
   for (const auto& bx : boxes) {
     if (bx.boxes.empty()) continue;
     s << "<path fill=\"" << bx.colour << "\" fill-opacity=\"0.35\" stroke=\"none\" d=\"";
-    for (const auto& [x0, y0, w, h] : merged_pixel_boxes(bx.boxes, X, Y))
+    for (const auto& [x0, y0, w, h] : merged_pixel_boxes(bx.boxes, X, Y, frame))
       s << "M" << short_num(x0) << " " << short_num(y0) << "h" << short_num(w) << "v" << short_num(h) << "h-" << short_num(w) << "z";
     s << "\"/>\n";
   }
   for (const auto& se : series) {
-    std::string pts;
+    std::vector<std::pair<double, double>> px;
     for (const auto& [x, y] : se.points)
-      if (std::isfinite(x) && std::isfinite(y)) pts += num(X(x)) + "," + num(Y(y)) + " ";
+      if (std::isfinite(x) && std::isfinite(y)) px.push_back({X(x), Y(y)});
     const std::string dash = se.dash.empty() ? "" : " stroke-dasharray=\"" + se.dash + "\"";
-    s << "<polyline fill=\"none\" stroke=\"" << se.colour << "\" stroke-width=\"" << num(se.width) << "\"" << dash << " points=\"" << pts << "\"/>\n";
+    for (const auto& run : clip_polyline(px, frame)) {
+      std::string pts;
+      for (const auto& [x, y] : run) pts += num(x) + "," + num(y) + " ";
+      s << "<polyline fill=\"none\" stroke=\"" << se.colour << "\" stroke-width=\"" << num(se.width) << "\"" << dash << " points=\"" << pts << "\"/>\n";
+    }
     if (se.markers)
       for (const auto& [x, y] : se.points)
-        if (std::isfinite(x) && std::isfinite(y))
+        if (std::isfinite(x) && std::isfinite(y) && marker_frame.meets(X(x), X(x), Y(y), Y(y)))
           s << "<circle cx=\"" << num(X(x)) << "\" cy=\"" << num(Y(y)) << "\" r=\"2.5\" fill=\"" << se.colour << "\"/>\n";
   }
   for (const auto& t : labels)

@@ -49,7 +49,10 @@ void fit_axes(svg_axes& ax, const std::vector<svg_series>& series);
 
 std::string render_line_plot(const svg_axes& ax, const std::vector<svg_series>& series);
 // The same frame with polygons, then boxes, then line series, then labels; everything clipped to
-// the frame.  Boxes are drawn at least 1 pixel wide and high so thin ones stay visible.
+// the frame.  Boxes are drawn at least 1 pixel wide and high so thin ones stay visible.  What lies
+// wholly outside the frame (widened by a pixel) is not written: boxes outside it are dropped, polygons
+// are clipped to it, line series are cut to the runs of their segments that meet it (the picture is
+// the one the clip path shows; zoomed insets of large data stay small).
 std::string render_plot(const svg_axes& ax, const std::vector<svg_polygon>& polygons, const std::vector<svg_boxes>& boxes,
                         const std::vector<svg_series>& series, const std::vector<svg_text>& labels);
 
