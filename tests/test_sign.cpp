@@ -124,6 +124,12 @@ BOOST_AUTO_TEST_CASE(sign_verdicts_are_undecided_where_the_sign_is_not_certain) 
   BOOST_TEST(ev.verdict == stability::undecided);
   set_resonant_verdict(ev, idouble(1e-300, 2), "here");
   BOOST_TEST(ev.verdict == stability::stable);
+  // a point whose b-box straddles the border |A| = 1 of region 1 (b = tan a / a, 1.5574... at a = 1):
+  // neither unstable in the first approximation nor evaluated further
+  const evaluation<idouble> border = evaluate_point(idouble(1), idouble(1.55, 1.57), q_all);
+  BOOST_TEST(border.verdict == stability::undecided);
+  BOOST_TEST(!border.delta.has_value());
+  BOOST_TEST(evaluate_point(idouble(1), idouble(1.6, 1.7), q_all).verdict == stability::unstable_first_approximation);
 }
 
 BOOST_AUTO_TEST_CASE(special_points_keep_off_their_resonances_on_the_whole_box) {

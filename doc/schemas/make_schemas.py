@@ -80,8 +80,10 @@ class Shape:
             for x in v:
                 self.items.add(x)
 
-    def schema(self):
+    def schema(self, key=None):
         types = set(self.types)
+        if key == "command_line":
+            types |= {"null", "string"}  # provenance: null when the command runs in-process (the tests)
         if "integer" in types and "number" in types:
             types.discard("integer")
         s = {}
@@ -89,7 +91,7 @@ class Shape:
         names = [t for t in order if t in types]
         s["type"] = names[0] if len(names) == 1 else names
         if "object" in types:
-            s["properties"] = {k: p.schema() for k, p in self.props.items()}
+            s["properties"] = {k: p.schema(k) for k, p in self.props.items()}
             s["required"] = [k for k in self.props if self.seen_in[k] == self.objects]
             s["additionalProperties"] = False
         if "array" in types and self.items is not None and self.items.types:
