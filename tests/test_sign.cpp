@@ -177,10 +177,17 @@ BOOST_AUTO_TEST_CASE(the_small_b_tail_needs_a_certainly_positive_margin) {
   t.b1 = std::nextafter(0.5, 0.0);  // margin a few ulps above 0
   decide_small_b_tail(t);
   BOOST_TEST(t.status == tail_status::certified);
-  t.slope_delta = idouble(-100, std::nextafter(-1.0, 0.0));  // margin straddles 0 at the same b1
-  t.b1 = 0.5;
+  // a margin that straddles 0: b1 = 1, R = |(1, 1)| = sqrt(2) enclosed in [r0, r1] (one ulp wide), and
+  // the slope's upper end one step below 2 - r0, so that 2 - (slope + R) contains 0 inside
+  t.b1 = 1;
+  t.slope_d = t.slope_e = idouble(1);
+  const idouble R = sqrt(sq(idouble(1)) + sq(idouble(1)));
+  t.slope_delta = idouble(-100, std::nextafter(2 - R.lower(), 0.0));  // 2 - r0 is exact (Sterbenz)
   decide_small_b_tail(t);
+  BOOST_REQUIRE(possibly_positive(t.margin) && possibly_negative(t.margin));
   BOOST_TEST(t.status == tail_status::margin_not_positive);
+  t.slope_d = idouble(-3, 3);
+  t.slope_e = idouble(4);
   // an enclosure at b = 0 that misses the exact value the form starts from is refused
   t.slope_delta = idouble(-100, -1);
   t.b1 = 0.25;
@@ -319,10 +326,20 @@ BOOST_AUTO_TEST_CASE(a_curve_function_derivative_over_a_wide_box_holds_at_its_po
   }
 }
 
-BOOST_AUTO_TEST_CASE(a_section_end_over_a_wide_box_is_undecided) {
-  // sgn(beta1) Delta6 over a box that holds both signs of |delta| - rho: no verdict for the box
+BOOST_AUTO_TEST_CASE(a_section_end_is_decided_only_by_a_certain_sign_of_delta6) {
+  // over a box that holds both signs of |delta| - rho: no verdict for the box
   const higher_order_result h = higher_order_at_end(1, mp_real(1.0), mp_real(1.4), 53);
   BOOST_TEST(h.verdict == stability::undecided, "note: " << h.note);
+  // the decision on enclosures of Delta6 that straddle or touch 0, with either sign of beta1
+  precision_guard g(128);
+  BOOST_TEST(higher_order_decision(imp(-1, 1), true, 128).verdict == stability::undecided);
+  BOOST_TEST(higher_order_decision(imp(-1, 1), false, 128).verdict == stability::undecided);
+  BOOST_TEST(higher_order_decision(imp(0, 1), true, 128).verdict == stability::undecided);
+  BOOST_TEST(higher_order_decision(imp(-1, 0), false, 128).verdict == stability::undecided);
+  BOOST_TEST(higher_order_decision(imp(1, 2), true, 128).verdict == stability::stable);
+  BOOST_TEST(higher_order_decision(imp(1, 2), false, 128).verdict == stability::unstable);
+  BOOST_TEST(higher_order_decision(imp(-2, -1), false, 128).verdict == stability::stable);
+  BOOST_TEST(higher_order_decision(imp(-1, 1), true, 128).note.find("order 8") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(border_and_resonance_boxes_must_hold_their_curve) {

@@ -150,19 +150,24 @@ higher_order_result higher_order_at_end(int l, const mp_real& lo, const mp_real&
     const evaluation<imp> where = evaluate_resonant<imp>(l, b, q_a);
     const impact_map_jets<imp> P = impact_map(*where.a, b, 5);
     const lie_normal_form<imp> nf = lie_normalise_map(P.q1, P.p1, 4);
-    const imp d6 = delta6(nf);
-    const bool positive = certainly_positive(nf.h(2, 2).re);
-    const int digits = output_digits(bits);
-    h.value = d6;
-    h.value_lo = format_lower(d6, digits);
-    h.value_hi = format_upper(d6, digits);
-    h.beta1_sign = positive ? "+" : "-";
-    const imp s = positive ? d6 : -d6;
-    h.verdict = verdict_of_sign(s);
-    if (h.verdict == stability::undecided) h.note = "the enclosure of Delta6 contains 0: order 8 is needed";
+    const imp d6 = delta6(nf);  // refuses (throws) unless the sign of beta1 = h22 is certain
+    h = higher_order_decision(d6, certainly_positive(nf.h(2, 2).re), bits);
   } catch (const std::exception& e) {
     h.note = e.what();
   }
+  return h;
+}
+
+higher_order_result higher_order_decision(const imp& d6, bool beta1_positive, int bits) {
+  higher_order_result h;
+  const int digits = output_digits(bits);
+  h.value = d6;
+  h.value_lo = format_lower(d6, digits);
+  h.value_hi = format_upper(d6, digits);
+  h.beta1_sign = beta1_positive ? "+" : "-";
+  const imp s = beta1_positive ? d6 : -d6;
+  h.verdict = verdict_of_sign(s);
+  if (h.verdict == stability::undecided) h.note = "the enclosure of Delta6 contains 0: order 8 is needed";
   return h;
 }
 

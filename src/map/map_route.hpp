@@ -87,6 +87,10 @@ route_witness map_witness(int l, curve_fn kind, const mp_real& lo, const mp_real
 // normal form of the fourth iterate is sign-definite to order 6), < 0: unstable, else undecided; the
 // criteria and their sources are in doc/higher-order.md.
 higher_order_result higher_order_at_end(int l, const mp_real& lo, const mp_real& hi, int bits);
+// The end's verdict from an enclosure of Delta6 and the sign of beta1 (positive or not; a certain sign,
+// as delta6 requires): sgn(beta1) Delta6 certainly > 0 stable, certainly < 0 unstable, else undecided;
+// the enclosure is recorded at the decimals of `bits`.  higher_order_at_end computes Delta6 and calls it.
+higher_order_result higher_order_decision(const imp& d6, bool beta1_positive, int bits);
 
 // The quantities both routes give (A, lambda, delta, rho), as (name, paper, map) where both have them.
 template <class I>
