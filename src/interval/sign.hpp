@@ -1,9 +1,10 @@
 #pragma once
 // The one place where an enclosure becomes a yes or a no.
 //
-// Every verdict, acceptance and refusal in diskcert that rests on the sign of an enclosed quantity
-// (a box kind, a root's sign change, a tail's margin, an end's sixth-order verdict, a checker's
-// comparison) is one of the predicates below, so that "certainly" means one thing everywhere:
+// The verdicts, acceptances and refusals of diskcert that rest on the sign of an enclosed quantity
+// (a box kind, a root's sign change, a tail's margin, an end's sixth-order verdict, a checker's sign
+// change) are written with the predicates below, so that "certainly" means one thing everywhere
+// (tests/mutation/candidates.sh lists every such line, and the few bare comparisons left):
 //
 //   certainly_P(x) is true only when every point of the enclosure x has property P.
 //
