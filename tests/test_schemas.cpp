@@ -47,8 +47,6 @@ std::string output_of(const std::vector<std::string>& args) {
   return r.out;
 }
 
-std::string temp_dir(const std::string& name) { return testing_support::temp_dir(name); }
-
 std::string file_text(const std::filesystem::path& p) {
   std::ifstream in(p);
   std::stringstream s;
@@ -94,10 +92,10 @@ BOOST_AUTO_TEST_CASE(fresh_certificates_of_every_kind_conform) {
   conforms(output_of({"certify", "--region", "2", "--endpoints-only", "--format", "json"}), "certify", "certify, brackets only");
   conforms(output_of({"derive", "--format", "json"}), "derivation", "derive");
   conforms(output_of({"dashed", "--region", "1", "--b-max", "1.5", "--cells", "4", "--format", "json"}), "dashed", "dashed");
-  const std::string dir = temp_dir("schemas_plane");
+  const std::string dir = testing_support::temp_dir("schemas_plane");
   conforms(output_of({"plane", "--region", "1", "--b-min", "0.3", "--b-max", "0.31", "--out", dir, "--format", "json"}), "plane", "plane (summary)");
   conforms(file_text(std::filesystem::path(dir) / "plane_region1.json"), "plane", "plane (with its box list)");
-  const std::string dg = temp_dir("schemas_diagram");
+  const std::string dg = testing_support::temp_dir("schemas_diagram");
   output_of({"diagram", "--regions", "1", "--b-max", "1.5", "--cells", "8", "--out", dg});
   conforms(file_text(std::filesystem::path(dg) / "diagram.json"), "diagram", "diagram");
 }

@@ -162,7 +162,7 @@ std::optional<curve_box> narrowed(const curve_box& x, const LM& beta1, const LM&
   const auto solve = [](const idouble& num, const idouble& g, idouble& t) {
     if (!certainly_nonzero(g)) return true;  // no information
     const idouble s = num / g;
-    if (certainly_above(s, t) || certainly_below(s, t)) return false;
+    if (certainly_apart(s, t)) return false;
     t = idouble(std::max(s.lower(), t.lower()), std::min(s.upper(), t.upper()));
     return true;
   };

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "interval/rounding.hpp"
+#include "interval/sign.hpp"
 
 namespace diskcert {
 
@@ -72,7 +73,7 @@ auto lower_of(const I& x) { return x.lower(); }
 // over enclosures (maxima, sums of node values, bounds) checks this first.
 template <class I>
 bool is_valid_enclosure(const I& x) {
-  return x.lower() <= x.upper();  // false when either end is NaN
+  return sign_detail::valid(x);  // false when either end is NaN
 }
 
 // Both ends exactly 0.
