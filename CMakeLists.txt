@@ -64,25 +64,56 @@ set(DISKCERT_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${DISKCERT_BUILD_TY
 string(STRIP "${DISKCERT_CXX_FLAGS}" DISKCERT_CXX_FLAGS)
 configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/diskcert_version.hpp @ONLY)
 
-# The library: interval layer, model, algorithms, claims and their judgement, reports.  No
-# command-line code: the programs below parse, call and print.
-add_library(diskcert_core STATIC
+# The library, one static target per layer (doc/architecture.md).  Each target links only the layers
+# below it, so the link graph states who may use whom; tests/layers.cmake (the test `layers`) fails when
+# a source includes a header of a layer above its own.
+#   foundation : interval/ (arithmetic, rounding, decimals), json/, util/; header-only autodiff/,
+#                quadrature/ and roots/ (the generic decisions, branch and bound and root refinement)
+#   model      : model/ (the paper's reduction, point evaluation), map/ (the exact impact map)
+#   verify     : verify/ (what a certificate states, and the proof of each of its items), records/ (the
+#                JSON records of derived parts), derivation/, proof/ (claims and their judgement)
+#   check      : check/, the checker: links foundation, model and verify, and no search or writer
+#   search     : certify/, plane/, diagram/, dashed/ (the searches that find what certificates state)
+#   report     : report/ (every writer: certificates, claim reports, pages, figures)
+#   programs   : cli/ (and mpi/), which parse, call and print
+add_library(diskcert_foundation STATIC
   src/interval/mp_real.cpp
   src/interval/decimal.cpp
   src/interval/selftest.cpp
   src/interval/rounding.cpp
+  src/json/json.cpp
+  src/util/input.cpp
+  src/util/output.cpp)
+target_include_directories(diskcert_foundation PUBLIC src ${CMAKE_BINARY_DIR}/generated ${MPFR_INCLUDE_DIR})
+target_link_libraries(diskcert_foundation PUBLIC Boost::boost Eigen3::Eigen diskcert_mpfr Threads::Threads)
+target_compile_definitions(diskcert_foundation PUBLIC EIGEN_MPL2_ONLY DISKCERT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_library(diskcert_model STATIC
   src/model/evaluate.cpp
-  src/certify/certify.cpp
-  src/certify/structure.cpp
-  src/certify/small_b_tail.cpp
-  src/plane/chains.cpp
-  src/plane/merge.cpp
-  src/plane/plane.cpp
-  src/certify/point_eval.cpp
+  src/model/point_eval.cpp
   src/map/map_route.cpp
-  src/map/simulate.cpp
+  src/map/simulate.cpp)
+target_link_libraries(diskcert_model PUBLIC diskcert_foundation)
+
+add_library(diskcert_verify STATIC
+  src/verify/structure.cpp
+  src/verify/small_b_tail.cpp
+  src/verify/map_witness.cpp
+  src/verify/plane_certificate.cpp
+  src/verify/plane_chains.cpp
+  src/verify/chain_box.cpp
+  src/verify/dashed_box.cpp
+  src/records/certify_words.cpp
+  src/records/provenance.cpp
+  src/records/dashed_record.cpp
+  src/records/plane_record.cpp
+  src/derivation/check_derivation.cpp
   src/proof/claim.cpp
-  src/proof/claim_limits.cpp
+  src/proof/claim_limits.cpp)
+target_link_libraries(diskcert_verify PUBLIC diskcert_model)
+
+# The checker: rereads a certificate alone and derives its conclusions (doc/checker.md).
+add_library(diskcert_check STATIC
   src/check/checker.cpp
   src/check/check_certify.cpp
   src/check/check_eval.cpp
@@ -90,26 +121,34 @@ add_library(diskcert_core STATIC
   src/check/check_diagram.cpp
   src/check/check_dashed.cpp
   src/check/derived.cpp
-  src/report/json.cpp
+  src/check/plane_reader.cpp)
+target_link_libraries(diskcert_check PUBLIC diskcert_verify)
+
+add_library(diskcert_search STATIC
+  src/certify/certify.cpp
+  src/plane/plane.cpp
+  src/plane/merge.cpp
+  src/diagram/trace.cpp
+  src/diagram/diagram.cpp
+  src/dashed/dashed.cpp)
+target_link_libraries(diskcert_search PUBLIC diskcert_verify)
+
+add_library(diskcert_report STATIC
   src/report/certificate.cpp
-  src/report/certify_words.cpp
   src/report/claim_report.cpp
   src/report/report_index.cpp
-  src/report/provenance.cpp
   src/report/markdown_html.cpp
   src/report/report_summary.cpp
   src/report/svg_plot.cpp
   src/report/plane_report.cpp
   src/report/dashed_report.cpp
-  src/derivation/check_derivation.cpp
-  src/diagram/trace.cpp
-  src/diagram/diagram.cpp
-  src/dashed/dashed.cpp
-  src/util/input.cpp
-  src/util/output.cpp)
-target_include_directories(diskcert_core PUBLIC src ${CMAKE_BINARY_DIR}/generated ${MPFR_INCLUDE_DIR})
-target_link_libraries(diskcert_core PUBLIC Boost::boost Eigen3::Eigen diskcert_mpfr Threads::Threads)
-target_compile_definitions(diskcert_core PUBLIC EIGEN_MPL2_ONLY DISKCERT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  src/report/derivation_report.cpp
+  src/report/diagram_report.cpp)
+target_link_libraries(diskcert_report PUBLIC diskcert_search)
+
+# Everything below the programs, for the programs and the tests that call the library.
+add_library(diskcert_core INTERFACE)
+target_link_libraries(diskcert_core INTERFACE diskcert_report diskcert_check)
 
 # The command line (one file per command), for the program and the tests that run it in-process.
 add_library(diskcert_cli STATIC

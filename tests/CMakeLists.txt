@@ -48,3 +48,15 @@ set_tests_properties(report_snapshot_current PROPERTIES FIXTURES_REQUIRED fresh_
 if(TARGET diskcert-mpi)
   add_test(NAME mpi_plane COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_plane.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/mpi_plane_test ${MPIEXEC_EXECUTABLE})
 endif()
+
+# The layers of src/ (tests/layers.cmake): no source includes a header of a layer above its own, and the
+# checker includes no search.
+add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR}/src -P ${CMAKE_CURRENT_SOURCE_DIR}/layers.cmake)
+
+# The checker alone: linked with diskcert_check and nothing above it (no search, no writer), it rechecks
+# every certificate the proofs wrote.  That it links at all is the proof that the checker needs neither.
+add_executable(test_checker_alone test_checker_alone.cpp)
+target_link_libraries(test_checker_alone PRIVATE diskcert_check Boost::unit_test_framework)
+target_compile_definitions(test_checker_alone PRIVATE BOOST_TEST_DYN_LINK)
+add_test(NAME test_checker_alone COMMAND test_checker_alone --log_level=message)
+set_tests_properties(test_checker_alone PROPERTIES ENVIRONMENT DISKCERT_REPORTS_DIR=${CMAKE_BINARY_DIR}/reports FIXTURES_REQUIRED fresh_reports)

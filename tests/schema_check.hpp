@@ -4,7 +4,7 @@
 // schema with peek (marking nothing read in either document).
 #include <string>
 
-#include "report/json.hpp"
+#include "json/json.hpp"
 
 namespace testing_support {
 

@@ -14,6 +14,7 @@
 
 #include "certify/certify.hpp"
 #include "map/map_route.hpp"
+#include "certify/claim_job.hpp"
 #include "proof/claim.hpp"
 #include "cli/cli.hpp"
 #include "interval/decimal.hpp"

@@ -11,11 +11,11 @@
 #include <fstream>
 
 #include "certify/certify.hpp"
-#include "certify/point_eval.hpp"
+#include "model/point_eval.hpp"
 #include "dashed/dashed.hpp"
-#include "diagram/diagram.hpp"
+#include "report/diagram_report.hpp"
 #include "report/dashed_report.hpp"
-#include "report/evaluation_report.hpp"
+#include "records/evaluation_record.hpp"
 #include "check/checker.hpp"
 #include "interval/decimal.hpp"
 #include "report/certificate.hpp"

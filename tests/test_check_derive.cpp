@@ -17,6 +17,7 @@
 
 #include "check/checker.hpp"
 #include "interval/decimal.hpp"
+#include "certify/claim_job.hpp"
 #include "proof/claim.hpp"
 #include "report/certificate.hpp"
 #include "report/claim_report.hpp"

@@ -12,9 +12,10 @@
 #include <map>
 #include <random>
 
+#include "check/plane_reader.hpp"
 #include "check/checker.hpp"
 #include "dashed/dashed.hpp"
-#include "diagram/diagram.hpp"
+#include "report/diagram_report.hpp"
 #include "interval/decimal.hpp"
 #include "plane/merge.hpp"
 #include "plane/plane.hpp"

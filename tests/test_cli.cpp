@@ -11,7 +11,7 @@
 #include "cli/cli.hpp"
 #include "interval/decimal.hpp"
 #include "model/evaluate.hpp"
-#include "report/json.hpp"
+#include "json/json.hpp"
 #include "test_support.hpp"
 
 using namespace diskcert;

@@ -15,7 +15,7 @@
 #include "map/twist.hpp"
 #include "model/delta_slope.hpp"
 #include "model/first_approximation.hpp"
-#include "report/json.hpp"
+#include "json/json.hpp"
 #include "test_support.hpp"
 
 using namespace diskcert;

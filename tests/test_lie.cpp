@@ -12,8 +12,9 @@
 #include "map/lie_normal_form.hpp"
 #include "map/map_route.hpp"
 #include "map/simulate.hpp"
+#include "certify/claim_job.hpp"
 #include "proof/claim.hpp"
-#include "report/json.hpp"
+#include "json/json.hpp"
 #include "test_support.hpp"
 
 using namespace diskcert;

@@ -6,11 +6,12 @@
 #include <random>
 
 #include "certify/certify.hpp"
-#include "certify/curve_functions.hpp"
+#include "model/curve_functions.hpp"
 #include "interval/decimal.hpp"
 #include "map/impact_map.hpp"
 #include "map/map_normal_form.hpp"
 #include "map/map_route.hpp"
+#include "verify/map_witness.hpp"
 #include "model/first_approximation.hpp"
 #include "test_support.hpp"
 

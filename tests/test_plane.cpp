@@ -11,12 +11,13 @@
 #include <regex>
 #include <tuple>
 
+#include "check/plane_reader.hpp"
 #include "check/checker.hpp"
-#include "plane/cover.hpp"
+#include "verify/plane_cover.hpp"
 #include "plane/merge.hpp"
 #include "report/plane_report.hpp"
 #include "plane/plane.hpp"
-#include "report/json.hpp"
+#include "json/json.hpp"
 #include "test_support.hpp"
 
 using namespace diskcert;

@@ -15,8 +15,8 @@
 #include <sstream>
 
 #include "interval/decimal.hpp"
-#include "report/enclosure.hpp"
-#include "report/json.hpp"
+#include "records/enclosure.hpp"
+#include "json/json.hpp"
 #include "report/markdown_html.hpp"
 #include "report/report_summary.hpp"
 #include "test_support.hpp"

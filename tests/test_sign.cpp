@@ -8,17 +8,18 @@
 #include <cstdio>
 #include <limits>
 
-#include "certify/curve_functions.hpp"
-#include "certify/small_b_tail.hpp"
+#include "model/curve_functions.hpp"
+#include "verify/small_b_tail.hpp"
 #include "check/reading.hpp"
 #include "diagram/trace.hpp"
 #include "interval/sign.hpp"
 #include "map/map_route.hpp"
+#include "verify/map_witness.hpp"
 #include "map/twist.hpp"
 #include "model/first_approximation.hpp"
 #include "model/resonance.hpp"
 #include "plane/plane_bnb.hpp"
-#include "report/json.hpp"
+#include "json/json.hpp"
 #include "test_support.hpp"
 
 using namespace diskcert;

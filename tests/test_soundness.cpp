@@ -11,13 +11,14 @@
 #include <fstream>
 #include <random>
 
-#include "certify/branch_and_bound.hpp"
+#include "roots/branch_and_bound.hpp"
 #include "certify/certify.hpp"
-#include "certify/root_refine.hpp"
+#include "roots/root_refine.hpp"
 #include "interval/ddball.hpp"
 #include "interval/decimal.hpp"
 #include "interval/integers.hpp"
 #include "model/evaluate.hpp"
+#include "certify/claim_job.hpp"
 #include "proof/claim.hpp"
 #include "quadrature/validated_integral.hpp"
 #include "test_support.hpp"

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "certify/certify.hpp"
-#include "certify/point_eval.hpp"
+#include "model/point_eval.hpp"
 #include "cli/cli.hpp"
 #include "interval/interval.hpp"
 #include "model/evaluate.hpp"

@@ -9,7 +9,7 @@
 #include <random>
 
 #include "certify/certify.hpp"
-#include "certify/small_b_tail.hpp"
+#include "verify/small_b_tail.hpp"
 #include "check/checker.hpp"
 #include "interval/decimal.hpp"
 #include "model/curve_jet.hpp"

@@ -7,9 +7,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "certify/branch_and_bound.hpp"
-#include "certify/root_refine.hpp"
+#include "roots/branch_and_bound.hpp"
+#include "roots/root_refine.hpp"
 #include "map/map_route.hpp"
+#include "verify/map_witness.hpp"
 #include "util/parallel.hpp"
 #include "interval/decimal.hpp"
 

@@ -4,15 +4,16 @@
 
 #include <algorithm>
 
-#include "certify/branch_and_bound.hpp"
-#include "certify/certify.hpp"
-#include "certify/curve_functions.hpp"
-#include "certify/root_refine.hpp"
+#include "roots/decide.hpp"
+#include "verify/curve_certificate.hpp"
+#include "model/curve_functions.hpp"
+#include "roots/decide.hpp"
 #include "check/parts.hpp"
 #include "check/reading.hpp"
 #include "interval/decimal.hpp"
 #include "map/map_route.hpp"
-#include "report/certify_words.hpp"
+#include "verify/map_witness.hpp"
+#include "records/certify_words.hpp"
 #include "util/parallel.hpp"
 
 namespace diskcert {

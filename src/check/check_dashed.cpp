@@ -18,8 +18,8 @@
 #include "check/parts.hpp"
 #include "check/derived.hpp"
 #include "check/reading.hpp"
-#include "dashed/dashed.hpp"
-#include "report/dashed_report.hpp"
+#include "verify/dashed_box.hpp"
+#include "records/dashed_record.hpp"
 #include "model/first_approximation.hpp"
 #include "util/parallel.hpp"
 

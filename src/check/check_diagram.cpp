@@ -1,14 +1,14 @@
 // The checker for diagram.json (see checker.hpp): every box of every chain is proved again from its
-// exact ends (diagram/trace.hpp, chain_box_holds), each chain's boxes must be consecutive in a except
+// exact ends (verify/chain_box.hpp, chain_box_holds), each chain's boxes must be consecutive in a except
 // at its recorded gaps, and the resonance curve's certify certificate is rechecked as any other.
 #include <mpfr.h>
 
-#include "certify/certify.hpp"
+#include "verify/curve_certificate.hpp"
 #include "check/parts.hpp"
 #include "check/derived.hpp"
 #include "check/reading.hpp"
 #include <iterator>
-#include "diagram/trace.hpp"
+#include "verify/chain_box.hpp"
 #include "model/first_approximation.hpp"
 #include "util/parallel.hpp"
 

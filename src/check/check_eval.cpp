@@ -4,13 +4,13 @@
 // be the recomputed one.  No search is involved: an evaluation is a fixed sequence of operations.
 #include "check/parts.hpp"
 
-#include "certify/point_eval.hpp"
+#include "model/point_eval.hpp"
 #include "map/map_route.hpp"
 #include "check/reading.hpp"
 #include "interval/decimal.hpp"
 #include "model/physical.hpp"
-#include "report/evaluation_report.hpp"
-#include "report/map_report.hpp"
+#include "records/evaluation_record.hpp"
+#include "records/map_record.hpp"
 #include "check/derived.hpp"
 #include "util/input.hpp"
 #include <cmath>

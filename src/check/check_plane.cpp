@@ -1,16 +1,17 @@
 // The checker for plane certificates (see parts.hpp): read back alone, every box proved again from its
-// exact ends (plane_bnb.hpp: verify_plane_box), the exact cover of the rectangle, and what is derived
+// exact ends (verify/plane_box.hpp: verify_plane_box), the exact cover of the rectangle, and what is derived
 // from the boxes (counts, chains, verdict) recomputed and compared.
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "check/plane_reader.hpp"
 #include "check/parts.hpp"
 #include "check/derived.hpp"
 #include "check/reading.hpp"
-#include "plane/cover.hpp"
-#include "plane/plane.hpp"
-#include "report/plane_report.hpp"
+#include "verify/plane_cover.hpp"
+#include "verify/plane_certificate.hpp"
+#include "records/plane_record.hpp"
 #include "util/input.hpp"
 
 namespace diskcert::check_detail {

@@ -10,10 +10,10 @@
 #include <set>
 #include <sstream>
 
-#include "certify/branch_and_bound.hpp"
-#include "certify/certify.hpp"
-#include "certify/curve_functions.hpp"
-#include "certify/root_refine.hpp"
+#include "roots/decide.hpp"
+#include "verify/curve_certificate.hpp"
+#include "model/curve_functions.hpp"
+#include "roots/decide.hpp"
 #include "map/map_route.hpp"
 #include "derivation/check_derivation.hpp"
 #include "interval/decimal.hpp"

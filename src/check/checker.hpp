@@ -17,7 +17,7 @@
 //                     by a derivative excluding 0 and certified signs at the box's exact ends); the
 //                     boxes tile the exact range with no gap or overlap (exact comparison); the motion
 //                     at both ends of the range is the recorded one;
-//     structure     : the sections read off the zeros again (certify/structure.cpp) are the recorded
+//     structure     : the sections read off the zeros again (verify/structure.cpp) are the recorded
 //                     ones, and so is whole_curve_certified;
 //     published     : every published-value comparison is recomputed from the exact brackets;
 //   derivation certificates: the checks are run again at the recorded points, samples, precision
@@ -25,14 +25,14 @@
 //   claim reports: the claim is parsed again from the recorded claim text and judged again on the
 //     rechecked certificate (proof/claim.hpp); the outcome must be the recorded verdict;
 //   eval and physical certificates (check_eval.cpp): the point is evaluated again from its recorded
-//     input texts (certify/point_eval.hpp; physical: (4.8) from the SI inputs) in the recorded
+//     input texts (model/point_eval.hpp; physical: (4.8) from the SI inputs) in the recorded
 //     arithmetic and precision, by the recorded route (required); every recorded enclosure must contain
 //     the recomputed one (exact comparison of its decimal ends), the verdicts and routes_agree must be
 //     the recomputed ones, and the whole certificate must be the one derived from the recomputation
 //     (check/derived.hpp: region, n, reasons, proof, the map block, the --tol record; only the blocks of
 //     the recorded route);
 //   diagram certificates (check_diagram.cpp): every box of every chain has its guarantee, proved again
-//     from its exact ends (chain_box_holds, diagram/trace.hpp); a region's chains are the border, the
+//     from its exact ends (chain_box_holds, verify/chain_box.hpp); a region's chains are the border, the
 //     resonance curve and delta = 0 in that order (kinds and guarantee texts derived); a chain's boxes
 //     are consecutive in a except at its recorded gaps; the resonance curve's certify certificate is
 //     rechecked as above;
@@ -48,9 +48,9 @@
 // carried unchecked.
 // The first item that fails ends the check and is named in the result.
 //
-// What it calls: the evaluator (model/, certify/point_eval.hpp), the diagram box predicate, the curve functions and the per-box decision
-// (certify/curve_functions.hpp, decide_box in certify/branch_and_bound.hpp, prove_unique_zero in
-// certify/root_refine.hpp), the certificate structure (certify/structure.cpp), the claim judgement
+// What it calls: the evaluator (model/, model/point_eval.hpp), the diagram box predicate, the curve functions and the per-box decision
+// (model/curve_functions.hpp, decide_box in roots/decide.hpp, prove_unique_zero in
+// roots/root_refine.hpp), the certificate structure (verify/structure.cpp), the claim judgement
 // (proof/claim.cpp), the derivation checks, the JSON reader and the interval layer.  Not the
 // branch-and-bound search, the root refinement, the precision ladders or the report writers.
 #include <map>
@@ -58,8 +58,8 @@
 #include <string>
 #include <vector>
 
-#include "certify/certify.hpp"
-#include "report/json.hpp"
+#include "verify/curve_certificate.hpp"
+#include "json/json.hpp"
 
 namespace diskcert {
 

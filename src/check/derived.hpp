@@ -13,7 +13,7 @@
 #include <initializer_list>
 #include <string>
 
-#include "report/json.hpp"
+#include "json/json.hpp"
 
 namespace diskcert::check_detail {
 

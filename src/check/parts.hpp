@@ -5,9 +5,9 @@
 #include <optional>
 #include <vector>
 
-#include "certify/certify.hpp"
+#include "verify/curve_certificate.hpp"
 #include "check/checker.hpp"
-#include "report/json.hpp"
+#include "json/json.hpp"
 
 namespace diskcert {
 struct plane_result;

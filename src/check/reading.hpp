@@ -8,7 +8,7 @@
 
 #include "check/checker.hpp"
 #include "interval/interval.hpp"
-#include "report/json.hpp"
+#include "json/json.hpp"
 
 namespace diskcert::check_detail {
 
@@ -44,7 +44,7 @@ inline void provenance_path(const json::value& v, const std::string& path) {
   if (const json::value* m = v.find(head)) provenance_path(*m, rest);
 }
 
-// The typed fields of report/json.hpp, a missing or malformed one a failed format item.
+// The typed fields of json/json.hpp, a missing or malformed one a failed format item.
 [[noreturn]] inline void format_failure(const std::string& d) { fail(check_item::format, d); }
 inline const json::value& need(const json::value& v, const std::string& key) { return json::need(v, key, format_failure); }
 inline std::string need_string(const json::value& v, const std::string& key) { return json::need_string(v, key, format_failure); }

@@ -18,13 +18,13 @@
 #include <sstream>
 
 #include "certify/certify.hpp"
-#include "certify/root_refine.hpp"
+#include "roots/root_refine.hpp"
 #include "cli/cli.hpp"
 #include "util/progress.hpp"
 #include "interval/decimal.hpp"
 #include "model/evaluate.hpp"
 #include "diskcert_version.hpp"
-#include "report/provenance.hpp"
+#include "records/provenance.hpp"
 #include "report/svg_plot.hpp"
 #include "util/parallel.hpp"
 #include "util/output.hpp"

@@ -1,7 +1,8 @@
 // diskcert certify: the instability sections of one resonance curve, certified.
 
+#include "certify/certify.hpp"
 #include "cli/cli.hpp"
-#include "report/provenance.hpp"
+#include "records/provenance.hpp"
 #include <algorithm>
 #include <limits>
 #include <tuple>

@@ -1,5 +1,5 @@
 #include "cli/cli.hpp"
-#include "report/enclosure.hpp"
+#include "records/enclosure.hpp"
 #include "report/svg_plot.hpp"
 #include "util/parallel.hpp"
 

@@ -37,7 +37,7 @@ private:
 
 // --threads N (1..256; default: every core).  Results never depend on it.
 int parse_threads(const option_map& o);
-// --digits N: the significant digits of enclosures in text and Markdown (report/enclosure.hpp display_digits).
+// --digits N: the significant digits of enclosures in text and Markdown (records/enclosure.hpp display_digits).
 void apply_digits(const option_map& o);
 // Writes `text` to DIR/name (util/output.hpp: prepare_output_dir, then write_output_file); io_error (exit 6)
 // if DIR is not a writable directory or cannot be created, or the file cannot be written.

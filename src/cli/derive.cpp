@@ -5,6 +5,7 @@
 
 #include "cli/cli.hpp"
 #include "derivation/check_derivation.hpp"
+#include "report/derivation_report.hpp"
 #include "interval/decimal.hpp"
 
 namespace diskcert {

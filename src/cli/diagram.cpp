@@ -8,8 +8,9 @@
 
 #include <cmath>
 
+#include "check/plane_reader.hpp"
 #include "cli/cli.hpp"
-#include "diagram/diagram.hpp"
+#include "report/diagram_report.hpp"
 #include "interval/decimal.hpp"
 #include "report/plane_report.hpp"
 #include "report/report_index.hpp"

@@ -6,16 +6,17 @@
 #include <limits>
 #include <sstream>
 
-#include "certify/point_eval.hpp"
+#include "model/point_eval.hpp"
 #include "cli/cli.hpp"
 #include "model/first_approximation.hpp"
 #include "map/map_route.hpp"
+#include "records/evaluation_record.hpp"
 #include "report/evaluation_report.hpp"
-#include "report/map_report.hpp"
+#include "records/map_record.hpp"
 #include "util/progress.hpp"
 #include "interval/decimal.hpp"
 #include "model/evaluate.hpp"
-#include "report/enclosure.hpp"
+#include "records/enclosure.hpp"
 
 namespace diskcert {
 

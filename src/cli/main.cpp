@@ -8,7 +8,7 @@
 #include <iostream>
 
 #include "cli/cli.hpp"
-#include "report/provenance.hpp"
+#include "records/provenance.hpp"
 
 namespace {
 

@@ -13,6 +13,7 @@
 #include "report/dashed_report.hpp"
 #include "model/nearby.hpp"
 #include "model/physical.hpp"
+#include "records/evaluation_record.hpp"
 #include "report/evaluation_report.hpp"
 #include "interval/decimal.hpp"
 #include "model/evaluate.hpp"

@@ -5,13 +5,15 @@
 #include <regex>
 #include <sstream>
 
+#include "plane/plane.hpp"
+#include "check/plane_reader.hpp"
 #include "certify/certify.hpp"
 #include "cli/cli.hpp"
 #include "interval/decimal.hpp"
 #include "model/first_approximation.hpp"
 #include "plane/merge.hpp"
 #include "report/plane_report.hpp"
-#include "report/provenance.hpp"
+#include "records/provenance.hpp"
 #include "report/svg_plot.hpp"
 #include "util/input.hpp"
 #include "util/output.hpp"

@@ -11,12 +11,15 @@
 #include <map>
 #include <sstream>
 
-#include "report/provenance.hpp"
+#include "plane/plane.hpp"
+#include "records/provenance.hpp"
 #include "cli/cli.hpp"
+#include "certify/claim_job.hpp"
 #include "proof/claim.hpp"
 #include "report/certificate.hpp"
 #include "report/claim_report.hpp"
-#include "report/enclosure.hpp"
+#include "report/derivation_report.hpp"
+#include "records/enclosure.hpp"
 #include "report/plane_report.hpp"
 #include "report/report_index.hpp"
 #include "report/svg_plot.hpp"

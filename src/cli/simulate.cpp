@@ -10,9 +10,9 @@
 #include "interval/decimal.hpp"
 #include "map/simulate.hpp"
 #include "model/first_approximation.hpp"
-#include "report/json.hpp"
-#include "report/enclosure.hpp"
-#include "report/provenance.hpp"
+#include "json/json.hpp"
+#include "records/enclosure.hpp"
+#include "records/provenance.hpp"
 #include "report/svg_plot.hpp"
 #include "util/output.hpp"
 

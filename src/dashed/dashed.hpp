@@ -38,48 +38,11 @@
 #include <vector>
 
 #include "diagram/trace.hpp"
+#include "verify/dashed_box.hpp"
 #include "interval/interval.hpp"
 #include "model/evaluate.hpp"
 
 namespace diskcert {
-
-enum class special_kind { crossing, resonance_1_6, resonance_1_3, beta2_zero };
-// The contract names: "crossing", "1:6", "1:3", "beta2_zero".
-const char* special_kind_text(special_kind k);
-
-struct special_point {
-  special_kind kind = special_kind::crossing;
-  bool located = false;
-  curve_box box{};  // X: exact double ends
-  // the proof of existence and uniqueness in X (enclosures over the named part of X)
-  idouble beta1_bottom, beta1_top;  // beta1 on the bottom and top edges
-  idouble beta1_b;                  // d beta1 / db on X
-  idouble psi_left, psi_right;      // psi on the left and right edges
-  idouble psi_along;                // d/da psi(a, phi(a)) on X
-  // the decision
-  std::string criterion;  // short name: "(6.9)", "1:6", "1:3", "beta3"
-  int order = 0;          // the degree of the normal form that decides: 4, 6 or 8
-  idouble value;          // the criterion's quantity over X
-  stability verdict = stability::undecided;
-  std::string note;       // why it was not located or not decided
-};
-
-enum class box_outcome { stable, empty, special, undecided };
-// The contract names: "stable", "empty", "special", "undecided".
-const char* box_outcome_text(box_outcome o);
-
-// Why a box stays undecided.
-enum class undecided_reason { none, resonance, beta2_may_vanish, budget, failed };
-
-struct dashed_box {
-  curve_box box{};     // the part of a chain box this leaf answers for
-  curve_box tested{};  // where beta1 = 0 can be in it (the linear model of beta1 excludes 0 elsewhere)
-  box_outcome outcome = box_outcome::undecided;
-  idouble A, beta2;  // over `tested` (stable boxes; A also for the others where computed)
-  undecided_reason reason = undecided_reason::none;
-  std::string note;  // undecided: the last reason, in words
-  int split = -1;    // undecided: the direction to bisect next (0: a, 1: b), from the models' slopes
-};
 
 struct dashed_options {
   int region = 1;
@@ -104,23 +67,6 @@ struct dashed_result {
 
 dashed_result follow_dashed(const dashed_options& options);
 
-// The verdict along the curve, from what was proved (the one rule follow_dashed and the checker apply):
-// stable only when the chain has boxes and no gap (every point of delta = 0 over the covered a-range
-// lies in a chain box), no leaf is undecided and every special point found was located; else undecided.
-stability along_curve_verdict(size_t chain_boxes, int gaps, long undecided_boxes, bool all_special_located);
-
-// Whether the box x lies inside X (a leaf inside a located special point's box belongs to that point).
-inline bool inside(const curve_box& x, const curve_box& X) {
-  return x.a_lo >= X.a_lo && x.a_hi <= X.a_hi && x.b_lo >= X.b_lo && x.b_hi <= X.b_hi;
-}
-
-// The building blocks, for tests.
-// One box without bisection (step 3).
-dashed_box test_dashed_box(const curve_box& x);
-// The two halves of an undecided box's tested part across its split direction (step 3's bisection).
-std::pair<curve_box, curve_box> halves(const dashed_box& t);
-// The proof of step 2 for the special point of `kind` in X, and its decision.
-special_point prove_special_point(special_kind kind, const curve_box& X);
 // Newton's method from (a, b) (numerical), then prove_special_point in square-ish boxes of half-width
 // 1e-7, 1e-6, 1e-8, 1e-5, 1e-9 in a around the point found, the first that succeeds.
 special_point locate_special_point(special_kind kind, double a, double b);

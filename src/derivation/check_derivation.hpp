@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "report/json.hpp"
+#include "json/json.hpp"
 
 namespace diskcert {
 
@@ -83,6 +83,5 @@ std::vector<std::pair<std::string, std::string>> parse_derivation_points(const s
 derivation_result check_derivation(const derivation_options& options);
 
 json::value derivation_json(const derivation_result& r);
-std::string derivation_markdown(const derivation_result& r);
 
 }  // namespace diskcert

@@ -19,8 +19,8 @@
 
 #include "certify/certify.hpp"
 #include "diagram/trace.hpp"
-#include "plane/plane.hpp"
-#include "report/json.hpp"
+#include "verify/plane_certificate.hpp"
+#include "json/json.hpp"
 
 namespace diskcert {
 
@@ -49,7 +49,7 @@ struct region_diagram {
   double certify_seconds = 0;
 };
 
-// The certified-stable area of one plane certificate (plane/plane.hpp), shaded in the figure: its
+// The certified-stable area of one plane certificate (verify/plane_certificate.hpp), shaded in the figure: its
 // stable and resonance boxes (delta != 0 on each box, whatever the certificate's overall verdict),
 // runs of boxes on one a-range joined into one rectangle.  An illustration of a certificate that
 // `diskcert check` rereads on its own; nothing here is recomputed.
@@ -72,11 +72,4 @@ struct diagram_result {
 };
 
 diagram_result make_diagram(const diagram_options& options);
-std::string diagram_svg(const diagram_result& d);
-std::string diagram_csv(const diagram_result& d);
-std::string diagram_markdown(const diagram_result& d);
-// diagram.json, the certificate `check` rereads: per region every chain with its boxes' exact ends
-// (hexadecimal doubles) and gaps, and the certify certificate of the resonance curve.
-json::value diagram_json(const diagram_result& d);
-
 }  // namespace diskcert

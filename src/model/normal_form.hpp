@@ -45,7 +45,7 @@ I c20_of(const I& a, const I& b) {
 // K2, K4 (6.6), hence every integrand here and c11, c02, d, e, delta (6.8), are linear in these
 // coefficients, so with ab_squared they come out exactly (ab)^2 times the unscaled ones for b > 0,
 // and every formula stays analytic at b = 0 (no 1/b left): that is what lets the small-b tail be
-// enclosed over a box [0, b0] (certify/small_b_tail.hpp).
+// enclosed over a box [0, b0] (verify/small_b_tail.hpp).
 enum class coefficient_scale { none, ab_squared };
 
 // Which of two algebraically equal forms normal_form_integrands_t evaluates (large_b_split below):

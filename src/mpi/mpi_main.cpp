@@ -9,7 +9,7 @@
 
 #include "cli/cli.hpp"
 #include "mpi/plane_driver.hpp"
-#include "report/provenance.hpp"
+#include "records/provenance.hpp"
 
 int main(int argc, char** argv) {
   int provided = 0;

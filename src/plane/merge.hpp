@@ -2,7 +2,7 @@
 // Merging tile results of `plane --tiles N --tile I` into the certificate of the whole rectangle: a
 // checking step.  The tiles are read back from their certificates (report/plane_report.hpp): the tile
 // set is checked to be complete and consistent, each tile's a-range to be its share of the columns (from
-// its index and count), the union of the boxes to tile the rectangle exactly (plane/cover.hpp:
+// its index and count), the union of the boxes to tile the rectangle exactly (verify/plane_cover.hpp:
 // comparisons of exact double ends), and every box of every tile is proved again from its ends alone
 // (first_unproved_box, on `threads` threads): merged, and so certified, only if all hold.  The chains
 // are formed again over the union, so that zero_curve boxes join across tile edges by the same rule as
@@ -10,8 +10,8 @@
 #include <optional>
 #include <vector>
 
-#include "plane/cover.hpp"
-#include "plane/plane.hpp"
+#include "verify/plane_cover.hpp"
+#include "verify/plane_certificate.hpp"
 
 namespace diskcert {
 

@@ -1,94 +1,12 @@
 #include "plane/plane.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <optional>
 #include <stdexcept>
 
-#include "interval/decimal.hpp"
-#include "model/delta_slope.hpp"
-#include "model/first_approximation.hpp"
-#include "util/input.hpp"
 #include "util/parallel.hpp"
 
 namespace diskcert {
-
-namespace {
-
-}  // namespace
-
-// A (5.3) by the mean value form, A_a = (b - 2) sin 2a + 2ab cos 2a, A_b = a sin 2a, with the naive form
-idouble disk_plane_functions::first_approximation(const idouble& a, const idouble& b) const {
-  const idouble ma(boost::numeric::median(a)), mb(boost::numeric::median(b));
-  const idouble s = sin(idouble(2) * a), c = cos(idouble(2) * a);
-  const idouble Aa = (b - idouble(2)) * s + idouble(2) * a * b * c, Ab = a * s;
-  return boost::numeric::intersect(monodromy_half_trace(a, b), monodromy_half_trace(ma, mb) + Aa * (a - ma) + Ab * (b - mb));
-}
-plane_enclosure<idouble> disk_plane_functions::delta(const idouble& a, const idouble& b) const {
-  const delta_box<idouble> d = delta_on_box_second_order(a, b, quad_bits, delta_form::kappa4);
-  return {d.value, d.da, d.db, d.at_mid};
-}
-idouble disk_plane_functions::delta_edge(const idouble& a, const idouble& b) const {
-  return delta_on_a_edge_second_order(a, b, quad_bits, delta_form::kappa4);
-}
-
-void set_plane_set(plane_options& o, const std::string& eta, const std::string& b_min, const std::string& b_max) {
-  const auto enclosed = [](const std::string& text, const char* what, double lo, double hi) {
-    parse_decimal(text, lo, hi, what);
-    return parse_interval<idouble>(text);
-  };
-  o.eta = enclosed(eta, "eta", 0x1p-40, 0.5).lower();
-  o.b_min = enclosed(b_min, "b_min", 1e-12, 1e6).lower();
-  o.b_max = enclosed(b_max, "b_max", 1e-12, 1e6).upper();
-}
-
-plane_rectangle plane_rectangle_of(int region, double b_min, double b_max) {
-  const idouble pi = constant_pi<idouble>();
-  const idouble strip_lo = idouble(region - 1) * pi / idouble(2), strip_hi = idouble(region) * pi / idouble(2);
-  return {idouble(region == 1 ? 0x1p-40 : strip_lo.upper(), strip_hi.lower()), idouble(b_min, b_max)};
-}
-
-std::vector<idouble> plane_columns(const plane_rectangle& R, int tiles) {
-  const int n = tiles <= 32 ? 32 : tiles;
-  const double lo = R.a.lower(), hi = R.a.upper();
-  std::vector<double> ae(n + 1);
-  for (int i = 0; i <= n; ++i) ae[i] = i == 0 ? lo : (i == n ? hi : boost::numeric::median(idouble(lo) + idouble(hi - lo) * idouble(i) / idouble(n)));
-  std::vector<idouble> cols;
-  for (int i = 0; i < n; ++i) cols.emplace_back(ae[i], ae[i + 1]);
-  return cols;
-}
-
-std::pair<size_t, size_t> tile_columns(size_t columns, int tiles, int tile) {
-  const size_t t = static_cast<size_t>(tiles), i = static_cast<size_t>(tile);
-  return {i * columns / t, (i + 1) * columns / t};
-}
-
-// The boxes are put in order first, so that the areas (sums rounded up) are the same for every order the
-// boxes came in: the search's, a merge's and the checker's, which reads them in the written order.
-void plane_tally(plane_result& r) {
-  std::stable_sort(r.boxes.begin(), r.boxes.end(), [](const auto& x, const auto& y) {
-    return x.a.lower() < y.a.lower() || (x.a.lower() == y.a.lower() && x.b.lower() < y.b.lower());
-  });
-  r.count.fill(0);
-  r.area.fill(0);
-  for (const auto& x : r.boxes) {
-    const size_t kind = static_cast<size_t>(x.kind);
-    ++r.count[kind];
-    r.area[kind] = (idouble(r.area[kind]) + (idouble(x.a.upper()) - idouble(x.a.lower())) * (idouble(x.b.upper()) - idouble(x.b.lower()))).upper();
-  }
-  r.chains = zero_curve_chains(r.boxes);
-  r.certified = plane_verdict(r.count, r.chains);
-}
-
-std::optional<size_t> first_unproved_box(const plane_result& r, int threads) {
-  const disk_plane_functions f;
-  std::vector<char> ok(r.boxes.size(), 0);
-  parallel_for(r.boxes.size(), threads, [&](size_t k) { ok[k] = detail::verify_plane_box(f, r.boxes[k], r.options.eta); });
-  for (size_t k = 0; k < ok.size(); ++k)
-    if (!ok[k]) return k;
-  return std::nullopt;
-}
 
 plane_result plane_certify(const plane_options& o) {
   const auto t0 = std::chrono::steady_clock::now();

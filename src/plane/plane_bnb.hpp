@@ -44,79 +44,11 @@
 
 #include "interval/interval.hpp"
 #include "interval/sign.hpp"
+#include "verify/plane_box.hpp"
 
 namespace diskcert {
 
-enum class plane_kind { outside, stable, resonance, zero_curve, excluded, undecided };
-inline const char* plane_kind_text(plane_kind k) {
-  switch (k) {
-    case plane_kind::outside: return "outside";
-    case plane_kind::stable: return "stable";
-    case plane_kind::resonance: return "resonance";
-    case plane_kind::zero_curve: return "zero_curve";
-    case plane_kind::excluded: return "excluded";
-    case plane_kind::undecided: return "undecided";
-  }
-  return "";
-}
-
-template <class I>
-struct plane_enclosure {
-  I value, da, db;  // delta and its partial derivatives, each over the whole box
-  I at_mid;         // delta at the box's midpoint (only to estimate where delta = 0 passes)
-};
-
-template <class I>
-struct plane_box {
-  I a, b;
-  plane_kind kind = plane_kind::undecided;
-  I A{0}, value{0};      // the enclosures that decide it (A; delta or, for zero_curve, d delta / db)
-  I bottom{0}, top{0};   // delta on the bottom and top edges, where they were needed (d delta/db != 0)
-  bool by_edges = false; // stable/resonance: value is the hull of the edge enclosures (monotone in b)
-  int bottom_sign = 0;   // zero_curve: the sign of delta on the bottom edge (the top has the other)
-  bool meets_resonance = false;
-  double share_a = 1, share_b = 1;  // |d delta/da| width(a), |d delta/db| width(b): which side to split
-  // an estimate of where delta = 0 passes: at height curve_b on the middle vertical, within curve_span
-  // of it over the box's a-range (NaN: no estimate); monotone: d delta/db != 0 certified on the box
-  double curve_b = std::nan(""), curve_span = std::nan("");
-  bool monotone = false;
-};
-
-struct plane_bnb_options {
-  double eta = 1e-3;
-  double min_a_width = 1e-7, min_b_rel_width = 1e-7;  // below these a box is not split further
-  double boundary_a_width = 0x1p-9, boundary_b_rel_width = 0x1p-6;  // boxes meeting the boundary of S
-  long max_boxes = 4000000;
-  // Called now and then (every 256 boxes, under the workers' lock) with the share of the rectangle's area
-  // in finished boxes (an estimate in double arithmetic, for a progress line only) and the boxes evaluated.
-  std::function<void(double done_share, long evaluated)> progress;
-};
-
 namespace detail {
-
-// 1 - eta is rounded (to nearest, or faithfully in any mode): still the strict comparisons of a double
-// end with it are exact decisions, since a double below fl(1 - eta) is at most fl(1 - eta) - ulp <
-// 1 - eta, and a double above it is > 1 - eta likewise.
-template <class I>
-bool certainly_outside(const I& A, double eta) { return certainly_above(A, 1 - eta) || certainly_below(A, -(1 - eta)); }
-template <class I>
-bool certainly_inside(const I& A, double eta) { return certainly_between(A, -(1 - eta), 1 - eta); }
-template <class I>
-double magnitude(const I& x) { return std::max(-x.lower(), x.upper()); }
-
-// Whether the box's corners prove that it meets the boundary of S (one certainly inside, one outside).
-template <class I, class F>
-bool corners_meet_boundary(const F& f, const plane_box<I>& x, double eta) {
-  int in = 0, out = 0;
-  for (double ca : {x.a.lower(), x.a.upper()})
-    for (double cb : {x.b.lower(), x.b.upper()}) {
-      const I c = f.first_approximation(I(ca), I(cb));
-      in += certainly_inside(c, eta);
-      out += certainly_outside(c, eta);
-    }
-  return in > 0 && out > 0;
-}
-
 // A box not certainly inside S: outside, excluded (at the boundary resolution, or the smallest width)
 // or left undecided to be split.
 template <class I, class F>
@@ -304,61 +236,6 @@ std::vector<plane_pending<I>> cut(const F& f, const plane_box<I>& x, const plane
   const double m = boost::numeric::median(x.a);
   if (can_a && x.a.lower() < m && m < x.a.upper()) return {{I(x.a.lower(), m), x.b, x.bottom, x.top}, {I(m, x.a.upper()), x.b, x.bottom, x.top}};
   return {};
-}
-
-// ---- rechecking a recorded box (the checker's side: nothing is inherited, everything recomputed) ----
-
-// The sign of delta on the segment a x {b}, certified by its enclosure there or, failing that, on each
-// half of the segment (down to `depth` halvings): 0 when not certified.
-template <class I, class F>
-int edge_sign(const F& f, const I& a, double b, int depth) {
-  try {
-    const int s = certain_sign(f.delta_edge(a, I(b)));
-    if (s != 0 || depth == 0) return s;
-  } catch (const std::exception&) {
-    if (depth == 0) return 0;
-  }
-  const double m = boost::numeric::median(a);
-  if (!(a.lower() < m && m < a.upper())) return 0;
-  const int l = edge_sign(f, I(a.lower(), m), b, depth - 1);
-  return l != 0 && l == edge_sign(f, I(m, a.upper()), b, depth - 1) ? l : 0;
-}
-
-// Whether the box x has the guarantee of its recorded kind, computed again from its ends alone:
-//   outside: |A| > 1 - eta on it; excluded: A not certainly inside and one corner certainly inside, one
-//   certainly outside; stable / resonance: A certainly inside (stable: and 0 not in A), and delta != 0
-//   by the box form, or d delta/db != 0 and the edges of one certified sign; zero_curve: A certainly
-//   inside, d delta/db != 0, the bottom edge of sign bottom_sign and the top edge of the other, and
-//   meets_resonance exactly when the enclosure of A over the box contains 0 (as the search decides it);
-//   undecided: nothing to check (true).
-template <class I, class F>
-bool verify_plane_box(const F& f, const plane_box<I>& x, double eta) {
-  const I A = f.first_approximation(x.a, x.b);
-  switch (x.kind) {
-    case plane_kind::undecided: return true;
-    case plane_kind::outside: return certainly_outside(A, eta);
-    case plane_kind::excluded: {
-      if (certainly_inside(A, eta)) return false;
-      plane_box<I> y{x.a, x.b};
-      plane_bnb_options at;
-      at.eta = eta;
-      classify_at_boundary(f, y, at, true);
-      return y.kind == plane_kind::excluded;
-    }
-    default: break;
-  }
-  if (!certainly_inside(A, eta) || (x.kind == plane_kind::stable && possibly_zero(A))) return false;
-  if (x.kind == plane_kind::zero_curve && x.meets_resonance != possibly_zero(A)) return false;
-  try {
-    const plane_enclosure<I> e = f.delta(x.a, x.b);
-    if (x.kind != plane_kind::zero_curve && certain_sign(e.value) != 0) return true;
-    if (possibly_zero(e.db)) return false;
-    const int sb = edge_sign(f, x.a, x.b.lower(), 6), st = edge_sign(f, x.a, x.b.upper(), 6);
-    if (x.kind == plane_kind::zero_curve) return sb != 0 && sb == x.bottom_sign && st == -sb;
-    return sb != 0 && st == sb;
-  } catch (const std::exception&) {
-    return false;
-  }
 }
 
 }  // namespace detail

@@ -457,16 +457,4 @@ claim_verdict judge_plane(const claim& c, const plane_result& r) {
   return v;
 }
 
-certify_options certify_job(const claim& c, const std::vector<published_endpoint>& published) {
-  certify_options co;
-  co.region = c.region;
-  co.width = c.width;
-  co.published = published;
-  co.witnesses = c.witnesses;
-  co.higher_order = c.kind == claim_kind::end_stability;
-  if (c.range_lo.empty()) co.whole_curve = false;
-  else { co.range_lo = c.range_lo; co.range_hi = c.range_hi; }
-  return co;
-}
-
 }  // namespace diskcert

@@ -26,8 +26,8 @@
 #include <string>
 #include <vector>
 
-#include "certify/certify.hpp"
-#include "plane/plane.hpp"
+#include "verify/curve_certificate.hpp"
+#include "verify/plane_certificate.hpp"
 #include "derivation/check_derivation.hpp"
 #include "util/input.hpp"
 
@@ -65,8 +65,7 @@ std::string claim_statement(const claim& c);
 std::vector<published_endpoint> published_for(const claim& c, const std::vector<published_endpoint>& file);
 std::vector<published_endpoint> own_printed_values(const claim& c, const std::vector<published_endpoint>& file);  // the second part
 
-// The certify run a (non-derivation) claim needs, and a key shared by claims that need the same one.
-certify_options certify_job(const claim& c, const std::vector<published_endpoint>& published);
+// A key shared by the claims that need the same certify run (certify/claim_job.hpp) or derivation.
 std::string certify_job_key(const claim& c);
 std::string derivation_job_key(const claim& c);
 
@@ -86,7 +85,7 @@ struct claim_verdict {
 };
 
 // The judgement of an endpoint, section, delta_zero_inside_section or end_stability claim on a certify_result
-// made by certify_job(c, ...).
+// made by certify_job(c, ...) (certify/claim_job.hpp).
 claim_verdict judge(const claim& c, const certify_result& r);
 // plane: the run a plane claim needs (the set enclosed from its decimals so that S only grows), and
 // its judgement: certified when the plane is (no box undecided, every delta = 0 chain a graph),

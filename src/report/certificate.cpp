@@ -3,10 +3,10 @@
 #include <sstream>
 
 #include "interval/decimal.hpp"
-#include "report/assumptions.hpp"
-#include "report/certify_words.hpp"
-#include "report/enclosure.hpp"
-#include "report/provenance.hpp"
+#include "records/assumptions.hpp"
+#include "records/certify_words.hpp"
+#include "records/enclosure.hpp"
+#include "records/provenance.hpp"
 
 namespace diskcert {
 

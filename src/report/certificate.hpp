@@ -2,8 +2,8 @@
 // Rendering of a certify_result: JSON (its keys are a contract: scripts read them), Markdown for people, text.
 #include <string>
 
-#include "certify/certify.hpp"
-#include "report/json.hpp"
+#include "verify/curve_certificate.hpp"
+#include "json/json.hpp"
 
 namespace diskcert {
 

@@ -3,8 +3,8 @@
 #include <sstream>
 
 #include "interval/decimal.hpp"
-#include "report/enclosure.hpp"
-#include "report/provenance.hpp"
+#include "records/enclosure.hpp"
+#include "records/provenance.hpp"
 
 namespace diskcert {
 

@@ -6,7 +6,7 @@
 
 #include "proof/claim.hpp"
 #include "proof/claim_limits.hpp"
-#include "report/json.hpp"
+#include "json/json.hpp"
 
 namespace diskcert {
 

@@ -10,28 +10,17 @@
 #include <string>
 
 #include "dashed/dashed.hpp"
-#include "report/json.hpp"
+#include "records/dashed_record.hpp"
+#include "json/json.hpp"
 
 namespace diskcert {
 
 json::value dashed_json(const dashed_result& r);
 std::string dashed_markdown(const dashed_result& r);
 std::string dashed_text(const dashed_result& r);
-// The criterion of a special point in words (the reports' one place for it).
-std::string special_criterion_text(const special_point& p);
 // The decision of one box of a dashed curve (test_dashed_box) as JSON: verdict, criterion, beta2, and
 // for an undecided box what is needed next.
 json::value dashed_box_decision_json(const dashed_box& x);
 std::string dashed_box_decision_text(const dashed_box& x);
-
-// The parts of dashed_json that the checker derives again (check/check_dashed.cpp), from one place:
-// a special point (what prove_special_point gives for its box), a leaf and a split of a chain box's
-// tree (what test_dashed_box gives for its box), the statement and the method.
-json::value special_point_json(const special_point& p);
-json::value dashed_leaf_json(const dashed_box& x);
-json::value dashed_split_json(const dashed_box& x);
-const char* dashed_statement_text();
-const char* dashed_method_text();
-json::value exact_box_json(const curve_box& x);
 
 }  // namespace diskcert

@@ -9,7 +9,7 @@
 
 #include "diskcert_version.hpp"
 #include "report/markdown_html.hpp"
-#include "report/provenance.hpp"
+#include "records/provenance.hpp"
 #include "report/report_summary.hpp"
 #include "report/svg_plot.hpp"
 #include "util/input.hpp"

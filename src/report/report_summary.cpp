@@ -9,9 +9,9 @@
 #include <set>
 #include <sstream>
 
-#include "certify/certify.hpp"
-#include "report/enclosure.hpp"
-#include "report/json.hpp"
+#include "verify/curve_certificate.hpp"
+#include "records/enclosure.hpp"
+#include "json/json.hpp"
 #include "util/input.hpp"
 #include "report/report_index.hpp"
 

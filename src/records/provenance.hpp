@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "report/json.hpp"
+#include "json/json.hpp"
 
 namespace diskcert {
 

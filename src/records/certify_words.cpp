@@ -1,6 +1,6 @@
-#include "report/certify_words.hpp"
+#include "records/certify_words.hpp"
 
-#include "report/assumptions.hpp"
+#include "records/assumptions.hpp"
 
 namespace diskcert {
 

@@ -23,7 +23,7 @@
 #include <cmath>
 #include <string>
 
-#include "certify/branch_and_bound.hpp"
+#include "roots/decide.hpp"
 #include "interval/decimal.hpp"
 
 namespace diskcert {
@@ -49,13 +49,6 @@ struct root_result {
   I derivative;          // f' over the bracket (final_derivative only)
   int steps = 0;
 };
-
-// Uniqueness of the zero in X: an enclosure of f' over the whole box X excludes 0.
-template <class I, class F>
-bool prove_unique_zero(const F& f, const I& X, I& derivative) {
-  derivative = f.derivative(X);
-  return certainly_nonzero(derivative);
-}
 
 namespace detail {
 // The refinement state: the current bracket X with the certified signs and values at its ends.

@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "certify/certify.hpp"
-#include "report/json.hpp"
+#include "verify/curve_certificate.hpp"
+#include "json/json.hpp"
 
 namespace diskcert {
 

@@ -1,12 +1,12 @@
 #pragma once
-// The map route in reports: the "map" object of eval's JSON and its text lines.  Keys are a
+// The map route in certificates: the "map" object of eval's JSON.  Keys are a
 // contract (doc/reference.md, "JSON of eval"): add, never rename.
 #include <sstream>
 #include <string>
 
 #include "map/map_route.hpp"
-#include "report/enclosure.hpp"
-#include "report/json.hpp"
+#include "records/enclosure.hpp"
+#include "json/json.hpp"
 
 namespace diskcert {
 
@@ -55,16 +55,4 @@ json::value map_json(const map_evaluation<I>& m) {
 }
 
 // The text lines of the map route (after the quantities): its normal form coefficients.
-template <class I>
-std::string map_text(const map_evaluation<I>& m) {
-  std::ostringstream s;
-  s << "map route: impact map jets of degree " << m.degree << " (" << m.newton_steps << " Newton steps for the impact time), "
-    << "Birkhoff normal form" << (m.nf && m.nf->resonance ? " at 1:" + std::to_string(m.nf->resonance) : std::string()) << "\n";
-  if (m.nf)
-    for (const auto& t : m.nf->terms)
-      s << "  c" << t.j << t.k << "     re " << enclosure_display(t.c.re) << "\n           im " << enclosure_display(t.c.im) << "\n";
-  s << "  delta = Im c21 / (8a)" << (m.ev.rho ? ", rho = |c03| / (8a)" : "") << "\n";
-  return s.str();
-}
-
 }  // namespace diskcert

@@ -4,7 +4,7 @@
 
 #include "diskcert_version.hpp"
 #include "interval/decimal.hpp"
-#include "report/json.hpp"
+#include "json/json.hpp"
 
 namespace diskcert {
 

@@ -1,4 +1,4 @@
-#include "certify/small_b_tail.hpp"
+#include "verify/small_b_tail.hpp"
 
 #include <chrono>
 #include <cmath>

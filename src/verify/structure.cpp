@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "certify/certify.hpp"
+#include "verify/curve_certificate.hpp"
 #include "interval/decimal.hpp"
 
 namespace diskcert {

@@ -3,7 +3,7 @@
 #include <map>
 #include <numeric>
 
-#include "plane/plane.hpp"
+#include "verify/plane_certificate.hpp"
 
 namespace diskcert {
 

@@ -1,4 +1,4 @@
-#include "report/json.hpp"
+#include "json/json.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // One evaluation request (see point_eval.hpp).
-#include "certify/point_eval.hpp"
+#include "model/point_eval.hpp"
 
-#include "certify/curve_functions.hpp"
+#include "model/curve_functions.hpp"
 #include "interval/decimal.hpp"
 #include "model/first_approximation.hpp"
 #include "util/input.hpp"

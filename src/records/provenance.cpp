@@ -1,4 +1,4 @@
-#include "report/provenance.hpp"
+#include "records/provenance.hpp"
 
 #include <mpfr.h>
 #include <unistd.h>

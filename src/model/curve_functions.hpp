@@ -9,13 +9,13 @@
 // centred form around the midpoint m of B intersected with the naive box evaluation) and of
 // their derivatives; curve_point<I>(l, b) their values at a point (a thin box).
 // curve_box_functions and curve_root_function adapt them to the generic branch and bound
-// (branch_and_bound.hpp) and root refinement (root_refine.hpp).
+// (roots/branch_and_bound.hpp) and root refinement (roots/root_refine.hpp).
 #include <array>
 #include <limits>
 #include <optional>
 #include <string>
 
-#include "certify/branch_and_bound.hpp"
+#include "roots/decide.hpp"
 #include "model/curve_jet.hpp"
 #include "model/evaluate.hpp"
 

@@ -1,0 +1,84 @@
+// A plane certificate read back (plane_reader.hpp).
+#include "check/plane_reader.hpp"
+
+#include <cmath>
+
+#include "interval/decimal.hpp"
+#include "util/input.hpp"
+#include "verify/curve_certificate.hpp"
+
+namespace diskcert {
+
+namespace {
+[[noreturn]] void bad(const std::string& what) { throw input_error("not a plane certificate: " + what); }
+const json::value& field(const json::value& v, const std::string& key) { return json::need(v, key, bad); }
+std::string text_of(const json::value& v, const std::string& key) { return json::need_string(v, key, bad); }
+long long integer_of(const json::value& v, const std::string& key) { return json::need_integer(v, key, bad); }
+// An exact double written by exact_hex: parsed, and written again to the same string.
+double exact_double(const json::value& v, const std::string& key) {
+  const std::string t = text_of(v, key);
+  char* end = nullptr;
+  const double d = std::strtod(t.c_str(), &end);
+  if (t.empty() || !end || *end != '\0' || !std::isfinite(d) || exact_hex(mp_real(d)) != t) bad("'" + t + "' (" + key + ") is not an exact double");
+  return d;
+}
+idouble exact_pair_of(const json::value& v, const std::string& key) {
+  const json::value& p = field(v, key);
+  const double lo = exact_double(p, "lo"), hi = exact_double(p, "hi");
+  if (!(lo <= hi)) bad(key + ": lo above hi");
+  return idouble(lo, hi);
+}
+plane_kind kind_of(const std::string& k) {
+  for (int i = 0; i < 6; ++i)
+    if (k == plane_kind_text(static_cast<plane_kind>(i))) return static_cast<plane_kind>(i);
+  bad("unknown box kind '" + k + "'");
+}
+plane_box<idouble> box_of(const json::value& v) {
+  plane_box<idouble> x{exact_pair_of(v, "a"), exact_pair_of(v, "b")};
+  x.kind = kind_of(text_of(v, "kind"));
+  if (x.kind == plane_kind::zero_curve) {
+    x.bottom_sign = static_cast<int>(integer_of(v, "bottom_sign"));
+    const auto m = field(v, "meets_resonance").as_bool();
+    if (!m || (x.bottom_sign != 1 && x.bottom_sign != -1)) bad("a zero_curve box without bottom_sign +-1 or meets_resonance");
+    x.meets_resonance = *m;
+  }
+  return x;
+}
+}  // namespace
+
+plane_result read_plane_certificate(const json::value& j) {
+  plane_result r;
+  plane_options& o = r.options;
+  const long long region = integer_of(j, "region");
+  if (region < 1 || region > 1000) bad("region out of 1..1000");
+  o.region = static_cast<int>(region);
+  const json::value& set = field(j, "set_exact");
+  o.eta = exact_double(set, "eta");
+  o.b_min = exact_double(set, "b_min");
+  o.b_max = exact_double(set, "b_max");
+  const json::value& rect = field(j, "rectangle");
+  r.a_range = exact_pair_of(rect, "a");
+  r.b_range = exact_pair_of(rect, "b");
+  r.tile_a = r.a_range;
+  if (const json::value* t = j.find("tile")) {
+    const long long index = integer_of(*t, "index"), of = integer_of(*t, "of");
+    if (!(of >= 1 && of <= 100000 && index >= 0 && index < of)) bad("tile index out of range");
+    o.tile = static_cast<int>(index);
+    o.tiles = static_cast<int>(of);
+    r.tile_a = exact_pair_of(*t, "a");
+  }
+  if (const json::value* m = j.find("merged_from_tiles")) {
+    const auto n = m->as_integer();
+    if (!n || *n < 1 || *n > 100000) bad("merged_from_tiles out of 1..100000");
+    r.merged_tiles = static_cast<int>(*n);
+  }
+  r.evaluated = integer_of(j, "evaluated");
+  if (const auto sec = field(j, "seconds").as_number()) r.seconds = *sec;
+  const json::value& list = field(j, "box_list");
+  const json::array* boxes = list.as_array();
+  if (!boxes) bad("box_list is not an array");
+  for (const auto& b : *boxes) r.boxes.push_back(box_of(b));
+  return r;
+}
+
+}  // namespace diskcert
