@@ -293,3 +293,28 @@ BOOST_AUTO_TEST_CASE(documented_limits_are_refused_saying_what_is_outside_this_r
   BOOST_TEST(whole.out.find("NOT certified") == std::string::npos);
   BOOST_TEST(whole.code == 0);
 }
+
+// An option with a few names is parsed once into its enumeration (cli.hpp choice_option): a name that is
+// none of them is refused with exit 2 and a message listing the allowed names, in order, as each
+// enumeration's text function writes them.
+BOOST_AUTO_TEST_CASE(choice_options_list_their_names_and_refuse_others) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"eval", "--region", "1", "--b", "1.2", "--format", "xml"}, "--format must be json or text, got 'xml'"},
+      {{"eval", "--region", "1", "--b", "1.2", "--route", "paperx"}, "--route must be paper, map or both, got 'paperx'"},
+      {{"certify", "--region", "1", "--format", "JSON"}, "--format must be json, md or text, got 'JSON'"},
+      {{"certify", "--region", "1", "--large-b-route", "both"}, "--large-b-route must be map or paper, got 'both'"},
+      {{"physical", "--radius", "0.1", "--spin", "10", "--axis", "up", "--height", "1"}, "--axis must be vertical or horizontal, got 'up'"},
+      {{"derive", "--format", "text"}, "--format must be md or json, got 'text'"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto r = run(args);
+    BOOST_TEST(r.code == 2, args[0] << ": exit " << r.code);
+    BOOST_TEST(r.err.find(message) != std::string::npos, args[0] << ": " << r.err);
+  }
+  // and an accepted name is the default it names (the same first line; later lines carry timings)
+  const auto first_line = [](const std::string& t) { return t.substr(0, t.find('\n')); };
+  const auto d = run({"eval", "--region", "1", "--b", "1.2", "--only", "delta"});
+  const auto t = run({"eval", "--region", "1", "--b", "1.2", "--only", "delta", "--format", "text"});
+  BOOST_TEST((d.code == 0 && t.code == 0));
+  BOOST_TEST(first_line(d.out) == first_line(t.out));
+}

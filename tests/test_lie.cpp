@@ -168,12 +168,13 @@ BOOST_AUTO_TEST_CASE(the_six_ends_are_decided_at_sixth_order) {
       BOOST_TEST_REQUIRE(c.higher_order.has_value());
       const higher_order_result& h = *c.higher_order;
       BOOST_TEST_REQUIRE(h.value.has_value(), h.note);
-      const imp s = h.beta1_sign == "+" ? *h.value : -*h.value;
+      BOOST_REQUIRE(h.beta1_positive);
+      const imp s = *h.beta1_positive ? *h.value : -*h.value;
       const stability expect = s.lower() > 0 ? stability::stable : (s.upper() < 0 ? stability::unstable : stability::undecided);
       BOOST_TEST((h.verdict == expect));
       BOOST_TEST((h.verdict != stability::undecided), "region " << l << " " << curve_fn_name(c.kind));
       // beta1 = h22 = 2 a delta: negative at a left end (delta = -rho), positive at a right end (delta = rho)
-      BOOST_TEST(h.beta1_sign == (c.kind == curve_fn::left ? "-" : "+"));
+      BOOST_TEST(*h.beta1_positive == (c.kind != curve_fn::left));
       ++decided;
     }
   }

@@ -69,8 +69,8 @@ BOOST_AUTO_TEST_CASE(a_report_folder_stands_on_its_own) {
   const report_summary s = read_summary((d / "rep").string(), {"r1", "r1r"});
   BOOST_TEST_REQUIRE(s.ends.size() == 2u);
   for (const auto& e : s.ends) {
-    BOOST_TEST(e.inside_section == "yes");
-    BOOST_TEST(e.correctly_rounded == "no");
+    BOOST_TEST((e.inside_section && *e.inside_section));
+    BOOST_TEST((e.published_correctly_rounded && !*e.published_correctly_rounded));
   }
   BOOST_TEST((s.inner_regions == std::vector<long>{1}));
   BOOST_TEST(read(d / "rep" / "index.html").find("inner approximations") != std::string::npos);

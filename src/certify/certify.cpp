@@ -331,12 +331,7 @@ certify_result certify_region(const certify_options& opts) {
   for (const auto& r : res.roots) t_refine += r.seconds;
   res.timings.push_back({"refinement of the zeros to width " + format_mpfr(mp_real(opts.width).get(), 3, MPFR_RNDN), t_refine});
 
-  res.structure_note = pair_sections(res, opts.whole_curve);
-  if (opts.whole_curve) {
-    if (!res.cover.ok())
-      res.structure_note = std::string("the boxes do not tile the range: ") + cover_status_text(res.cover.status) + " at box " + std::to_string(res.cover.index);
-    res.whole_curve_certified = res.undecided.empty() && res.cover.ok() && res.structure_note.empty();
-  }
+  settle_structure(res, opts.whole_curve);
   for (const auto& p : pubs) res.published.push_back(compare_published(p, res));
   res.seconds = since(t_all);
   return res;

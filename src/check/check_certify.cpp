@@ -110,7 +110,7 @@ std::optional<higher_order_result> check_higher_order(const certified_root& cr, 
   require_equal(need_string(*h, "verdict"), stability_text(again.verdict), check_item::verdict, name + ": the sixth-order verdict");
   require_equal(need_string(*h, "criterion"), again.criterion, check_item::verdict, name + ": the sixth-order criterion");
   if (need_integer(*h, "order") != again.order) fail(check_item::verdict, name + ": the sixth-order test's order differs");
-  require_equal(need_string(*h, "beta1_sign"), again.beta1_sign, check_item::verdict, name + ": sgn(beta1)");
+  require_equal(need_string(*h, "beta1_sign"), std::string(beta1_sign_text(again)), check_item::verdict, name + ": sgn(beta1)");
   require_equal(need_string(*h, "note"), again.note, check_item::verdict, name + ": the sixth-order note");
   const json::value& v = need(*h, "value");
   if (v.is_null() != !again.value || (again.value && !recorded_contains(v, *again.value)))
@@ -387,7 +387,8 @@ void check_sections(const json::value& c, const certify_result& r, const std::ve
   }
   require_equal(need_bool(c, "whole_curve_certified"), r.whole_curve_certified, check_item::structure, "whole_curve_certified");
   const json::value* note = c.find("structure_note");
-  if ((note != nullptr) != !r.structure_note.empty() || (note && need_string(c, "structure_note") != r.structure_note))
+  const std::string derived_note = structure_note(r);
+  if ((note != nullptr) != !derived_note.empty() || (note && need_string(c, "structure_note") != derived_note))
     fail(check_item::structure, "structure_note differs from the pairing of the zeros");
   auto [flagged, decided] = point_decisions_json(r.roots, brackets);
   require_same(need(c, "flagged_points"), flagged, check_item::structure, "flagged_points");
@@ -488,8 +489,7 @@ certify_result check_detail::check_certify(const json::value& c, const certify_e
   for (auto& x : zeros) r.roots.push_back(x.root), brackets.push_back(x.bracket);
   check_range(r.region, c, r, items);
   check_boxes(r.region, c, r, opts, items);
-  r.structure_note = pair_sections(r, r.whole_curve);
-  if (r.whole_curve) r.whole_curve_certified = r.undecided.empty() && r.cover.ok() && r.structure_note.empty();
+  settle_structure(r, r.whole_curve);
   check_sections(c, r, brackets, items);
   check_published(c, e.published, r, items);
   const bool met = std::all_of(r.roots.begin(), r.roots.end(), [](const certified_root& x) { return x.exists && x.unique; });

@@ -22,6 +22,7 @@
 #include "records/dashed_record.hpp"
 #include "model/first_approximation.hpp"
 #include "util/parallel.hpp"
+#include "util/enum_text.hpp"
 
 namespace diskcert::check_detail {
 
@@ -33,13 +34,11 @@ bool same(const curve_box& x, const curve_box& y) { return key_of(x) == key_of(y
 std::string where(const curve_box& b) { return "box a in [" + std::to_string(b.a_lo) + ", " + std::to_string(b.a_hi) + "], b in [" + std::to_string(b.b_lo) + ", " + std::to_string(b.b_hi) + "]"; }
 
 special_kind special_kind_of(const std::string& t) {
-  for (special_kind k : {special_kind::crossing, special_kind::resonance_1_6, special_kind::resonance_1_3, special_kind::beta2_zero})
-    if (t == special_kind_text(k)) return k;
+  if (const auto k = enum_of_text(t, std::array{special_kind::crossing, special_kind::resonance_1_6, special_kind::resonance_1_3, special_kind::beta2_zero}, special_kind_text)) return *k;
   fail(check_item::format, "unknown special point kind '" + t + "'");
 }
 box_outcome outcome_of(const std::string& t) {
-  for (box_outcome o : {box_outcome::stable, box_outcome::empty, box_outcome::special, box_outcome::undecided})
-    if (t == box_outcome_text(o)) return o;
+  if (const auto o = enum_of_text(t, std::array{box_outcome::stable, box_outcome::empty, box_outcome::special, box_outcome::undecided}, box_outcome_text)) return *o;
   fail(check_item::format, "unknown box outcome '" + t + "'");
 }
 

@@ -11,6 +11,7 @@
 #include "verify/chain_box.hpp"
 #include "model/first_approximation.hpp"
 #include "util/parallel.hpp"
+#include "util/enum_text.hpp"
 
 namespace diskcert::check_detail {
 
@@ -29,8 +30,7 @@ curve_box exact_curve_box(const json::value& b) {
 namespace {
 
 chain_kind kind_of(const std::string& k) {
-  for (chain_kind c : {chain_kind::border, chain_kind::resonance, chain_kind::delta_zero})
-    if (k == chain_kind_text(c)) return c;
+  if (const auto c = enum_of_text(k, std::array{chain_kind::border, chain_kind::resonance, chain_kind::delta_zero}, chain_kind_text)) return *c;
   fail(check_item::format, "unknown chain kind '" + k + "'");
 }
 

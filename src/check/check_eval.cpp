@@ -13,6 +13,7 @@
 #include "records/map_record.hpp"
 #include "check/derived.hpp"
 #include "util/input.hpp"
+#include "util/enum_text.hpp"
 #include <cmath>
 
 namespace diskcert::check_detail {
@@ -81,8 +82,7 @@ namespace {
 
 eval_route route_of(const json::value& doc) {
   const std::string t = need_string(doc, "route");  // required: the blocks a certificate carries are its route's
-  for (eval_route r : {eval_route::paper, eval_route::map, eval_route::both})
-    if (t == eval_route_text(r)) return r;
+  if (const auto r = enum_of_text(t, std::array{eval_route::paper, eval_route::map, eval_route::both}, eval_route_text)) return *r;
   fail(check_item::format, "unknown route '" + t + "' (paper, map or both)");
 }
 
@@ -171,8 +171,9 @@ void check_physical(const json::value& doc, int& items) {
   const json::value& in = need(doc, "inputs");
   const json::value& evd = need(doc, "evaluation");
   const std::string axis_text = need_string(in, "axis");
-  if (axis_text != "vertical" && axis_text != "horizontal") fail(check_item::format, "axis '" + axis_text + "'");
-  const spin_axis axis = axis_text == "vertical" ? spin_axis::vertical : spin_axis::horizontal;
+  const std::optional<spin_axis> parsed = enum_of_text(axis_text, std::array{spin_axis::vertical, spin_axis::horizontal}, spin_axis_text);
+  if (!parsed) fail(check_item::format, "axis '" + axis_text + "'");
+  const spin_axis axis = *parsed;
   if (evd.is_null()) fail(check_item::format, "no evaluation recorded");
   if (need_string(evd, "arithmetic") != interval_traits<imp>::name) fail(check_item::format, "physical evaluations are in MPFR intervals");
   precision_guard g(static_cast<mpfr_prec_t>(std::clamp<long long>(need_integer(evd, "precision_bits"), 2, 1 << 16)));

@@ -6,6 +6,7 @@
 #include "interval/decimal.hpp"
 #include "util/input.hpp"
 #include "verify/curve_certificate.hpp"
+#include "util/enum_text.hpp"
 
 namespace diskcert {
 
@@ -29,8 +30,7 @@ idouble exact_pair_of(const json::value& v, const std::string& key) {
   return idouble(lo, hi);
 }
 plane_kind kind_of(const std::string& k) {
-  for (int i = 0; i < 6; ++i)
-    if (k == plane_kind_text(static_cast<plane_kind>(i))) return static_cast<plane_kind>(i);
+  if (const auto x = enum_of_text(k, std::array{plane_kind::outside, plane_kind::stable, plane_kind::resonance, plane_kind::zero_curve, plane_kind::excluded, plane_kind::undecided}, plane_kind_text)) return *x;
   bad("unknown box kind '" + k + "'");
 }
 plane_box<idouble> box_of(const json::value& v) {

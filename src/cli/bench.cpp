@@ -5,22 +5,26 @@
 #include <chrono>
 #include <cstdio>
 #include <sstream>
+#include <type_traits>
 
 #include "certify/certify.hpp"
 #include "cli/cli.hpp"
 #include "interval/decimal.hpp"
 #include "map/map_route.hpp"
 #include "model/evaluate.hpp"
+#include "records/evaluation_record.hpp"
 
 namespace diskcert {
 
 namespace {
 
 struct bench_row {
-  std::string route, arithmetic;
+  eval_route route;
+  std::string arithmetic;
   int region;
   double median_ms, min_ms, radius_delta, radius_rho;
   int evaluations;
+  bool double_intervals;  // the row of double intervals (the ratios' base)
 };
 
 template <class I>
@@ -33,7 +37,7 @@ bench_row bench_one(const std::string& name, int l, const std::string& b_text, i
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(ms.begin(), ms.end());
-  return {"paper", name, l, ms[ms.size() / 2], ms.front(), radius_upper(*ev.delta), radius_upper(*ev.rho), ev.quad.evaluations};
+  return {eval_route::paper, name, l, ms[ms.size() / 2], ms.front(), radius_upper(*ev.delta), radius_upper(*ev.rho), ev.quad.evaluations, std::is_same_v<I, idouble>};
 }
 
 // The map route at the same point: a enclosed once (resonance.hpp), then the impact map's jets and
@@ -49,7 +53,7 @@ bench_row bench_one_map(const std::string& name, int l, const std::string& b_tex
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(ms.begin(), ms.end());
-  return {"map", name, l, ms[ms.size() / 2], ms.front(), radius_upper(*m.ev.delta), radius_upper(*m.ev.rho), 0};
+  return {eval_route::map, name, l, ms[ms.size() / 2], ms.front(), radius_upper(*m.ev.delta), radius_upper(*m.ev.rho), 0, std::is_same_v<I, idouble>};
 }
 
 }  // namespace
@@ -93,23 +97,26 @@ int bench_certify(const std::vector<std::string>& args, std::ostream& out) {
   return 0;
 }
 
+// --arith: both arithmetics, or one.
+enum class bench_arith { all, double_only, mpfr_only };
+const char* bench_arith_text(bench_arith a) { return a == bench_arith::all ? "all" : (a == bench_arith::double_only ? "double" : "mpfr"); }
+
 int cmd_bench(const std::vector<std::string>& args, std::ostream& out) {
   if (!args.empty() && args[0] == "extremes") return bench_extremes(std::vector<std::string>(args.begin() + 1, args.end()), out);
   if (!args.empty() && args[0] == "error") return bench_error(std::vector<std::string>(args.begin() + 1, args.end()), out);
   if (!args.empty() && args[0] == "certify") return bench_certify(std::vector<std::string>(args.begin() + 1, args.end()), out);
   const option_map o(args, {{"repeat", true}, {"arith", true}});
   const int repeat = static_cast<int>(parse_integer(o.get("repeat").value_or("21"), 1, 100000, "--repeat"));
-  const std::string arith = o.get("arith").value_or("all");
-  if (arith != "all" && arith != "double" && arith != "mpfr") throw usage_error("--arith must be all, double or mpfr");
+  const bench_arith arith = choice_option(o, "arith", std::array{bench_arith::all, bench_arith::double_only, bench_arith::mpfr_only}, bench_arith_text, bench_arith::all);
   // One point inside each published section (the paper's midpoints, as decimals).
   const std::vector<std::pair<int, std::string>> points = {{1, "1.22"}, {2, "0.626"}, {3, "0.42"}};
   std::vector<bench_row> rows;
   for (const auto& [l, b] : points) {
-    if (arith != "mpfr") {
+    if (arith != bench_arith::mpfr_only) {
       rows.push_back(bench_one<idouble>("double", l, b, repeat));
       rows.push_back(bench_one_map<idouble>("double", l, b, repeat));
     }
-    if (arith != "double") for (int bits : {128, 256}) {
+    if (arith != bench_arith::double_only) for (int bits : {128, 256}) {
       precision_guard g(bits);
       rows.push_back(bench_one<imp>("mpfr-" + std::to_string(bits), l, b, repeat));
       rows.push_back(bench_one_map<imp>("mpfr-" + std::to_string(bits), l, b, repeat));
@@ -121,13 +128,13 @@ int cmd_bench(const std::vector<std::string>& args, std::ostream& out) {
   s << "region  b      route  arithmetic   median_ms   min_ms  node_evals  radius(delta)  radius(rho)  ratio_to_double  map/paper\n";
   double base = 0, paper = 0;
   for (const auto& r : rows) {
-    if (r.arithmetic == "double" && r.route == "paper") base = r.median_ms;
-    if (r.route == "paper") paper = r.median_ms;
+    if (r.double_intervals && r.route == eval_route::paper) base = r.median_ms;
+    if (r.route == eval_route::paper) paper = r.median_ms;
     char ratio[32] = "";
-    if (r.route == "map" && paper > 0) std::snprintf(ratio, sizeof ratio, "%.3f", r.median_ms / paper);
+    if (r.route == eval_route::map && paper > 0) std::snprintf(ratio, sizeof ratio, "%.3f", r.median_ms / paper);
     char line[256];
     std::snprintf(line, sizeof line, "%-7d %-6s %-6s %-12s %9.3f %8.3f %11d %14.3e %12.3e %16.1f %10s\n", r.region,
-                  points[static_cast<size_t>(r.region - 1)].second.c_str(), r.route.c_str(), r.arithmetic.c_str(), r.median_ms, r.min_ms,
+                  points[static_cast<size_t>(r.region - 1)].second.c_str(), eval_route_text(r.route), r.arithmetic.c_str(), r.median_ms, r.min_ms,
                   r.evaluations, r.radius_delta, r.radius_rho, base > 0 ? r.median_ms / base : 0.0, ratio);
     s << line;
   }

@@ -35,10 +35,14 @@ namespace {
 
 using clock_type = std::chrono::steady_clock;
 
+// What a job of the ladder measures: the radii of delta and rho at the point, or one endpoint's bracket width.
+enum class ladder_quantity { point, left_end, right_end };
+const char* ladder_quantity_text(ladder_quantity q) { return q == ladder_quantity::point ? "point" : (q == ladder_quantity::left_end ? "left_end" : "right_end"); }
+
 struct ladder_job {
   int region = 0;
   int bits = 53;  // 53: double intervals
-  std::string quantity;  // delta, rho (point radius) or left_end, right_end (bracket width)
+  ladder_quantity quantity = ladder_quantity::point;
 };
 
 struct ladder_result {
@@ -120,20 +124,20 @@ using job_results = std::vector<std::pair<std::string, ladder_result>>;
 // One job of the ladder: the point's radii, or one endpoint's narrowest bracket.
 job_results run_job(const ladder_job& job, const bench_point& point, const bracket_pair& brackets, int repeat) {
   const int runs = job.bits >= 512 ? std::max(1, repeat / 2) : repeat;
-  if (job.quantity == "point") {
+  if (job.quantity == ladder_quantity::point) {
     std::pair<ladder_result, ladder_result> r;
     if (job.bits == 53) r = point_job<idouble>(job.region, point.second, runs);
     else { precision_guard g(job.bits); r = point_job<imp>(job.region, point.second, runs); }
     return {{"delta", r.first}, {"rho", r.second}};
   }
-  const int side = job.quantity == "left_end" ? 0 : 1;
+  const int side = job.quantity == ladder_quantity::left_end ? 0 : 1;
   const curve_fn kind = side == 0 ? curve_fn::left : curve_fn::right;
   const auto& [lo, hi] = brackets[static_cast<size_t>(side)];
   const int eruns = std::max(1, runs / 2);
   ladder_result r;
   if (job.bits == 53) r = endpoint_job<idouble>(job.region, kind, lo, hi, eruns);
   else { precision_guard g(job.bits); r = endpoint_job<imp>(job.region, kind, lo, hi, eruns); }
-  return {{job.quantity, r}};
+  return {{ladder_quantity_text(job.quantity), r}};
 }
 
 // The CSV, the text table and the plot's series of the results.
@@ -190,7 +194,7 @@ int bench_error(const std::vector<std::string>& args, std::ostream& out) {
   std::vector<ladder_job> jobs;
   for (const auto& [l, b] : points)
     for (int bits : ladder)
-      for (const char* q : {"point", "left_end", "right_end"}) jobs.push_back({l, bits, q});
+      for (ladder_quantity q : {ladder_quantity::point, ladder_quantity::left_end, ladder_quantity::right_end}) jobs.push_back({l, bits, q});
   std::vector<job_results> results(jobs.size());
   progress_line progress("diskcert bench error");
   std::atomic<int> done{0};

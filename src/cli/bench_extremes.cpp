@@ -25,6 +25,7 @@ namespace {
 
 struct extreme_case {
   std::string family, region, a, b;  // region empty for a point given by (a, b)
+  bool small_b = false;  // the b -> 0 family: delta (ab)^2 is reported too (its limit as b -> 0)
 };
 
 struct extreme_row {
@@ -53,7 +54,7 @@ bool fill_row(const extreme_case& c, extreme_row& row) {
   };
   rel(ev.delta, row.delta, row.rel_delta);
   rel(ev.rho, row.rho, row.rel_rho);
-  if (c.family == "b -> 0" && ev.delta && ev.a) {
+  if (c.small_b && ev.delta && ev.a) {
     const I x = *ev.delta * sq(*ev.a * b);
     row.extra = "delta (ab)^2 in [" + format_lower(x, 10) + ", " + format_upper(x, 10) + "]";
   }
@@ -103,7 +104,7 @@ int bench_extremes(const std::vector<std::string>& args, std::ostream& out) {
   const int threads = parse_threads(o);
   std::vector<extreme_case> cases;
   for (const char* b : {"1e-2", "1e-4", "1e-6", "1e-8"})
-    for (const char* l : {"1", "2", "3"}) cases.push_back({"b -> 0", l, "", b});
+    for (const char* l : {"1", "2", "3"}) cases.push_back({"b -> 0", l, "", b, true});
   for (const char* b : {"10", "100", "1000", "1e4", "1e5", "1e6"})
     for (const char* l : {"1", "2", "3"}) cases.push_back({"b -> infinity", l, "", b});
   for (const char* l : {"10", "20", "50"})

@@ -31,11 +31,8 @@ certify_options parse_certify_options(const option_map& o) {
     std::tie(c.range_lo, c.range_hi) = parse_b_range(r.substr(0, comma), r.substr(comma + 1), "--range", 1e300, true);
   }
   if (o.has("endpoints-only")) c.whole_curve = false;
-  if (o.has("large-b-route")) {
-    const std::string r = *o.get("large-b-route");
-    if (r == "paper") c.map_boxes_from = std::numeric_limits<double>::infinity();
-    else if (r != "map") throw usage_error("--large-b-route must be map or paper, got '" + r + "'");
-  }
+  if (choice_option(o, "large-b-route", std::array{box_route::map, box_route::paper}, box_route_text, box_route::map) == box_route::paper)
+    c.map_boxes_from = std::numeric_limits<double>::infinity();
   c.higher_order = o.has("higher-order");
   if (o.has("witness")) {
     const auto w = witness_of(*o.get("witness"));
@@ -62,8 +59,7 @@ int certify_exit_code(const certify_result& r) { return r.whole_curve && !r.whol
 int cmd_certify(const std::vector<std::string>& args, std::ostream& out) {
   const option_map o(args, {{"region", true}, {"width", true}, {"format", true}, {"range", true}, {"endpoints-only", false}, {"published", true}, {"threads", true}, {"tol", true}, {"digits", true}, {"witness", true}, {"higher-order", false}, {"large-b-route", true}});
   apply_digits(o);
-  const std::string format = o.get("format").value_or("text");
-  if (format != "json" && format != "md" && format != "text") throw usage_error("--format must be json, md or text, got '" + format + "'");
+  const output_format format = format_option(o, std::array{output_format::json, output_format::md, output_format::text}, output_format::text);
   certify_options c = parse_certify_options(o);
   progress_line progress("diskcert certify");
   if (progress.enabled()) c.progress = [&](const std::string& m) { progress(m); };
@@ -71,8 +67,8 @@ int cmd_certify(const std::vector<std::string>& args, std::ostream& out) {
   const certify_result r = certify_region(c);
   progress.clear();
   std::string rendered;
-  if (format == "json") rendered = certify_json(r).dump() + "\n";
-  else if (format == "md") rendered = certify_markdown(r) + "\n" + provenance_markdown();
+  if (format == output_format::json) rendered = certify_json(r).dump() + "\n";
+  else if (format == output_format::md) rendered = certify_markdown(r) + "\n" + provenance_markdown();
   else rendered = certify_text(r);
   out << rendered;
   return certify_exit_code(r);

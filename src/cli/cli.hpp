@@ -8,6 +8,8 @@
 // "outside this release"); 6 an input/output error (a file that cannot be written, a full disk); 7 a certificate
 // item fails (check, plane merge).
 #include <functional>
+#include <array>
+#include <cstddef>
 #include <map>
 #include <optional>
 #include <ostream>
@@ -18,6 +20,7 @@
 
 #include "util/input.hpp"
 #include "check/checker.hpp"
+#include "util/enum_text.hpp"
 
 namespace diskcert {
 
@@ -34,6 +37,27 @@ public:
 private:
   std::map<std::string, std::string> values_;
 };
+
+// An option whose value is one of a few names, parsed once into its enumeration (control flow then
+// reads the value, never the string): the value among `allowed` whose text is the option's, `fallback`
+// when the option is absent, else usage_error "--NAME must be A, B or C, got 'x'" (in the order of `allowed`).
+template <class E, std::size_t N>
+E choice_option(const option_map& o, const std::string& name, const std::array<E, N>& allowed, const char* (*text)(E), E fallback) {
+  const std::optional<std::string> v = o.get(name);
+  if (!v) return fallback;
+  if (const std::optional<E> e = enum_of_text(*v, allowed, text)) return *e;
+  std::string names;
+  for (std::size_t i = 0; i < N; ++i) names += (i == 0 ? "" : (i + 1 == N ? " or " : ", ")) + std::string(text(allowed[i]));
+  throw usage_error("--" + name + " must be " + names + ", got '" + *v + "'");
+}
+
+// --format: text for people, JSON (the certificate), Markdown.
+enum class output_format { text, json, md };
+inline const char* output_format_text(output_format f) { return f == output_format::text ? "text" : (f == output_format::json ? "json" : "md"); }
+template <std::size_t N>
+output_format format_option(const option_map& o, const std::array<output_format, N>& allowed, output_format fallback) {
+  return choice_option(o, "format", allowed, output_format_text, fallback);
+}
 
 // --threads N (1..256; default: every core).  Results never depend on it.
 int parse_threads(const option_map& o);

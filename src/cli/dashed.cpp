@@ -20,8 +20,7 @@ int cmd_dashed(const std::vector<std::string>& args, std::ostream& out) {
   if (!o.has("region")) throw usage_error("dashed: --region L is required");
   dashed_options d;
   d.region = static_cast<int>(parse_integer(*o.get("region"), 1, 12, "--region (this release follows the delta = 0 curves of regions 1 to 12)"));
-  const std::string format = o.get("format").value_or("text");
-  if (format != "json" && format != "md" && format != "text") throw usage_error("--format must be json, md or text, got '" + format + "'");
+  const output_format format = format_option(o, std::array{output_format::json, output_format::md, output_format::text}, output_format::text);
   d.threads = parse_threads(o);
   d.cells = static_cast<int>(parse_integer(o.get("cells").value_or("160"), 4, 4096, "--cells"));
   d.b_max = parse_decimal(o.get("b-max").value_or("2.5"), 0.1, std::nextafter(20.0, 21.0), "--b-max");
@@ -36,8 +35,8 @@ int cmd_dashed(const std::vector<std::string>& args, std::ostream& out) {
     write_into(*o.get("out"), name + ".json", dashed_json(r).dump(-1) + "\n");
     write_into(*o.get("out"), name + ".md", dashed_markdown(r));
   }
-  if (format == "json") out << dashed_json(r).dump() << "\n";
-  else if (format == "md") out << dashed_markdown(r);
+  if (format == output_format::json) out << dashed_json(r).dump() << "\n";
+  else if (format == output_format::md) out << dashed_markdown(r);
   else out << dashed_text(r);
   return r.verdict_along_curve == stability::stable ? 0 : 5;
 }

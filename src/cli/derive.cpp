@@ -22,10 +22,9 @@ int cmd_derive(const std::vector<std::string>& args, std::ostream& out) {
   d.precision_bits = static_cast<int>(parse_integer(o.get("prec").value_or("128"), 53, 4096, "--prec"));
   const std::string tol = o.get("tol").value_or(d.precision_bits == 53 ? "1e-9" : "1e-25");
   d.tolerance = parse_decimal(tol, 0, 1, "--tol");
-  const std::string format = o.get("format").value_or("md");
-  if (format != "md" && format != "json") throw usage_error("--format must be md or json");
+  const output_format format = format_option(o, std::array{output_format::md, output_format::json}, output_format::md);
   const derivation_result r = check_derivation(d);
-  out << (format == "json" ? derivation_json(r).dump() + "\n" : derivation_markdown(r));
+  out << (format == output_format::json ? derivation_json(r).dump() + "\n" : derivation_markdown(r));
   return r.undecided > 0 ? 5 : 0;
 }
 

@@ -85,8 +85,8 @@ std::string tolerance_text(const json::value& t) {
 }
 
 template <class I>
-std::string render_eval(const eval_run<I>& r, const option_map& o, unsigned want, const std::string& format, const json::object& tol_info) {
-  if (format == "json")
+std::string render_eval(const eval_run<I>& r, const option_map& o, unsigned want, output_format format, const json::object& tol_info) {
+  if (format == output_format::json)
     return evaluation_json(r.ev, want, *o.get("b"), r.a_text, r.seconds, tol_info).dump() + "\n";
   return evaluation_text(r.ev, want, r.seconds) + tolerance_text(json::value(tol_info));
 }
@@ -95,20 +95,20 @@ constexpr unsigned map_quantities = map_route_quantities;
 
 // --route map or both: the map route alone, or beside the paper route with routes_agree.
 template <class I>
-std::string render_routes(const option_map& o, unsigned want, const std::string& format, bool both, bool& agree) {
+std::string render_routes(const option_map& o, unsigned want, output_format format, bool both, bool& agree) {
   const auto t0 = std::chrono::steady_clock::now();
   const point_request req = request_of(o, want);
   const map_evaluation<I> m = evaluate_map_request<I>(req);
   const double map_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   agree = true;
   if (!both) {
-    if (format == "json")
+    if (format == output_format::json)
       return evaluation_json(m.ev, want & map_quantities, req.b_text, req.a_text, map_seconds, {}, json::object{{"map", map_json(m)}}, eval_route::map).dump() + "\n";
     return evaluation_text(m.ev, want & map_quantities, map_seconds) + map_text(m);
   }
   const eval_run<I> p = compute_eval<I>(o, want);
   agree = routes_agree(p.ev, m.ev);
-  if (format == "json")
+  if (format == output_format::json)
     return evaluation_json(p.ev, want, req.b_text, req.a_text, p.seconds, {},
                            json::object{{"map", map_json(m)}, {"map_seconds", map_seconds}, {"routes_agree", agree}}, eval_route::both)
                .dump() +
@@ -131,23 +131,21 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out) {
   apply_digits(o);
   if (!o.has("b")) throw usage_error("--b is required");
   if (o.has("region") == o.has("a")) throw usage_error("give exactly one of --region L (a point of the resonance curve) or --a A");
-  const std::string format = o.get("format").value_or("text");
-  if (format != "json" && format != "text") throw usage_error("--format must be json or text, got '" + format + "'");
-  const bool map_only = o.get("route").value_or("paper") == "map";
+  const output_format format = format_option(o, std::array{output_format::json, output_format::text}, output_format::text);
+  const eval_route route = choice_option(o, "route", std::array{eval_route::paper, eval_route::map, eval_route::both}, eval_route_text, eval_route::paper);
+  const bool map_only = route == eval_route::map;
   const unsigned want = o.has("only") ? parse_only(*o.get("only")) : (map_only ? map_quantities : static_cast<unsigned>(q_all));
   const long start_bits = o.has("prec") ? parse_integer(*o.get("prec"), 64, 4096, "--prec") : 53;
-  const std::string route = o.get("route").value_or("paper");
-  if (route != "paper" && route != "map" && route != "both") throw usage_error("--route must be paper, map or both, got '" + route + "'");
   std::string rendered;
-  if (route != "paper") {
-    if (o.has("tol")) throw usage_error("--tol applies to the paper route only; give --prec with --route " + route);
-    if (route == "map" && (want & ~map_quantities)) throw usage_error("--route map gives a, A, abs_A, lambda, delta and rho only");
+  if (route != eval_route::paper) {
+    if (o.has("tol")) throw usage_error(std::string("--tol applies to the paper route only; give --prec with --route ") + eval_route_text(route));
+    if (route == eval_route::map && (want & ~map_quantities)) throw usage_error("--route map gives a, A, abs_A, lambda, delta and rho only");
     bool agree = true;
     if (start_bits > 53) {
       precision_guard g(start_bits);
-      rendered = render_routes<imp>(o, want, format, route == "both", agree);
+      rendered = render_routes<imp>(o, want, format, route == eval_route::both, agree);
     } else {
-      rendered = render_routes<idouble>(o, want, format, route == "both", agree);
+      rendered = render_routes<idouble>(o, want, format, route == eval_route::both, agree);
     }
     out << rendered;
     if (!agree) throw std::runtime_error("the paper route and the map route give disjoint enclosures (a defect in one of them)");
@@ -183,7 +181,7 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out) {
       ladder.push_back(json::object{{"precision_bits", bits}, {"log2_worst_radius_estimate", w}, {"seconds", r.seconds}});
       met = within;
       if (met) stopped = tolerance_stop_text(true, tol_text, bits);
-      render_last = [&o, want, &format, r, bits](const json::object& info) {
+      render_last = [&o, want, format, r, bits](const json::object& info) {
         precision_guard g(bits);
         return render_eval(r, o, want, format, info);
       };

@@ -89,10 +89,8 @@ int cmd_physical(const std::vector<std::string>& args, std::ostream& out) {
   for (const char* k : {"radius", "spin", "axis", "height"})
     if (!o.has(k)) missing += std::string(missing.empty() ? "" : ", ") + "--" + k;
   if (!missing.empty()) throw usage_error("missing " + missing + " (see diskcert physical --help)");
-  const std::string axis = o.get("axis").value_or("");
-  if (axis != "vertical" && axis != "horizontal") throw usage_error("--axis must be vertical or horizontal");
-  const std::string format = o.get("format").value_or("text");
-  if (format != "text" && format != "json") throw usage_error("--format must be text or json");
+  const spin_axis axis = choice_option(o, "axis", std::array{spin_axis::vertical, spin_axis::horizontal}, spin_axis_text, spin_axis::vertical);  // required (above)
+  const output_format format = format_option(o, std::array{output_format::text, output_format::json}, output_format::text);
   const int bits = static_cast<int>(parse_integer(o.get("prec").value_or("128"), 64, 4096, "--prec"));
   precision_guard guard(bits);
   const imp R = positive_input(o, "radius"), W = positive_input(o, "spin"), H = positive_input(o, "height");
@@ -100,7 +98,7 @@ int cmd_physical(const std::vector<std::string>& args, std::ostream& out) {
   imp g;
   try { g = parse_interval<imp>(g_text); } catch (const std::invalid_argument& e) { throw usage_error(std::string("--g: ") + e.what()); }
   if (!(g.lower() > 0)) throw usage_error("--g must be > 0");
-  const physical_point<imp> pp = physical_parameters(R, W, axis == "vertical" ? spin_axis::vertical : spin_axis::horizontal, H, g);
+  const physical_point<imp> pp = physical_parameters(R, W, axis, H, g);
   const imp& a = pp.a;
   const imp& b = pp.b;
 
@@ -122,15 +120,15 @@ int cmd_physical(const std::vector<std::string>& args, std::ostream& out) {
   if (ev && ev->lambda) flagged_points_near(*ev, a, b, flagged, ftext);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ostringstream s;
-  if (format == "json") {
+  if (format == output_format::json) {
     // the nearest flagged points are a search's findings, not rechecked: text output only
-    const physical_inputs in{*o.get("radius"), *o.get("spin"), axis, *o.get("height"), g_text};
-    const json::value j = ev ? physical_json(in, axis == "vertical" ? spin_axis::vertical : spin_axis::horizontal, pp, *ev, seconds)
-                             : json::object{{"inputs", physical_inputs_json(in)}, {"mapping", physical_mapping_text(axis == "vertical" ? spin_axis::vertical : spin_axis::horizontal)}, {"a", enclosure_json(a)}, {"b", enclosure_json(b)}, {"verdict", stability_text(verdict)},
+    const physical_inputs in{*o.get("radius"), *o.get("spin"), spin_axis_text(axis), *o.get("height"), g_text};
+    const json::value j = ev ? physical_json(in, axis, pp, *ev, seconds)
+                             : json::object{{"inputs", physical_inputs_json(in)}, {"mapping", physical_mapping_text(axis)}, {"a", enclosure_json(a)}, {"b", enclosure_json(b)}, {"verdict", stability_text(verdict)},
                                             {"verdict_reason", reason}, {"plain", plain}, {"evaluation", nullptr}, {"seconds", seconds}};
     s << json::value(j).dump() << "\n";
   } else {
-    s << "diskcert physical: " << axis << " spin axis, R = " << *o.get("radius") << " m, spin = " << *o.get("spin") << " rad/s, h = " << *o.get("height")
+    s << "diskcert physical: " << spin_axis_text(axis) << " spin axis, R = " << *o.get("radius") << " m, spin = " << *o.get("spin") << " rad/s, h = " << *o.get("height")
       << " m, g = " << g_text << " m/s^2\n"
       << "  a = " << enclosure_display(a) << "\n  b = " << enclosure_display(b) << "\n";
     if (ev) s << evaluation_text(*ev, q_all, seconds);

@@ -50,15 +50,11 @@ plane_options parse_plane_options(const option_map& o) {
   return po;
 }
 
-std::string checked_format(const option_map& o) {
-  const std::string format = o.get("format").value_or("text");
-  if (format != "text" && format != "json" && format != "md") throw usage_error("--format must be text, json or md, got '" + format + "'");
-  return format;
-}
+output_format checked_format(const option_map& o) { return format_option(o, std::array{output_format::text, output_format::json, output_format::md}, output_format::text); }
 
-std::string rendered(const plane_result& r, const std::string& format) {
-  if (format == "json") return plane_json(r, false).dump() + "\n";
-  if (format == "md") return plane_markdown(r) + "\n" + provenance_markdown();
+std::string rendered(const plane_result& r, output_format format) {
+  if (format == output_format::json) return plane_json(r, false).dump() + "\n";
+  if (format == output_format::md) return plane_markdown(r) + "\n" + provenance_markdown();
   return plane_text(r);
 }
 
@@ -78,7 +74,7 @@ struct merge_target {
   std::string path;
 };
 
-int merge_and_print(std::vector<plane_result> tiles, const std::optional<merge_target>& target, const std::string& format, int threads, std::ostream& out) {
+int merge_and_print(std::vector<plane_result> tiles, const std::optional<merge_target>& target, output_format format, int threads, std::ostream& out) {
   const plane_merge_result m = plane_merge(std::move(tiles), threads);
   if (!m.ok()) {
     std::ostringstream why;
@@ -108,7 +104,7 @@ int cmd_plane_merge(const std::vector<std::string>& args, std::ostream& out) {
   const std::string dir = args[1];
   const option_map o(std::vector<std::string>(args.begin() + 2, args.end()), {{"out", true}, {"format", true}, {"threads", true}});
   const int threads = parse_threads(o);
-  const std::string format = checked_format(o);
+  const output_format format = checked_format(o);
   if (!std::filesystem::is_directory(dir)) throw usage_error("plane merge: '" + dir + "' is not a directory");
   const std::regex name(R"(plane_region[0-9]+_tile[0-9]+of[0-9]+\.json)");
   std::vector<std::filesystem::path> files;
@@ -129,7 +125,7 @@ plane_tile_driver& tile_driver() {
 // Under a tile driver: the run split into --tiles N (default: one tile per column), each tile's
 // certificate computed where the driver puts it; on the process that gets them all, each written to
 // --out DIR (if given) as plane_regionL_tileIofN.json and the set merged as plane merge does.
-int run_driven(plane_options po, const option_map& o, const std::string& format, std::ostream& out) {
+int run_driven(plane_options po, const option_map& o, output_format format, std::ostream& out) {
   if (o.has("tile")) throw usage_error("--tile I is for one tile run alone; under an MPI launcher the tiles are handed out (give --tiles N only)");
   po.tiles = o.has("tiles") ? static_cast<int>(parse_integer(*o.get("tiles"), 1, 100000, "--tiles")) : 32;
   const int merge_threads = parse_threads(o);  // the merge proves every box again: every core (or --threads) of the merging process
@@ -160,7 +156,7 @@ int cmd_plane(const std::vector<std::string>& args, std::ostream& out) {
   if (!args.empty() && args[0] == "merge") return cmd_plane_merge(args, out);
   const option_map o(args, {{"region", true}, {"eta", true}, {"b-min", true}, {"b-max", true}, {"threads", true}, {"format", true},
                             {"out", true}, {"max-boxes", true}, {"tiles", true}, {"tile", true}});
-  const std::string format = checked_format(o);
+  const output_format format = checked_format(o);
   if (tile_driver()) return run_driven(parse_plane_set(o), o, format, out);
   plane_options po = parse_plane_options(o);
   if (o.has("out")) prepare_output_dir(*o.get("out"));  // before the work

@@ -175,8 +175,7 @@ int cmd_simulate(const std::vector<std::string>& args, std::ostream& out) {
   so.directions = static_cast<int>(parse_integer(o.get("directions").value_or("24"), 1, 1000, "--directions"));
   if (o.has("sweep")) return simulate_sweep_command(o, so, out);
   so.b = parse_decimal(*o.get("b"), 1e-300, 1e300, "--b");
-  const std::string format = o.get("format").value_or("text");
-  if (format != "text" && format != "json") throw usage_error("--format must be text or json, got '" + format + "'");
+  const output_format format = format_option(o, std::array{output_format::text, output_format::json}, output_format::text);
   if (o.has("out")) prepare_output_dir(*o.get("out"));  // before the work
   const simulation_result r = simulate_map(so);
   if (o.has("out")) {
@@ -184,7 +183,7 @@ int cmd_simulate(const std::vector<std::string>& args, std::ostream& out) {
     write_into(*o.get("out"), "simulation.svg", simulation_svg(r));
     write_into(*o.get("out"), "simulation.json", simulation_json(r).dump() + "\n");
   }
-  if (format == "json") {
+  if (format == output_format::json) {
     out << simulation_json(r).dump() << "\n";
     return 0;
   }

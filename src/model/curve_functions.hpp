@@ -14,15 +14,21 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "roots/decide.hpp"
 #include "model/curve_jet.hpp"
 #include "model/evaluate.hpp"
+#include "util/enum_text.hpp"
 
 namespace diskcert {
 
 enum class curve_fn { left = 0, right = 1, delta = 2 };
 inline const char* curve_fn_name(curve_fn f) { return f == curve_fn::left ? "left" : (f == curve_fn::right ? "right" : "delta_zero"); }
+// A section's side as written ("left" or "right"), or nullopt.
+inline std::optional<curve_fn> curve_side_of(std::string_view t) {
+  return enum_of_text(t, std::array{curve_fn::left, curve_fn::right}, curve_fn_name);
+}
 inline const char* curve_fn_formula(curve_fn f) {
   return f == curve_fn::left ? "delta + rho" : (f == curve_fn::right ? "delta - rho" : "delta");
 }

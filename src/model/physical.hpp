@@ -11,6 +11,7 @@
 namespace diskcert {
 
 enum class spin_axis { vertical, horizontal };
+inline const char* spin_axis_text(spin_axis a) { return a == spin_axis::vertical ? "vertical" : "horizontal"; }
 
 template <class I>
 struct physical_point {

@@ -11,6 +11,7 @@
 #include "interval/decimal.hpp"
 #include "model/first_approximation.hpp"
 #include "util/input.hpp"
+#include "util/enum_text.hpp"
 
 namespace diskcert {
 
@@ -45,6 +46,10 @@ const char* claim_outcome_text(claim_outcome o) {
     case claim_outcome::undecided: return "undecided";
   }
   return "";
+}
+
+std::optional<claim_outcome> claim_outcome_of(std::string_view t) {
+  return enum_of_text(t, std::array{claim_outcome::certified, claim_outcome::refuted, claim_outcome::undecided}, claim_outcome_text);
 }
 
 claim parse_claim(const std::string& path) {
@@ -91,8 +96,9 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
     } else if (key == "region") {
       try { c.region = static_cast<int>(parse_integer(val, 1, max_region, "region")); } catch (const input_error& e) { throw bad(e.what()); }
     } else if (key == "side") {
-      if (val != "left" && val != "right") throw bad("side must be left or right");
-      c.side = val == "left" ? curve_fn::left : curve_fn::right;
+      const std::optional<curve_fn> side = curve_side_of(val);
+      if (!side) throw bad("side must be left or right");
+      c.side = *side;
     } else if (key == "published") {
       for (const auto& w : words)
         if (!is_printed_value(w)) throw bad("published value '" + w + "' is not a plain decimal as printed (digits, one point, digits: no sign, exponent or leading zero)");
@@ -277,7 +283,7 @@ claim_verdict judge_end_stability(const claim& c, const certify_result& r) {
   const higher_order_result& h = *root->higher_order;
   check(std::string("a unique zero of ") + curve_fn_formula(root->kind) + " in the bracket [" + decimal_down(root->lo, 20) + ", " + decimal_up(root->hi, 20) + "]", "yes");
   check(h.criterion + " over the whole bracket (order " + std::to_string(h.order) + ")", "[" + h.value_lo + ", " + h.value_hi + "]");
-  check("sign of beta1 (h22 = 2 a delta)", h.beta1_sign);
+  check("sign of beta1 (h22 = 2 a delta)", beta1_sign_text(h));
   check("sgn(beta1) Delta6 > 0: stable; < 0: unstable", stability_text(h.verdict));
   if (h.verdict != stability::stable && h.verdict != stability::unstable) {
     v.outcome = claim_outcome::undecided;
@@ -325,7 +331,7 @@ claim_verdict judge_curve_claim(const claim& c, const certify_result& r) {
   }
   if (!r.whole_curve_certified) {
     v.outcome = claim_outcome::undecided;
-    v.reasons.push_back(std::to_string(r.undecided.size()) + " undecided boxes on the range; " + r.structure_note);
+    v.reasons.push_back(std::to_string(r.undecided.size()) + " undecided boxes on the range; " + structure_note(r));
     return v;
   }
   check("whole curve on the range decided box by box", "yes (" + std::to_string(r.boxes) + " boxes)");

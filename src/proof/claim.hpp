@@ -23,7 +23,9 @@
 // Outcomes: certified (the printed statement holds, to its printed digits), refuted (it does not;
 // the certified truth is reported beside it), undecided (the certificate does not decide).  A
 // verdict that holds only at sample points says so in its scope.
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "verify/curve_certificate.hpp"
@@ -71,6 +73,7 @@ std::string derivation_job_key(const claim& c);
 
 enum class claim_outcome { certified, refuted, undecided };
 const char* claim_outcome_text(claim_outcome o);
+std::optional<claim_outcome> claim_outcome_of(std::string_view t);  // the inverse of claim_outcome_text
 
 struct claim_check {
   std::string what, result;

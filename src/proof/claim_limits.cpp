@@ -1,6 +1,7 @@
 #include "proof/claim_limits.hpp"
 
 #include "interval/decimal.hpp"
+#include "util/enum_text.hpp"
 
 namespace diskcert {
 
@@ -16,6 +17,13 @@ const char* limit_kind_text(limit_kind k) {
     case limit_kind::identities: return "identities";
   }
   return "";
+}
+
+std::optional<limit_kind> limit_kind_of(std::string_view t) {
+  return enum_of_text(t,
+                      std::array{limit_kind::rest_of_curve, limit_kind::beyond_range, limit_kind::section_ends, limit_kind::off_curve, limit_kind::model,
+                                 limit_kind::framework, limit_kind::between_samples, limit_kind::identities},
+                      limit_kind_text);
 }
 
 std::vector<claim_limit> claim_limits(const claim& c) {

@@ -1,7 +1,9 @@
 #pragma once
 // What a claim's certificate does not prove: a pure function of the claim (its kind, range, witness),
 // stated by every claim report and required equal by the checker.
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "proof/claim.hpp"
@@ -13,6 +15,7 @@ namespace diskcert {
 // the region, the model it rests on; for derivation claims, what lies between the sample points.
 enum class limit_kind { rest_of_curve, beyond_range, section_ends, off_curve, model, framework, between_samples, identities };
 const char* limit_kind_text(limit_kind k);  // the "kind" of each does_not_prove item
+std::optional<limit_kind> limit_kind_of(std::string_view t);  // its inverse
 struct claim_limit {
   limit_kind kind;
   std::string text;

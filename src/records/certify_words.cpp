@@ -48,7 +48,7 @@ json::object tail_words() {
 
 std::string end_criterion_text(const higher_order_result& h) {
   return "Delta6 = h33 - 2 sgn(h22) Re(h51 conj h40)/|h40| of the impact map's Lie normal form at 1:4, enclosed over the bracket in [" + h.value_lo +
-         ", " + h.value_hi + "], sgn(beta1) = " + h.beta1_sign +
+         ", " + h.value_hi + "], sgn(beta1) = " + beta1_sign_text(h) +
          (h.verdict == stability::stable ? ": sgn(beta1) Delta6 > 0, the normal form of the fourth iterate is sign-definite to order 6 (stable)"
                                          : ": sgn(beta1) Delta6 < 0, it changes sign on the directions where the fourth-order part vanishes (unstable)");
 }

@@ -65,7 +65,7 @@ json::value root_json(const certify_result& r, size_t i, bool with_published) {
                                                 {"value", c.higher_order->value_lo.empty() ? json::value(nullptr)
                                                                                            : json::value(json::object{{"lo", c.higher_order->value_lo}, {"hi", c.higher_order->value_hi}})},
                                                 {"order", c.higher_order->order},
-                                                {"beta1_sign", c.higher_order->beta1_sign},
+                                                {"beta1_sign", beta1_sign_text(*c.higher_order)},
                                                 {"verdict", stability_text(c.higher_order->verdict)},
                                                 {"note", c.higher_order->note}});
   if (c.map)
@@ -213,7 +213,7 @@ json::value certify_json(const certify_result& r) {
     und.push_back(json::object{{"lo", u.lo}, {"hi", u.hi}, {"b_exact", json::object{{"lo", exact_hex(u.b_lo)}, {"hi", exact_hex(u.b_hi)}}}, {"why", u.note}});
   o.emplace_back("undecided", und);
   o.emplace_back("boxes", boxes_json(r));
-  if (!r.structure_note.empty()) o.emplace_back("structure_note", r.structure_note);
+  if (r.structure != structure_status::fits) o.emplace_back("structure_note", structure_note(r));
   o.emplace_back("width", r.width);
   o.emplace_back("width_exact", exact_hex(mp_real(r.width)));  // the double the widths are checked against
   o.emplace_back("tolerance", tolerance_json(r));
@@ -258,7 +258,7 @@ std::string certify_text(const certify_result& r) {
     if (sec.cut()) s << "  a section is cut by the range's " << (!sec.left && !sec.right ? "start and end" : (!sec.left ? "start" : "end"))
                     << ": the range " << (!sec.left ? "starts" : "ends") << " inside it\n";
   for (const auto& u : r.undecided) s << "  UNDECIDED box [" << u.lo << ", " << u.hi << "]: " << u.note << "\n";
-  if (!r.structure_note.empty()) s << "  structure: " << r.structure_note << "\n";
+  if (r.structure != structure_status::fits) s << "  structure: " << structure_note(r) << "\n";
   if (!r.roots.empty()) {
     s << "precision: zeros refined in MPFR from " << r.start_bits << " bits (cap " << r.cap_bits << ") to width <= " << r.width;
     if (!r.tolerance.empty()) s << " (--tol " << r.tolerance << ")";
@@ -267,7 +267,7 @@ std::string certify_text(const certify_result& r) {
     for (const auto& c : r.roots)
       if (c.higher_order)
         s << "sixth-order test at the " << curve_fn_name(c.kind) << " end near " << decimal_down(c.lo, 10) << ": " << stability_text(c.higher_order->verdict)
-          << " (Delta6 in [" << c.higher_order->value_lo << ", " << c.higher_order->value_hi << "], sgn beta1 " << c.higher_order->beta1_sign << ")\n";
+          << " (Delta6 in [" << c.higher_order->value_lo << ", " << c.higher_order->value_hi << "], sgn beta1 " << beta1_sign_text(*c.higher_order) << ")\n";
   }
   s << "time: " << r.seconds << " s\n";
   return s.str();

@@ -25,11 +25,11 @@ std::string str(const json::value& v, const std::string& key) {
   const json::value* f = v.find(key);
   return f && f->as_string() ? *f->as_string() : "";
 }
-std::string yes_no(const json::value& v, const std::string& key) {
+std::optional<bool> flag(const json::value& v, const std::string& key) {
   const json::value* f = v.find(key);
-  if (!f || !f->as_bool()) return "undecided";
-  return *f->as_bool() ? "yes" : "no";
+  return f ? f->as_bool() : std::nullopt;
 }
+const char* yes_no(const std::optional<bool>& b) { return !b ? "undecided" : (*b ? "yes" : "no"); }
 
 // A bracket given by exact hexadecimal ends, to 16 digits rounded outward, common digits once.
 std::string bracket_of(const json::value& ex) {
@@ -43,14 +43,15 @@ void add_once(std::vector<std::string>& v, const std::string& s) {
 }
 
 void read_one(const json::value& doc, report_summary& s, std::set<std::string>& seen) {
-  const std::string verdict = str(doc, "verdict"), statement = str(doc, "statement");
-  add_once(verdict == "certified" ? s.certified : verdict == "refuted" ? s.refuted : s.undecided, statement + " (`" + str(doc, "claim") + "`)");
+  const std::optional<claim_outcome> verdict = claim_outcome_of(str(doc, "verdict"));
+  const std::string statement = str(doc, "statement");
+  add_once(verdict == claim_outcome::certified ? s.certified : verdict == claim_outcome::refuted ? s.refuted : s.undecided, statement + " (`" + str(doc, "claim") + "`)");
   const json::value* cert = doc.find("certificate");
   const long region = cert && cert->find("region") && cert->find("region")->as_integer() ? *cert->find("region")->as_integer() : 0;
   if (const json::value* n = doc.find("does_not_prove"); n && n->as_array())
     for (const auto& l : *n->as_array()) {
-      const std::string kind = str(l, "kind");
-      if (kind == "beyond_range") s.whole_range_regions.insert(region);
+      const std::optional<limit_kind> kind = limit_kind_of(str(l, "kind"));
+      if (kind == limit_kind::beyond_range) s.whole_range_regions.insert(region);
       s.limits.push_back({region, kind, str(l, "text"), str(doc, "claim")});
     }
   const json::value* pubs = cert ? cert->find("published_checks") : nullptr;
@@ -67,7 +68,7 @@ void read_one(const json::value& doc, report_summary& s, std::set<std::string>& 
         if (const json::value* be = e.find("b_exact"); be && str(*be, "lo") == str(*ex, "lo") && str(*be, "hi") == str(*ex, "hi"))
           unique = e.find("unique") && e.find("unique")->as_bool().value_or(false);
     s.ends.push_back({region, str(p, "side"), str(p, "printed"), bracket_of(*ex) + (unique ? "" : " (existence only)"), str(p, "correctly_rounded"),
-                      yes_no(p, "published_correctly_rounded"), yes_no(p, "published_inside_section")});
+                      flag(p, "published_correctly_rounded"), flag(p, "published_inside_section")});
   }
 }
 
@@ -90,7 +91,7 @@ report_summary read_summary(const std::string& dir, const std::vector<std::strin
   // a region's "rest of the curve" is not a limit of the folder when a whole-range claim of that region is in it
   std::map<std::string, std::vector<std::string>> claims_of;  // each item's claims
   for (const auto& l : s.limits)
-    if (!(l.kind == "rest_of_curve" && s.whole_range_regions.count(l.region))) {
+    if (!(l.kind == limit_kind::rest_of_curve && s.whole_range_regions.count(l.region))) {
       add_once(s.not_proved, l.text);
       add_once(claims_of[l.text], l.claim);
     }
@@ -100,7 +101,7 @@ report_summary read_summary(const std::string& dir, const std::vector<std::strin
     g->texts.push_back(t);
   }
   std::map<long, int> inside;
-  for (const auto& e : s.ends) inside[e.region] += e.inside_section == "yes" ? 1 : 0;
+  for (const auto& e : s.ends) inside[e.region] += e.inside_section.value_or(false) ? 1 : 0;
   for (const auto& [r, n] : inside)
     if (n == 2) s.inner_regions.push_back(r);
   return s;
@@ -114,7 +115,7 @@ std::string summary_markdown(const report_summary& s) {
           "|---|---|---|---|---|---|---|\n";
     for (const auto& e : s.ends)
       md << "| " << e.region << " | " << e.side << " | " << md_cell(e.printed) << " | " << md_cell(e.certified) << " | " << md_cell(e.rounded) << " | "
-         << md_cell(e.correctly_rounded) << " | " << md_cell(e.inside_section) << " |\n";
+         << md_cell(yes_no(e.published_correctly_rounded)) << " | " << md_cell(yes_no(e.inside_section)) << " |\n";
     md << "\n";
     if (!s.inner_regions.empty()) {
       md << "**Finding:** in region" << (s.inner_regions.size() > 1 ? "s" : "");

@@ -2,16 +2,19 @@
 // The summary a report opens with (index.md / index.html), read from the claim reports in a folder:
 // the certified ends beside the printed ones, what the comparison finds, and what is certified,
 // refuted, undecided and not proved.
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
+
+#include "proof/claim_limits.hpp"
 
 namespace diskcert {
 
 struct summary_end {
   long region = 0;
   std::string side, printed, certified, rounded;  // certified: the bracket, common digits once
-  std::string correctly_rounded, inside_section;  // "yes" | "no" | "undecided"
+  std::optional<bool> published_correctly_rounded, inside_section;  // the printed value correctly rounded?  inside the section?  (unset: undecided)
 };
 
 struct report_summary {
@@ -23,7 +26,8 @@ struct report_summary {
   // as read: every item with its claim's region and kind, and the regions with a whole-range claim
   struct limit_item {
     long region;
-    std::string kind, text, claim;
+    std::optional<limit_kind> kind;  // unset: a kind this reader does not know
+    std::string text, claim;
   };
   // not_proved grouped by claim: each group the claims (in folder order) that share exactly these items,
   // each item once, in the order first read

@@ -3,13 +3,16 @@
 // sections, the state at the range's ends, published comparisons) and the structure read off it
 // (structure.cpp): shared by the search that writes it (certify/certify.hpp) and the checker that
 // proves it again (check/).  No search here.
+#include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "model/curve_functions.hpp"
 #include "verify/small_b_tail.hpp"
 #include "interval/mp_real.hpp"
+#include "util/enum_text.hpp"
 #include "util/input.hpp"
 
 namespace diskcert {
@@ -32,12 +35,7 @@ std::string default_published_path();
 // over the bracket) are the paper route's in every case.
 enum class witness { paper, map, both };
 inline const char* witness_text(witness w) { return w == witness::paper ? "paper" : (w == witness::map ? "map" : "both"); }
-inline std::optional<witness> witness_of(const std::string& s) {
-  if (s == "paper") return witness::paper;
-  if (s == "map") return witness::map;
-  if (s == "both") return witness::both;
-  return std::nullopt;
-}
+inline std::optional<witness> witness_of(std::string_view s) { return enum_of_text(s, std::array{witness::paper, witness::map, witness::both}, witness_text); }
 inline bool needs_paper(witness w) { return w != witness::map; }
 inline bool needs_map(witness w) { return w != witness::paper; }
 
@@ -76,10 +74,13 @@ struct higher_order_result {
   int order = 6;
   std::string value_lo, value_hi;  // outward decimals; empty when not computed
   std::optional<imp> value;        // the enclosure itself (at the precision it was computed in)
-  std::string beta1_sign;          // "+" or "-": the sign of h22 = 2 a delta
+  std::optional<bool> beta1_positive;  // the sign of h22 = 2 a delta (certain); unset when not computed
   stability verdict = stability::undecided;
   std::string note;
 };
+
+// The sign of beta1 as certificates write it: "+", "-", or "" when not computed.
+inline const char* beta1_sign_text(const higher_order_result& h) { return !h.beta1_positive ? "" : (*h.beta1_positive ? "+" : "-"); }
 
 struct certified_root {
   curve_fn kind = curve_fn::left;  // left end (delta + rho = 0), right end (delta - rho = 0) or delta = 0
@@ -145,6 +146,10 @@ struct section {
   bool cut() const { return !left || !right; }
 };
 
+// Whether the zeros pair into sections that lead from the state at the range's lower end to the state at
+// its upper end, and (a whole curve) the boxes tile the range; else the first thing that does not fit.
+enum class structure_status { fits, unproved_zero, two_left_ends, right_without_left, range_end_undecided, zeros_do_not_lead, boxes_do_not_tile };
+
 struct certify_result {
   int region = 0, n = 0;
   witness witnesses = witness::paper;
@@ -164,7 +169,7 @@ struct certify_result {
   cover_check cover;                               // the decided and undecided boxes tile the range
   std::vector<published_check> published;
   std::vector<std::pair<std::string, double>> timings;
-  std::string structure_note;  // when the zeros do not pair into sections
+  structure_status structure = structure_status::fits;  // whether the zeros, the range ends and the cover fit together
   double seconds = 0;
   double width = 0;
   std::string tolerance;  // as requested, or empty
@@ -180,8 +185,14 @@ range_end_state motion_at(int l, const mp_real& b);
 // tail's verdict on (0, b1] (stable when certified, else undecided).
 range_end_state motion_at_range_lo(const certify_result& res);
 // Step 3 of certify_region: res.sections from res.roots (sorted) and, for a whole curve, the states at
-// the range's ends; returns a note if the zeros and those states do not fit together (empty if they do).
-std::string pair_sections(certify_result& res, bool whole_curve);
+// the range's ends; returns what does not fit (fits when they fit together).
+structure_status pair_sections(certify_result& res, bool whole_curve);
+// pair_sections into res.structure, then for a whole curve the cover (boxes_do_not_tile) and
+// whole_curve_certified: no box undecided, the cover tiles the range and the structure fits.  The one
+// rule of the search and the checker.
+void settle_structure(certify_result& res, bool whole_curve);
+// res.structure in words, as certificates carry it ("structure_note"; empty when it fits).
+std::string structure_note(const certify_result& res);
 // A value as a paper prints it: digits, optionally a point and digits; no sign, exponent or leading
 // zero (so its number of decimals, which the comparisons round to, is what is printed).
 bool is_printed_value(const std::string& t);

@@ -58,7 +58,7 @@ higher_order_result higher_order_decision(const imp& d6, bool beta1_positive, in
   h.value = d6;
   h.value_lo = format_lower(d6, digits);
   h.value_hi = format_upper(d6, digits);
-  h.beta1_sign = beta1_positive ? "+" : "-";
+  h.beta1_positive = beta1_positive;
   const imp s = beta1_positive ? d6 : -d6;
   h.verdict = verdict_of_sign(s);
   if (h.verdict == stability::undecided) h.note = "the enclosure of Delta6 contains 0: order 8 is needed";

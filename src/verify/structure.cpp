@@ -118,11 +118,12 @@ std::vector<published_endpoint> read_published(const std::string& path) {
     if (cols.size() != 4) throw bad("expected region,side,printed,source");
     published_endpoint p;
     try { p.region = std::stoi(cols[0]); } catch (...) { throw bad("region is not an integer"); }
-    p.side = cols[1] == "left" ? curve_fn::left : curve_fn::right;
     p.printed = cols[2];
     p.source = cols[3];
     if (p.region < 1) throw bad("region must be >= 1");
-    if (cols[1] != "left" && cols[1] != "right") throw bad("side must be left or right");
+    const std::optional<curve_fn> side = curve_side_of(cols[1]);
+    if (!side) throw bad("side must be left or right");
+    p.side = *side;
     if (!is_printed_value(p.printed)) throw bad("printed value is not a plain decimal as printed (digits, one point, digits: no sign, exponent or leading zero)");
     out.push_back(p);
   }
@@ -165,34 +166,34 @@ range_end_state motion_at_range_lo(const certify_result& res) {
   return motion_at(res.region, res.range_lo_exact);
 }
 
-std::string pair_sections(certify_result& res, bool whole_curve) {
-  std::string note;
+structure_status pair_sections(certify_result& res, bool whole_curve) {
+  structure_status note = structure_status::fits;
   bool inside = whole_curve && res.at_range_lo == range_end_state::unstable;
   std::optional<size_t> open;
   for (size_t i = 0; i < res.roots.size(); ++i) {
     const auto& r = res.roots[i];
     if (!(r.exists && r.unique)) {  // not a proved zero: it ends nothing, and a whole curve is then not decided
-      if (whole_curve) note = "a zero whose existence or uniqueness is not proved";
+      if (whole_curve) note = structure_status::unproved_zero;
       continue;
     }
     if (r.kind == curve_fn::left) {
-      if (inside && whole_curve) note = "two left ends without a right end between them";
+      if (inside && whole_curve) note = structure_status::two_left_ends;
       inside = true;
       open = i;
     } else if (r.kind == curve_fn::right) {
       if (inside) res.sections.push_back({open, i});
-      else if (whole_curve) note = "a right end without a left end before it";
+      else if (whole_curve) note = structure_status::right_without_left;
       inside = false;
       open.reset();
     }
   }
   if (whole_curve) {
     if (inside) res.sections.push_back({open, std::nullopt});
-    if (!note.empty()) return note;
+    if (note != structure_status::fits) return note;
     if (res.at_range_lo == range_end_state::undecided || res.at_range_hi == range_end_state::undecided)
-      note = "the state at an end of the range is not decided (an end of the range at or too near a zero)";
+      note = structure_status::range_end_undecided;
     else if (inside != (res.at_range_hi == range_end_state::unstable))
-      note = "the zeros do not lead from the state at the range's lower end to the state at its upper end";
+      note = structure_status::zeros_do_not_lead;
   } else if (open) {  // endpoints-only mode with a single left end: pair as printed
     for (size_t i = 0; i < res.roots.size(); ++i)
       if (res.roots[i].kind == curve_fn::right && res.roots[i].exists && res.roots[i].unique && res.roots[i].lo > res.roots[*open].hi) {
@@ -201,6 +202,27 @@ std::string pair_sections(certify_result& res, bool whole_curve) {
       }
   }
   return note;
+}
+
+void settle_structure(certify_result& res, bool whole_curve) {
+  res.structure = pair_sections(res, whole_curve);
+  if (!whole_curve) return;
+  if (!res.cover.ok()) res.structure = structure_status::boxes_do_not_tile;
+  res.whole_curve_certified = res.undecided.empty() && res.cover.ok() && res.structure == structure_status::fits;
+}
+
+std::string structure_note(const certify_result& res) {
+  switch (res.structure) {
+    case structure_status::fits: return "";
+    case structure_status::unproved_zero: return "a zero whose existence or uniqueness is not proved";
+    case structure_status::two_left_ends: return "two left ends without a right end between them";
+    case structure_status::right_without_left: return "a right end without a left end before it";
+    case structure_status::range_end_undecided: return "the state at an end of the range is not decided (an end of the range at or too near a zero)";
+    case structure_status::zeros_do_not_lead: return "the zeros do not lead from the state at the range's lower end to the state at its upper end";
+    case structure_status::boxes_do_not_tile:
+      return std::string("the boxes do not tile the range: ") + cover_status_text(res.cover.status) + " at box " + std::to_string(res.cover.index);
+  }
+  return "";
 }
 
 published_check compare_published(const published_endpoint& p, const certify_result& res) {

@@ -1,0 +1,172 @@
+// The numerical layer's guarantees that a one-line change could remove without anything else noticing:
+// integers from enclosures proved in range or refused, the quadrature's truncation term and its NaN
+// bound, disjoint Gauss-Legendre node boxes, the ddball exp radius bound, decimal rounding at any number
+// of digits and oversized decimals.  Each test fails when its guarantee is deleted (tests/mutation).
+#define BOOST_TEST_MODULE numerics
+#include <boost/test/unit_test.hpp>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "certify/certify.hpp"
+#include "interval/ddball.hpp"
+#include "interval/decimal.hpp"
+#include "interval/integers.hpp"
+#include "model/evaluate.hpp"
+#include "quadrature/validated_integral.hpp"
+#include "test_support.hpp"
+
+using namespace diskcert;
+using testing_support::mp;
+using testing_support::run;
+namespace fs = std::filesystem;
+
+// ---- integers from enclosures ---------------------------------------------------------------
+
+BOOST_AUTO_TEST_CASE(integers_are_proved_in_range_or_refused) {
+  const auto ints = [](double lo, double hi, long long a, long long b) { return integers_in(idouble(lo, hi), a, b, 4); };
+  BOOST_TEST((*ints(2.5, 3.5, 0, 10) == std::vector<long long>{3}));
+  BOOST_TEST((*ints(3, 3, 0, 10) == std::vector<long long>{3}));
+  BOOST_TEST(ints(3.1, 3.9, 0, 10)->empty());
+  BOOST_TEST((*ints(2.9, 4.1, 0, 10) == std::vector<long long>{3, 4}));
+  BOOST_TEST(!ints(9.5, 11.5, 0, 10));                 // 11 is out of range: refused, not dropped
+  BOOST_TEST(!ints(0x1p53, 0x1p53, 0, 1LL << 60));       // too large to place
+  BOOST_TEST(!ints(0, 100, 0, 1000));                   // too many
+  BOOST_TEST(*strict_floor_in(idouble(6.2, 6.7), 0, 10) == 6);
+  BOOST_TEST(!strict_floor_in(idouble(6, 6.7), 0, 10));    // touches the integer 6
+  BOOST_TEST(!strict_floor_in(idouble(6.5, 7.5), 0, 10));  // spans 7
+  BOOST_TEST(!strict_floor_in(idouble(12.5, 12.6), 0, 10));
+  precision_guard g(128);
+  BOOST_TEST(*strict_floor_in(parse_interval<imp>("6366197723.9"), 0, 1LL << 52) == 6366197723LL);
+}
+
+BOOST_AUTO_TEST_CASE(a_far_region_is_refused_not_wrapped) {
+  // a = 1e10 lies in region 6366197724: beyond the supported regions, refused with exit 2
+  BOOST_CHECK_THROW(evaluate_point<idouble>(parse_interval<idouble>("1e10"), parse_interval<idouble>("1e-13"), q_A | q_lambda), std::invalid_argument);
+  const auto r = run({"eval", "--a", "1e10", "--b", "1e-13", "--only", "A,lambda"});
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(r.out.empty());
+  BOOST_TEST(r.err.find("6366197724") != std::string::npos, r.err);
+  // the largest region still works, and its lambda lies in [(l-1)/2, l/2]
+  const int l = max_region;
+  precision_guard g(128);
+  const imp a_mid = (imp(l) - imp(0.5)) * constant_pi<imp>() / imp(2);  // the middle of strip l
+  const auto ev = evaluate_point<imp>(a_mid, parse_interval<imp>("1e-12"), q_A | q_lambda);
+  BOOST_TEST(ev.region == l);
+  BOOST_TEST_REQUIRE(ev.lambda.has_value());
+  BOOST_TEST((ev.lambda->lower() >= (imp(l - 1) / imp(2)).lower() && ev.lambda->upper() <= (imp(l) / imp(2)).upper()));
+  BOOST_TEST(run({"eval", "--a", "157078", "--b", "1e-9", "--only", "A,lambda"}).code == 0);  // region 100000
+  BOOST_TEST(run({"eval", "--a", "157081", "--b", "1e-9", "--only", "A,lambda"}).code == 2);  // region 100001
+}
+
+// ---- quadrature: the truncation term is what makes the enclosure valid at few nodes -----------
+
+BOOST_AUTO_TEST_CASE(truncation_term_is_needed_at_a_loose_tolerance) {
+  // int_0^2 cos(7 t) dt = sin(14)/7; at a tolerance of 2^-3 a few Gauss nodes leave an error far
+  // above rounding, which only the added [-E, E] covers
+  const auto f = [](const auto& t) { return std::array<std::decay_t<decltype(t)>, 1>{cos(t * idouble(7))}; };
+  quadrature_options opts;
+  opts.max_nodes = 8;
+  const auto res = integrate<idouble, 1>(f, idouble(0), idouble(2), {-3.0}, opts);
+  mp exact(300);
+  mpfr_set_ui(exact.v, 14, MPFR_RNDN);
+  mpfr_sin(exact.v, exact.v, MPFR_RNDN);
+  mpfr_div_ui(exact.v, exact.v, 7, MPFR_RNDN);
+  BOOST_TEST(testing_support::contains(res.value[0], exact.v));
+  BOOST_TEST(radius_upper(res.value[0]) > 1e-8);  // the regime where truncation dominates rounding
+  // the node sum alone (the same rule, no truncation term) misses the exact value
+  const gl_rule<idouble>& rule = gauss_legendre<idouble>(4);
+  idouble s(0);
+  for (int i = 0; i < rule.m; ++i) s += rule.weights[i] * cos((idouble(1) + rule.nodes[i]) * idouble(7));
+  BOOST_TEST(!testing_support::contains(s, exact.v));
+}
+
+BOOST_AUTO_TEST_CASE(nan_in_a_bound_is_never_dropped) {
+  // an integrand whose complex-box bound is NaN on every ellipse has no truncation bound: the
+  // quadrature must fail, not integrate with the NaN silently dropped by max()
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto f = [nan](const auto& t) {
+    using T = std::decay_t<decltype(t)>;
+    if constexpr (std::is_same_v<T, idouble>) return std::array<T, 1>{t};
+    else return std::array<T, 1>{T(idouble(nan, nan, true), idouble(0))};
+  };
+  quadrature_options opts;
+  opts.max_depth = 2;
+  BOOST_CHECK_THROW((integrate<idouble, 1>(f, idouble(0), idouble(1), {-20.0}, opts)), std::exception);
+  BOOST_TEST(!is_valid_enclosure(idouble(nan, 1.0, true)));
+  BOOST_TEST(!is_valid_enclosure(idouble(0.0, nan, true)));
+  BOOST_TEST(is_valid_enclosure(idouble(0.0, 1.0)));
+}
+
+BOOST_AUTO_TEST_CASE(gauss_legendre_node_boxes_must_be_disjoint) {
+  gl_rule<idouble> r = gauss_legendre<idouble>(6);
+  BOOST_CHECK_NO_THROW(verify_distinct_nodes(r));
+  r.nodes[2] = idouble(r.nodes[2].lower(), r.nodes[3].lower());  // touches the next box
+  BOOST_CHECK_THROW(verify_distinct_nodes(r), std::runtime_error);
+  r = gauss_legendre<idouble>(6);
+  r.nodes[5] = idouble(r.nodes[5].lower(), 1.0);  // reaches the end of [-1, 1]
+  BOOST_CHECK_THROW(verify_distinct_nodes(r), std::runtime_error);
+}
+
+BOOST_AUTO_TEST_CASE(ddball_exp_radius_bound_is_proved) {
+  // expm1_upper(r) >= e^r - 1 for r in [0, 1/2), including 0, subnormal and the upper end
+  std::mt19937_64 rng(testing_support::test_seed());
+  std::vector<double> rs = {0.0, 4.9e-324, 1e-310, 1e-300, 1e-16, 0x1p-53, 0.1, 0.25, 0.4999999999999999};
+  std::uniform_real_distribution<double> ex(-60, -1);
+  for (int i = 0; i < 2000; ++i) rs.push_back(std::exp2(ex(rng)) * 0.5);
+  mp e(200);
+  for (double r : rs) {
+    mpfr_set_d(e.v, r, MPFR_RNDN);
+    mpfr_expm1(e.v, e.v, MPFR_RNDU);
+    BOOST_TEST(mpfr_cmp_d(e.v, ddw::expm1_upper(r)) <= 0, "r = " << r);
+  }
+}
+
+// ---- decimal rounding for any number of digits ------------------------------------------------
+
+BOOST_AUTO_TEST_CASE(decimal_rounding_exact_beyond_27_digits) {
+  // a 70-digit decimal D, enclosed at 400 bits: its rounding to k digits is D cut at k digits
+  // (the digit after the cut is below 5) or incremented (above 5), for every k up to 60
+  const std::string D = "1.182374401234567890123456789012345678901234567890123456789012345678901";
+  precision_guard g(400);
+  const imp x = parse_interval<imp>(D);
+  for (int k = 1; k <= 60; ++k) {
+    const int next = D[2 + k] - '0';
+    if (next == 4 || next == 5) continue;  // too close to a tie to predict by one digit
+    std::string expect = D.substr(0, 2 + k);
+    if (next > 5) {  // increment the last digit (no carry in this D at the k tested)
+      if (expect.back() == '9') continue;
+      expect.back() = static_cast<char>(expect.back() + 1);
+    }
+    const auto got = round_decimals(x.lower(), x.upper(), k);
+    BOOST_TEST_REQUIRE(got.has_value());
+    BOOST_TEST(*got == expect, "k = " << k);
+  }
+}
+
+// ---- oversized decimals are bad input ---------------------------------------------------------
+
+BOOST_AUTO_TEST_CASE(oversized_decimals_are_bad_input) {
+  for (const auto& args : std::vector<std::vector<std::string>>{{"certify", "--region", "1", "--width", "1e-400"},
+                                                               {"certify", "--region", "1", "--tol", "1e-400"},
+                                                               {"certify", "--region", "1", "--range", "1e400,1e401"},
+                                                               {"certify", "--region", "1", "--range", "0.1,1e400"},
+                                                               {"eval", "--region", "1", "--b", "1.2", "--tol", "1e-400"},
+                                                               {"table", "--region", "1", "--range", "1e-400,1"},
+                                                               {"derive", "--tol", "1e-400"}}) {
+    const auto r = run(args);
+    BOOST_TEST(r.code == 2, args[0] << " " << args.back() << ": " << r.err);
+    BOOST_TEST(r.err.find("stod") == std::string::npos);
+  }
+  const fs::path d = fs::temp_directory_path() / ("diskcert-oversized-" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  std::ofstream(d / "x.claim") << "claim: section\nregion: 1\npublished: 1.18188 1.26758\nrange: 0.05 1e400\n";
+  const auto r = run({"prove", d.string(), "--out", (d / "reports").string()});
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(r.err.find("x.claim:4:") != std::string::npos, r.err);
+  fs::remove_all(d);
+}
