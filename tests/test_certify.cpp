@@ -95,20 +95,18 @@ BOOST_AUTO_TEST_CASE(whole_curve_on_a_short_range) {
   BOOST_TEST(r.boxes > 10);
   // the decided boxes tile the range with no gap, and each carries the enclosures behind its signs
   BOOST_TEST_REQUIRE(static_cast<int>(r.decided.size()) == r.boxes);
-  BOOST_TEST(std::strtod(r.decided.front().lo.c_str(), nullptr) <= 1.0);
-  BOOST_TEST(std::strtod(r.decided.back().hi.c_str(), nullptr) >= 1.4);
-  for (size_t i = 1; i < r.decided.size(); ++i) BOOST_TEST(r.decided[i].lo == r.decided[i - 1].hi);
+  BOOST_TEST((r.decided.front().b_lo <= mp_real(1.0)));
+  BOOST_TEST((r.decided.back().b_hi >= mp_real(1.4)));
+  for (size_t i = 1; i < r.decided.size(); ++i) BOOST_TEST((r.decided[i].b_lo == r.decided[i - 1].b_hi));
   for (const auto& b : r.decided)
-    for (int k = 0; k < 3; ++k) {
-      const double lo = std::strtod(b.value_lo[k].c_str(), nullptr), hi = std::strtod(b.value_hi[k].c_str(), nullptr);
-      const bool monotone = !b.derivative_lo[k].empty();
-      if (b.sign[k] > 0) BOOST_TEST((lo > 0 || monotone));
-      if (b.sign[k] < 0) BOOST_TEST((hi < 0 || monotone));
-      if (b.sign[k] == 0) BOOST_TEST((lo <= 0 && hi >= 0 && monotone));
-      if (monotone) {
-        const double dlo = std::strtod(b.derivative_lo[k].c_str(), nullptr), dhi = std::strtod(b.derivative_hi[k].c_str(), nullptr);
-        BOOST_TEST((dlo > 0 || dhi < 0));
-      }
+    for (size_t k = 0; k < 3; ++k) {
+      const mp_real &lo = b.value[k].first, &hi = b.value[k].second;
+      const bool monotone = b.derivative[k].has_value();
+      const mp_real zero(0.0);
+      if (b.sign[k] > 0) BOOST_TEST((lo > zero || monotone));
+      if (b.sign[k] < 0) BOOST_TEST((hi < zero || monotone));
+      if (b.sign[k] == 0) BOOST_TEST((lo <= zero && hi >= zero && monotone));
+      if (monotone) BOOST_TEST((b.derivative[k]->first > zero || b.derivative[k]->second < zero));
     }
 }
 
@@ -134,7 +132,7 @@ BOOST_AUTO_TEST_CASE(large_b_boxes_by_the_map_route) {
       const bool map = b.route == box_route::map;
       by_map += map;
       BOOST_TEST((map ? b.b_lo >= mp_real(map_boxes_from_default) : b.b_hi <= mp_real(map_boxes_from_default)));
-      for (int k = 0; k < 3; ++k) BOOST_TEST((b.sign[k] == 1 && (!map || b.derivative_lo[k].empty())));
+      for (size_t k = 0; k < 3; ++k) BOOST_TEST((b.sign[k] == 1 && (!map || !b.derivative[k])));
     }
     BOOST_TEST(by_map > 100);
     BOOST_TEST(by_map < static_cast<int>(r.decided.size()));

@@ -37,23 +37,21 @@ struct root_box {
 };
 
 template <class I>
+std::pair<mp_real, mp_real> exact_ends(const I& x) {
+  return {to_mp<I>(x.lower()), to_mp<I>(x.upper())};
+}
+
+template <class I>
 decided_box decided_of(const bnb_box<I, 3>& b, box_route route) {
-  const int digits = output_digits(interval_traits<I>::precision());
   decided_box d;
   d.route = route;
   d.b_lo = to_mp<I>(b.B.lower());
   d.b_hi = to_mp<I>(b.B.upper());
-  d.lo = exact_hex(d.b_lo);
-  d.hi = exact_hex(d.b_hi);
-  d.arithmetic = std::to_string(interval_traits<I>::precision()) + " bits";
-  for (int k = 0; k < 3; ++k) {
+  d.precision_bits = static_cast<int>(interval_traits<I>::precision());
+  for (size_t k = 0; k < 3; ++k) {
     d.sign[k] = static_cast<int>(b.proof.sign[k]);
-    d.value_lo[k] = format_lower(b.proof.value[k], digits);
-    d.value_hi[k] = format_upper(b.proof.value[k], digits);
-    if (b.proof.monotone[k]) {
-      d.derivative_lo[k] = format_lower(b.proof.derivative[k], digits);
-      d.derivative_hi[k] = format_upper(b.proof.derivative[k], digits);
-    }
+    d.value[k] = exact_ends(b.proof.value[k]);
+    if (b.proof.monotone[k]) d.derivative[k] = exact_ends(b.proof.derivative[k]);
   }
   return d;
 }

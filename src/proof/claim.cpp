@@ -109,8 +109,8 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
     } else if (key == "width") {
       try { c.width = parse_decimal(val, 1e-300, 1, "width"); } catch (const input_error& e) { throw bad(e.what()); }
     } else if (key == "verdict") {
-      if (val != "stable" && val != "unstable") throw bad("verdict must be stable or unstable");
-      c.verdict = val;
+      c.verdict = enum_of_text(val, std::array{stability::stable, stability::unstable}, stability_text);
+      if (!c.verdict) throw bad("verdict must be stable or unstable");
     } else if (key == "eta" || key == "b_min" || key == "b_max") {
       try { parse_decimal(val, key == "eta" ? 0x1p-40 : 1e-12, key == "eta" ? 0.5 : 1e6, key); } catch (const input_error& e) { throw bad(e.what()); }
       (key == "eta" ? c.eta : key == "b_min" ? c.b_min : c.b_max) = val;
@@ -145,7 +145,7 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
     if (seen.count(k)) throw bad(std::string("'") + k + ":' belongs to the derivation claims only");
   if (c.region == 0) throw bad("missing 'region:'");
   if (c.kind == claim_kind::endpoint && (!seen.count("side") || c.published.size() != 1)) throw bad("an endpoint claim needs 'side:' and one 'published:' value");
-  if (c.kind == claim_kind::end_stability && (!seen.count("side") || c.published.size() != 1 || c.verdict.empty() || !c.range_lo.empty()))
+  if (c.kind == claim_kind::end_stability && (!seen.count("side") || c.published.size() != 1 || !c.verdict || !c.range_lo.empty()))
     throw bad("an end_stability claim needs 'side:', one 'published:' value and 'verdict:', and takes no range");
   if (c.kind != claim_kind::end_stability && seen.count("verdict")) throw bad("'verdict:' belongs to end_stability claims only");
   const bool plane_keys = seen.count("eta") || seen.count("b_min") || seen.count("b_max");
@@ -288,12 +288,12 @@ claim_verdict judge_end_stability(const claim& c, const certify_result& r) {
   if (h.verdict != stability::stable && h.verdict != stability::unstable) {
     v.outcome = claim_outcome::undecided;
     v.reasons.push_back("the sixth-order test does not decide at this end" + (h.note.empty() ? "" : ": " + h.note));
-  } else if ((h.verdict == stability::stable) == (c.verdict == "stable")) {
+  } else if (h.verdict == *c.verdict) {
     v.outcome = claim_outcome::certified;
     v.reasons.push_back(std::string("the sixth-order test gives ") + stability_text(h.verdict) + " over the whole bracket of the end");
   } else {
     v.outcome = claim_outcome::refuted;
-    v.reasons.push_back(std::string("the sixth-order test gives ") + stability_text(h.verdict) + ", not " + c.verdict);
+    v.reasons.push_back(std::string("the sixth-order test gives ") + stability_text(h.verdict) + ", not " + stability_text(*c.verdict));
   }
   return v;
 }
@@ -415,7 +415,7 @@ std::string claim_statement(const claim& c) {
              " < b < " + c.published[1];
     case claim_kind::end_stability:
       return std::string("at the ") + curve_fn_name(c.side) + " end of the instability section of region " + l + " (the end printed as " + c.published[0] +
-             ") the motion is " + c.verdict + " (the paper is silent there: |delta| = rho and the fourth-order test (6.9) does not decide)";
+             ") the motion is " + stability_text(*c.verdict) + " (the paper is silent there: |delta| = rho and the fourth-order test (6.9) does not decide)";
     case claim_kind::plane:
       return "in region " + l + ", on S = {|A| <= 1 - " + c.eta + ", " + c.b_min + " <= b <= " + c.b_max +
              "}, delta vanishes only on the dashed curves delta = 0 (each the graph of a function of a), so the periodic motion is orbitally "

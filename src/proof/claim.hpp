@@ -44,7 +44,7 @@ struct claim {
   int region = 0;
   curve_fn side = curve_fn::left;  // endpoint claims: left or right
   std::vector<std::string> published;
-  std::string verdict;             // end_stability: "stable" or "unstable"
+  std::optional<stability> verdict;  // end_stability: stable or unstable (the motion claimed at the end)
   std::string range_lo, range_hi;  // empty: endpoints only
   std::string eta = "1e-3", b_min = "1e-3", b_max = "20";  // plane: the set S, as decimals
   double width = 1e-30;

@@ -94,7 +94,7 @@ json::value boxes_json(const certify_result& r) {
     for (int k = 0; k < 3; ++k)
       fns.push_back(json::object{{"function", curve_fn_formula(static_cast<curve_fn>(k))},
                                  {"sign", d.sign[k] == 0 ? json::value("one simple zero") : json::value(d.sign[k])}});
-    list.push_back(json::object{{"b", json::object{{"lo", d.lo}, {"hi", d.hi}}}, {"arithmetic", d.arithmetic}, {"route", box_route_text(d.route)}, {"functions", fns}});
+    list.push_back(json::object{{"b", json::object{{"lo", exact_hex(d.b_lo)}, {"hi", exact_hex(d.b_hi)}}}, {"arithmetic", std::to_string(d.precision_bits) + " bits"}, {"route", box_route_text(d.route)}, {"functions", fns}});
   }
   const int by_map = map_route_boxes(r).first;
   return json::object{{"decided", static_cast<long long>(r.decided.size())}, {"decided_by_map_route", by_map}, {"evaluated", r.boxes_evaluated}, {"evaluated_in_mpfr", r.boxes_mpfr},

@@ -115,12 +115,15 @@ struct undecided_box {
 // One decided box of the branch and bound, as a rechecker needs it: the box (exact ends) and,
 // for each of delta + rho, delta - rho, delta, its sign (+1, -1; 0 = one simple zero) and the
 // enclosure over the box that proves it (and the derivative enclosure for a zero).
+// Typed to the end: exact ends throughout (the writer makes the text).
 struct decided_box {
   mp_real b_lo, b_hi;  // exact ends
-  std::string lo, hi, arithmetic;
+  int precision_bits = 53;  // the arithmetic that decided it (53: double intervals)
   box_route route = box_route::paper;
   std::array<int, 3> sign{};
-  std::array<std::string, 3> value_lo, value_hi, derivative_lo, derivative_hi;
+  std::array<std::pair<mp_real, mp_real>, 3> value;  // the enclosure over the box (exact ends)
+  // the derivative's enclosure over the box, where the sign was decided by monotonicity and the end values
+  std::array<std::optional<std::pair<mp_real, mp_real>>, 3> derivative;
 };
 
 // Whether a finite list of boxes [lo_i, hi_i], in order, tiles [lo, hi]: lo_0 = lo, hi_i = lo_{i+1},
