@@ -143,7 +143,8 @@ add_library(diskcert_report STATIC
   src/report/plane_report.cpp
   src/report/dashed_report.cpp
   src/report/derivation_report.cpp
-  src/report/diagram_report.cpp)
+  src/report/diagram_report.cpp
+  src/report/simulation_report.cpp)
 target_link_libraries(diskcert_report PUBLIC diskcert_search)
 
 # Everything below the programs, for the programs and the tests that call the library.

@@ -66,25 +66,20 @@ traced_curve trace_explicit(const std::function<I(const I&)>& f, double a0, doub
   c.seconds = elapsed(t0);
   return c;
 }
+
+// The chain of an explicit curve (border or resonance) of region l, on the tracer's a-range.
+traced_curve trace_explicit_kind(chain_kind k, int l, double b_max) {
+  const auto [lo, hi] = explicit_domain(k, l);
+  traced_curve c = trace_explicit(explicit_curve(k, l), lo, hi, b_max);
+  c.kind = chain_kind_text(k);
+  c.region = l;
+  c.guarantee = chain_guarantee_text(k, l);
+  return c;
+}
 }  // namespace
 
-traced_curve trace_border(int l, double b_max) {
-  const auto [lo, hi] = explicit_domain(chain_kind::border, l);
-  traced_curve c = trace_explicit(explicit_curve(chain_kind::border, l), lo, hi, b_max);
-  c.kind = chain_kind_text(chain_kind::border);
-  c.region = l;
-  c.guarantee = chain_guarantee_text(chain_kind::border, l);
-  return c;
-}
-
-traced_curve trace_resonance(int l, double b_max) {
-  const auto [lo, hi] = explicit_domain(chain_kind::resonance, l);
-  traced_curve c = trace_explicit(explicit_curve(chain_kind::resonance, l), lo, hi, b_max);
-  c.kind = chain_kind_text(chain_kind::resonance);
-  c.region = l;
-  c.guarantee = chain_guarantee_text(chain_kind::resonance, l);
-  return c;
-}
+traced_curve trace_border(int l, double b_max) { return trace_explicit_kind(chain_kind::border, l, b_max); }
+traced_curve trace_resonance(int l, double b_max) { return trace_explicit_kind(chain_kind::resonance, l, b_max); }
 
 namespace {
 
