@@ -126,15 +126,7 @@ json::value derived_evaluation(const json::value& doc, const point_request& req,
                                const std::optional<map_evaluation<I>>& m) {
   const json::value* t = doc.peek("tolerance");
   const json::object tol = t && paper ? *derived_tolerance(*t, *paper, req.want).as_object() : json::object{};
-  switch (route) {
-    case eval_route::paper: return evaluation_json(*paper, req.want, req.b_text, req.a_text, 0.0, tol, {}, route);
-    case eval_route::map:
-      return evaluation_json(m->ev, req.want & map_route_quantities, req.b_text, req.a_text, 0.0, tol, {{"map", map_json(*m)}}, route);
-    case eval_route::both:
-      return evaluation_json(*paper, req.want, req.b_text, req.a_text, 0.0, tol,
-                             {{"map", map_json(*m)}, {"map_seconds", 0.0}, {"routes_agree", routes_agree(*paper, m->ev)}}, route);
-  }
-  return {};
+  return routed_evaluation_json(route, paper ? &*paper : nullptr, m ? &*m : nullptr, req.want, req.b_text, req.a_text, 0.0, 0.0, tol);
 }
 
 }  // namespace

@@ -67,27 +67,10 @@ eval_run<I> compute_eval(const option_map& o, unsigned want) {
   return r;
 }
 
-// The --tol ladder for people: one line per precision tried, then whether T was met.
-std::string tolerance_text(const json::value& t) {
-  if (!t.find("ladder")) return "";
-  std::ostringstream s;
-  s << "tolerance " << *t.find("requested")->as_string() << ": " << *t.find("stopped_because")->as_string() << "\n";
-  for (const json::value& rung : *t.find("ladder")->as_array()) {
-    s << "  " << *rung.find("precision_bits")->as_integer() << " bits: ";
-    if (const json::value* f = rung.find("failed")) s << "could not finish (" << *f->as_string() << ")\n";
-    else {
-      const double w = *rung.find("log2_worst_radius_estimate")->as_number();
-      s << "largest radius ~ " << (std::isfinite(w) ? "2^" + std::to_string(std::lround(w)) : std::string("0")) << " (estimate), "
-        << *rung.find("seconds")->as_number() << " s\n";
-    }
-  }
-  return s.str();
-}
-
 template <class I>
 std::string render_eval(const eval_run<I>& r, const option_map& o, unsigned want, output_format format, const json::object& tol_info) {
   if (format == output_format::json)
-    return evaluation_json(r.ev, want, *o.get("b"), r.a_text, r.seconds, tol_info).dump() + "\n";
+    return routed_evaluation_json<I>(eval_route::paper, &r.ev, nullptr, want, *o.get("b"), r.a_text, r.seconds, 0.0, tol_info).dump() + "\n";
   return evaluation_text(r.ev, want, r.seconds) + tolerance_text(json::value(tol_info));
 }
 
@@ -102,26 +85,14 @@ std::string render_routes(const option_map& o, unsigned want, output_format form
   const double map_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   agree = true;
   if (!both) {
-    if (format == output_format::json)
-      return evaluation_json(m.ev, want & map_quantities, req.b_text, req.a_text, map_seconds, {}, json::object{{"map", map_json(m)}}, eval_route::map).dump() + "\n";
+    if (format == output_format::json) return routed_evaluation_json<I>(eval_route::map, nullptr, &m, want, req.b_text, req.a_text, 0.0, map_seconds, {}).dump() + "\n";
     return evaluation_text(m.ev, want & map_quantities, map_seconds) + map_text(m);
   }
   const eval_run<I> p = compute_eval<I>(o, want);
   agree = routes_agree(p.ev, m.ev);
   if (format == output_format::json)
-    return evaluation_json(p.ev, want, req.b_text, req.a_text, p.seconds, {},
-                           json::object{{"map", map_json(m)}, {"map_seconds", map_seconds}, {"routes_agree", agree}}, eval_route::both)
-               .dump() +
-           "\n";
-  std::ostringstream s;
-  s << evaluation_text(p.ev, want, p.seconds) << "the same invariants by the map route:\n";
-  for (const auto& [name, x, y] : route_pairs(p.ev, m.ev)) {
-    std::string pad = name;
-    pad.resize(8, ' ');
-    s << "  " << pad << enclosure_display(y) << (boost::numeric::overlap(x, y) ? "" : "   DISJOINT from the paper route") << "\n";
-  }
-  s << "  verdict " << stability_text(m.ev.verdict) << "\n" << map_text(m) << "routes agree: " << (agree ? "yes" : "NO") << " (" << map_seconds << " s)\n";
-  return s.str();
+    return routed_evaluation_json<I>(eval_route::both, &p.ev, &m, want, req.b_text, req.a_text, p.seconds, map_seconds, {}).dump() + "\n";
+  return routes_text(p.ev, m, want, p.seconds, map_seconds);
 }
 
 }  // namespace

@@ -1,11 +1,13 @@
 #pragma once
 // The map route in certificates: the "map" object of eval's JSON.  Keys are a
 // contract (doc/reference.md, "JSON of eval"): add, never rename.
+#include <optional>
 #include <sstream>
 #include <string>
 
 #include "map/map_route.hpp"
 #include "records/enclosure.hpp"
+#include "records/evaluation_record.hpp"
 #include "json/json.hpp"
 
 namespace diskcert {
@@ -55,4 +57,22 @@ json::value map_json(const map_evaluation<I>& m) {
 }
 
 // The text lines of the map route (after the quantities): its normal form coefficients.
+// The certificate of one evaluation by its route (it carries that route's blocks only): `paper`, the paper
+// route's evaluation (routes paper and both), `map`, the map route's (map and both), each with its time.
+// The one assembly of `eval` and of the checker, which derives the certificate again from its recomputed
+// evaluations (with zero times: the times are provenance).
+template <class I>
+json::value routed_evaluation_json(eval_route route, const evaluation<I>* paper, const map_evaluation<I>* map, unsigned want, const std::string& b_text,
+                                   const std::optional<std::string>& a_text, double seconds, double map_seconds, const json::object& tol_info) {
+  switch (route) {
+    case eval_route::paper: return evaluation_json(*paper, want, b_text, a_text, seconds, tol_info, {}, route);
+    case eval_route::map:
+      return evaluation_json(map->ev, want & map_route_quantities, b_text, a_text, map_seconds, tol_info, {{"map", map_json(*map)}}, route);
+    case eval_route::both:
+      return evaluation_json(*paper, want, b_text, a_text, seconds, tol_info,
+                             {{"map", map_json(*map)}, {"map_seconds", map_seconds}, {"routes_agree", routes_agree(*paper, map->ev)}}, route);
+  }
+  return {};
+}
+
 }  // namespace diskcert

@@ -1,6 +1,7 @@
 #pragma once
-// The text renderings of one evaluation and of its map block, for `eval` and `physical` (their JSON is
-// records/evaluation_record.hpp, records/map_record.hpp).
+// The text renderings of one evaluation, of its map block, of both routes side by side and of the --tol
+// ladder, for `eval` and `physical` (their JSON is records/evaluation_record.hpp, records/map_record.hpp).
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -48,6 +49,39 @@ std::string map_text(const map_evaluation<I>& m) {
     for (const auto& t : m.nf->terms)
       s << "  c" << t.j << t.k << "     re " << enclosure_display(t.c.re) << "\n           im " << enclosure_display(t.c.im) << "\n";
   s << "  delta = Im c21 / (8a)" << (m.ev.rho ? ", rho = |c03| / (8a)" : "") << "\n";
+  return s.str();
+}
+
+// The --tol ladder for people: one line per precision tried, then whether T was met.
+inline std::string tolerance_text(const json::value& t) {
+  if (!t.find("ladder")) return "";
+  std::ostringstream s;
+  s << "tolerance " << *t.find("requested")->as_string() << ": " << *t.find("stopped_because")->as_string() << "\n";
+  for (const json::value& rung : *t.find("ladder")->as_array()) {
+    s << "  " << *rung.find("precision_bits")->as_integer() << " bits: ";
+    if (const json::value* f = rung.find("failed")) s << "could not finish (" << *f->as_string() << ")\n";
+    else {
+      const double w = *rung.find("log2_worst_radius_estimate")->as_number();
+      s << "largest radius ~ " << (std::isfinite(w) ? "2^" + std::to_string(std::lround(w)) : std::string("0")) << " (estimate), "
+        << *rung.find("seconds")->as_number() << " s\n";
+    }
+  }
+  return s.str();
+}
+
+// --route both for people: the paper route's evaluation, the map route's enclosures of the same invariants
+// beside it (a disjoint pair is marked: a defect in one route), its verdict and normal form, and whether
+// the routes agree.
+template <class I>
+std::string routes_text(const evaluation<I>& paper, const map_evaluation<I>& m, unsigned want, double seconds, double map_seconds) {
+  std::ostringstream s;
+  s << evaluation_text(paper, want, seconds) << "the same invariants by the map route:\n";
+  for (const auto& [name, x, y] : route_pairs(paper, m.ev)) {
+    std::string pad = name;
+    pad.resize(8, ' ');
+    s << "  " << pad << enclosure_display(y) << (boost::numeric::overlap(x, y) ? "" : "   DISJOINT from the paper route") << "\n";
+  }
+  s << "  verdict " << stability_text(m.ev.verdict) << "\n" << map_text(m) << "routes agree: " << (routes_agree(paper, m.ev) ? "yes" : "NO") << " (" << map_seconds << " s)\n";
   return s.str();
 }
 
