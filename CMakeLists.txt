@@ -91,6 +91,7 @@ target_compile_definitions(diskcert_foundation PUBLIC EIGEN_MPL2_ONLY DISKCERT_S
 add_library(diskcert_model STATIC
   src/model/evaluate.cpp
   src/model/point_eval.cpp
+  src/model/curve_jet.cpp
   src/map/map_route.cpp
   src/map/simulate.cpp)
 target_link_libraries(diskcert_model PUBLIC diskcert_foundation)

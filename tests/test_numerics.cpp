@@ -17,6 +17,7 @@
 #include "interval/decimal.hpp"
 #include "interval/integers.hpp"
 #include "model/evaluate.hpp"
+#include "model/first_approximation.hpp"
 #include "quadrature/validated_integral.hpp"
 #include "test_support.hpp"
 

@@ -8,6 +8,7 @@
 
 #include <random>
 
+#include "model/resonance.hpp"
 #include "certify/certify.hpp"
 #include "verify/small_b_tail.hpp"
 #include "check/checker.hpp"

@@ -7,7 +7,7 @@
 #include "roots/decide.hpp"
 #include "verify/curve_certificate.hpp"
 #include "model/curve_functions.hpp"
-#include "roots/decide.hpp"
+#include "model/first_approximation.hpp"
 #include "check/parts.hpp"
 #include "check/reading.hpp"
 #include "interval/decimal.hpp"

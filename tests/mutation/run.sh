@@ -3,20 +3,24 @@
 # reports whether the test suite caught it.  For each mutant it rebuilds and runs the test program named
 # in the mutant's last field (test_soundness if none) and, only if that one passes, rebuilds everything
 # and runs the rest of the suite (ctest, stopping at the first failure).  Every mutant must be caught;
-# the exit code is 1 if one survived (or could not be applied), 0 otherwise.  Long (one full build,
-# then about 1-4 minutes a mutant on 2 cores, most of it recompiling): run on demand,
-#   bash tests/mutation/run.sh [--out FILE] [--only ID[,ID...]] [--jobs N]
+# the exit code is 1 if one survived (or could not be applied), 0 otherwise.  With ccache installed
+# (Debian package ccache; used only here) the file restored after a mutant is a cache hit, so a mutant
+# costs its own recompilation and its test: about an hour for the whole list on 2 cores.  Run on demand,
+#   bash tests/mutation/run.sh [--out FILE] [--only ID[,ID...]] [--jobs N] [--targeted-only]
+# --targeted-only runs each mutant's own test and nothing else (a mutant it does not catch is reported
+# "SURVIVED its test", to be given a test that catches it or rerun without the option).
 # The working tree is never modified (the copy lives in a temporary directory).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
-out="" only="" jobs=2
+out="" only="" jobs=2 targeted_only=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out=$2; shift 2 ;;
     --only) only=",$2,"; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    --targeted-only) targeted_only=1; shift ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -25,8 +29,19 @@ trap 'rm -rf "$work"' EXIT
 (cd "$top" && git ls-files -z | xargs -0 -I{} cp --parents {} "$work/")
 cp -r "$top/.git" "$work/.git" 2>/dev/null || true
 echo "mutation run in $work"
-cmake -S "$work" -B "$work/build" -DCMAKE_BUILD_TYPE=Release > "$work/configure.log"
+launcher=()
+if command -v ccache > /dev/null; then
+  export CCACHE_DIR="$work/ccache" CCACHE_BASEDIR="$work" CCACHE_NOHASHDIR=1
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+else
+  echo "ccache not found: every restored file is compiled again (install the Debian package ccache to halve the run)"
+fi
+cmake -S "$work" -B "$work/build" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" > "$work/configure.log"
 cmake --build "$work/build" -j"$jobs" > "$work/build.log" 2>&1 || { echo "the unmutated tree does not build" >&2; exit 1; }
+# a mutant is caught only if its test fails where the unmutated tree's passes: the targeted tests first
+targets=$(awk -F' [|] ' '!/^#/ && NF > 4 { t = (NF > 5 && $6 != "") ? $6 : "test_soundness"; gsub(/ /, "", t); print t }' "$here/mutants.txt" | sort -u | paste -sd'|')
+(cd "$work/build" && ctest -j"$jobs" -R "^($targets)\$" > "$work/baseline.log" 2>&1) || { echo "the unmutated tree fails a targeted test ($work/baseline.log):" >&2; grep -E "Failed|\*\*\*" "$work/baseline.log" >&2; exit 1; }
+echo "unmutated tree: the targeted tests ($targets) pass"
 report="| mutant | what it removes | result | first failing test | seconds |\n|---|---|---|---|---|\n"
 caught=0 total=0 survived=0
 while IFS= read -r line; do
@@ -55,6 +70,8 @@ while IFS= read -r line; do
     result="caught (does not compile)"
   elif ! (cd "$work/build" && ctest -R "^$targeted\$" --timeout 900 > "$work/mutant-test.log" 2>&1); then
     first=$targeted
+  elif [ -n "$targeted_only" ]; then
+    result="SURVIVED its test"
   elif ! cmake --build "$work/build" -j"$jobs" > "$work/mutant-build.log" 2>&1; then
     result="caught (does not compile)"
   elif ! (cd "$work/build" && ctest -j"$jobs" -E "^$targeted\$" --stop-on-failure --timeout 900 >> "$work/mutant-test.log" 2>&1); then
