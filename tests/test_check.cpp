@@ -397,3 +397,19 @@ BOOST_AUTO_TEST_CASE(a_dashed_curve_with_no_chain_is_undecided) {
   at(v, "verdict_along_curve") = std::string("stable");
   BOOST_TEST(checked(v) == check_item::verdict);
 }
+
+// The exact range must contain the decimal range the certificate states (and be a proper interval):
+// an exact lower end moved above the decimal one, or an exact upper end below, is refused at that item.
+BOOST_AUTO_TEST_CASE(the_exact_range_must_contain_the_stated_range) {
+  for (const char* end : {"lo", "hi"}) {
+    json::value v = fresh();
+    json::value& ex = at(v, "range_exact");
+    const mp_real x = exact(at(ex, end));
+    mp_real y = mp_real::with_precision(x.precision() + 8);
+    mpfr_set(y.get(), x.get(), MPFR_RNDN);
+    for (int i = 0; i < 300; ++i) std::string(end) == "lo" ? mpfr_nextabove(y.get()) : mpfr_nextbelow(y.get());
+    at(ex, end) = exact_hex(y);
+    const check_item got = checked(v);
+    BOOST_TEST(got == check_item::range, end << ": " << check_item_text(got));
+  }
+}

@@ -292,6 +292,12 @@ BOOST_AUTO_TEST_CASE(documented_limits_are_refused_saying_what_is_outside_this_r
   const auto whole = run({"certify", "--region", "1", "--range", "1.19,1.2"});
   BOOST_TEST(whole.out.find("NOT certified") == std::string::npos);
   BOOST_TEST(whole.code == 0);
+  // the quadrature's work limit (the last region at b = 1, about 30 s): undecided, exit 5, nothing verified
+  // or refuted, and said to lie outside this release (doc/reference.md, regions in this release)
+  const auto far = run({"eval", "--region", "100000", "--b", "1", "--format", "json"});
+  BOOST_TEST(far.code == 5);
+  BOOST_TEST(far.err.find("undecided, outside this release: quadrature: work limit reached") != std::string::npos, far.err);
+  BOOST_TEST(far.out.find("\"verdict\"") == std::string::npos, far.out);
 }
 
 // An option with a few names is parsed once into its enumeration (cli.hpp choice_option): a name that is

@@ -11,6 +11,7 @@
 #include "interval/rounding.hpp"
 #include "map/map_route.hpp"
 #include "model/evaluate.hpp"
+#include "model/point_eval.hpp"
 #include <regex>
 #include "test_support.hpp"
 #include "reference_model.hpp"
@@ -184,4 +185,30 @@ BOOST_AUTO_TEST_CASE(thick_b_box) {
     spread_hi = std::max(spread_hi, mid_estimate(*em.delta));
   }
   BOOST_TEST(mid_estimate(imp(box.upper()) - imp(box.lower())) < 4 * (spread_hi - spread_lo));
+}
+
+// Thick b across the crossing of delta = 0 (region 1, b = 1.23672626...): eval's |delta| - rho over the
+// box (the second-order form's g+- taken only where the sign of delta is certain) contains |delta| - rho
+// at the box's ends and at random points, computed in MPFR at each point.  Two boxes, one reaching
+// further on each side of the crossing, so that neither g+ nor g- may stand for |delta| - rho.
+BOOST_AUTO_TEST_CASE(thick_b_box_across_the_delta_zero_crossing) {
+  std::mt19937_64 rng(testing_support::test_seed());
+  for (const auto& [lo, hi] : {std::pair{1.2364, 1.2384}, std::pair{1.2350, 1.2370}}) {
+    point_request r;
+    r.region = 1;
+    r.b_text = "[" + std::to_string(lo) + "," + std::to_string(hi) + "]";
+    r.want = q_all;
+    const evaluation<idouble> ev = evaluate_request<idouble>(r);
+    BOOST_REQUIRE(ev.delta && ev.stability_margin);
+    BOOST_REQUIRE(possibly_positive(*ev.delta) && possibly_negative(*ev.delta));
+    precision_guard g(128);
+    for (int k = 0; k < 10; ++k) {
+      const std::string bt = k == 0 ? std::to_string(lo) : (k == 1 ? std::to_string(hi) : testing_support::random_decimal(rng, lo, hi));
+      const auto em = evaluate_resonant<imp>(1, parse_interval<imp>(bt), q_delta | q_rho);
+      const imp margin = abs(*em.delta) - *em.rho;
+      const imp box(ev.stability_margin->lower(), ev.stability_margin->upper());  // exact: doubles
+      BOOST_TEST(boost::numeric::subset(margin, box), "b = " << bt << ": |delta| - rho = " << mid_estimate(margin) << " outside ["
+                                                           << ev.stability_margin->lower() << ", " << ev.stability_margin->upper() << "]");
+    }
+  }
 }

@@ -295,3 +295,38 @@ BOOST_AUTO_TEST_CASE(end_stability_claims_are_judged_by_the_sixth_order_test) {
   BOOST_CHECK_THROW(parse_claim_text(head + "verdict: stable\nrange: 0 20\n", "t.claim"), input_error);
   BOOST_CHECK_THROW(parse_claim_text("claim: endpoint\nregion: 1\nside: left\npublished: 1.18188\nverdict: stable\n", "t.claim"), input_error);
 }
+
+// Delta6 is formed only where the sign of beta1 = h22 is certain and |g40| > 0 is certain: an h22 that
+// straddles or touches 0, or a g40 that may vanish, is refused (domain_error naming what is not
+// certified); the same normal form with both certain gives 0.3 - 2 Re(g51 conj g40) / |g40| = 0.1
+// (beta1 > 0; 0.5 for beta1 < 0).
+BOOST_AUTO_TEST_CASE(delta6_refuses_an_uncertain_sign_of_beta1_or_a_vanishing_g40) {
+  const jet_space& SH = jet_space::get({1, 1}, 8);
+  const auto with = [&](const idouble& beta1, const idouble& g40) {
+    lie_normal_form<idouble> nf;
+    nf.mu = C(idouble(0), idouble(1));
+    nf.resonance = 4;
+    nf.H = detail::cjet<idouble>(SH);
+    nf.H[SH.index({2, 2})] = C(beta1);
+    nf.H[SH.index({4, 0})] = nf.H[SH.index({0, 4})] = C(g40);
+    nf.H[SH.index({3, 3})] = C(idouble(0.3));
+    nf.H[SH.index({5, 1})] = C(idouble(0.1), idouble(0.05));
+    nf.H[SH.index({1, 5})] = conj(nf.H[SH.index({5, 1})]);
+    return nf;
+  };
+  const auto refused = [](const lie_normal_form<idouble>& nf, const std::string& what) {
+    try {
+      delta6(nf);
+    } catch (const std::domain_error& e) {
+      return std::string(e.what()).find(what) != std::string::npos;
+    }
+    return false;
+  };
+  BOOST_TEST(refused(with(idouble(-0.1, 0.1), idouble(0.25)), "sign of beta1"));
+  BOOST_TEST(refused(with(idouble(0, 0.5), idouble(0.25)), "sign of beta1"));
+  BOOST_TEST(refused(with(idouble(0.5), idouble(0)), "|g40| > 0"));
+  BOOST_TEST(refused(with(idouble(0.5), idouble(-0.25, 0.25)), "|g40| > 0"));
+  // the exact value for the doubles 0.3 and 0.1 used: h33 -+ 2 Re(g51 conj g40) / |g40| = 0.3 -+ 2 x 0.1
+  BOOST_TEST(overlap(delta6(with(idouble(0.5), idouble(0.25))), idouble(0.3) - idouble(2) * idouble(0.1)));
+  BOOST_TEST(overlap(delta6(with(idouble(-0.5), idouble(0.25))), idouble(0.3) + idouble(2) * idouble(0.1)));
+}

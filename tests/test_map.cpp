@@ -263,4 +263,41 @@ BOOST_AUTO_TEST_CASE(certify_with_both_witnesses) {
   const route_witness w = map_witness(1, curve_fn::left, lo, hi, 128, 128);
   BOOST_TEST(!w.sign_change);
   BOOST_TEST(w.note == "no sign change");
+  // nor where a sign is not certain: the end hi within 1e-29 of the left end, at a cap of 64 bits where
+  // the enclosure of delta + rho there contains 0 (the other end's sign is certain)
+  mp_real near_end(0.0);
+  {
+    precision_guard g(128);
+    near_end = parse_interval<imp>("1.18187440408633227774952492695").lower();
+  }
+  const route_witness u = map_witness(1, curve_fn::left, lo, near_end, 64, 64);
+  BOOST_TEST(!u.sign_change);
+  BOOST_TEST(u.note == "a sign is not decided");
+}
+
+// The map's normal form starts only from a linear part that is certainly elliptic (|tr DF / 2| < 1)
+// with a DF_12 of certain sign (the sense of the rotation): a trace that may reach 1, or a DF_12 that
+// may be 0, is refused (domain_error naming what is not certified); a rotation by 60 degrees is taken.
+BOOST_AUTO_TEST_CASE(map_normal_form_refuses_a_linear_part_not_certainly_elliptic) {
+  using J = jet<idouble>;
+  const jet_space& S = jet_space::get({1, 1}, 3);
+  const auto refused = [&](const idouble& m11, const idouble& m12, const idouble& m21, const idouble& m22, const std::string& what) {
+    const J X1 = J::variable(S, 0) * J(S, m11) + J::variable(S, 1) * J(S, m12);
+    const J X2 = J::variable(S, 0) * J(S, m21) + J::variable(S, 1) * J(S, m22);
+    map_normal_form<idouble> nf;
+    try {
+      detail::map_in_w(X1, X2, nf);
+    } catch (const std::domain_error& e) {
+      return std::string(e.what()).find(what) != std::string::npos;
+    }
+    return false;
+  };
+  // det = 1 in each case (so that the area test passes and the next one is reached)
+  BOOST_TEST(refused(idouble(2), idouble(1), idouble(1), idouble(1), "not elliptic"));                      // A = 1.5
+  BOOST_TEST(refused(idouble(1), idouble(1), idouble(0), idouble(1), "not elliptic"));                      // A = 1
+  BOOST_TEST(refused(idouble(0.9, 1.1), idouble(1), idouble(-0.01, 0.01), idouble(1), "not elliptic"));  // A in [0.95, 1.05]
+  BOOST_TEST(refused(idouble(0.5), idouble(-1.1, 1.1), idouble(1), idouble(0.5), "sign of DF_12"));
+  const idouble c(0.5), s = sqrt(idouble(3)) / idouble(2);
+  BOOST_TEST(!refused(c, -s, s, c, "not"));
+  BOOST_TEST(!refused(c, -s, s, c, "sign"));
 }

@@ -12,7 +12,11 @@
 #include <fstream>
 #include <random>
 
+#include "autodiff/dual.hpp"
+#include "autodiff/jet.hpp"
+#include "autodiff/linear_model.hpp"
 #include "certify/certify.hpp"
+#include "interval/complex_interval.hpp"
 #include "interval/ddball.hpp"
 #include "interval/decimal.hpp"
 #include "interval/integers.hpp"
@@ -25,6 +29,64 @@ using namespace diskcert;
 using testing_support::mp;
 using testing_support::run;
 namespace fs = std::filesystem;
+
+// ---- functions at the edge of their domain ---------------------------------------------------
+// Every rule of the automatic differentiation and of the complex intervals whose formula holds only
+// on part of the line (|x| away from 0, 1/x, x^(p/q) for x > 0, arcsin inside (-1, 1)) throws
+// std::domain_error when the enclosure of its argument may leave that part, even by touching its
+// edge; inside it, it gives the formula's value.  Each case: the argument touching or straddling
+// the edge (refused), then one just inside (computed).
+
+BOOST_AUTO_TEST_CASE(duals_refuse_abs_where_the_sign_is_not_certain) {
+  using D = dual<idouble>;
+  BOOST_CHECK_THROW(abs(D(idouble(-1, 1), idouble(1))), std::domain_error);
+  BOOST_CHECK_THROW(abs(D(idouble(0, 1), idouble(1))), std::domain_error);
+  BOOST_CHECK_THROW(abs(D(idouble(-1, 0), idouble(1))), std::domain_error);
+  const D n = abs(D(idouble(-2, -1), idouble(3)));
+  BOOST_TEST((n.v.lower() == 1 && n.v.upper() == 2 && n.d.lower() == -3 && n.d.upper() == -3));
+  const D p = abs(D(idouble(1, 2), idouble(3)));
+  BOOST_TEST((p.v.lower() == 1 && p.v.upper() == 2 && p.d.lower() == 3 && p.d.upper() == 3));
+}
+
+BOOST_AUTO_TEST_CASE(jets_refuse_arguments_outside_the_domain_of_their_series) {
+  using J = jet<idouble>;
+  const jet_space& s = jet_space::get({1}, 3);
+  const auto at = [&](const idouble& c) { return J::variable(s, 0) + J(s, c); };
+  for (const idouble& c : {idouble(-1, 1), idouble(0, 1), idouble(-1, 0)}) BOOST_CHECK_THROW(reciprocal(at(c)), std::domain_error);
+  for (const idouble& c : {idouble(-1, 1), idouble(0, 1)}) BOOST_CHECK_THROW(sqrt(at(c)), std::domain_error);
+  for (const idouble& c : {idouble(0.5, 1), idouble(-1, 0), idouble(-2, 2)}) BOOST_CHECK_THROW(asin(at(c)), std::domain_error);
+  BOOST_TEST(reciprocal(at(idouble(2))).constant().lower() == 0.5);
+  BOOST_TEST(boost::numeric::in(2.0, sqrt(at(idouble(4))).constant()));
+  BOOST_TEST(certainly_between(asin(at(idouble(0.5))).constant(), idouble(0.5235), idouble(0.5236)));
+}
+
+BOOST_AUTO_TEST_CASE(linear_models_refuse_arguments_that_may_leave_the_domain_on_the_box) {
+  using LM = linear_model<idouble, 2>;
+  // x(t) = c + 0.5 t_1 over t in [-1, 1]^2: the range is [c - 0.5, c + 0.5]
+  const auto over = [](double c) { return LM::parameter(idouble(c), idouble(0.5), 0); };
+  BOOST_CHECK_THROW(reciprocal(over(0.5)), std::domain_error);   // [0, 1]
+  BOOST_CHECK_THROW(reciprocal(over(0.25)), std::domain_error);  // [-0.25, 0.75]
+  BOOST_CHECK_THROW(sqrt(over(0.5)), std::domain_error);
+  BOOST_CHECK_THROW(asin(over(0.5)), std::domain_error);         // [0, 1] reaches 1
+  BOOST_CHECK_THROW(LM(idouble(1)) / LM(idouble(-1, 1)), std::domain_error);
+  BOOST_CHECK_THROW(LM(idouble(1)) / LM(idouble(0, 1)), std::domain_error);
+  // inside: the range contains the function over [c - 0.5, c + 0.5] and stays bounded
+  const idouble r = reciprocal(over(2)).range();                 // 1/x on [1.5, 2.5]: [0.4, 0.667]
+  BOOST_TEST((r.lower() <= 0.4 && r.upper() >= 0.6667 && r.lower() > 0.3 && r.upper() < 0.8));
+  BOOST_TEST(certainly_positive(sqrt(over(2)).range()));
+  const idouble s = asin(over(0.25)).range();                    // arcsin on [-0.25, 0.75]: [-0.2527, 0.8481]
+  BOOST_TEST((s.lower() <= -0.2527 && s.upper() >= 0.8481 && s.lower() > -1 && s.upper() < 2.5));
+  BOOST_TEST((LM(idouble(1)) / LM(idouble(2))).range().lower() == 0.5);
+}
+
+BOOST_AUTO_TEST_CASE(complex_division_refuses_a_divisor_that_may_be_zero) {
+  using C = cinterval<idouble>;
+  const C one{idouble(1), idouble(0)};
+  BOOST_CHECK_THROW(one / C(idouble(-1, 1), idouble(0)), std::domain_error);
+  BOOST_CHECK_THROW(one / C(idouble(0, 1), idouble(0, 1)), std::domain_error);
+  const C q = one / C(idouble(0), idouble(2));  // 1 / 2i = -i/2
+  BOOST_TEST((q.re.lower() <= 0 && q.re.upper() >= 0 && q.im.lower() == -0.5 && q.im.upper() == -0.5));
+}
 
 // ---- integers from enclosures ---------------------------------------------------------------
 

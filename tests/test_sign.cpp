@@ -16,6 +16,7 @@
 #include "map/map_route.hpp"
 #include "verify/map_witness.hpp"
 #include "map/twist.hpp"
+#include "model/delta_slope.hpp"
 #include "model/first_approximation.hpp"
 #include "model/resonance.hpp"
 #include "plane/plane_bnb.hpp"
@@ -131,6 +132,52 @@ BOOST_AUTO_TEST_CASE(sign_verdicts_are_undecided_where_the_sign_is_not_certain) 
   BOOST_TEST(border.verdict == stability::undecided);
   BOOST_TEST(!border.delta.has_value());
   BOOST_TEST(evaluate_point(idouble(1), idouble(1.6, 1.7), q_all).verdict == stability::unstable_first_approximation);
+  // the same box by the map route: refused (its normal form needs |A| < 1) or undecided, never a verdict
+  // of the first approximation
+  const auto map_verdict = [](const idouble& b) -> std::optional<stability> {
+    try {
+      return evaluate_map(idouble(1), b, 1, false).ev.verdict;
+    } catch (const std::domain_error&) {
+      return std::nullopt;
+    }
+  };
+  const std::optional<stability> border_map = map_verdict(idouble(1.55, 1.57));
+  BOOST_TEST((!border_map || (*border_map != stability::unstable_first_approximation && *border_map != stability::stable)));
+  BOOST_TEST((map_verdict(idouble(1.6, 1.7)) == stability::unstable_first_approximation));
+  // delta over a box is formed only where |A| < 1 is certain on it, and refused saying so
+  const auto refused = [](const idouble& a, const idouble& b) {
+    try {
+      delta_on_a_box(a, b);
+    } catch (const std::domain_error& e) {
+      return std::string(e.what()).find("|A| < 1 is not certain") != std::string::npos;
+    }
+    return false;
+  };
+  BOOST_TEST(refused(idouble(1), idouble(1.55, 1.57)));
+  BOOST_TEST(refused(idouble(0.99, 1.01), idouble(1.5574)));
+  BOOST_TEST(certainly_nonzero(delta_on_a_box(idouble(1), idouble(0.5, 0.51))));
+}
+
+// (6.8) and (6.9) off the resonance curve (set_point_verdict): stable by (6.8) only where delta != 0 is
+// certain, next to a possible resonance only where |delta| > rho is certain as well.
+BOOST_AUTO_TEST_CASE(point_verdicts_need_certain_signs) {
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  const auto verdict = [](const idouble& delta, std::optional<idouble> rho, const std::vector<int>& candidates) {
+    evaluation<idouble> ev;
+    ev.delta = delta;
+    ev.rho = rho;
+    set_point_verdict(ev, candidates);
+    return ev.verdict;
+  };
+  BOOST_TEST(verdict(idouble(tiny, 1), std::nullopt, {}) == stability::stable);
+  BOOST_TEST(verdict(idouble(-1, -tiny), std::nullopt, {}) == stability::stable);
+  BOOST_TEST(verdict(idouble(0, 1), std::nullopt, {}) == stability::undecided);
+  BOOST_TEST(verdict(idouble(-1, 1), std::nullopt, {}) == stability::undecided);
+  // one integer 4 lambda may equal: |delta| - rho decides
+  BOOST_TEST(verdict(idouble(2, 3), idouble(1, 1.5), {5}) == stability::stable);
+  BOOST_TEST(verdict(idouble(2, 3), idouble(1, 2), {5}) == stability::undecided);  // |delta| - rho in [0, 2]
+  BOOST_TEST(verdict(idouble(-3, -2), idouble(1, 2.5), {5}) == stability::undecided);
+  BOOST_TEST(verdict(idouble(-1, 3), idouble(0), {5}) == stability::undecided);
 }
 
 BOOST_AUTO_TEST_CASE(special_points_keep_off_their_resonances_on_the_whole_box) {

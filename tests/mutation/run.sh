@@ -3,7 +3,8 @@
 # reports whether the test suite caught it.  For each mutant it rebuilds and runs the test program named
 # in the mutant's last field (test_soundness if none) and, only if that one passes, rebuilds everything
 # and runs the rest of the suite (ctest, stopping at the first failure).  Every mutant must be caught;
-# the exit code is 1 if one survived (or could not be applied), 0 otherwise.  With ccache installed
+# the exit code is 1 if one survived (or could not be applied, or does not compile: such a mutant tests
+# nothing and must be rewritten), 0 otherwise.  With ccache installed
 # (Debian package ccache; used only here) the file restored after a mutant is a cache hit, so a mutant
 # costs its own recompilation and its test: about an hour for the whole list on 2 cores.  Run on demand,
 #   bash tests/mutation/run.sh [--out FILE] [--only ID[,ID...]] [--jobs N] [--targeted-only]
@@ -20,7 +21,7 @@ while [ $# -gt 0 ]; do
     --only) only=",$2,"; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --targeted-only) targeted_only=1; shift ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -36,10 +37,12 @@ if command -v ccache > /dev/null; then
 else
   echo "ccache not found: every restored file is compiled again (install the Debian package ccache to halve the run)"
 fi
-cmake -S "$work" -B "$work/build" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" > "$work/configure.log"
+# -O1: the same code and tests (the rigour does not rest on the optimiser: -frounding-math and the
+# interval types' rounding barriers are kept), compiled in about half the time of -O3
+cmake -S "$work" -B "$work/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" "${launcher[@]}" > "$work/configure.log"
 cmake --build "$work/build" -j"$jobs" > "$work/build.log" 2>&1 || { echo "the unmutated tree does not build" >&2; exit 1; }
 # a mutant is caught only if its test fails where the unmutated tree's passes: the targeted tests first
-targets=$(awk -F' [|] ' '!/^#/ && NF > 4 { t = (NF > 5 && $6 != "") ? $6 : "test_soundness"; gsub(/ /, "", t); print t }' "$here/mutants.txt" | sort -u | paste -sd'|')
+targets=$(awk -F' [|] ' '!/^#/ && NF > 4 { t = (NF > 5 && $6 != "") ? $6 : "test_soundness"; gsub(/ /, "", t); print t }' "$work/tests/mutation/mutants.txt" | sort -u | paste -sd'|')
 (cd "$work/build" && ctest -j"$jobs" -R "^($targets)\$" > "$work/baseline.log" 2>&1) || { echo "the unmutated tree fails a targeted test ($work/baseline.log):" >&2; grep -E "Failed|\*\*\*" "$work/baseline.log" >&2; exit 1; }
 echo "unmutated tree: the targeted tests ($targets) pass"
 report="| mutant | what it removes | result | first failing test | seconds |\n|---|---|---|---|---|\n"
@@ -67,13 +70,13 @@ while IFS= read -r line; do
   # the mutant's own test first (its program alone is rebuilt), then everything else
   targeted=${test:-test_soundness}
   if ! cmake --build "$work/build" -j"$jobs" --target "$targeted" > "$work/mutant-build.log" 2>&1; then
-    result="caught (does not compile)"
+    result="DOES NOT COMPILE"
   elif ! (cd "$work/build" && ctest -R "^$targeted\$" --timeout 900 > "$work/mutant-test.log" 2>&1); then
     first=$targeted
   elif [ -n "$targeted_only" ]; then
     result="SURVIVED its test"
   elif ! cmake --build "$work/build" -j"$jobs" > "$work/mutant-build.log" 2>&1; then
-    result="caught (does not compile)"
+    result="DOES NOT COMPILE"
   elif ! (cd "$work/build" && ctest -j"$jobs" -E "^$targeted\$" --stop-on-failure --timeout 900 >> "$work/mutant-test.log" 2>&1); then
     first=$(grep -m1 -E '\*\*\*Failed|Failed  |Exception|Not Run' "$work/mutant-test.log" | sed -E 's/.*Test +#[0-9]+: ([^ ]+).*/\1/' || true)
   else
@@ -85,7 +88,7 @@ while IFS= read -r line; do
   if [[ "$result" == caught* ]]; then caught=$((caught + 1)); else survived=$((survived + 1)); fi
   cp "$work/original" "$target"
   touch "$target"
-done < "$here/mutants.txt"
+done < "$work/tests/mutation/mutants.txt"  # the copy: editing the list during a run changes nothing
 summary="$caught of $total mutants caught"
 echo "$summary"
 if [ -n "$out" ]; then
