@@ -18,6 +18,7 @@ done
 top=$(cd "$(dirname "$0")/.." && pwd)
 case "$out" in /*) ;; *) out="$top/$out" ;; esac
 work=$(mktemp -d /tmp/diskcert-first.XXXXXX)
+chmod 755 "$work"  # as a clone anywhere: test_output runs the program as an unprivileged user
 trap 'rm -rf "$work"' EXIT
 git clone -q "$top" "$work/clone"
 cd "$work/clone"
