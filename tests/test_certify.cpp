@@ -252,3 +252,79 @@ BOOST_AUTO_TEST_CASE(certify_bad_input) {
     BOOST_TEST(r.out.empty());
   }
 }
+
+// A section end cut by the range's end is consistent with its printed value unless every number
+// that rounds to the printed digits lies on the wrong side of the range's end: known answers on
+// both sides of the threshold (the numbers rounding to 1.18188 are [1.181875, 1.181885]).
+BOOST_AUTO_TEST_CASE(printed_end_cut_by_the_range) {
+  // a left end below the range's start `bound`
+  BOOST_TEST(printed_end_possible("1.18188", mp_real(1.5), true));
+  BOOST_TEST(printed_end_possible("1.18188", mp_real(1.18188), true));
+  BOOST_TEST(printed_end_possible("1.18188", mp_real(1.1818751), true));
+  BOOST_TEST(!printed_end_possible("1.18188", mp_real(1.1818749), true));
+  BOOST_TEST(!printed_end_possible("1.18188", mp_real(1.0), true));
+  // a right end above the range's end `bound`
+  BOOST_TEST(printed_end_possible("1.26758", mp_real(1.0), false));
+  BOOST_TEST(printed_end_possible("1.26758", mp_real(1.2675849), false));
+  BOOST_TEST(!printed_end_possible("1.26758", mp_real(1.2675851), false));
+  BOOST_TEST(!printed_end_possible("1.26758", mp_real(1.3), false));
+}
+
+// The motion at a range end from enclosures of delta + rho and delta - rho: certain signs decide,
+// an enclosure touching or containing 0 decides nothing (known answers on both sides of 0).
+BOOST_AUTO_TEST_CASE(motion_at_a_range_end_from_certain_signs) {
+  const auto check = [](auto tag) {
+    using I = decltype(tag);
+    BOOST_TEST((end_state_of(I(1, 2), I(-2, -1)) == range_end_state::unstable));
+    BOOST_TEST((end_state_of(I(-2, -1), I(-3, -2)) == range_end_state::stable));  // delta < -rho
+    BOOST_TEST((end_state_of(I(2, 3), I(1, 2)) == range_end_state::stable));      // delta > rho
+    for (const auto& [left, right] : std::vector<std::pair<I, I>>{{I(0, 1), I(-2, -1)}, {I(-1, 0), I(-2, -1)}, {I(1, 2), I(-1, 0)},
+                                                                   {I(1, 2), I(0, 1)}, {I(-1, 1), I(-2, -1)}, {I(-1, 1), I(-1, 1)},
+                                                                   {I(0, 0), I(0, 0)}})
+      BOOST_TEST((end_state_of(left, right) == range_end_state::undecided));
+  };
+  check(idouble());
+  precision_guard g(128);
+  check(imp());
+}
+
+BOOST_AUTO_TEST_CASE(decimal_rounding_exact_beyond_27_digits) {
+  // a 70-digit decimal D, enclosed at 400 bits: its rounding to k digits is D cut at k digits
+  // (the digit after the cut is below 5) or incremented (above 5), for every k up to 60
+  const std::string D = "1.182374401234567890123456789012345678901234567890123456789012345678901";
+  precision_guard g(400);
+  const imp x = parse_interval<imp>(D);
+  for (int k = 1; k <= 60; ++k) {
+    const int next = D[2 + k] - '0';
+    if (next == 4 || next == 5) continue;  // too close to a tie to predict by one digit
+    std::string expect = D.substr(0, 2 + k);
+    if (next > 5) {  // increment the last digit (no carry in this D at the k tested)
+      if (expect.back() == '9') continue;
+      expect.back() = static_cast<char>(expect.back() + 1);
+    }
+    const auto got = round_decimals(x.lower(), x.upper(), k);
+    BOOST_TEST_REQUIRE(got.has_value());
+    BOOST_TEST(*got == expect, "k = " << k);
+  }
+}
+
+// The cover check of the branch and bound's boxes (verify/structure.cpp): refuses gaps, shifts and overlaps.
+BOOST_AUTO_TEST_CASE(cover_check_refuses_gaps_shifts_and_overlaps) {
+  precision_guard g(64);
+  const auto m = [](double x) { return mp_real(x); };
+  std::vector<std::pair<mp_real, mp_real>> boxes = {{m(1), m(1.5)}, {m(1.5), m(1.75)}, {m(1.75), m(2)}};
+  BOOST_TEST(check_cover(boxes, m(1), m(2)).ok());
+  auto gap = boxes;
+  gap.erase(gap.begin() + 1);
+  BOOST_TEST((check_cover(gap, m(1), m(2)).status == cover_status::gap_or_overlap));
+  auto shifted = boxes;
+  shifted[1].first = m(std::nextafter(1.5, 2.0));  // one ulp
+  BOOST_TEST(!check_cover(shifted, m(1), m(2)).ok());
+  auto overlap = boxes;
+  overlap[0].second = m(1.6);
+  BOOST_TEST(!check_cover(overlap, m(1), m(2)).ok());
+  BOOST_TEST((check_cover(boxes, m(0.5), m(2)).status == cover_status::starts_off));
+  BOOST_TEST((check_cover(boxes, m(1), m(3)).status == cover_status::ends_off));
+  BOOST_TEST((check_cover({}, m(1), m(2)).status == cover_status::empty));
+  BOOST_TEST((check_cover({{m(1), m(1)}, {m(1), m(2)}}, m(1), m(2)).status == cover_status::empty_box));
+}

@@ -4,7 +4,11 @@
 #define BOOST_TEST_MODULE cli
 #include <boost/test/unit_test.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <regex>
 #include <sstream>
 
@@ -15,6 +19,7 @@
 #include "test_support.hpp"
 
 using namespace diskcert;
+namespace fs = std::filesystem;
 
 namespace {
 using testing_support::run;
@@ -323,4 +328,27 @@ BOOST_AUTO_TEST_CASE(choice_options_list_their_names_and_refuse_others) {
   const auto t = run({"eval", "--region", "1", "--b", "1.2", "--only", "delta", "--format", "text"});
   BOOST_TEST((d.code == 0 && t.code == 0));
   BOOST_TEST(first_line(d.out) == first_line(t.out));
+}
+
+// ---- oversized decimals are bad input ----
+
+BOOST_AUTO_TEST_CASE(oversized_decimals_are_bad_input) {
+  for (const auto& args : std::vector<std::vector<std::string>>{{"certify", "--region", "1", "--width", "1e-400"},
+                                                               {"certify", "--region", "1", "--tol", "1e-400"},
+                                                               {"certify", "--region", "1", "--range", "1e400,1e401"},
+                                                               {"certify", "--region", "1", "--range", "0.1,1e400"},
+                                                               {"eval", "--region", "1", "--b", "1.2", "--tol", "1e-400"},
+                                                               {"table", "--region", "1", "--range", "1e-400,1"},
+                                                               {"derive", "--tol", "1e-400"}}) {
+    const auto r = run(args);
+    BOOST_TEST(r.code == 2, args[0] << " " << args.back() << ": " << r.err);
+    BOOST_TEST(r.err.find("stod") == std::string::npos);
+  }
+  const fs::path d = fs::temp_directory_path() / ("diskcert-oversized-" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  std::ofstream(d / "x.claim") << "claim: section\nregion: 1\npublished: 1.18188 1.26758\nrange: 0.05 1e400\n";
+  const auto r = run({"prove", d.string(), "--out", (d / "reports").string()});
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(r.err.find("x.claim:4:") != std::string::npos, r.err);
+  fs::remove_all(d);
 }

@@ -3,6 +3,7 @@
 #define BOOST_TEST_MODULE diagram
 #include <boost/test/unit_test.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -314,3 +315,45 @@ BOOST_AUTO_TEST_CASE(the_plot_writes_only_what_its_frame_shows) {
   while (in >> x >> comma >> y) BOOST_TEST(x <= 80 + 510 + 1 + 1e-9);
 }
 
+
+// A delta = 0 box is accepted only where delta's sign on both edges is certain: a box of the traced
+// chain holds; lowered (or raised) so that its bottom (or top) edge meets delta = 0, where the
+// enclosure over the thick edge contains 0, it is refused.  The edge found by bisection on the
+// certified signs over the edge [a_lo, a_hi] x {b}.
+BOOST_AUTO_TEST_CASE(delta_zero_box_refused_where_an_edge_sign_is_uncertain) {
+  const traced_curve c = trace_delta_zero(1, 2.5, {}, 12);
+  BOOST_TEST_REQUIRE(c.boxes.size() > 4u);
+  const curve_box& x = c.boxes[c.boxes.size() / 2];
+  BOOST_TEST_REQUIRE(chain_box_holds(chain_kind::delta_zero, 1, x));
+  const auto edge = [&](double b) { return delta_on_a_box(idouble(x.a_lo, x.a_hi), idouble(b)); };
+  double lo = x.b_lo, hi = x.b_hi, straddle = NAN;
+  for (int it = 0; it < 200 && std::isnan(straddle); ++it) {
+    const double m = lo + (hi - lo) / 2;
+    const idouble d = edge(m);
+    if (d.upper() < 0) lo = m;
+    else if (d.lower() > 0) hi = m;
+    else straddle = m;
+  }
+  BOOST_TEST_REQUIRE(!std::isnan(straddle));
+  const idouble d = edge(straddle);
+  BOOST_TEST_REQUIRE((d.lower() < 0 && d.upper() > 0));
+  BOOST_TEST(!chain_box_holds(chain_kind::delta_zero, 1, curve_box{x.a_lo, x.a_hi, straddle, x.b_hi}));  // bottom edge straddles
+  BOOST_TEST(!chain_box_holds(chain_kind::delta_zero, 1, curve_box{x.a_lo, x.a_hi, x.b_lo, straddle}));  // top edge straddles
+  BOOST_TEST(!chain_box_holds(chain_kind::delta_zero, 1, curve_box{x.a_lo, x.a_hi, x.b_hi, x.b_hi + (x.b_hi - x.b_lo)}));  // both edges positive
+}
+
+// The chains of the explicit curves reach the frame: the cell where the curve crosses b = b_max may
+// reach into the frame and is kept; tracing stops only at a cell certainly above it.  So the last box
+// reaches b_max (or the chain ends at the end of the tracer's a-range), and the boxes are contiguous.
+BOOST_AUTO_TEST_CASE(explicit_chains_reach_the_frame) {
+  for (int l = 1; l <= 3; ++l) {
+    for (const double b_max : {1.5, 2.5}) {
+      for (const traced_curve& c : {trace_border(l, b_max), trace_resonance(l, b_max)}) {
+        BOOST_TEST_REQUIRE(!c.boxes.empty());
+        const curve_box& last = c.boxes.back();
+        BOOST_TEST(last.b_lo <= b_max, c.kind << " region " << l);
+        BOOST_TEST(last.b_hi >= b_max, c.kind << " region " << l << ": the chain stops at b = " << last.b_hi << " below the frame " << b_max);
+      }
+    }
+  }
+}

@@ -11,6 +11,7 @@
 #include "interval/rounding.hpp"
 #include "map/map_route.hpp"
 #include "model/evaluate.hpp"
+#include "model/first_approximation.hpp"
 #include "model/point_eval.hpp"
 #include <regex>
 #include "test_support.hpp"
@@ -211,4 +212,24 @@ BOOST_AUTO_TEST_CASE(thick_b_box_across_the_delta_zero_crossing) {
                                                            << ev.stability_margin->lower() << ", " << ev.stability_margin->upper() << "]");
     }
   }
+}
+
+BOOST_AUTO_TEST_CASE(a_far_region_is_refused_not_wrapped) {
+  using testing_support::run;
+  // a = 1e10 lies in region 6366197724: beyond the supported regions, refused with exit 2
+  BOOST_CHECK_THROW(evaluate_point<idouble>(parse_interval<idouble>("1e10"), parse_interval<idouble>("1e-13"), q_A | q_lambda), std::invalid_argument);
+  const auto r = run({"eval", "--a", "1e10", "--b", "1e-13", "--only", "A,lambda"});
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(r.out.empty());
+  BOOST_TEST(r.err.find("6366197724") != std::string::npos, r.err);
+  // the largest region still works, and its lambda lies in [(l-1)/2, l/2]
+  const int l = max_region;
+  precision_guard g(128);
+  const imp a_mid = (imp(l) - imp(0.5)) * constant_pi<imp>() / imp(2);  // the middle of strip l
+  const auto ev = evaluate_point<imp>(a_mid, parse_interval<imp>("1e-12"), q_A | q_lambda);
+  BOOST_TEST(ev.region == l);
+  BOOST_TEST_REQUIRE(ev.lambda.has_value());
+  BOOST_TEST((ev.lambda->lower() >= (imp(l - 1) / imp(2)).lower() && ev.lambda->upper() <= (imp(l) / imp(2)).upper()));
+  BOOST_TEST(run({"eval", "--a", "157078", "--b", "1e-9", "--only", "A,lambda"}).code == 0);  // region 100000
+  BOOST_TEST(run({"eval", "--a", "157081", "--b", "1e-9", "--only", "A,lambda"}).code == 2);  // region 100001
 }

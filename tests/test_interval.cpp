@@ -11,7 +11,7 @@
 #include "interval/ddball.hpp"
 #include "interval/decimal.hpp"
 #include "interval/selftest.hpp"
-#include "test_support.hpp"
+#include "test_support_core.hpp"
 
 using namespace diskcert;
 using testing_support::mp;

@@ -18,7 +18,7 @@
 #include <sstream>
 
 #include "interval/interval.hpp"
-#include "test_support.hpp"
+#include "test_support_core.hpp"
 
 using namespace diskcert;
 

@@ -13,6 +13,7 @@
 #include "map/map_route.hpp"
 #include "verify/map_witness.hpp"
 #include "model/first_approximation.hpp"
+#include "model/resonance.hpp"
 #include "test_support.hpp"
 
 using namespace diskcert;
@@ -300,4 +301,32 @@ BOOST_AUTO_TEST_CASE(map_normal_form_refuses_a_linear_part_not_certainly_ellipti
   const idouble c(0.5), s = sqrt(idouble(3)) / idouble(2);
   BOOST_TEST(!refused(c, -s, s, c, "not"));
   BOOST_TEST(!refused(c, -s, s, c, "sign"));
+}
+
+// Off the curve, the map route keeps the resonance n = 2l - 1 as a candidate wherever A may be 0, so
+// that (6.9) is formed beside (6.8): at a thin box around a point of the resonance curve outside the
+// instability section (A contains 0), the verdict is stable by both tests, with rho computed and
+// n = 2l - 1; a normal form without the resonant term would divide by mu^4 - 1, which contains 0.
+BOOST_AUTO_TEST_CASE(map_route_off_the_curve_keeps_the_resonance_where_A_may_vanish) {
+  for (int l = 1; l <= 3; ++l) {
+    const idouble b(0.3);
+    const idouble a = resonance_abscissa<idouble>(l, b).a;
+    const map_evaluation<idouble> m = evaluate_map<idouble>(a, b, l, false, 3);
+    BOOST_TEST_REQUIRE(m.ev.A.has_value());
+    BOOST_TEST_REQUIRE(boost::numeric::zero_in(*m.ev.A), "region " << l << ": A does not contain 0 on the box");
+    BOOST_TEST(m.ev.rho.has_value(), "region " << l << ": (6.9) not formed (" << m.ev.verdict_reason << ")");
+    BOOST_TEST((m.ev.n == 2 * l - 1), "region " << l);
+    BOOST_TEST((m.ev.verdict == stability::stable), "region " << l << ": " << m.ev.verdict_reason);
+  }
+}
+
+// The rotation sense of the map decides lambda's branch in its region (5.5): a point of region 2 (or
+// 1) evaluated as a point of region 1 (or 2, 3) is refused, its rotation disagreeing with the region.
+BOOST_AUTO_TEST_CASE(map_route_refuses_a_region_its_rotation_disagrees_with) {
+  const idouble a1(1.0), b1(0.2), a2(2.0), b2(0.1);  // |A| < 1, off the resonance curves
+  BOOST_TEST_REQUIRE((evaluate_map<idouble>(a1, b1, 1, false, 3).ev.lambda.has_value()));
+  BOOST_TEST_REQUIRE((evaluate_map<idouble>(a2, b2, 2, false, 3).ev.lambda.has_value()));
+  BOOST_CHECK_THROW(evaluate_map<idouble>(a2, b2, 1, false, 3), std::logic_error);
+  BOOST_CHECK_THROW(evaluate_map<idouble>(a2, b2, 3, false, 3), std::logic_error);
+  BOOST_CHECK_THROW(evaluate_map<idouble>(a1, b1, 2, false, 3), std::logic_error);
 }

@@ -1,34 +1,25 @@
 // The numerical layer's guarantees that a one-line change could remove without anything else noticing:
 // integers from enclosures proved in range or refused, the quadrature's truncation term and its NaN
-// bound, disjoint Gauss-Legendre node boxes, the ddball exp radius bound, decimal rounding at any number
-// of digits and oversized decimals.  Each test fails when its guarantee is deleted (tests/mutation).
+// bound, disjoint Gauss-Legendre node boxes, the ddball exp radius bound, the domains of the automatic
+// differentiation.  Linked with the foundation layer alone (a mutant of these headers rebuilds this program only).  Each test fails when its guarantee is deleted (tests/mutation).
 #define BOOST_TEST_MODULE numerics
 #include <boost/test/unit_test.hpp>
 
-#include <unistd.h>
-
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <random>
 
 #include "autodiff/dual.hpp"
 #include "autodiff/jet.hpp"
 #include "autodiff/linear_model.hpp"
-#include "certify/certify.hpp"
 #include "interval/complex_interval.hpp"
 #include "interval/ddball.hpp"
 #include "interval/decimal.hpp"
 #include "interval/integers.hpp"
-#include "model/evaluate.hpp"
-#include "model/first_approximation.hpp"
 #include "quadrature/validated_integral.hpp"
-#include "test_support.hpp"
+#include "test_support_core.hpp"
 
 using namespace diskcert;
 using testing_support::mp;
-using testing_support::run;
-namespace fs = std::filesystem;
 
 // ---- functions at the edge of their domain ---------------------------------------------------
 // Every rule of the automatic differentiation and of the complex intervals whose formula holds only
@@ -67,6 +58,8 @@ BOOST_AUTO_TEST_CASE(linear_models_refuse_arguments_that_may_leave_the_domain_on
   BOOST_CHECK_THROW(reciprocal(over(0.5)), std::domain_error);   // [0, 1]
   BOOST_CHECK_THROW(reciprocal(over(0.25)), std::domain_error);  // [-0.25, 0.75]
   BOOST_CHECK_THROW(sqrt(over(0.5)), std::domain_error);
+  BOOST_CHECK_THROW(log(over(0.5)), std::domain_error);          // [0, 1] touches 0
+  BOOST_CHECK_THROW(log(over(0.25)), std::domain_error);         // [-0.25, 0.75]
   BOOST_CHECK_THROW(asin(over(0.5)), std::domain_error);         // [0, 1] reaches 1
   BOOST_CHECK_THROW(LM(idouble(1)) / LM(idouble(-1, 1)), std::domain_error);
   BOOST_CHECK_THROW(LM(idouble(1)) / LM(idouble(0, 1)), std::domain_error);
@@ -74,6 +67,8 @@ BOOST_AUTO_TEST_CASE(linear_models_refuse_arguments_that_may_leave_the_domain_on
   const idouble r = reciprocal(over(2)).range();                 // 1/x on [1.5, 2.5]: [0.4, 0.667]
   BOOST_TEST((r.lower() <= 0.4 && r.upper() >= 0.6667 && r.lower() > 0.3 && r.upper() < 0.8));
   BOOST_TEST(certainly_positive(sqrt(over(2)).range()));
+  const idouble g = log(over(2)).range();                         // log on [1.5, 2.5]: [0.4054, 0.9163]
+  BOOST_TEST((g.lower() <= 0.4054 && g.upper() >= 0.9163 && g.lower() > 0.3 && g.upper() < 1.1));
   const idouble s = asin(over(0.25)).range();                    // arcsin on [-0.25, 0.75]: [-0.2527, 0.8481]
   BOOST_TEST((s.lower() <= -0.2527 && s.upper() >= 0.8481 && s.lower() > -1 && s.upper() < 2.5));
   BOOST_TEST((LM(idouble(1)) / LM(idouble(2))).range().lower() == 0.5);
@@ -107,24 +102,6 @@ BOOST_AUTO_TEST_CASE(integers_are_proved_in_range_or_refused) {
   BOOST_TEST(*strict_floor_in(parse_interval<imp>("6366197723.9"), 0, 1LL << 52) == 6366197723LL);
 }
 
-BOOST_AUTO_TEST_CASE(a_far_region_is_refused_not_wrapped) {
-  // a = 1e10 lies in region 6366197724: beyond the supported regions, refused with exit 2
-  BOOST_CHECK_THROW(evaluate_point<idouble>(parse_interval<idouble>("1e10"), parse_interval<idouble>("1e-13"), q_A | q_lambda), std::invalid_argument);
-  const auto r = run({"eval", "--a", "1e10", "--b", "1e-13", "--only", "A,lambda"});
-  BOOST_TEST(r.code == 2);
-  BOOST_TEST(r.out.empty());
-  BOOST_TEST(r.err.find("6366197724") != std::string::npos, r.err);
-  // the largest region still works, and its lambda lies in [(l-1)/2, l/2]
-  const int l = max_region;
-  precision_guard g(128);
-  const imp a_mid = (imp(l) - imp(0.5)) * constant_pi<imp>() / imp(2);  // the middle of strip l
-  const auto ev = evaluate_point<imp>(a_mid, parse_interval<imp>("1e-12"), q_A | q_lambda);
-  BOOST_TEST(ev.region == l);
-  BOOST_TEST_REQUIRE(ev.lambda.has_value());
-  BOOST_TEST((ev.lambda->lower() >= (imp(l - 1) / imp(2)).lower() && ev.lambda->upper() <= (imp(l) / imp(2)).upper()));
-  BOOST_TEST(run({"eval", "--a", "157078", "--b", "1e-9", "--only", "A,lambda"}).code == 0);  // region 100000
-  BOOST_TEST(run({"eval", "--a", "157081", "--b", "1e-9", "--only", "A,lambda"}).code == 2);  // region 100001
-}
 
 // ---- quadrature: the truncation term is what makes the enclosure valid at few nodes -----------
 
@@ -191,45 +168,4 @@ BOOST_AUTO_TEST_CASE(ddball_exp_radius_bound_is_proved) {
 
 // ---- decimal rounding for any number of digits ------------------------------------------------
 
-BOOST_AUTO_TEST_CASE(decimal_rounding_exact_beyond_27_digits) {
-  // a 70-digit decimal D, enclosed at 400 bits: its rounding to k digits is D cut at k digits
-  // (the digit after the cut is below 5) or incremented (above 5), for every k up to 60
-  const std::string D = "1.182374401234567890123456789012345678901234567890123456789012345678901";
-  precision_guard g(400);
-  const imp x = parse_interval<imp>(D);
-  for (int k = 1; k <= 60; ++k) {
-    const int next = D[2 + k] - '0';
-    if (next == 4 || next == 5) continue;  // too close to a tie to predict by one digit
-    std::string expect = D.substr(0, 2 + k);
-    if (next > 5) {  // increment the last digit (no carry in this D at the k tested)
-      if (expect.back() == '9') continue;
-      expect.back() = static_cast<char>(expect.back() + 1);
-    }
-    const auto got = round_decimals(x.lower(), x.upper(), k);
-    BOOST_TEST_REQUIRE(got.has_value());
-    BOOST_TEST(*got == expect, "k = " << k);
-  }
-}
 
-// ---- oversized decimals are bad input ---------------------------------------------------------
-
-BOOST_AUTO_TEST_CASE(oversized_decimals_are_bad_input) {
-  for (const auto& args : std::vector<std::vector<std::string>>{{"certify", "--region", "1", "--width", "1e-400"},
-                                                               {"certify", "--region", "1", "--tol", "1e-400"},
-                                                               {"certify", "--region", "1", "--range", "1e400,1e401"},
-                                                               {"certify", "--region", "1", "--range", "0.1,1e400"},
-                                                               {"eval", "--region", "1", "--b", "1.2", "--tol", "1e-400"},
-                                                               {"table", "--region", "1", "--range", "1e-400,1"},
-                                                               {"derive", "--tol", "1e-400"}}) {
-    const auto r = run(args);
-    BOOST_TEST(r.code == 2, args[0] << " " << args.back() << ": " << r.err);
-    BOOST_TEST(r.err.find("stod") == std::string::npos);
-  }
-  const fs::path d = fs::temp_directory_path() / ("diskcert-oversized-" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  std::ofstream(d / "x.claim") << "claim: section\nregion: 1\npublished: 1.18188 1.26758\nrange: 0.05 1e400\n";
-  const auto r = run({"prove", d.string(), "--out", (d / "reports").string()});
-  BOOST_TEST(r.code == 2);
-  BOOST_TEST(r.err.find("x.claim:4:") != std::string::npos, r.err);
-  fs::remove_all(d);
-}

@@ -3,9 +3,11 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <tuple>
+#include <vector>
 
 #include "quadrature/validated_integral.hpp"
-#include "test_support.hpp"
+#include "test_support_core.hpp"
 
 using namespace diskcert;
 using testing_support::mp;
@@ -112,4 +114,96 @@ BOOST_AUTO_TEST_CASE(legendre_second_derivative_bound) {
       BOOST_TEST_REQUIRE(within, "m=" << m << " i=" << i);
     }
   }
+}
+
+// The interval Newton proof of a node from a poor start: newton_verified_root returns a box only when
+// N(X) lies inside the interior of X, and such a box holds exactly one root of P_m (P changes sign
+// across it, P' excludes 0 on it) and is narrow.  From starts far from every root (outside [-1, 1],
+// between two roots, next to an extremum) the first boxes fail the inclusion; a box returned without
+// it would hold several roots or none.  (A start of 12 bits gives a box of about 24: narrow enough.)
+BOOST_AUTO_TEST_CASE(node_proof_from_a_poor_start_returns_one_root_or_nothing) {
+  precision_guard g(160);
+  int returned = 0, refused = 0;
+  for (int m : {5, 8, 12}) {
+    const detail::legendre_recurrence<imp> P(m);
+    std::vector<double> starts{10.0, 3.0, 1.5, 1.05, 0.999, 0.66, 0.5, 0.3, 0.05};
+    for (int k = 1; k <= m / 2; ++k) {  // each positive root to 12 bits: a start a few Newton steps away
+      mp r(160);
+      detail::approximate_root(m, k, 12, r.v);
+      starts.push_back(mpfr_get_d(r.v, MPFR_RNDN));
+    }
+    for (double t : starts) {
+      const auto v = detail::newton_verified_root(P, imp(t), 160);
+      if (!v) { ++refused; continue; }
+      ++returned;
+      const imp& N = v->node;
+      const imp lo = P(imp(N.lower())).first, hi = P(imp(N.upper())).first;
+      const bool sign_change = (lo.upper() < 0 && hi.lower() > 0) || (lo.lower() > 0 && hi.upper() < 0);
+      BOOST_TEST(sign_change, "m=" << m << " t=" << t << ": P has no certain sign change across the returned box");
+      BOOST_TEST(!boost::numeric::zero_in(P.derivative_near(P(imp(t)).second, imp(t), N)), "m=" << m << " t=" << t);
+      BOOST_TEST(log2_radius(N) < -10, "m=" << m << " t=" << t << ": the returned box is wide");
+    }
+  }
+  BOOST_TEST(returned > 0);  // the good starts among them are proved
+  BOOST_TEST(refused > 0);   // and the poor ones refused
+}
+
+namespace {
+// Functions with known answers for the node proof, in its interface: (f(x), f'(x)) at a point and an
+// enclosure of f' over a box.  exp(x) + 1 has no real root; exp(x) - 1 has the one root 0.  Both are
+// strictly increasing, so the derivative over any box excludes 0 and only the inclusion test can refuse.
+struct exp_plus {
+  double shift;  // f(x) = exp(x) + shift
+  std::pair<imp, imp> operator()(const imp& x) const {
+    const imp e = exp(x);
+    return {e + imp(shift), e};
+  }
+  imp derivative_near(const imp&, const imp&, const imp& X) const { return exp(X); }
+};
+}  // namespace
+
+// The node proof on known answers: no root, no box (from any start); a root, a box that holds it.
+BOOST_AUTO_TEST_CASE(node_proof_on_functions_with_known_roots) {
+  precision_guard g(160);
+  for (double t : {-3.0, 0.0, 0.5, 3.0, 20.0})
+    BOOST_TEST(!detail::newton_verified_root(exp_plus{1.0}, imp(t), 160).has_value(), "exp(x) + 1 from t = " << t);
+  for (double t : {-0.5, 0.1, 1.0, 20.0}) {
+    const auto v = detail::newton_verified_root(exp_plus{-1.0}, imp(t), 160);
+    if (!v) continue;  // refusing is allowed; a box must hold the root, inside the box X it was proved on
+    BOOST_TEST(boost::numeric::in(imp(0).lower(), v->node), "exp(x) - 1 from t = " << t);
+    BOOST_TEST(log2_radius(v->node) < std::log2(2 * std::fabs(t)), "exp(x) - 1 from t = " << t);
+  }
+  BOOST_TEST(detail::newton_verified_root(exp_plus{-1.0}, imp(0.1), 160).has_value());
+}
+
+// P_m' over a box by derivative_near: the bound |P''| <= P''(1) is used only inside [-1, 1]; outside,
+// P'' by its recurrence.  The enclosure contains P' at points of boxes inside and outside [-1, 1].
+BOOST_AUTO_TEST_CASE(legendre_derivative_over_a_box_inside_and_outside_the_interval) {
+  precision_guard g(200);
+  for (int m : {5, 8, 12}) {
+    const detail::legendre_recurrence<imp> P(m);
+    for (const auto& [c, lo, hi] : std::vector<std::tuple<double, double, double>>{{0.3, 0.2, 0.4}, {0.9, 0.8, 1.0}, {1.5, 1.2, 2.0}, {-1.2, -1.6, -1.0}, {3.0, 2.5, 3.5}}) {
+      const imp X(lo, hi);
+      const imp dX = P.derivative_near(P(imp(c)).second, imp(c), X);
+      for (int k = 0; k <= 10; ++k) {
+        const imp x = imp(lo) + (imp(hi) - imp(lo)) * imp(k) / imp(10);
+        BOOST_TEST(boost::numeric::overlap(P(x).second, dX), "m=" << m << " X=[" << lo << ", " << hi << "] k=" << k);
+      }
+    }
+  }
+}
+
+// A rule whose node boxes leave (-1, 1), or are not disjoint, is refused.
+BOOST_AUTO_TEST_CASE(a_rule_with_a_node_box_leaving_the_interval_is_refused) {
+  gl_rule<idouble> r = gauss_legendre<idouble>(4);
+  BOOST_CHECK_NO_THROW(verify_distinct_nodes(r));
+  gl_rule<idouble> out = r;
+  out.nodes.back() = idouble(out.nodes.back().lower(), 1.0);
+  BOOST_CHECK_THROW(verify_distinct_nodes(out), std::runtime_error);
+  out = r;
+  out.nodes.front() = idouble(-1.0, out.nodes.front().upper());
+  BOOST_CHECK_THROW(verify_distinct_nodes(out), std::runtime_error);
+  out = r;
+  out.nodes[1] = idouble(out.nodes[0].upper(), out.nodes[1].upper());
+  BOOST_CHECK_THROW(verify_distinct_nodes(out), std::runtime_error);
 }

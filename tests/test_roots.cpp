@@ -1,28 +1,21 @@
 // The generic root proofs (roots/decide.hpp, branch_and_bound.hpp, root_refine.hpp) on functions with
 // known zeros, in the manner of Arb's arb_calc tests: sin(pi x / 2), a double zero, a cubic; uniqueness
-// from the derivative over the whole bracket, boxes decided only on certain evidence, and the cover
-// check that refuses gaps, shifts and overlaps.
+// from the derivative over the whole bracket, boxes decided only on certain evidence.  Linked with the
+// foundation layer alone: the engine is generic over the function and knows nothing of the model.
 #define BOOST_TEST_MODULE roots
 #include <boost/test/unit_test.hpp>
 
-#include <unistd.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <random>
 
 #include "roots/branch_and_bound.hpp"
-#include "certify/certify.hpp"
 #include "roots/root_refine.hpp"
 #include "interval/decimal.hpp"
-#include "model/evaluate.hpp"
-#include "test_support.hpp"
+#include "test_support_core.hpp"
 
 using namespace diskcert;
 using testing_support::mp;
-using testing_support::run;
-namespace fs = std::filesystem;
 
 // ---- root proofs, generic over the function ---------------------------------------------------
 
@@ -119,26 +112,39 @@ BOOST_AUTO_TEST_CASE(a_box_is_decided_only_on_certain_evidence) {
   BOOST_TEST(!decide_component<idouble>(z, pos, z, pos, why));  // an end's sign undecided
   BOOST_TEST((why == box_failure::end_sign_undecided));
   BOOST_TEST(!decide_component<idouble>(z, pos, std::optional<idouble>{}, pos, why));
+  // enclosures touching 0 give no sign: the box, an end
+  const idouble touch_pos(0, 1), touch_neg(-1, 0);
+  BOOST_TEST(!decide_component<idouble>(touch_pos, z, {}, {}, why));
+  BOOST_TEST(!decide_component<idouble>(touch_neg, z, {}, {}, why));
+  BOOST_TEST(!decide_component<idouble>(z, pos, touch_neg, pos, why));
+  BOOST_TEST(!decide_component<idouble>(z, pos, neg, touch_pos, why));
+  BOOST_TEST((why == box_failure::end_sign_undecided));
 }
 
-// ---- the branch and bound must tile the range -------------------------------------------------
+namespace {
+// f(x) = x - 0.3 + c with c known only to lie in [-1e-3, 1e-3]: every zero of the family lies in
+// [0.299, 0.301], where f's enclosure contains 0; the estimate is biased towards 0.2996.
+template <class I>
+struct fuzzy_line {
+  I value(const I& x) const { return x - I(3) / I(10) + I(-1e-3, 1e-3); }
+  bool estimate(const I& x, double& g, double& dg) const {
+    g = mid_estimate(x) - 0.2996;
+    dg = 1;
+    return true;
+  }
+  I derivative(const I&) const { return I(1); }
+};
+}  // namespace
 
-BOOST_AUTO_TEST_CASE(cover_check_refuses_gaps_shifts_and_overlaps) {
-  precision_guard g(64);
-  const auto m = [](double x) { return mp_real(x); };
-  std::vector<std::pair<mp_real, mp_real>> boxes = {{m(1), m(1.5)}, {m(1.5), m(1.75)}, {m(1.75), m(2)}};
-  BOOST_TEST(check_cover(boxes, m(1), m(2)).ok());
-  auto gap = boxes;
-  gap.erase(gap.begin() + 1);
-  BOOST_TEST((check_cover(gap, m(1), m(2)).status == cover_status::gap_or_overlap));
-  auto shifted = boxes;
-  shifted[1].first = m(std::nextafter(1.5, 2.0));  // one ulp
-  BOOST_TEST(!check_cover(shifted, m(1), m(2)).ok());
-  auto overlap = boxes;
-  overlap[0].second = m(1.6);
-  BOOST_TEST(!check_cover(overlap, m(1), m(2)).ok());
-  BOOST_TEST((check_cover(boxes, m(0.5), m(2)).status == cover_status::starts_off));
-  BOOST_TEST((check_cover(boxes, m(1), m(3)).status == cover_status::ends_off));
-  BOOST_TEST((check_cover({}, m(1), m(2)).status == cover_status::empty));
-  BOOST_TEST((check_cover({{m(1), m(1)}, {m(1), m(2)}}, m(1), m(2)).status == cover_status::empty_box));
+// A refinement that meets points where f's sign is not certain stops there: every bracket it returns
+// has certain opposite signs at its ends, so it holds every zero of the family, [0.299, 0.301].
+BOOST_AUTO_TEST_CASE(refinement_keeps_every_zero_where_signs_are_uncertain) {
+  const fuzzy_line<idouble> f;
+  const auto r = refine_root(f, idouble(0, 1), -30.0, true);
+  BOOST_TEST(!r.ok());
+  BOOST_TEST(r.bracket.lower() <= 0.299);
+  BOOST_TEST(r.bracket.upper() >= 0.301);
+  BOOST_TEST(f.value(idouble(r.bracket.lower())).upper() < 0);
+  BOOST_TEST(f.value(idouble(r.bracket.upper())).lower() > 0);
 }
+

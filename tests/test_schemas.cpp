@@ -3,7 +3,7 @@
 // (DISKCERT_REPORTS_DIR, written by the prove_published_claims test).  The validator itself is
 // tested first on a schema with known answers.
 #define BOOST_TEST_MODULE schemas
-#include <boost/test/included/unit_test.hpp>
+#include <boost/test/unit_test.hpp>
 
 #include <cstdlib>
 #include <filesystem>

@@ -2,7 +2,7 @@
 // or straddle their thresholds, and each function that turns an enclosure into a verdict or an
 // acceptance fed the case where the honest answer is "cannot tell" (it must say undecided or refuse).
 #define BOOST_TEST_MODULE sign
-#include <boost/test/included/unit_test.hpp>
+#include <boost/test/unit_test.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -12,8 +12,10 @@
 #include "verify/small_b_tail.hpp"
 #include "check/reading.hpp"
 #include "diagram/trace.hpp"
+#include "interval/decimal.hpp"
 #include "interval/sign.hpp"
 #include "map/map_route.hpp"
+#include "verify/dashed_box.hpp"
 #include "verify/map_witness.hpp"
 #include "map/twist.hpp"
 #include "model/delta_slope.hpp"
@@ -361,6 +363,41 @@ BOOST_AUTO_TEST_CASE(the_resonance_abscissa_over_a_thick_b_box_contains_every_po
   BOOST_TEST(verified >= 3);  // the three boxes with b <= 1
 }
 
+// At large b the root a(b) lies within ~1/(2ab) of the pole a = l pi/2 of phi = ab + cot 2a, closer than
+// the first radius tried: the box of the Newton proof must stay inside the open strip (where phi is
+// analytic and the mean value theorem holds), and the enclosure must be a(b): it meets the bracket found
+// independently by bisection on certain signs of phi at 512 bits (phi decreases through its root on the
+// branch).  Where the double start m0 = a(b) rounded cannot be separated from the pole, refusing is right.
+BOOST_AUTO_TEST_CASE(the_resonance_newton_box_stays_below_the_pole_at_large_b) {
+  int verified = 0;
+  for (int l = 1; l <= 3; ++l)
+    for (const char* bt : {"1e9", "1e12", "1e15"}) {
+      precision_guard g(512);
+      const imp b = parse_interval<imp>(bt), pole = imp(l) * constant_pi<imp>() / imp(2);
+      imp lo = imp(2 * l - 1) * constant_pi<imp>() / imp(4), hi = pole;
+      for (int it = 0; it < 500; ++it) {
+        const imp m = midpoint_interval(imp(lo.upper(), hi.lower()));
+        const imp phi = resonance_phi(m, b);
+        if (certainly_positive(phi)) lo = m;
+        else if (certainly_negative(phi)) hi = m;
+        else break;
+      }
+      const imp bracket(lo.lower(), hi.upper());
+      precision_guard coarse(256);
+      resonance_root<imp> r;
+      try {
+        r = resonance_abscissa<imp>(l, parse_interval<imp>(bt));
+      } catch (const std::runtime_error& e) {
+        BOOST_TEST_MESSAGE("region " << l << " b = " << bt << ": refused (" << e.what() << ")");
+        continue;
+      }
+      ++verified;
+      BOOST_TEST(certainly_at_most(r.X0, pole.lower()), "region " << l << " b = " << bt << ": the Newton box reaches the pole");
+      BOOST_TEST(boost::numeric::overlap(r.a, bracket), "region " << l << " b = " << bt);
+    }
+  BOOST_TEST(verified >= 6);  // b = 1e9 and 1e12 in each region
+}
+
 BOOST_AUTO_TEST_CASE(a_curve_function_derivative_over_a_wide_box_holds_at_its_points) {
   // the derivative over a bracket (the uniqueness proof's) must hold at every point of it
   const idouble X(1.1, 1.4);
@@ -404,4 +441,119 @@ BOOST_AUTO_TEST_CASE(border_and_resonance_boxes_must_hold_their_curve) {
   BOOST_TEST(chain_box_holds(chain_kind::resonance, 1, curve_box{r0, r1, g0.lower(), g1.upper()}));
   BOOST_TEST(!chain_box_holds(chain_kind::resonance, 1, curve_box{r0, r1, std::nextafter(g0.lower(), 10.0), g1.upper()}));
   BOOST_TEST(!chain_box_holds(chain_kind::resonance, 1, curve_box{r0, r1, g0.lower(), std::nextafter(g1.upper(), 0.0)}));
+}
+
+// The dashed curves' rules on enclosures at their thresholds (verify/dashed_box.hpp).
+BOOST_AUTO_TEST_CASE(dashed_box_rules_need_certain_signs) {
+  using I = idouble;
+  const I t(-1, 1);
+  const auto same = [](const std::optional<I>& x, const I& y) { return x && x->lower() == y.lower() && x->upper() == y.upper(); };
+  // the contraction: g t = num on t in [-1, 1]
+  BOOST_TEST(same(narrow_by(I(0.5), I(1), t), I(0.5)));
+  BOOST_TEST(same(narrow_by(I(-4, 0.5), I(2), t), I(-1, 0.25)));
+  BOOST_TEST(same(narrow_by(I(2), I(2), t), I(1)));                       // touches t's end: kept
+  BOOST_TEST(!narrow_by(I(3, 4), I(2), t).has_value());                    // certainly apart: no point of beta1 = 0
+  BOOST_TEST(!narrow_by(I(-4, -2.5), I(2), t).has_value());
+  BOOST_TEST(same(narrow_by(I(1, 2), I(-1, 1), t), t));                    // g may be 0: no information
+  BOOST_TEST(same(narrow_by(I(1, 2), I(0, 1), t), t));
+  BOOST_TEST(same(narrow_by(I(0), I(0), t), t));
+  // the verdict by beta2
+  BOOST_TEST((beta2_outcome(I(1e-300, 1)) == box_outcome::stable));
+  BOOST_TEST((beta2_outcome(I(-1, -1e-300)) == box_outcome::stable));
+  for (const I& x : {I(0, 1), I(-1, 0), I(-1, 1), I(0)}) BOOST_TEST((beta2_outcome(x) == box_outcome::undecided));
+  // the special point's conditions: a located one, then each enclosure moved onto its threshold
+  special_point p;
+  p.beta1_bottom = I(-2, -1); p.beta1_top = I(1, 2); p.beta1_b = I(3, 4); p.psi_left = I(1, 2); p.psi_right = I(-2, -1);
+  BOOST_TEST_REQUIRE((edge_conditions(p) == location_check::located));
+  const auto with = [&](I special_point::*field, const I& x) { special_point q = p; q.*field = x; return edge_conditions(q); };
+  for (const I& x : {I(-1, 0), I(-1, 1), I(0)}) {
+    BOOST_TEST((with(&special_point::beta1_bottom, x) == location_check::beta1_edges_not_opposite));
+    BOOST_TEST((with(&special_point::beta1_top, -x) == location_check::beta1_edges_not_opposite));
+    BOOST_TEST((with(&special_point::beta1_b, x) == location_check::beta1_b_may_vanish));
+    BOOST_TEST((with(&special_point::psi_left, -x) == location_check::psi_edges_not_opposite));
+    BOOST_TEST((with(&special_point::psi_right, x) == location_check::psi_edges_not_opposite));
+    BOOST_TEST((along_condition(x) == location_check::psi_along_may_vanish));
+    BOOST_TEST((along_condition(-x) == location_check::psi_along_may_vanish));
+  }
+  BOOST_TEST((with(&special_point::beta1_top, I(-2, -1)) == location_check::beta1_edges_not_opposite));  // the same sign on both edges
+  BOOST_TEST((with(&special_point::psi_right, I(1, 2)) == location_check::psi_edges_not_opposite));
+  BOOST_TEST((with(&special_point::beta1_b, I(-4, -3)) == location_check::located));
+  BOOST_TEST((along_condition(I(-3, -1e-300)) == location_check::located));
+  BOOST_TEST(std::string(location_check_text(location_check::beta1_b_may_vanish)) == "d beta1 / db may be 0 on the box");
+}
+
+namespace {
+// fixed_plane whose A differs at the corners a = 1 (A_left) and a = 1.1 (A_right) of the box
+// [1, 1.1] x [1, 2]: the whole box sees A.
+struct corner_plane : fixed_plane {
+  idouble A_left, A_right;
+  idouble first_approximation(const idouble& a, const idouble&) const {
+    if (a.upper() <= 1.0) return A_left;
+    if (a.lower() >= 1.1) return A_right;
+    return A;
+  }
+};
+}  // namespace
+
+// The plane's search (classify, its cuts) and its checker at the thresholds: |A| = 1 - eta, A = 0, an
+// edge of delta touching 0, corners that do not prove the boundary.
+BOOST_AUTO_TEST_CASE(plane_search_and_checker_decide_only_on_certain_signs) {
+  const double in = 1 - 1e-3;
+  const plane_bnb_options o;
+  const detail::plane_pending<idouble> p{idouble(1, 1.1), idouble(1, 2)};
+  const auto kind = [&](const fixed_plane& f) { return detail::classify(f, p, o, false).kind; };
+  fixed_plane f{idouble(0.1, 0.5), idouble(1, 2), idouble(-1, 1), idouble(-1, 1), idouble(1, 2), idouble(1, 2)};
+  BOOST_TEST_REQUIRE(kind(f) == plane_kind::stable);
+  // A reaching 1 - eta or -(1 - eta): neither outside nor in S
+  for (const idouble& A : {idouble(0.5, in), idouble(0.5, 1), idouble(-1, -0.5), idouble(in, 1.5)}) {
+    f.A = A;
+    BOOST_TEST(kind(f) != plane_kind::outside);
+    BOOST_TEST(kind(f) != plane_kind::stable);
+  }
+  f.A = idouble(std::nextafter(in, 1.0), 1.5);
+  BOOST_TEST(kind(f) == plane_kind::outside);
+  // A that may be 0: resonance, not stable
+  f.A = idouble(-0.1, 0.5);
+  BOOST_TEST(kind(f) == plane_kind::resonance);
+  f.A = idouble(0, 0.5);
+  BOOST_TEST(kind(f) == plane_kind::resonance);
+  // delta may be 0, monotone in b: the edges (none inherited) computed, and decide only with certain signs
+  f.A = idouble(0.1, 0.5);
+  f.value = idouble(-1, 2);
+  f.db = idouble(tiny, 1);
+  BOOST_TEST(kind(f) == plane_kind::stable);  // bottom, top in [1, 2]
+  f.bottom = idouble(-1, 0);
+  f.top = idouble(-2, -1);
+  BOOST_TEST(kind(f) == plane_kind::undecided);
+  BOOST_TEST(!holds(f, plane_kind::stable));
+  f.bottom = idouble(-1, -tiny);
+  BOOST_TEST(kind(f) == plane_kind::stable);
+  BOOST_TEST(holds(f, plane_kind::stable));
+  f.top = idouble(0, 1);
+  BOOST_TEST(kind(f) == plane_kind::undecided);
+  BOOST_TEST(!holds(f, plane_kind::zero_curve, false, -1));
+  // a cut's edge: kept with its enclosure only where delta has a certain sign there
+  f.bottom = idouble(-1, 0);
+  BOOST_TEST(!detail::signed_edge(f, p.a, 1.0).has_value());
+  BOOST_TEST(!detail::signed_edge(f, p.a, 1.75).has_value());  // top [0, 1]
+  f.top = idouble(tiny, 1);
+  BOOST_TEST(detail::signed_edge(f, p.a, 1.75).has_value());
+  // a cut that the zero curve may cross in S: refused; safe where |A| > 1 - eta certainly
+  f.A = idouble(0.5, 1);
+  BOOST_TEST(!detail::safe_cut_edge(f, p.a, 1.0, 1e-3).has_value());
+  f.A = idouble(1, 1.5);
+  BOOST_TEST(detail::safe_cut_edge(f, p.a, 1.0, 1e-3).has_value());
+  // excluded: one corner certainly in S, one certainly outside; a corner at the threshold proves nothing
+  corner_plane c;
+  static_cast<fixed_plane&>(c) = fixed_plane{idouble(0.5, 1.5), idouble(1, 2), idouble(-1, 1), idouble(-1, 1), idouble(1, 2), idouble(1, 2)};
+  plane_box<idouble> x{idouble(1, 1.1), idouble(1, 2)};
+  x.kind = plane_kind::excluded;
+  c.A_left = idouble(0.5, 0.6);
+  c.A_right = idouble(1.1, 1.2);
+  BOOST_TEST(detail::verify_plane_box(c, x, 1e-3));
+  c.A_right = idouble(in, 1.2);  // may be in S
+  BOOST_TEST(!detail::verify_plane_box(c, x, 1e-3));
+  c.A_right = idouble(1.1, 1.2);
+  c.A_left = idouble(0.5, in);  // may be on the border
+  BOOST_TEST(!detail::verify_plane_box(c, x, 1e-3));
 }

@@ -32,6 +32,8 @@
 #include <utility>
 #include <vector>
 
+#include "interval/sign.hpp"
+
 namespace diskcert {
 
 class jet_space {
@@ -272,7 +274,7 @@ std::vector<T> recurrence_coefficients(const T& f0, int K, Ratio r) {
 template <class T>
 jet<T> reciprocal(const jet<T>& x) {
   const T c = x.constant();
-  if (!(c.lower() > 0 || c.upper() < 0)) throw std::domain_error("jet reciprocal: the constant term may be 0");
+  if (!certainly_nonzero(c)) throw std::domain_error("jet reciprocal: the constant term may be 0");
   const T ic = T(1) / c;
   return jet<T>::series(x, recurrence_coefficients(ic, x.series_order(), [&](int) { return -ic; }));
 }
@@ -304,7 +306,7 @@ jet<T> cos(const jet<T>& x) { return jet<T>::series(x, sin_cos_coefficients(x.co
 template <class T>
 jet<T> rational_power(const jet<T>& x, int p, int q) {
   const T c = x.constant();
-  if (!(c.lower() > 0)) throw std::domain_error("jet rational_power: the constant term is not certainly positive");
+  if (!certainly_positive(c)) throw std::domain_error("jet rational_power: the constant term is not certainly positive");
   const T f0 = exp(T(p) / T(q) * log(c));
   // binom(alpha, k) c^(alpha - k) = binom(alpha, k-1) c^(alpha-k+1) * (p - (k-1) q) / (q k) / c
   return jet<T>::series(x, recurrence_coefficients(f0, x.series_order(), [&](int k) { return T(p - (k - 1) * q) / T(q * k) / c; }));
@@ -317,7 +319,7 @@ jet<T> sqrt(const jet<T>& x) { return rational_power(x, 1, 2); }
 template <class T>
 jet<T> asin(const jet<T>& x) {
   const T c = x.constant();
-  if (!(c.lower() > -1 && c.upper() < 1)) throw std::domain_error("jet asin: the constant term is not certainly inside (-1, 1)");
+  if (!certainly_between(c, -1, 1)) throw std::domain_error("jet asin: the constant term is not certainly inside (-1, 1)");
   const int K = x.series_order();
   std::vector<T> f{asin(c)};
   if (K > 0) {

@@ -113,7 +113,7 @@ struct linear_model {
   }
   friend linear_model operator/(const linear_model& x, const linear_model& y) {
     if (y.constant) {
-      if (!(y.c.lower() > 0 || y.c.upper() < 0)) throw std::domain_error("linear model: division by an interval that may be 0");
+      if (!certainly_nonzero(y.c)) throw std::domain_error("linear model: division by an interval that may be 0");
       return scaled(x, I(1) / y.c);
     }
     return x * reciprocal(y);
@@ -142,7 +142,7 @@ template <class I, int N>
 linear_model<I, N> reciprocal(const linear_model<I, N>& x) {
   const I& c = x.c;
   const I hull = x.constant ? c : boost::numeric::hull(c, x.range());
-  detail::require<I>(hull.lower() > 0 || hull.upper() < 0, "linear model reciprocal: the argument may be 0 on the box");
+  detail::require<I>(certainly_nonzero(hull), "linear model reciprocal: the argument may be 0 on the box");
   const I ic = I(1) / c;
   return detail::through(x, ic, -(ic * ic), [](const I& h) { return I(1) / (h * h * h); });
 }
@@ -154,7 +154,7 @@ linear_model<I, N> square(const linear_model<I, N>& x) {
 template <class I, int N>
 linear_model<I, N> sqrt(const linear_model<I, N>& x) {
   const I hull = x.constant ? x.c : boost::numeric::hull(x.c, x.range());
-  detail::require<I>(hull.lower() > 0, "linear model sqrt: the argument is not certainly positive on the box");
+  detail::require<I>(certainly_positive(hull), "linear model sqrt: the argument is not certainly positive on the box");
   const I s = sqrt(x.c);
   return detail::through(x, s, I(1) / (I(2) * s), [](const I& h) { return -(I(1) / (I(8) * h * sqrt(h))); });
 }
@@ -166,7 +166,7 @@ linear_model<I, N> exp(const linear_model<I, N>& x) {
 template <class I, int N>
 linear_model<I, N> log(const linear_model<I, N>& x) {
   const I hull = x.constant ? x.c : boost::numeric::hull(x.c, x.range());
-  detail::require<I>(hull.lower() > 0, "linear model log: the argument is not certainly positive on the box");
+  detail::require<I>(certainly_positive(hull), "linear model log: the argument is not certainly positive on the box");
   return detail::through(x, log(x.c), I(1) / x.c, [](const I& h) { return -(I(1) / (I(2) * h * h)); });
 }
 template <class I, int N>
@@ -181,7 +181,7 @@ linear_model<I, N> cos(const linear_model<I, N>& x) {
 template <class I, int N>
 linear_model<I, N> asin(const linear_model<I, N>& x) {
   const I hull = x.constant ? x.c : boost::numeric::hull(x.c, x.range());
-  detail::require<I>(hull.lower() > -1 && hull.upper() < 1, "linear model asin: the argument is not certainly inside (-1, 1) on the box");
+  detail::require<I>(certainly_between(hull, -1, 1), "linear model asin: the argument is not certainly inside (-1, 1) on the box");
   const I w = sqrt((I(1) - x.c) * (I(1) + x.c));
   return detail::through(x, asin(x.c), I(1) / w, [](const I& h) {
     const I s = (I(1) - h) * (I(1) + h);

@@ -38,7 +38,7 @@ template <class I> cinterval<I> conj(const cinterval<I>& z) { return {z.re, -z.i
 // x / y = x conj(y) / |y|^2, for y whose rectangle excludes 0 (|y|^2 > 0 certified, else domain_error).
 template <class I> cinterval<I> operator/(const cinterval<I>& x, const cinterval<I>& y) {
   const I n = square(y.re) + square(y.im);
-  if (!(n.lower() > 0)) throw std::domain_error("complex interval division: the divisor may be 0");
+  if (!certainly_positive(n)) throw std::domain_error("complex interval division: the divisor may be 0");
   return (x * conj(y)) / n;
 }
 // Exactly 0 (both ends of both parts): a fact of the construction, not of an enclosure.

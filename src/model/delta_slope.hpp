@@ -43,7 +43,7 @@ template <class P>
 P delta_for(const P& a, const P& b, int l, int quad_bits, delta_form form = delta_form::plain) {
   const P A = monodromy_half_trace(a, b);
   const auto& Av = value_part(A);
-  if (!(Av.lower() > -1 && Av.upper() < 1)) throw std::domain_error("delta: |A| < 1 is not certain on the box");
+  if (!certainly_between(Av, -1, 1)) throw std::domain_error("delta: |A| < 1 is not certain on the box");
   model_params<P> p;
   p.region = l;
   p.a = a;

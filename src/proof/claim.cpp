@@ -190,22 +190,22 @@ std::string certify_job_key(const claim& c) {
   return k.str();
 }
 
+// Can the true end t, known to lie beyond the range's end `bound` (below it for a left end cut by the
+// range's start, above it for a right end cut by its end), round to the printed value?  It can unless
+// every number rounding to the printed digits lies on the wrong side of bound (claim.hpp).
+bool printed_end_possible(const std::string& printed, const mp_real& bound, bool below) {
+  precision_guard g(std::max<mpfr_prec_t>(bound.precision(), 64) + 64);
+  const imp half = parse_interval<imp>("5e-" + std::to_string(decimals_of(printed) + 1));
+  const imp p = parse_interval<imp>(printed);
+  return below ? !((p - half).lower() >= bound) : !((p + half).upper() <= bound);
+}
+
 namespace {
 
 const certified_root* root_of(const certify_result& r, curve_fn side, const std::string& printed, const published_check** pc) {
   for (const auto& p : r.published)
     if (p.pub.side == side && p.pub.printed == printed && p.root) { *pc = &p; return &r.roots[*p.root]; }
   return nullptr;
-}
-
-// Can the true end t, known to lie beyond the range's end `bound` (below it for a left end cut by
-// the range's start, above it for a right end cut by its end), round to the printed value?  It can
-// unless every number rounding to the printed digits lies on the wrong side of bound.
-bool printed_end_possible(const std::string& printed, const mp_real& bound, bool below) {
-  precision_guard g(std::max<mpfr_prec_t>(bound.precision(), 64) + 64);
-  const imp half = parse_interval<imp>("5e-" + std::to_string(decimals_of(printed) + 1));
-  const imp p = parse_interval<imp>(printed);
-  return below ? !((p - half).lower() >= bound) : !((p + half).upper() <= bound);
 }
 
 // section: exactly one instability section on the range, and its ends round to the printed ones.

@@ -90,6 +90,10 @@ struct claim_verdict {
 // The judgement of an endpoint, section, delta_zero_inside_section or end_stability claim on a certify_result
 // made by certify_job(c, ...) (certify/claim_job.hpp).
 claim_verdict judge(const claim& c, const certify_result& r);
+// Whether a section end cut by the range, known to lie beyond `bound` (below it when `below`: a left end
+// cut by the range's start; above it otherwise), can round to `printed` (plain decimal digits): false
+// exactly when every number rounding to those digits lies on the wrong side of bound (or on it).
+bool printed_end_possible(const std::string& printed, const mp_real& bound, bool below);
 // plane: the run a plane claim needs (the set enclosed from its decimals so that S only grows), and
 // its judgement: certified when the plane is (no box undecided, every delta = 0 chain a graph),
 // otherwise undecided (a box certificate cannot refute the paper's sentence).

@@ -136,17 +136,19 @@ inline void approximate_root(int m, int k, mpfr_prec_t bits, mpfr_ptr out) {
   }
 }
 
-// A root of P_m near t proved by interval Newton: N(X) = t - P(t) / P'(X) inside the interior of
-// X = [t - r, t + r] proves that X holds exactly one root, and the root lies in N(X).  P(t), P'(t) come
-// from one recurrence at the point t, P'(X) from them in mean-value form about t (derivative_near),
-// so every attempt reuses the one recurrence.  The first box is a few Newton steps wide.
+// A root of P near t proved by interval Newton: N(X) = t - P(t) / P'(X) inside the interior of
+// X = [t - r, t + r] proves that X holds exactly one root, and the root lies in N(X); nullopt when no
+// box of the 60 tried (radius from 4 Newton steps, times 4 each time) passes.  Generic over the
+// function: legendre(x) gives (P(x), P'(x)) at a point, legendre.derivative_near(P'(t), t, X) an
+// enclosure of P' over X (for P_m: from the one recurrence at t in mean-value form, so every attempt
+// reuses it).  Tested also on functions with known answers (a root, no root).
 template <class I>
 struct verified_root {
   I node;        // N(X): holds the root
   I derivative;  // P' over the node box (mean-value form about t)
 };
-template <class I>
-std::optional<verified_root<I>> newton_verified_root(const legendre_recurrence<I>& legendre, const I& t, mpfr_prec_t prec) {
+template <class I, class P>
+std::optional<verified_root<I>> newton_verified_root(const P& legendre, const I& t, mpfr_prec_t prec) {
   const auto [pt, dt] = legendre(t);
   I r = abs(pt) / abs(dt) * I(4) + I(1) / boost::numeric::pow(I(2), static_cast<int>(prec) - 8);
   for (int attempt = 0; attempt < 60; ++attempt, r = r * I(4)) {
@@ -210,8 +212,8 @@ void verify_distinct_nodes(const gl_rule<I>& rule) {
     throw std::runtime_error("Gauss-Legendre rule: wrong number of nodes or weights");
   for (int i = 0; i < rule.m; ++i) {
     const I& x = rule.nodes[static_cast<size_t>(i)];
-    if (!(x.lower() > -1 && x.upper() < 1)) throw std::runtime_error("Gauss-Legendre rule: a node box leaves (-1, 1)");
-    if (i + 1 < rule.m && !(x.upper() < rule.nodes[static_cast<size_t>(i) + 1].lower()))
+    if (!certainly_between(x, -1, 1)) throw std::runtime_error("Gauss-Legendre rule: a node box leaves (-1, 1)");
+    if (i + 1 < rule.m && !certainly_below(x, rule.nodes[static_cast<size_t>(i) + 1].lower()))
       throw std::runtime_error("Gauss-Legendre rule of " + std::to_string(rule.m) + " nodes: node boxes " + std::to_string(i) + " and " +
                                std::to_string(i + 1) + " are not disjoint");
   }

@@ -181,6 +181,11 @@ struct certify_result {
 
 
 // The structure of a certificate (structure.cpp), shared by certify_region and the checker.
+// The motion from enclosures of left = delta + rho and right = delta - rho at one point: unstable where
+// both signs are certain with -rho < delta < rho, stable where one of them certainly puts |delta| > rho,
+// else undecided (an enclosure touching or containing 0 decides nothing).  idouble and imp.
+template <class I>
+range_end_state end_state_of(const I& left, const I& right);
 // The motion at the exact point b of the curve of region l (double intervals if b is a double, then
 // MPFR at >= 128 bits).
 range_end_state motion_at(int l, const mp_real& b);

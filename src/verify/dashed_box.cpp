@@ -33,6 +33,37 @@ const char* box_outcome_text(box_outcome o) {
   return "";
 }
 
+std::optional<idouble> narrow_by(const idouble& num, const idouble& g, const idouble& t) {
+  if (!certainly_nonzero(g)) return t;  // no information
+  const idouble s = num / g;
+  if (certainly_apart(s, t)) return std::nullopt;
+  return idouble(std::max(s.lower(), t.lower()), std::min(s.upper(), t.upper()));
+}
+
+box_outcome beta2_outcome(const idouble& beta2) { return certain_sign(beta2) != 0 ? box_outcome::stable : box_outcome::undecided; }
+
+const char* location_check_text(location_check c) {
+  switch (c) {
+    case location_check::located: return "";
+    case location_check::beta1_edges_not_opposite: return "beta1 has no certain opposite signs on the bottom and top edges";
+    case location_check::beta1_b_may_vanish: return "d beta1 / db may be 0 on the box";
+    case location_check::psi_edges_not_opposite: return "psi has no certain opposite signs on the left and right edges";
+    case location_check::psi_along_may_vanish: return "d/da psi along the curve may be 0 on the box";
+  }
+  return "";
+}
+
+location_check edge_conditions(const special_point& p) {
+  if (!certainly_opposite(p.beta1_bottom, p.beta1_top)) return location_check::beta1_edges_not_opposite;
+  if (certain_sign(p.beta1_b) == 0) return location_check::beta1_b_may_vanish;
+  if (!certainly_opposite(p.psi_left, p.psi_right)) return location_check::psi_edges_not_opposite;
+  return location_check::located;
+}
+
+location_check along_condition(const idouble& psi_along) {
+  return certain_sign(psi_along) == 0 ? location_check::psi_along_may_vanish : location_check::located;
+}
+
 namespace {
 
 using LM = linear_model<idouble, 2>;
@@ -108,11 +139,9 @@ std::optional<curve_box> narrowed(const curve_box& x, const LM& beta1, const LM&
   const idouble one(-1, 1), rest = -(beta1.c + beta1.e);
   idouble ta = one, tb = one;
   const auto solve = [](const idouble& num, const idouble& g, idouble& t) {
-    if (!certainly_nonzero(g)) return true;  // no information
-    const idouble s = num / g;
-    if (certainly_apart(s, t)) return false;
-    t = idouble(std::max(s.lower(), t.lower()), std::min(s.upper(), t.upper()));
-    return true;
+    const std::optional<idouble> n = narrow_by(num, g, t);
+    if (n) t = *n;
+    return n.has_value();
   };
   if (!solve(rest - beta1.g[0] * ta, beta1.g[1], tb)) return std::nullopt;
   if (!solve(rest - beta1.g[1] * tb, beta1.g[0], ta)) return std::nullopt;
@@ -156,8 +185,8 @@ dashed_box test_dashed_box(const curve_box& x) {
     r.A = w.A.range();
     r.beta2 = w.beta2->range();
     r.split = steepest(*w.beta2);
-    if (certain_sign(r.beta2) != 0) r.outcome = box_outcome::stable;
-    else {
+    r.outcome = beta2_outcome(r.beta2);
+    if (r.outcome != box_outcome::stable) {
       r.reason = undecided_reason::beta2_may_vanish;
       r.note = "beta2 may be 0 on the box";
     }
@@ -189,13 +218,15 @@ special_point prove_special_point(special_kind kind, const curve_box& X) {
     const twist_values<DLM> da = twist_at(DLM(a, LM(1)), DLM(b, LM(0)), level, order);
     const twist_values<DLM> db = twist_at(DLM(a, LM(0)), DLM(b, LM(1)), level, order);
     p.beta1_b = db.beta1.d.range();
-    if (!certainly_opposite(p.beta1_bottom, p.beta1_top)) p.note = "beta1 has no certain opposite signs on the bottom and top edges";
-    else if (certain_sign(p.beta1_b) == 0) p.note = "d beta1 / db may be 0 on the box";
-    else if (!certainly_opposite(p.psi_left, p.psi_right)) p.note = "psi has no certain opposite signs on the left and right edges";
-    if (!p.note.empty()) return p;
+    const location_check edges = edge_conditions(p);
+    if (edges != location_check::located) {
+      p.note = location_check_text(edges);
+      return p;
+    }
     p.psi_along = psi_of(kind, da).d.range() - psi_of(kind, db).d.range() * da.beta1.d.range() / p.beta1_b;
-    if (certain_sign(p.psi_along) == 0) {
-      p.note = "d/da psi along the curve may be 0 on the box";
+    const location_check along = along_condition(p.psi_along);
+    if (along != location_check::located) {
+      p.note = location_check_text(along);
       return p;
     }
     p.located = true;

@@ -11,6 +11,7 @@
 //     d/da psi(a, phi(a)) != 0 on X; so X holds exactly one point of beta1 = psi = 0, whose verdict is
 //     then enclosed over X.
 // Every enclosure is over the whole box (linear models in double intervals, map route).
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -85,6 +86,23 @@ stability along_curve_verdict(size_t chain_boxes, int gaps, long undecided_boxes
 inline bool inside(const curve_box& x, const curve_box& X) {
   return x.a_lo >= X.a_lo && x.a_hi <= X.a_hi && x.b_lo >= X.b_lo && x.b_hi <= X.b_hi;
 }
+
+// The rules that turn the enclosures into the steps' answers, each from certain signs only (an
+// enclosure touching or containing the threshold gives the cautious answer), for the tests' known
+// answers as well as for the steps:
+// step 3's contraction in one parameter t of [-1, 1]: the part of t where g t can equal num (num / g
+// intersected with t), nullopt where that part is certainly empty, t itself where g may be 0;
+std::optional<idouble> narrow_by(const idouble& num, const idouble& g, const idouble& t);
+// step 3's verdict on the narrowed box (A already apart from the resonances): stable where beta2 is
+// certainly nonzero, else undecided;
+box_outcome beta2_outcome(const idouble& beta2);
+// step 2's conditions for a special point: opposite certain signs of beta1 on the bottom and top edges,
+// d beta1 / db certainly nonzero, opposite certain signs of psi on the left and right edges (edge_conditions,
+// on those five enclosures of p), and d/da psi along the curve certainly nonzero (along_condition).
+enum class location_check { located, beta1_edges_not_opposite, beta1_b_may_vanish, psi_edges_not_opposite, psi_along_may_vanish };
+const char* location_check_text(location_check c);  // the note of a special point that is not located
+location_check edge_conditions(const special_point& p);
+location_check along_condition(const idouble& psi_along);
 
 // The building blocks, for tests.
 // One box without bisection (step 3).

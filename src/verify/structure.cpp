@@ -139,12 +139,17 @@ cover_check cover_of(const certify_result& res) {
   return check_cover(all, res.range_lo_exact, res.range_hi_exact);
 }
 
+template <class I>
+range_end_state end_state_of(const I& left, const I& right) {
+  if (certain_sign(left) > 0 && certain_sign(right) < 0) return range_end_state::unstable;  // -rho < delta < rho
+  if (certain_sign(left) < 0 || certain_sign(right) > 0) return range_end_state::stable;     // |delta| > rho
+  return range_end_state::undecided;
+}
+template range_end_state end_state_of<idouble>(const idouble&, const idouble&);
+template range_end_state end_state_of<imp>(const imp&, const imp&);
+
 range_end_state motion_at(int l, const mp_real& b) {
-  const auto judge = [](const auto& v) {
-    if (certain_sign(v.g[0]) > 0 && certain_sign(v.g[1]) < 0) return range_end_state::unstable;  // -rho < delta < rho
-    if (certain_sign(v.g[0]) < 0 || certain_sign(v.g[1]) > 0) return range_end_state::stable;     // |delta| > rho
-    return range_end_state::undecided;
-  };
+  const auto judge = [](const auto& v) { return end_state_of(v.g[0], v.g[1]); };
   try {
     const double bd = mpfr_get_d(b.get(), MPFR_RNDN);
     if (mpfr_cmp_d(b.get(), bd) == 0) {  // b is a double: try double intervals first

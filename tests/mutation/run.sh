@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # Mutation run: applies each one-line mutant of tests/mutation/mutants.txt to a copy of the tree and
-# reports whether the test suite caught it.  For each mutant it rebuilds and runs the test program named
-# in the mutant's last field (test_soundness if none) and, only if that one passes, rebuilds everything
-# and runs the rest of the suite (ctest, stopping at the first failure).  Every mutant must be caught;
+# reports whether the test suite caught it.  For each mutant it rebuilds the test program named in the
+# mutant's last field (test_soundness if none) and runs first the test cases named after it
+# (PROGRAM:CASE[:CASE...], Boost.Test's --run_test list), then the whole program, and only if those
+# pass it rebuilds everything and runs the rest of the suite (ctest, stopping at the first failure).
+# Tests of the foundation's headers link that layer alone (tests/CMakeLists.txt), so a mutant there
+# rebuilds its test program only.  Every mutant must be caught, except those marked equivalent (with
+# the reason) in mutants.txt, which run their own test only;
 # the exit code is 1 if one survived (or could not be applied, or does not compile: such a mutant tests
 # nothing and must be rewritten), 0 otherwise.  With ccache installed
 # (Debian package ccache; used only here) the file restored after a mutant is a cache hit, so a mutant
-# costs its own recompilation and its test: about an hour for the whole list on 2 cores.  Run on demand,
+# costs its own recompilation and its test (data/benchmarks/mutation.md has the times).  Run on demand,
 #   bash tests/mutation/run.sh [--out FILE] [--only ID[,ID...]] [--jobs N] [--targeted-only]
 # --targeted-only runs each mutant's own test and nothing else (a mutant it does not catch is reported
 # "SURVIVED its test", to be given a test that catches it or rerun without the option).
@@ -21,10 +25,11 @@ while [ $# -gt 0 ]; do
     --only) only=",$2,"; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --targeted-only) targeted_only=1; shift ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
+run_start=$(date +%s)
 work=$(mktemp -d /tmp/diskcert-mutation.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 (cd "$top" && git ls-files -z | xargs -0 -I{} cp --parents {} "$work/")
@@ -42,16 +47,17 @@ fi
 cmake -S "$work" -B "$work/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" "${launcher[@]}" > "$work/configure.log"
 cmake --build "$work/build" -j"$jobs" > "$work/build.log" 2>&1 || { echo "the unmutated tree does not build" >&2; exit 1; }
 # a mutant is caught only if its test fails where the unmutated tree's passes: the targeted tests first
-targets=$(awk -F' [|] ' '!/^#/ && NF > 4 { t = (NF > 5 && $6 != "") ? $6 : "test_soundness"; gsub(/ /, "", t); print t }' "$work/tests/mutation/mutants.txt" | sort -u | paste -sd'|')
+targets=$(awk -F' [|] ' '!/^#/ && NF > 4 { t = (NF > 5 && $6 != "") ? $6 : "test_soundness"; gsub(/ /, "", t); sub(/:.*/, "", t); print t }' "$work/tests/mutation/mutants.txt" | sort -u | paste -sd'|')
 (cd "$work/build" && ctest -j"$jobs" -R "^($targets)\$" > "$work/baseline.log" 2>&1) || { echo "the unmutated tree fails a targeted test ($work/baseline.log):" >&2; grep -E "Failed|\*\*\*" "$work/baseline.log" >&2; exit 1; }
 echo "unmutated tree: the targeted tests ($targets) pass"
 report="| mutant | what it removes | result | first failing test | seconds |\n|---|---|---|---|---|\n"
-caught=0 total=0 survived=0
+caught=0 total=0 survived=0 equivalent=0
 while IFS= read -r line; do
   case "$line" in ''|'#'*) continue ;; esac
   # fields separated by ' | '; '\|' inside a field stands for a literal '|'
-  IFS=$'\x1f' read -r id file from to what test < <(printf '%s' "$line" | sed 's/\\|/\x1e/g; s/ | /\x1f/g' | tr -d '\n') || true
+  IFS=$'\x1f' read -r id file from to what test equiv < <(printf '%s' "$line" | sed 's/\\|/\x1e/g; s/ | /\x1f/g' | tr -d '\n') || true
   from=${from//$'\x1e'/|}; to=${to//$'\x1e'/|}
+  what=${what//$'\x1e'/\\|}; equiv=${equiv:-}; equiv=${equiv//$'\x1e'/\\|}  # kept escaped for the Markdown table
   id=$(echo "$id" | xargs); file=$(echo "$file" | xargs); test=$(echo "${test:-}" | xargs)
   [ -n "$only" ] && [[ "$only" != *",$id,"* ]] && continue
   total=$((total + 1))
@@ -67,12 +73,18 @@ while IFS= read -r line; do
   FROM="$from" TO="$to" perl -0pi -e 's/\Q$ENV{FROM}\E/$ENV{TO}/' "$target"
   start=$(date +%s)
   result="caught" first=""
-  # the mutant's own test first (its program alone is rebuilt), then everything else
-  targeted=${test:-test_soundness}
+  # the mutant's own test cases first, then its whole program (that program alone is rebuilt), then everything else
+  named=${test:-test_soundness}
+  targeted=${named%%:*} cases=""
+  [[ "$named" == *:* ]] && cases=${named#*:}
   if ! cmake --build "$work/build" -j"$jobs" --target "$targeted" > "$work/mutant-build.log" 2>&1; then
     result="DOES NOT COMPILE"
-  elif ! (cd "$work/build" && ctest -R "^$targeted\$" --timeout 900 > "$work/mutant-test.log" 2>&1); then
+  elif [ -n "$cases" ] && ! (cd "$work/build/tests" && timeout 900 "./$targeted" --run_test="$cases" > "$work/mutant-test.log" 2>&1); then
+    first=$named
+  elif ! (cd "$work/build" && ctest -R "^$targeted\$" --timeout 900 >> "$work/mutant-test.log" 2>&1); then
     first=$targeted
+  elif [ -n "$equiv" ]; then
+    result="$equiv (survives its test)"
   elif [ -n "$targeted_only" ]; then
     result="SURVIVED its test"
   elif ! cmake --build "$work/build" -j"$jobs" > "$work/mutant-build.log" 2>&1; then
@@ -85,13 +97,28 @@ while IFS= read -r line; do
   secs=$(( $(date +%s) - start ))
   echo "[$id] $result ($secs s) $first"
   report+="| $id | $what | $result | $first | $secs |\n"
-  if [[ "$result" == caught* ]]; then caught=$((caught + 1)); else survived=$((survived + 1)); fi
+  if [[ "$result" == caught* ]]; then
+    caught=$((caught + 1))
+    [ -n "$equiv" ] && echo "[$id] caught although listed as equivalent: revisit its explanation"
+  elif [[ "$result" == equivalent* ]]; then equivalent=$((equivalent + 1))
+  else survived=$((survived + 1)); fi
   cp "$work/original" "$target"
   touch "$target"
 done < "$work/tests/mutation/mutants.txt"  # the copy: editing the list during a run changes nothing
-summary="$caught of $total mutants caught"
+summary="$caught of $total mutants caught, $equivalent equivalent (explained in mutants.txt), $survived survived or not applied"
 echo "$summary"
 if [ -n "$out" ]; then
-  { echo "# Mutation run"; echo; echo "$(date -u +%Y-%m-%dT%H:%M:%SZ), commit $(cd "$top" && git rev-parse --short=12 HEAD), $summary."; echo; printf "%b" "$report"; } > "$out"
+  elapsed=$(( $(date +%s) - run_start ))
+  {
+    echo "# Mutation run (\`bash tests/mutation/run.sh --out data/benchmarks/mutation.md\`)"
+    echo
+    echo "Written by tests/mutation/run.sh: $(date -u +%Y-%m-%dT%H:%M:%SZ), commit $(cd "$top" && git rev-parse --short=12 HEAD), $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)),"
+    echo "$summary; the whole run $elapsed s ($(( elapsed / 60 )) min) with the copy's build and the unmutated baseline."
+    echo "Each mutant's line of tests/mutation/mutants.txt names what it removes and the test expected to catch it; a mutant that"
+    echo "no test can catch is marked equivalent there, with the reason, and shown so below.  The seconds are the mutant's own"
+    echo "rebuild and tests."
+    echo
+    printf "%b" "$report"
+  } > "$out"
 fi
 [ "$survived" -eq 0 ]
