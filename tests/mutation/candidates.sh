@@ -3,7 +3,8 @@
 # (a sign predicate of interval/sign.hpp, certain_sign, zero_in, contains, or a bare comparison of an
 # enclosure's end), each with the mutants of mutants.txt whose text lies on that line, or "n/v" where
 # not_verdicts.txt says why the line turns no enclosure into a verdict or an acceptance.  Lines with
-# neither are marked '-' (each needs a mutant or a reason); the summary counts all three.  Fast (grep only):
+# neither are marked '-' (each needs a mutant or a reason); the summary counts all three, and a mutant
+# whose text does not occur exactly once in its file is reported.  Fast (grep only):
 #   bash tests/mutation/candidates.sh [--uncovered]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -49,6 +50,10 @@ for path in sorted(pathlib.Path("src").rglob("*")):
         if (ids or why) and only_uncovered:
             continue
         print(f"{path}:{number}: {','.join(ids) or ('n/v' if why else '-')}: {line.strip()}")
+for m in mutants:  # a mutant whose text no longer occurs exactly once would test nothing (run.sh: not applied)
+    n = pathlib.Path(m[1]).read_text().count(m[2]) if pathlib.Path(m[1]).is_file() else 0
+    if n != 1:
+        print(f"mutants.txt: the text of {m[0]} occurs {n} times in {m[1]}")
 for r in reasons:
     if r not in used:
         print(f"not_verdicts.txt: no candidate line of {r[0]} reads: {r[1]}")

@@ -72,6 +72,7 @@ while IFS= read -r line; do
   fi
   FROM="$from" TO="$to" perl -0pi -e 's/\Q$ENV{FROM}\E/$ENV{TO}/' "$target"
   start=$(date +%s)
+  : > "$work/mutant-test.log"  # this mutant's output only: the first failing test is read from it
   result="caught" first=""
   # the mutant's own test cases first, then its whole program (that program alone is rebuilt), then everything else
   named=${test:-test_soundness}
