@@ -57,7 +57,7 @@ while IFS= read -r line; do
   # fields separated by ' | '; '\|' inside a field stands for a literal '|'
   IFS=$'\x1f' read -r id file from to what test equiv < <(printf '%s' "$line" | sed 's/\\|/\x1e/g; s/ | /\x1f/g' | tr -d '\n') || true
   from=${from//$'\x1e'/|}; to=${to//$'\x1e'/|}
-  what=${what//$'\x1e'/\\|}; equiv=${equiv:-}; equiv=${equiv//$'\x1e'/\\|}  # kept escaped for the Markdown table
+  what=${what//$'\x1e'/|}; what=${what//|/\\|}; equiv=${equiv:-}; equiv=${equiv//$'\x1e'/|}; equiv=${equiv//|/\\|}  # every '|' escaped for the Markdown table
   id=$(echo "$id" | xargs); file=$(echo "$file" | xargs); test=$(echo "${test:-}" | xargs)
   [ -n "$only" ] && [[ "$only" != *",$id,"* ]] && continue
   total=$((total + 1))
