@@ -62,24 +62,44 @@ BOOST_AUTO_TEST_CASE(a_genuine_certificate_passes) {
   BOOST_TEST(r.items > 20);
 }
 
+namespace {
+// An endpoint's bracket set to [nlo, nhi]: exact ends and decimals rewritten to match, so that only
+// the proofs at the new ends can reveal it.
+void set_bracket(json::value& z, const mp_real& nlo, const mp_real& nhi) {
+  json::value& ex = at(z, "b_exact");
+  at(ex, "lo") = exact_hex(nlo);
+  at(ex, "hi") = exact_hex(nhi);
+  json::value& dec = at(z, "b");
+  at(dec, "lo") = decimal_down(nlo, static_cast<int>(at(dec, "lo").as_string()->find('e')) - 1);
+  at(dec, "hi") = decimal_up(nhi, static_cast<int>(at(dec, "hi").as_string()->find('e')) - 1);
+}
+}  // namespace
+
 BOOST_AUTO_TEST_CASE(a_bracket_moved_past_its_root_is_refused) {
-  // the left end's bracket moved up by its own width plus one ulp: decimals rewritten to match, so
-  // only the sign change can reveal it
+  // the left end's bracket moved up by its own width plus one ulp
   json::value v = fresh();
   json::value& z = first(v, "endpoints");
-  json::value& ex = at(z, "b_exact");
-  const mp_real lo = exact(at(ex, "lo")), hi = exact(at(ex, "hi"));
+  const mp_real lo = exact(at(at(z, "b_exact"), "lo")), hi = exact(at(at(z, "b_exact"), "hi"));
   const mpfr_prec_t p = std::max(lo.precision(), hi.precision());
   mp_real nlo = mp_real::with_precision(p), nhi = mp_real::with_precision(p);
   mpfr_set(nlo.get(), hi.get(), MPFR_RNDN);
   mpfr_nextabove(nlo.get());
   mpfr_sub(nhi.get(), hi.get(), lo.get(), MPFR_RNDN);
   mpfr_add(nhi.get(), nhi.get(), nlo.get(), MPFR_RNDU);
-  at(ex, "lo") = exact_hex(nlo);
-  at(ex, "hi") = exact_hex(nhi);
-  json::value& dec = at(z, "b");
-  at(dec, "lo") = decimal_down(nlo, static_cast<int>(at(dec, "lo").as_string()->find('e')) - 1);
-  at(dec, "hi") = decimal_up(nhi, static_cast<int>(at(dec, "hi").as_string()->find('e')) - 1);
+  set_bracket(z, nlo, nhi);
+  BOOST_TEST(checked(v) == check_item::zero_existence);
+}
+
+// The left end's bracket widened downward by 1e-20 (far beyond the certificate's width, its signs
+// still opposite, paper_sign_change still recorded true): the sign change counts only with the
+// width, so the recorded one is refused.
+BOOST_AUTO_TEST_CASE(a_bracket_wider_than_the_width_is_refused) {
+  json::value v = fresh();
+  json::value& z = first(v, "endpoints");
+  const mp_real lo = exact(at(at(z, "b_exact"), "lo")), hi = exact(at(at(z, "b_exact"), "hi"));
+  mp_real nlo = mp_real::with_precision(lo.precision());
+  mpfr_sub_d(nlo.get(), lo.get(), 1e-20, MPFR_RNDD);
+  set_bracket(z, nlo, hi);
   BOOST_TEST(checked(v) == check_item::zero_existence);
 }
 

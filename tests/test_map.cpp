@@ -303,6 +303,31 @@ BOOST_AUTO_TEST_CASE(map_normal_form_refuses_a_linear_part_not_certainly_ellipti
   BOOST_TEST(!refused(c, -s, s, c, "sign"));
 }
 
+// Area: a linear part with det excluding 1 is refused, and so is a map whose Re c21 excludes 0 (a
+// rotation by 60 degrees followed by the radial push w -> w (1 + k |w|^2), area-changing at third
+// order only); an enclosure that contains the threshold (det or k in a box around 1 or 0) is taken.
+BOOST_AUTO_TEST_CASE(map_normal_form_refuses_a_map_that_does_not_preserve_area) {
+  using J = jet<idouble>;
+  const jet_space& S = map_space(5);
+  const J x = J::variable(S, 0), y = J::variable(S, 1);
+  const idouble c(0.5), s = sqrt(idouble(3)) / idouble(2);
+  const auto area_refused = [&](const idouble& stretch, const idouble& k) {
+    const J r2 = x * x + y * y, X = x * (J(S, idouble(1)) + r2 * J(S, k)), Y = y * (J(S, idouble(1)) + r2 * J(S, k)) * J(S, stretch);
+    try {
+      normalise_map(X * c - Y * s, X * s + Y * c, 0);
+    } catch (const std::domain_error& e) {
+      return std::string(e.what()).find("does not preserve area") != std::string::npos;
+    }
+    return false;
+  };
+  BOOST_TEST(area_refused(idouble(1.01), idouble(0)));              // det DF = 1.01
+  BOOST_TEST(!area_refused(idouble(0.99, 1.01), idouble(0)));       // det DF may be 1
+  BOOST_TEST(area_refused(idouble(1), idouble(0.25)));              // Re c21 = k != 0
+  BOOST_TEST(area_refused(idouble(1), idouble(-0.25)));
+  BOOST_TEST(!area_refused(idouble(1), idouble(-1e-3, 1e-3)));      // Re c21 may be 0
+  BOOST_TEST(!area_refused(idouble(1), idouble(0)));
+}
+
 // Off the curve, the map route keeps the resonance n = 2l - 1 as a candidate wherever A may be 0, so
 // that (6.9) is formed beside (6.8): at a thin box around a point of the resonance curve outside the
 // instability section (A contains 0), the verdict is stable by both tests, with rho computed and
