@@ -1,16 +1,18 @@
 // The interval layer: directed rounding, the MPFR policy and constants, decimal input and
-// output, and randomised containment of every operation against MPFR at high precision
-// (in the style of Arb's t-*.c tests).
+// output, randomised containment of every operation against MPFR at high precision (in the style of
+// Arb's t-*.c tests), and the sign predicates on enclosures at their thresholds.
 #define BOOST_TEST_MODULE interval
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <random>
 
 #include "interval/ddball.hpp"
 #include "interval/decimal.hpp"
 #include "interval/selftest.hpp"
+#include "interval/sign.hpp"
 #include "test_support_core.hpp"
 
 using namespace diskcert;
@@ -306,5 +308,83 @@ BOOST_AUTO_TEST_CASE(ddball_conversions_are_outward) {
     BOOST_TEST(testing_support::contains(d, x.lower().get()));
     BOOST_TEST(testing_support::contains(d, x.upper().get()));
     BOOST_TEST(std::nextafter(d.lower(), INFINITY) >= std::nextafter(d.upper(), -INFINITY));  // at most 2 ulps wide
+  }
+}
+
+// ---- the sign predicates (interval/sign.hpp): enclosures that touch or straddle their thresholds --
+
+namespace {
+// Any pair of ends, NaN included (the predicates are generic over lower() / upper()).
+struct raw_ends {
+  double lo, hi;
+  double lower() const { return lo; }
+  double upper() const { return hi; }
+};
+const double tiny = std::numeric_limits<double>::denorm_min();
+const double nan_value = std::numeric_limits<double>::quiet_NaN();
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_predicates_hold_only_for_every_point) {
+  // touching the threshold is not being past it
+  BOOST_TEST(!certainly_positive(idouble(0, 1)));
+  BOOST_TEST(!certainly_negative(idouble(-1, 0)));
+  BOOST_TEST(certainly_positive(idouble(tiny, 1)));
+  BOOST_TEST(certainly_negative(idouble(-1, -tiny)));
+  BOOST_TEST(!certainly_nonzero(idouble(-tiny, tiny)));
+  BOOST_TEST(possibly_zero(idouble(0)));
+  BOOST_TEST(certainly_nonnegative(idouble(0, 1)));
+  BOOST_TEST(!certainly_nonnegative(idouble(-tiny, 1)));
+  BOOST_TEST(certainly_nonpositive(idouble(-1, 0)));
+  BOOST_TEST(!certainly_nonpositive(idouble(-1, tiny)));
+  BOOST_TEST(possibly_positive(idouble(-1, tiny)));
+  BOOST_TEST(!possibly_positive(idouble(-1, 0)));
+  BOOST_TEST(possibly_negative(idouble(-tiny, 1)));
+  BOOST_TEST(!possibly_negative(idouble(0, 1)));
+  // thresholds that are numbers and thresholds that are enclosures
+  BOOST_TEST(!certainly_above(idouble(0.5, 2), 0.5));
+  BOOST_TEST(certainly_above(idouble(std::nextafter(0.5, 1.0), 2), 0.5));
+  BOOST_TEST(!certainly_below(idouble(0, 0.5), 0.5));
+  BOOST_TEST(!certainly_above(idouble(1.5, 2), idouble(1, 1.5)));
+  BOOST_TEST(certainly_above(idouble(std::nextafter(1.5, 2.0), 2), idouble(1, 1.5)));
+  BOOST_TEST(!certainly_below(idouble(0, 1), idouble(1, 2)));
+  BOOST_TEST(certainly_at_least(idouble(1, 2), 1.0));
+  BOOST_TEST(!certainly_at_least(idouble(std::nextafter(1.0, 0.0), 2), 1.0));
+  BOOST_TEST(certainly_at_least(idouble(1.5, 2), idouble(0, 1.5)));   // the whole threshold, its upper end included
+  BOOST_TEST(!certainly_at_least(idouble(1, 2), idouble(0, 1.5)));
+  BOOST_TEST(certainly_at_most(idouble(0, 1), idouble(1, 3)));
+  BOOST_TEST(!certainly_at_most(idouble(0, 1), idouble(std::nextafter(1.0, 0.0), 3)));
+  BOOST_TEST(!certainly_apart(idouble(-1, 1), 0.0));
+  BOOST_TEST(certainly_apart(idouble(-2, -1), idouble(-1 + 1e-16, 5)));
+  BOOST_TEST(!certainly_between(idouble(-1, 0.5), -1.0, 1.0));
+  BOOST_TEST(!certainly_between(idouble(-0.5, 1), -1.0, 1.0));
+  BOOST_TEST(certainly_between(idouble(-0.5, 0.5), -1.0, 1.0));
+  BOOST_TEST(inside_interior(idouble(1.25, 1.75), idouble(1, 2)));
+  BOOST_TEST(!inside_interior(idouble(1, 1.75), idouble(1, 2)));
+  BOOST_TEST(!inside_interior(idouble(1.25, 2), idouble(1, 2)));
+  BOOST_TEST(certain_sign(idouble(0, 1)) == 0);
+  BOOST_TEST(certain_sign(idouble(-2, -1)) == -1);
+  BOOST_TEST(certainly_opposite(idouble(-2, -1), idouble(1, 2)));
+  BOOST_TEST(!certainly_opposite(idouble(-2, 0), idouble(1, 2)));
+  BOOST_TEST(!certainly_opposite(idouble(1, 3), idouble(1, 2)));
+  // the same in MPFR intervals, one bit past the threshold
+  precision_guard g(200);
+  const imp third = imp(1) / imp(3);
+  BOOST_TEST(!certainly_above(third, third));
+  BOOST_TEST(!certainly_below(third, third));
+  BOOST_TEST(possibly_zero(third - third));
+  BOOST_TEST(certainly_positive(imp(1) / imp(3) - imp(0.3333)));
+}
+
+BOOST_AUTO_TEST_CASE(a_nan_end_decides_nothing) {
+  // each end NaN on each side of 0 (the other end alone would decide)
+  for (const raw_ends x : {raw_ends{nan_value, 1}, raw_ends{nan_value, -1}, raw_ends{1, nan_value}, raw_ends{-1, nan_value}, raw_ends{nan_value, nan_value}}) {
+    BOOST_TEST(!certainly_positive(x));
+    BOOST_TEST(!certainly_negative(x));
+    BOOST_TEST(!certainly_nonzero(x));
+    BOOST_TEST(possibly_zero(x));
+    BOOST_TEST(!certainly_between(x, -10.0, 10.0));
+    BOOST_TEST(certain_sign(x) == 0);
+    BOOST_TEST(!certainly_at_least(x, -10.0));
+    BOOST_TEST(!certainly_at_most(x, 10.0));
   }
 }

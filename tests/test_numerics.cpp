@@ -1,7 +1,9 @@
 // The numerical layer's guarantees that a one-line change could remove without anything else noticing:
 // integers from enclosures proved in range or refused, the quadrature's truncation term and its NaN
 // bound, disjoint Gauss-Legendre node boxes, the ddball exp radius bound, the domains of the automatic
-// differentiation.  Linked with the foundation layer alone (a mutant of these headers rebuilds this program only).  Each test fails when its guarantee is deleted (tests/mutation).
+// differentiation (reciprocal, rational power, arcsin; the linear models' division, sqrt, log and
+// arcsin; the complex division).  Linked with the foundation layer alone (a mutant of these headers
+// rebuilds this program only).  Each test fails when its guarantee is deleted (tests/mutation).
 #define BOOST_TEST_MODULE numerics
 #include <boost/test/unit_test.hpp>
 

@@ -5,7 +5,6 @@
 #define BOOST_TEST_MODULE roots
 #include <boost/test/unit_test.hpp>
 
-
 #include <cmath>
 #include <random>
 

@@ -3,7 +3,10 @@
 # reports whether the test suite caught it.  For each mutant it rebuilds the test program named in the
 # mutant's sixth field (test_soundness if none) and runs first the test cases named after it
 # (PROGRAM:CASE[:CASE...], Boost.Test's --run_test list), then the whole program, and only if those
-# pass it rebuilds everything and runs the rest of the suite (ctest, stopping at the first failure).
+# pass it rebuilds everything and runs the rest of the suite (ctest, stopping at the first failure);
+# a mutant caught there counts only if the failing test passes on the unmutated tree, run again after
+# the file is restored (the baseline below runs the named programs only).  The sixth field may also
+# name a test of ctest that is not a program (mpi_plane), for which everything is built.
 # Tests of the foundation's headers link that layer alone (tests/CMakeLists.txt), so a mutant there
 # rebuilds its test program only.  Every mutant must be caught, except those marked equivalent (with
 # the reason) in mutants.txt, which run their own test only; the exit code is 1 if one survived (or
@@ -31,7 +34,7 @@ while [ $# -gt 0 ]; do
     --shards) shards=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --targeted-only) targeted_only=1; shift ;;
-    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -40,6 +43,7 @@ done
 [[ "$jobs" =~ ^[1-9][0-9]?$ ]] || { echo "run.sh: --jobs is 1..99" >&2; exit 2; }
 run_start=$(date +%s)
 work=$(mktemp -d /tmp/diskcert-mutation.XXXXXX)
+chmod 755 "$work"  # test_output runs the copy's programs as the user nobody (a read-only folder)
 trap 'jobs -p | xargs -r kill 2>/dev/null; rm -rf "$work"' EXIT
 echo "mutation run in $work ($shards copies, each building with -j$jobs)"
 launcher=()
@@ -114,7 +118,10 @@ run_mutant() {
   named=${test:-test_soundness}
   targeted=${named%%:*} cases=""
   [[ "$named" == *:* ]] && cases=${named#*:}
-  if ! cmake --build "$w/build" -j"$jobs" --target "$targeted" > "$w/mutant-build.log" 2>&1; then
+  # a test of ctest that is not a program of its own (mpi_plane: a script) builds everything
+  local build_target=(--target "$targeted")
+  [ -x "$w/build/tests/$targeted" ] || build_target=()
+  if ! cmake --build "$w/build" -j"$jobs" "${build_target[@]}" > "$w/mutant-build.log" 2>&1; then
     result="DOES NOT COMPILE"
   elif [ -n "$cases" ] && ! (cd "$w/build/tests" && timeout 900 "./$targeted" --run_test="$cases" > "$w/mutant-test.log" 2>&1); then
     first=$named
@@ -127,7 +134,14 @@ run_mutant() {
   elif ! cmake --build "$w/build" -j"$jobs" > "$w/mutant-build.log" 2>&1; then
     result="DOES NOT COMPILE"
   elif ! (cd "$w/build" && ctest -j"$jobs" -E "^$targeted\$" --stop-on-failure --timeout 900 >> "$w/mutant-test.log" 2>&1); then
-    first="the whole suite: $(grep -m1 -E '\*\*\*Failed|Failed  |Exception|Not Run' "$w/mutant-test.log" | sed -E 's/.*Test +#[0-9]+: ([^ ]+).*/\1/' || true)"
+    first=$(grep -m1 -E '\*\*\*Failed|Failed  |Exception|Not Run|Timeout' "$w/mutant-test.log" | sed -E 's/.*Test +#[0-9]+: ([^ ]+).*/\1/' || true)
+    # the failing test is not among the baseline's: it counts only if it passes on the unmutated tree
+    cp "$w/original" "$target"
+    touch "$target"
+    if [ -z "$first" ] || ! cmake --build "$w/build" -j"$jobs" > "$w/mutant-build.log" 2>&1 || ! (cd "$w/build" && ctest -R "^$first\$" --timeout 900 > "$w/unmutated-test.log" 2>&1); then
+      result="NOT CAUGHT: $first fails on the unmutated tree too"
+    fi
+    first="the whole suite: $first"
   else
     result="SURVIVED"
   fi
