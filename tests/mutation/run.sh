@@ -42,6 +42,8 @@ done
 [ -n "$jobs" ] || jobs=$(( $(nproc) / shards > 0 ? $(nproc) / shards : 1 ))
 [[ "$jobs" =~ ^[1-9][0-9]?$ ]] || { echo "run.sh: --jobs is 1..99" >&2; exit 2; }
 run_start=$(date +%s)
+# the tree the copies are made of (before anything is written, --out included)
+tree="commit $(cd "$top" && git rev-parse --short=12 HEAD)$(cd "$top" && git diff --quiet HEAD -- || echo " with uncommitted changes")"
 work=$(mktemp -d /tmp/diskcert-mutation.XXXXXX)
 chmod 755 "$work"  # test_output runs the copy's programs as the user nobody (a read-only folder)
 trap 'jobs -p | xargs -r kill 2>/dev/null; rm -rf "$work"' EXIT
@@ -173,7 +175,7 @@ if [ -n "$out" ]; then
   {
     echo "# Mutation run (\`bash tests/mutation/run.sh --out data/benchmarks/mutation.md\`)"
     echo
-    echo "Written by tests/mutation/run.sh: $(date -u +%Y-%m-%dT%H:%M:%SZ), commit $(cd "$top" && git rev-parse --short=12 HEAD)$(cd "$top" && git diff --quiet HEAD -- || echo " with uncommitted changes"), $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)),"
+    echo "Written by tests/mutation/run.sh: $(date -u +%Y-%m-%dT%H:%M:%SZ), $tree, $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)),"
     echo "$shards copies of the tree, each building with -j$jobs; $summary; the whole run $elapsed s ($(( elapsed / 60 )) min) with the copies' builds and the unmutated baseline."
     echo "Each mutant's line of tests/mutation/mutants.txt names what it removes and the test expected to catch it; a mutant that"
     echo "no test can catch is marked equivalent there, with the reason, and shown so below.  The seconds are the mutant's own"
