@@ -137,10 +137,12 @@ run_mutant() {
     result="DOES NOT COMPILE"
   elif ! (cd "$w/build" && ctest -j"$jobs" -E "^$targeted\$" --stop-on-failure --timeout 900 >> "$w/mutant-test.log" 2>&1); then
     first=$(grep -m1 -E '\*\*\*Failed|Failed  |Exception|Not Run|Timeout' "$w/mutant-test.log" | sed -E 's/.*Test +#[0-9]+: ([^ ]+).*/\1/' || true)
-    # the failing test is not among the baseline's: it counts only if it passes on the unmutated tree
+    # the failing test may be one the baseline did not run: it counts only if it passes on the unmutated tree
     cp "$w/original" "$target"
     touch "$target"
-    if [ -z "$first" ] || ! cmake --build "$w/build" -j"$jobs" > "$w/mutant-build.log" 2>&1 || ! (cd "$w/build" && ctest -R "^$first\$" --timeout 900 > "$w/unmutated-test.log" 2>&1); then
+    if [ -z "$first" ]; then
+      result="NOT CAUGHT: the suite failed, but no failing test is named in its log"
+    elif ! cmake --build "$w/build" -j"$jobs" > "$w/mutant-build.log" 2>&1 || ! (cd "$w/build" && ctest -R "^$first\$" --timeout 900 > "$w/unmutated-test.log" 2>&1); then
       result="NOT CAUGHT: $first fails on the unmutated tree too"
     fi
     first="the whole suite: $first"
