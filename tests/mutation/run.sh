@@ -96,7 +96,7 @@ next_mutant() {
 # Mutant number $2 in copy $1: its table row to $work/row.N, its class (caught, equivalent, failed) to
 # $work/class.N.
 run_mutant() {
-  local w=$work/s$1 i=$2 line id file from to what test equiv target n start result first named targeted cases secs
+  local w=$work/s$1 i=$2 line id file from to what test equiv target n start result class first named targeted cases secs
   line=$(sed -n "${i}p" "$work/list")
   # fields separated by ' | '; '\|' inside a field stands for a literal '|'
   IFS=$'\x1f' read -r id file from to what test equiv < <(printf '%s' "$line" | sed 's/\\|/\x1e/g; s/ | /\x1f/g' | tr -d '\n') || true
@@ -115,7 +115,7 @@ run_mutant() {
   FROM="$from" TO="$to" perl -0pi -e 's/\Q$ENV{FROM}\E/$ENV{TO}/' "$target"
   start=$(date +%s)
   : > "$w/mutant-test.log"  # this mutant's output only: the first failing test is read from it
-  result="caught" first=""
+  result="caught" class=caught first=""  # class: caught, equivalent or failed (the counts); result: the words shown
   # the mutant's own test cases first, then its whole program (that program alone is rebuilt), then everything else
   named=${test:-test_soundness}
   targeted=${named%%:*} cases=""
@@ -124,39 +124,36 @@ run_mutant() {
   local build_target=(--target "$targeted")
   [ -x "$w/build/tests/$targeted" ] || build_target=()
   if ! cmake --build "$w/build" -j"$jobs" "${build_target[@]}" > "$w/mutant-build.log" 2>&1; then
-    result="DOES NOT COMPILE"
+    result="DOES NOT COMPILE" class=failed
   elif [ -n "$cases" ] && ! (cd "$w/build/tests" && timeout 900 "./$targeted" --run_test="$cases" > "$w/mutant-test.log" 2>&1); then
     first=$named
   elif ! (cd "$w/build" && ctest -R "^$targeted\$" --timeout 900 >> "$w/mutant-test.log" 2>&1); then
     first=$targeted
   elif [ -n "$equiv" ]; then
-    result="$equiv (survives its test)"
+    result="$equiv (survives its test)" class=equivalent
   elif [ -n "$targeted_only" ]; then
-    result="SURVIVED its test"
+    result="SURVIVED its test" class=failed
   elif ! cmake --build "$w/build" -j"$jobs" > "$w/mutant-build.log" 2>&1; then
-    result="DOES NOT COMPILE"
+    result="DOES NOT COMPILE" class=failed
   elif ! (cd "$w/build" && ctest -j"$jobs" -E "^$targeted\$" --stop-on-failure --timeout 900 >> "$w/mutant-test.log" 2>&1); then
     first=$(grep -m1 -E '\*\*\*Failed|Failed  |Exception|Not Run|Timeout' "$w/mutant-test.log" | sed -E 's/.*Test +#[0-9]+: ([^ ]+).*/\1/' || true)
     # the failing test may be one the baseline did not run: it counts only if it passes on the unmutated tree
     cp "$w/original" "$target"
     touch "$target"
     if [ -z "$first" ]; then
-      result="NOT CAUGHT: the suite failed, but no failing test is named in its log"
+      result="NOT CAUGHT: the suite failed, but no failing test is named in its log" class=failed
     elif ! cmake --build "$w/build" -j"$jobs" > "$w/mutant-build.log" 2>&1 || ! (cd "$w/build" && ctest -R "^$first\$" --timeout 900 > "$w/unmutated-test.log" 2>&1); then
-      result="NOT CAUGHT: $first fails on the unmutated tree too"
+      result="NOT CAUGHT: $first fails on the unmutated tree too" class=failed
     fi
     first="the whole suite: $first"
   else
-    result="SURVIVED"
+    result="SURVIVED" class=failed
   fi
   secs=$(( $(date +%s) - start ))
   echo "[$id] $result ($secs s) $first"
   echo "| $id | $what | $result | $first | $secs |" > "$work/row.$i"
-  if [[ "$result" == caught* ]]; then
-    echo caught > "$work/class.$i"
-    [ -n "$equiv" ] && echo "[$id] caught although listed as equivalent: revisit its explanation"
-  elif [[ "$result" == equivalent* ]]; then echo equivalent > "$work/class.$i"
-  else echo failed > "$work/class.$i"; fi
+  echo "$class" > "$work/class.$i"
+  if [ "$class" = caught ] && [ -n "$equiv" ]; then echo "[$id] caught although listed as equivalent: revisit its explanation"; fi
   cp "$w/original" "$target"
   touch "$target"
 }
