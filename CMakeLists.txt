@@ -99,6 +99,7 @@ target_link_libraries(diskcert_model PUBLIC diskcert_foundation)
 add_library(diskcert_verify STATIC
   src/verify/structure.cpp
   src/verify/small_b_tail.cpp
+  src/verify/large_b_tail.cpp
   src/verify/map_witness.cpp
   src/verify/plane_certificate.cpp
   src/verify/plane_chains.cpp

@@ -71,7 +71,8 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected_with_exit_code_2) {
       {"eval", "--region", "1", "--b", "1", "--tol", "abc"},
       {"eval", "--region", "1", "--b", "1", "--digits", "0"},
       {"certify", "--region", "1", "--digits", "x"},
-      {"certify", "--region", "1", "--range", "0,inf"},  {"certify", "--region", "1", "--range", "-0,1"},
+      {"certify", "--region", "1", "--range", "inf,inf"},  {"certify", "--region", "1", "--range", "-0,1"},
+      {"table", "--region", "1", "--range", "0,inf"},
       {"certify", "--region", "1", "--range", "-1,1"},
       {"derive", "--points", "1 x"},               {"derive", "--points", "0 1"},
       {"derive", "--points", ""},                  {"derive", "--prec", "20"},
@@ -311,7 +312,7 @@ BOOST_AUTO_TEST_CASE(documented_limits_are_refused_saying_what_is_outside_this_r
 BOOST_AUTO_TEST_CASE(choice_options_list_their_names_and_refuse_others) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"eval", "--region", "1", "--b", "1.2", "--format", "xml"}, "--format must be json or text, got 'xml'"},
-      {{"eval", "--region", "1", "--b", "1.2", "--route", "paperx"}, "--route must be paper, map or both, got 'paperx'"},
+      {{"eval", "--region", "1", "--b", "1.2", "--route", "paperx"}, "--route must be paper, map, both or scaled, got 'paperx'"},
       {{"certify", "--region", "1", "--format", "JSON"}, "--format must be json, md or text, got 'JSON'"},
       {{"certify", "--region", "1", "--large-b-route", "both"}, "--large-b-route must be map or paper, got 'both'"},
       {{"physical", "--radius", "0.1", "--spin", "10", "--axis", "up", "--height", "1"}, "--axis must be vertical or horizontal, got 'up'"},

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -266,7 +267,7 @@ certify_result certify_region(const certify_options& opts) {
   res.region = opts.region;
   res.n = 2 * opts.region - 1;
   res.range_lo = opts.range_lo;
-  res.range_hi = opts.range_hi;
+  res.range_hi = is_infinite_end(opts.range_hi) ? "inf" : opts.range_hi;
   res.whole_curve = opts.whole_curve;
   res.width = opts.width;
   res.tolerance = opts.tolerance;
@@ -278,13 +279,15 @@ certify_result certify_region(const certify_options& opts) {
 
   std::vector<root_box> boxes;
   if (opts.whole_curve) {
-    for (const std::string& end : {opts.range_lo, opts.range_hi})
-      if (end == "inf" || end == "infinity")
-        throw std::invalid_argument("the range end 'inf' needs a large-b tail certificate, which this release does not have; give a finite end");
-    const idouble range = parse_interval<idouble>("[" + opts.range_lo + "," + opts.range_hi + "]");
+    const bool to_infinity = is_infinite_end(opts.range_hi);
+    if (is_infinite_end(opts.range_lo)) throw std::invalid_argument("the range's lower end must be finite");
+    const idouble lo_box = parse_interval<idouble>("[" + opts.range_lo + "," + opts.range_lo + "]");
+    // to infinity: the boxes end where the large-b tail starts, b_from = max(20, lo) (a double)
+    const std::string finite_hi = to_infinity ? format_upper(idouble(std::max(large_b_tail_from_default, lo_box.upper())), 17) : opts.range_hi;
+    const idouble range = parse_interval<idouble>("[" + opts.range_lo + "," + finite_hi + "]");
     if (!(range.lower() >= 0)) throw std::invalid_argument("the range of b must be >= 0");
     res.range_lo_exact = to_mp<idouble>(range.lower());
-    res.range_hi_exact = to_mp<idouble>(range.upper());
+    res.range_hi_exact = to_infinity ? mp_real(std::numeric_limits<double>::infinity()) : to_mp<idouble>(range.upper());
     idouble computed = range;
     if (range.lower() == 0) {  // b = 0 is not a point of the model: the tail (0, b1] by its Taylor form
       say("region " + std::to_string(l) + ": the small-b tail by the Taylor form at b = 0");
@@ -292,10 +295,15 @@ certify_result certify_region(const certify_options& opts) {
       res.timings.push_back({"small-b tail (Taylor form at b = 0)", res.tail->seconds});
       computed = idouble(res.tail->b1, range.upper());
     }
+    if (to_infinity) {  // b = infinity is not a point either: the tail [b_from, inf) in eps = 1/(ab)
+      say("region " + std::to_string(l) + ": the large-b tail by the scaled map in eps = 1/(ab)");
+      res.large_tail = large_b_tail_from(l, range.upper());
+      res.timings.push_back({"large-b tail (scaled map in eps = 1/(ab))", res.large_tail->seconds});
+    }
     if (computed.lower() < computed.upper()) whole_curve_boxes(opts, computed, res, boxes, say);
     res.cover = cover_of(res);
     res.at_range_lo = motion_at_range_lo(res);
-    res.at_range_hi = motion_at(l, res.range_hi_exact);
+    res.at_range_hi = motion_at_range_hi(res);
   } else {
     endpoint_boxes(l, pubs, opts.bracket_units, res, boxes);
   }

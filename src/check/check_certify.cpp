@@ -3,6 +3,7 @@
 #include <mpfr.h>
 
 #include <algorithm>
+#include <limits>
 
 #include "roots/decide.hpp"
 #include "verify/curve_certificate.hpp"
@@ -347,6 +348,22 @@ small_b_tail check_tail(int l, const json::value& t, const certify_result& r, in
   return again;
 }
 
+// The large-b tail: computed again from (l, b_from) alone; every computed part must be the recomputed one.
+large_b_tail check_large_tail(int l, const json::value& t, const certify_result& r, int& items) {
+  const mp_real from = exact_of(need_string(t, "b_from_exact"), "large_b_tail.b_from_exact");
+  const double fd = mpfr_get_d(from.get(), MPFR_RNDN);
+  if (mpfr_cmp_d(from.get(), fd) != 0 || !(fd > 0) || !(r.range_lo_exact <= from))
+    fail(check_item::large_tail, "the large-b tail [b_from, inf) does not lie in the range, or b_from is not a double");
+  const large_b_tail again = large_b_tail_from(l, fd);
+  const std::string from_text = decimal_down(from, 17);
+  require_same(need(t, "range"), json::object{{"lo", from_text}, {"hi", "inf"}}, check_item::large_tail, "the large-b tail's range");
+  require_same(need(t, "b_from"), json::value(from_text), check_item::large_tail, "the large-b tail's b_from");
+  for (const auto& [key, words] : large_tail_words()) require_same(need(t, key), words, check_item::large_tail, "the large-b tail's " + key);
+  for (const auto& [key, value] : large_tail_computed_json(again)) require_same(need(t, key), value, check_item::large_tail, "the large-b tail's " + key);
+  ++items;
+  return again;
+}
+
 void check_range(int l, const json::value& c, certify_result& r, int& items) {
   const json::value& range = need(c, "range");
   if (!r.whole_curve) {  // a certificate of brackets only checks no range
@@ -355,20 +372,30 @@ void check_range(int l, const json::value& c, certify_result& r, int& items) {
   }
   r.range_lo = need_string(range, "lo");
   r.range_hi = need_string(range, "hi");
+  const bool to_infinity = r.range_hi == "inf";
   const json::value& ex = need(c, "range_exact");
   r.range_lo_exact = exact_of(need_string(ex, "lo"), "range_exact.lo");
-  r.range_hi_exact = exact_of(need_string(ex, "hi"), "range_exact.hi");
+  if (to_infinity) {
+    require_equal(need_string(ex, "hi"), std::string("inf"), check_item::range, "range_exact.hi of a range to infinity");
+    r.range_hi_exact = mp_real(std::numeric_limits<double>::infinity());
+  } else {
+    r.range_hi_exact = exact_of(need_string(ex, "hi"), "range_exact.hi");
+  }
   precision_guard g(256);
-  const imp lo = parse_interval<imp>(r.range_lo), hi = parse_interval<imp>(r.range_hi);
-  if (!(r.range_lo_exact <= lo.lower() && hi.upper() <= r.range_hi_exact && r.range_lo_exact < r.range_hi_exact))
+  const imp lo = parse_interval<imp>(r.range_lo);
+  const mp_real hi_up = to_infinity ? r.range_hi_exact : parse_interval<imp>(r.range_hi).upper();
+  if (!(r.range_lo_exact <= lo.lower() && hi_up <= r.range_hi_exact && r.range_lo_exact < r.range_hi_exact))
     fail(check_item::range, "the exact range does not contain the decimal range [" + r.range_lo + ", " + r.range_hi + "]");
   ++items;
   const bool tail_expected = r.range_lo_exact == mp_real(0.0);
   const json::value* t = c.find("small_b_tail");
   if (tail_expected != (t != nullptr)) fail(check_item::tail, "a range from 0 needs the small-b tail, and only such a range has one");
   if (t) r.tail = check_tail(l, *t, r, items);
+  const json::value* u = c.find("large_b_tail");
+  if (to_infinity != (u != nullptr)) fail(check_item::large_tail, "a range to infinity needs the large-b tail, and only such a range has one");
+  if (u) r.large_tail = check_large_tail(l, *u, r, items);
   r.at_range_lo = motion_at_range_lo(r);
-  r.at_range_hi = motion_at(l, r.range_hi_exact);
+  r.at_range_hi = motion_at_range_hi(r);
   require_equal(need_string(c, "state_at_range_lo"), range_end_state_text(r.at_range_lo), check_item::range_state, "the motion at the range's start");
   require_equal(need_string(c, "state_at_range_hi"), range_end_state_text(r.at_range_hi), check_item::range_state, "the motion at the range's end");
   ++items;

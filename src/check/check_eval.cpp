@@ -82,8 +82,8 @@ namespace {
 
 eval_route route_of(const json::value& doc) {
   const std::string t = need_string(doc, "route");  // required: the blocks a certificate carries are its route's
-  if (const auto r = enum_of_text(t, std::array{eval_route::paper, eval_route::map, eval_route::both}, eval_route_text)) return *r;
-  fail(check_item::format, "unknown route '" + t + "' (paper, map or both)");
+  if (const auto r = enum_of_text(t, std::array{eval_route::paper, eval_route::map, eval_route::both, eval_route::scaled}, eval_route_text)) return *r;
+  fail(check_item::format, "unknown route '" + t + "' (paper, map, both or scaled)");
 }
 
 // The point asked for, from the recorded inputs (the evidence an evaluation is recomputed from).
@@ -123,10 +123,23 @@ json::value derived_tolerance(const json::value& t, const evaluation<I>& ev, uns
 // enclosures, verdicts and routes_agree were compared with their items before).
 template <class I>
 json::value derived_evaluation(const json::value& doc, const point_request& req, eval_route route, const std::optional<evaluation<I>>& paper,
-                               const std::optional<map_evaluation<I>>& m) {
+                               const std::optional<map_evaluation<I>>& m, const std::optional<scaled_evaluation<I>>& sc) {
   const json::value* t = doc.peek("tolerance");
   const json::object tol = t && paper ? *derived_tolerance(*t, *paper, req.want).as_object() : json::object{};
-  return routed_evaluation_json(route, paper ? &*paper : nullptr, m ? &*m : nullptr, req.want, req.b_text, req.a_text, 0.0, 0.0, tol);
+  return routed_evaluation_json(route, paper ? &*paper : nullptr, m ? &*m : nullptr, req.want, req.b_text, req.a_text, 0.0, 0.0, tol, sc ? &*sc : nullptr);
+}
+
+// The scaled route: the scaled form again, and the direct map route where it evaluates the point (as eval
+// tried it: its absence is derived too); routes_agree between them.
+template <class I>
+void check_scaled(const json::value& doc, const point_request& req, std::optional<scaled_evaluation<I>>& sc, std::optional<map_evaluation<I>>& m, int& items) {
+  sc = evaluate_scaled_request<I>(req);
+  compare(doc, sc->ev, items);
+  try {
+    m = evaluate_map_request<I>(req);
+  } catch (const std::exception&) {
+  }
+  if (m) compare(need(doc, "map"), m->ev, items);
 }
 
 }  // namespace
@@ -137,12 +150,15 @@ void check_evaluation(const json::value& doc, int& items) {
   in_recorded_arithmetic(doc, [&]<class I>() {
     std::optional<evaluation<I>> paper;
     std::optional<map_evaluation<I>> m;
+    std::optional<scaled_evaluation<I>> sc;
     try {
-      if (route != eval_route::map) {
+      if (route == eval_route::scaled) {
+        check_scaled(doc, req, sc, m, items);
+      } else if (route != eval_route::map) {
         paper = evaluate_request<I>(req);
         compare(doc, *paper, items);
       }
-      if (route != eval_route::paper) {
+      if (route == eval_route::map || route == eval_route::both) {
         m = evaluate_map_request<I>(req);
         compare(route == eval_route::map ? doc : need(doc, "map"), m->ev, items);
       }
@@ -154,7 +170,7 @@ void check_evaluation(const json::value& doc, int& items) {
     } catch (const std::exception& e) {  // a failure{} of a comparison is no std::exception and passes through
       fail(check_item::enclosure, std::string("the point cannot be evaluated again: ") + e.what());
     }
-    require_derived(doc, derived_evaluation(doc, req, route, paper, m), "", {"software", "run", "timings", "seconds", "map_seconds"});
+    require_derived(doc, derived_evaluation(doc, req, route, paper, m, sc), "", {"software", "run", "timings", "seconds", "map_seconds"});
     ++items;
   });
 }

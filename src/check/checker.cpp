@@ -229,6 +229,7 @@ const char* check_item_text(check_item i) {
     case check_item::cover: return "cover";
     case check_item::range_state: return "state at the range's ends";
     case check_item::tail: return "small-b tail";
+    case check_item::large_tail: return "large-b tail";
     case check_item::structure: return "sections";
     case check_item::published: return "published value";
     case check_item::derivation: return "derivation";

@@ -79,6 +79,7 @@ enum class check_item {
   cover,
   range_state,
   tail,          // the small-b tail does not give its recorded status when recomputed
+  large_tail,    // the large-b tail [b_from, inf): its scaled form recomputed from (l, b_from)
   structure,     // sections or whole_curve_certified differ
   published,
   derivation,

@@ -28,7 +28,7 @@ certify_options parse_certify_options(const option_map& o) {
     const std::string r = *o.get("range");
     const auto comma = r.find(',');
     if (comma == std::string::npos) throw usage_error("--range must be LO,HI, got '" + r + "'");
-    std::tie(c.range_lo, c.range_hi) = parse_b_range(r.substr(0, comma), r.substr(comma + 1), "--range", 1e300, true);
+    std::tie(c.range_lo, c.range_hi) = parse_b_range(r.substr(0, comma), r.substr(comma + 1), "--range", 1e300, true, true);
   }
   if (o.has("endpoints-only")) c.whole_curve = false;
   if (choice_option(o, "large-b-route", std::array{box_route::map, box_route::paper}, box_route_text, box_route::map) == box_route::paper)

@@ -88,12 +88,16 @@ const std::vector<help_entry>& command_help() {
        "                      (default: every digit the precision carries; JSON always keeps the full ends)\n"
        "  --route R           paper (default): the paper's reduction and quadrature; map: the exact impact map of\n"
        "                      (1.6)-(1.7) and its normal form (a, A, |A|, lambda, delta, rho); both: both, with\n"
-       "                      routes_agree (disjoint enclosures are a defect: exit 4)\n"},
+       "                      routes_agree (disjoint enclosures are a defect: exit 4); scaled (--region only; the\n"
+       "                      default there for b > 1e6): the impact map in eps = 1/(ab) and scaled coordinates,\n"
+       "                      accurate at any b, with delta/(ab)^2 and rho/(ab)^2, and the direct map route beside\n"
+       "                      it where that evaluates the point (routes_agree)\n"},
       {"certify", "certified ends of the instability sections of one resonance curve",
        "diskcert certify --region L [options]\n"
        "  certified ends of the instability sections of the resonance curve of region L (1..100000)\n"
        "  --range LO,HI       the b-range of the whole-curve check (default 0.05,20); LO = 0: the small-b tail (0, b1] by\n"
-       "                      a Taylor form at b = 0, then boxes on [b1, HI] (HI = inf is refused)\n"
+       "                      a Taylor form at b = 0, then boxes on [b1, HI]; HI = inf: boxes to max(LO, 20), then the\n"
+       "                      large-b tail [max(LO, 20), inf) by the scaled map in eps = 1/(ab) (doc/tails.md)\n"
        "  --large-b-route R   who decides the boxes above b = 20: map (default; the exact impact map's normal form over\n"
        "                      each box, signs only) or paper (the paper route's centred forms, slow beyond b ~ 1000)\n"
        "  --width W           width of every certified zero's bracket, 1e-300 < W < 1 (default 1e-30)\n"

@@ -95,6 +95,38 @@ std::string render_routes(const option_map& o, unsigned want, output_format form
   return routes_text(p.ev, m, want, p.seconds, map_seconds);
 }
 
+// --route scaled (and a point of a curve beyond b = 1e6 without --route): the scaled form in eps = 1/(ab),
+// beside the direct map route where that evaluates the point too (routes_agree).
+template <class I>
+std::string render_scaled(const option_map& o, unsigned want, output_format format, bool& agree) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const point_request req = request_of(o, want);
+  const scaled_evaluation<I> s = evaluate_scaled_request<I>(req);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::optional<map_evaluation<I>> m;
+  const auto t1 = std::chrono::steady_clock::now();
+  try {
+    m = evaluate_map_request<I>(req);
+  } catch (const std::exception&) {  // the direct route cannot evaluate this point in this arithmetic
+  }
+  const double map_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  agree = !m || routes_agree(s.ev, m->ev);
+  if (format == output_format::json)
+    return routed_evaluation_json<I>(eval_route::scaled, nullptr, m ? &*m : nullptr, want, req.b_text, req.a_text, seconds, map_seconds, {}, &s).dump() + "\n";
+  return evaluation_text(s.ev, want & map_quantities, seconds) + scaled_text(s, m ? &*m : nullptr);
+}
+
+// Whether a request without --route goes to the scaled form: a point of a curve with b above 1e6, where
+// the paper route's double intervals lose their digits and its quadrature its speed.
+bool scaled_by_default(const option_map& o) {
+  if (!o.has("region") || o.has("route") || o.has("tol")) return false;
+  try {
+    return parse_interval<idouble>(*o.get("b")).upper() > 1e6;
+  } catch (const std::exception&) {
+    return false;  // bad input: the paper route reports it
+  }
+}
+
 }  // namespace
 
 int cmd_eval(const std::vector<std::string>& args, std::ostream& out) {
@@ -103,23 +135,33 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out) {
   if (!o.has("b")) throw usage_error("--b is required");
   if (o.has("region") == o.has("a")) throw usage_error("give exactly one of --region L (a point of the resonance curve) or --a A");
   const output_format format = format_option(o, std::array{output_format::json, output_format::text}, output_format::text);
-  const eval_route route = choice_option(o, "route", std::array{eval_route::paper, eval_route::map, eval_route::both}, eval_route_text, eval_route::paper);
-  const bool map_only = route == eval_route::map;
+  const eval_route route = scaled_by_default(o) ? eval_route::scaled
+                           : choice_option(o, "route", std::array{eval_route::paper, eval_route::map, eval_route::both, eval_route::scaled}, eval_route_text, eval_route::paper);
+  const bool map_only = route == eval_route::map || route == eval_route::scaled;
   const unsigned want = o.has("only") ? parse_only(*o.get("only")) : (map_only ? map_quantities : static_cast<unsigned>(q_all));
   const long start_bits = o.has("prec") ? parse_integer(*o.get("prec"), 64, 4096, "--prec") : 53;
   std::string rendered;
   if (route != eval_route::paper) {
     if (o.has("tol")) throw usage_error(std::string("--tol applies to the paper route only; give --prec with --route ") + eval_route_text(route));
-    if (route == eval_route::map && (want & ~map_quantities)) throw usage_error("--route map gives a, A, abs_A, lambda, delta and rho only");
+    if (map_only && (want & ~map_quantities)) throw usage_error(std::string("--route ") + eval_route_text(route) + " gives a, A, abs_A, lambda, delta and rho only");
+    if (route == eval_route::scaled && !o.has("region")) throw usage_error("--route scaled is for points of a resonance curve: give --region L");
     bool agree = true;
-    if (start_bits > 53) {
+    if (route == eval_route::scaled) {
+      if (start_bits > 53) {
+        precision_guard g(start_bits);
+        rendered = render_scaled<imp>(o, want, format, agree);
+      } else {
+        rendered = render_scaled<idouble>(o, want, format, agree);
+      }
+    } else if (start_bits > 53) {
       precision_guard g(start_bits);
       rendered = render_routes<imp>(o, want, format, route == eval_route::both, agree);
     } else {
       rendered = render_routes<idouble>(o, want, format, route == eval_route::both, agree);
     }
     out << rendered;
-    if (!agree) throw std::runtime_error("the paper route and the map route give disjoint enclosures (a defect in one of them)");
+    if (!agree) throw std::runtime_error(std::string(route == eval_route::scaled ? "the scaled form and the map route" : "the paper route and the map route") +
+                                         " give disjoint enclosures (a defect in one of them)");
     return 0;
   }
   if (!o.has("tol")) {

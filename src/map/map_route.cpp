@@ -8,6 +8,7 @@
 #include "interval/integers.hpp"
 #include "map/impact_map.hpp"
 #include "map/lie_normal_form.hpp"
+#include "map/scaled_map.hpp"
 #include "map/twist.hpp"
 #include "model/first_approximation.hpp"
 #include "util/input.hpp"
@@ -107,6 +108,36 @@ map_evaluation<I> evaluate_map_request(const point_request& r, int degree) {
 }
 
 template <class I>
+scaled_evaluation<I> evaluate_scaled_request(const point_request& r) {
+  if (!r.region) throw input_error("the scaled form is for points of a resonance curve: give --region L");
+  const int l = *r.region;
+  scaled_evaluation<I> s;
+  evaluation<I>& ev = s.ev;
+  stopwatch sw(ev.timings);
+  ev.region = l;
+  ev.on_resonance_curve = true;
+  ev.n = 2 * l - 1;
+  const I b = parse_interval<I>(r.b_text);
+  if (!certainly_positive(b)) throw input_error("b must be > 0");
+  ev.b = b;
+  s.eps = curve_eps<I>(l, b);
+  const scaled_invariants<I> v = scaled_curve_invariants<I>(l, s.eps, s.degree);
+  sw.lap("scaled map and its normal form");
+  s.delta_scaled = v.delta_scaled;
+  s.rho_scaled = v.rho_scaled;
+  ev.a = v.a;
+  ev.A = I(0);  // on the curve, exactly
+  ev.abs_A = I(0);
+  ev.lambda = I(2 * l - 1) / I(4);
+  const I e2 = s.eps * s.eps;
+  ev.delta = s.delta_scaled / e2;
+  ev.rho = s.rho_scaled / e2;
+  // |delta| - rho = (|delta_scaled| - rho_scaled) / eps^2: the sign of the scaled difference
+  set_resonant_verdict(ev, I((abs(s.delta_scaled) - s.rho_scaled) / e2), "on the resonance curve (scaled form in eps = 1/(ab))");
+  return s;
+}
+
+template <class I>
 curve_values<I> map_curve_point(int l, const I& b) {
   const evaluation<I> where = evaluate_resonant<I>(l, b, q_a);
   const map_evaluation<I> m = evaluate_map<I>(*where.a, b, l, true, 3);
@@ -114,6 +145,8 @@ curve_values<I> map_curve_point(int l, const I& b) {
   return make_values(*m.ev.delta, *m.ev.rho);
 }
 
+template scaled_evaluation<idouble> evaluate_scaled_request<idouble>(const point_request&);
+template scaled_evaluation<imp> evaluate_scaled_request<imp>(const point_request&);
 template curve_values<idouble> map_curve_point<idouble>(int, const idouble&);
 template curve_values<imp> map_curve_point<imp>(int, const imp&);
 template map_evaluation<idouble> evaluate_map<idouble>(const idouble&, const idouble&, int, bool, int);

@@ -50,6 +50,21 @@ map_evaluation<I> evaluate_map(const I& a, const I& b, int l, bool on_curve, int
 template <class I>
 map_evaluation<I> evaluate_map_request(const point_request& r, int degree = 3);
 
+// The scaled form on a resonance curve (map/scaled_map.hpp): the map route in eps = 1/(ab) and the scaled
+// coordinates, whose double intervals keep their relative accuracy at every b (the direct routes lose
+// ~log2((ab)^2) bits).  ev carries a, b, A = 0, abs_A = 0, lambda = (2l-1)/4, delta = delta_scaled/eps^2,
+// rho = rho_scaled/eps^2 and the verdict (6.9) from |delta_scaled| - rho_scaled (same sign as |delta| - rho).
+template <class I>
+struct scaled_evaluation {
+  evaluation<I> ev;
+  I eps, delta_scaled, rho_scaled;
+  int degree = 3;
+};
+// For a request on a resonance curve (r.region set; else input_error).  Throws std::domain_error where the
+// form is not set up (eps may exceed 1/2: b below ~2.5 / (2l-1)).
+template <class I>
+scaled_evaluation<I> evaluate_scaled_request(const point_request& r);
+
 // delta + rho, delta - rho and delta at the point b of the resonance curve of region l by the map
 // route (a from resonance.hpp), for the map's witness of the zeros that certify finds.
 template <class I>

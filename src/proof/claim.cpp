@@ -105,7 +105,7 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
       c.published = words;
     } else if (key == "range") {
       if (words.size() != 2) throw bad("range must be two decimals LO HI");
-      try { std::tie(c.range_lo, c.range_hi) = parse_b_range(words[0], words[1], "range", 1e300, true); } catch (const input_error& e) { throw bad(e.what()); }
+      try { std::tie(c.range_lo, c.range_hi) = parse_b_range(words[0], words[1], "range", 1e300, true, true); } catch (const input_error& e) { throw bad(e.what()); }
     } else if (key == "width") {
       try { c.width = parse_decimal(val, 1e-300, 1, "width"); } catch (const input_error& e) { throw bad(e.what()); }
     } else if (key == "verdict") {

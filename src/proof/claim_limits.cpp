@@ -52,11 +52,12 @@ std::vector<claim_limit> claim_limits(const claim& c) {
     v.push_back({limit_kind::rest_of_curve, "the rest of the resonance curve of region " + std::to_string(c.region) +
                                                 ": only brackets around the printed ends were refined; that these are the only ends, and the motion "
                                                 "between and beyond them, are not checked by this run"});
-  else
+  else if (!(is_infinite_end(c.range_hi) && range_starts_at_zero(c.range_lo)))
     v.push_back({limit_kind::beyond_range,
-                 range_starts_at_zero(c.range_lo)
-                     ? "b > " + c.range_hi + ": nothing is claimed beyond the range (the paper's claim is for every b > 0; the large-b tail is not certified by this release)"
-                     : "b outside [" + c.range_lo + ", " + c.range_hi + "]: nothing is claimed beyond the range (the paper's claim is for every b > 0)"});
+                 is_infinite_end(c.range_hi)  ? "b < " + c.range_lo + ": nothing is claimed below the range (the paper's claim is for every b > 0)"
+                 : range_starts_at_zero(c.range_lo) ? "b > " + c.range_hi + ": nothing is claimed beyond the range (the paper's claim is for every b > 0; "
+                                                      "certify --range 0,inf certifies the whole curve)"
+                                                    : "b outside [" + c.range_lo + ", " + c.range_hi + "]: nothing is claimed beyond the range (the paper's claim is for every b > 0)"});
   if (c.kind == claim_kind::end_stability)
     v.push_back({limit_kind::section_ends, "the criterion itself: the sixth-order test (Delta6 of the impact map's symplectic normal form, "
                                            "doc/higher-order.md) is derived there with a proof sketch and checked on synthetic maps with known "
@@ -68,7 +69,8 @@ std::vector<claim_limit> claim_limits(const claim& c) {
   v.push_back({limit_kind::off_curve, "anything off the resonance curves: the verdicts elsewhere in the stability regions ((6.8): delta != 0) "
                                       "are not part of this certificate"});
   // a range beyond map_boxes_from_default: its boxes there are the map route's (certify.hpp)
-  const bool map_boxes = !c.range_hi.empty() && parse_interval<idouble>(c.range_hi).upper() > map_boxes_from_default;
+  const bool to_infinity = is_infinite_end(c.range_hi);
+  const bool map_boxes = !c.range_hi.empty() && !to_infinity && parse_interval<idouble>(c.range_hi).upper() > map_boxes_from_default;
   if (c.kind == claim_kind::end_stability)
     v.push_back({limit_kind::model, "the model, in part: the sixth-order verdict rests on the exact impact map of (1.6)-(1.7) alone; the bracket it is "
                                     "computed over is found and proved unique by the paper route (its existence by both routes)"});
@@ -77,10 +79,13 @@ std::vector<claim_limit> claim_limits(const claim& c) {
                                     "and the exact impact map of (1.6)-(1.7)); the search, the uniqueness of each zero and the rounding of its "
                                     "bracket rest on the paper route alone"});
   else
-    v.push_back({limit_kind::model, std::string("the model: every number") + (map_boxes ? " below b = 20" : "") +
+    v.push_back({limit_kind::model, std::string("the model: every number") + (map_boxes || to_infinity ? " below b = 20" : "") +
                                         " rests on the paper's reduction (4.4)-(4.7), which agrees with a derivation from the "
                                         "Hamiltonian (1.6) at sample points (claim perturbed_hamiltonian) but is not proved symbolically; the second "
                                         "route through the exact impact map (witness: both) was not asked for"});
+  if (to_infinity)
+    v.push_back({limit_kind::model, "the large-b tail [b_from, inf) rests on the exact impact map of (1.6)-(1.7) alone, in the variable eps = 1/(ab) and "
+                                    "the scaled coordinates of doc/tails.md (its normal form enclosed over boxes of eps that reach eps = 0)"});
   if (map_boxes)
     v.push_back({limit_kind::model, "the boxes of the curve above b = 20 rest on the exact impact map of (1.6)-(1.7) alone (its normal form "
                                     "enclosed over each box, doc/tails.md): the paper route cannot reach them box by box"});

@@ -1,6 +1,7 @@
 #include "records/certify_words.hpp"
 
 #include "records/assumptions.hpp"
+#include "records/enclosure.hpp"
 
 namespace diskcert {
 
@@ -31,7 +32,7 @@ const std::vector<std::string>& certify_provenance_paths() {
       "endpoints[].proof.stopped_because", "endpoints[].proof.refinement_steps", "endpoints[].proof.seconds", "endpoints[].proof.note",
       "delta_zero[].proof.stopped_because", "delta_zero[].proof.refinement_steps", "delta_zero[].proof.seconds", "delta_zero[].proof.note",
       "boxes.evaluated", "boxes.evaluated_in_mpfr", "tolerance.requested", "tolerance.start_bits", "tolerance.cap_bits", "undecided[].why",
-      "small_b_tail.seconds"};
+      "small_b_tail.seconds", "large_b_tail.seconds"};
   return paths;
 }
 
@@ -44,6 +45,40 @@ json::object tail_words() {
       {"inequality", "margin = -Dl(0) - b1 max(0, Dl'.hi + R) > 0, R = (max|Dd'|^2 + max|De'|^2)^(1/2): then -Dl > (Dd^2 + De^2)^(1/2), i.e. delta < 0 "
                      "and |delta| > rho, on all of (0, b1]"},
       {"arithmetic", "53 bits (double intervals)"}};
+}
+
+json::object large_tail_words() {
+  return json::object{
+      {"open_at", "inf"},
+      {"variable", "eps = 1/(ab); along the curve a = l pi/2 - atan(eps)/2, b = 1/(eps a), and b >= b_from iff 0 < eps <= eps(b_from) <= eps_max = 1/(a_lo b_from)"},
+      {"quantities", "delta_scaled = delta/(ab)^2 = Im c21'/(8a), rho_scaled = rho/(ab)^2 = |c03'|/(8a), from the normal form of the impact map in the scaled "
+                     "coordinates q = eps^(3/2) X, p + (ab/4) sin q = eps^(1/2) Y (no division by eps; analytic at eps = 0)"},
+      {"form", "the scaled map's normal form in intervals over each piece E of a cover of [0, eps_max]: for every eps in E, delta_scaled(eps) and "
+               "rho_scaled(eps) lie in the enclosures over E (every order in eps, the remainder included)"},
+      {"limit_note", "exact values at eps = 0 (the map there is the shear X -> X + 64 a Y^3 followed by a linear map of order 4): delta_scaled = 3/4, rho_scaled = 1/4"},
+      {"inequality", "margin = delta_scaled.lo - rho_scaled.hi > 0 on every piece: then delta > 0 and |delta| > rho, i.e. orbital stability by (6.9), for every b >= b_from"},
+      {"arithmetic", "53 bits (double intervals)"}};
+}
+
+json::object large_tail_computed_json(const large_b_tail& t) {
+  json::array pieces;
+  for (const auto& p : t.pieces)
+    pieces.push_back(json::object{{"eps_exact", json::object{{"lo", exact_hex(mp_real(p.eps_lo))}, {"hi", exact_hex(mp_real(p.eps_hi))}}},
+                                  {"delta_scaled", enclosure_json(p.delta_scaled)},
+                                  {"rho_scaled", enclosure_json(p.rho_scaled)},
+                                  {"margin", enclosure_json(p.margin)}});
+  return json::object{
+      {"a_lo_exact", exact_hex(mp_real(t.a_lo))},
+      {"eps_max", decimal_up(mp_real(t.eps_max), 17)},
+      {"eps_max_exact", exact_hex(mp_real(t.eps_max))},
+      {"degree", t.degree},
+      {"limit", json::object{{"delta_scaled", t.limit_delta}, {"rho_scaled", t.limit_rho}}},
+      {"at_eps_zero", json::object{{"delta_scaled", enclosure_json(t.at_zero_delta)}, {"rho_scaled", enclosure_json(t.at_zero_rho)}}},
+      {"enclosure", json::object{{"delta_scaled", enclosure_json(t.delta_scaled)}, {"rho_scaled", enclosure_json(t.rho_scaled)}, {"margin", enclosure_json(t.margin)}}},
+      {"pieces", std::move(pieces)},
+      {"status", large_tail_status_text(t.status)},
+      {"verdict", t.certified() ? "stable" : "undecided"},
+      {"note", t.note}};
 }
 
 std::string end_criterion_text(const higher_order_result& h) {

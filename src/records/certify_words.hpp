@@ -23,6 +23,11 @@ const std::vector<std::string>& certify_provenance_paths();
 
 // The fixed words of the small-b tail's block (its quantities, form, inequality, arithmetic).
 json::object tail_words();
+// The large-b tail's fixed words (large_b_tail.hpp): its variable, quantities, form, limits and inequality.
+json::object large_tail_words();
+// Everything of the large-b tail that is computed from (l, b_from): the bound on eps, the limits and the
+// enclosures at eps = 0, the pieces, their hulls, status, verdict and note.  The checker recomputes it.
+json::object large_tail_computed_json(const large_b_tail& t);
 
 // The sixth-order criterion at an end, in words (doc/higher-order.md).
 std::string end_criterion_text(const higher_order_result& h);

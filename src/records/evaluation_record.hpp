@@ -38,13 +38,16 @@ inline const std::optional<I>* field(const evaluation<I>& ev, quantity q) {
 // The route an evaluation certificate records (its "route" key): the blocks it carries are those of
 // that route (paper: the paper route's enclosures at the top level; map: the map route's at the top
 // level and its normal form under "map"; both: the paper route's at the top level, the map route's
-// under "map", and routes_agree).
-enum class eval_route { paper, map, both };
+// under "map", and routes_agree; scaled: the scaled form's at the top level, its own values under
+// "scaled" and, where the direct map route also evaluates the point, its values under "map" and
+// routes_agree).
+enum class eval_route { paper, map, both, scaled };
 inline const char* eval_route_text(eval_route r) {
   switch (r) {
     case eval_route::paper: return "paper";
     case eval_route::map: return "map";
     case eval_route::both: return "both";
+    case eval_route::scaled: return "scaled";
   }
   return "";
 }

@@ -56,6 +56,22 @@ json::value map_json(const map_evaluation<I>& m) {
   return o;
 }
 
+inline const char* scaled_route_method() {
+  return "the impact map on the resonance curve in eps = 1/(ab) (a = l pi/2 - atan(eps)/2, eps by interval Newton from b) and the scaled "
+         "coordinates q = eps^(3/2) X, p + (ab/4) sin q = eps^(1/2) Y, as Taylor jets with no division by eps (src/map/scaled_map.hpp, "
+         "doc/tails.md); its Birkhoff normal form at 1:4; delta/(ab)^2 = Im c21'/(8a), rho/(ab)^2 = |c03'|/(8a), delta and rho from them";
+}
+
+// The "scaled" object: the scaled form's own values.
+template <class I>
+json::value scaled_json(const scaled_evaluation<I>& s) {
+  return json::object{{"method", scaled_route_method()},
+                      {"degree", s.degree},
+                      {"eps", enclosure_json(s.eps)},
+                      {"delta_scaled", enclosure_json(s.delta_scaled)},
+                      {"rho_scaled", enclosure_json(s.rho_scaled)}};
+}
+
 // The text lines of the map route (after the quantities): its normal form coefficients.
 // The certificate of one evaluation by its route (it carries that route's blocks only): `paper`, the paper
 // route's evaluation (routes paper and both), `map`, the map route's (map and both), each with its time.
@@ -63,7 +79,8 @@ json::value map_json(const map_evaluation<I>& m) {
 // evaluations (with zero times: the times are provenance).
 template <class I>
 json::value routed_evaluation_json(eval_route route, const evaluation<I>* paper, const map_evaluation<I>* map, unsigned want, const std::string& b_text,
-                                   const std::optional<std::string>& a_text, double seconds, double map_seconds, const json::object& tol_info) {
+                                   const std::optional<std::string>& a_text, double seconds, double map_seconds, const json::object& tol_info,
+                                   const scaled_evaluation<I>* scaled = nullptr) {
   switch (route) {
     case eval_route::paper: return evaluation_json(*paper, want, b_text, a_text, seconds, tol_info, {}, route);
     case eval_route::map:
@@ -71,6 +88,12 @@ json::value routed_evaluation_json(eval_route route, const evaluation<I>* paper,
     case eval_route::both:
       return evaluation_json(*paper, want, b_text, a_text, seconds, tol_info,
                              {{"map", map_json(*map)}, {"map_seconds", map_seconds}, {"routes_agree", routes_agree(*paper, map->ev)}}, route);
+    case eval_route::scaled: {
+      json::object extra{{"scaled", scaled_json(*scaled)}};
+      if (map) extra.insert(extra.end(), {{"map", map_json(*map)}, {"map_seconds", map_seconds}, {"routes_agree", routes_agree(scaled->ev, map->ev)}});
+      else extra.emplace_back("map", nullptr);
+      return evaluation_json(scaled->ev, want & map_route_quantities, b_text, a_text, seconds, tol_info, extra, route);
+    }
   }
   return {};
 }

@@ -167,6 +167,16 @@ json::value tail_json(const small_b_tail& t) {
   return o;
 }
 
+json::value large_tail_json(const large_b_tail& t) {
+  json::object o{{"range", json::object{{"lo", decimal_down(mp_real(t.b_from), 17)}, {"hi", "inf"}}},
+                 {"b_from", decimal_down(mp_real(t.b_from), 17)},
+                 {"b_from_exact", exact_hex(mp_real(t.b_from))}};
+  for (auto& w : large_tail_words()) o.push_back(std::move(w));
+  for (auto& kv : large_tail_computed_json(t)) o.push_back(std::move(kv));
+  o.emplace_back("seconds", t.seconds);
+  return o;
+}
+
 // The decimal bracket of each root, as the certificate prints it.
 std::vector<json::value> root_brackets(const certify_result& r) {
   std::vector<json::value> v;
@@ -205,6 +215,7 @@ json::value certify_json(const certify_result& r) {
     o.emplace_back("state_at_range_hi", range_end_state_text(r.at_range_hi));
     o.emplace_back("boxes_tile_range", r.cover.ok());
     if (r.tail) o.emplace_back("small_b_tail", tail_json(*r.tail));
+    if (r.large_tail) o.emplace_back("large_b_tail", large_tail_json(*r.large_tail));
   }
   o.emplace_back("whole_curve_certified", r.whole_curve_certified);
   o.emplace_back("undecided_boxes", static_cast<int>(r.undecided.size()));
@@ -239,6 +250,10 @@ std::string certify_text(const certify_result& r) {
   if (r.tail)
     s << "  small-b tail (0, " << decimal_up(mp_real(r.tail->b1), 17) << "]: " << (r.tail->certified() ? "stable" : "not certified") << " (Taylor form at b = 0, (ab)^2 delta in " << r.tail->leading_delta << " + b "
       << enclosure_text(r.tail->slope_delta) << ", margin " << enclosure_text(r.tail->margin) << ")\n";
+  if (r.large_tail)
+    s << "  large-b tail [" << decimal_down(mp_real(r.large_tail->b_from), 17) << ", inf): " << (r.large_tail->certified() ? "stable" : "not certified")
+      << " (scaled map in eps = 1/(ab) over [0, " << decimal_up(mp_real(r.large_tail->eps_max), 6) << "], " << r.large_tail->pieces.size() << " piece(s): delta/(ab)^2 in "
+      << enclosure_text(r.large_tail->delta_scaled) << ", rho/(ab)^2 in " << enclosure_text(r.large_tail->rho_scaled) << ", margin " << enclosure_text(r.large_tail->margin) << ")\n";
   if (!r.whole_curve)
     s << "endpoints only (brackets around the published values); the rest of the curve is not checked\n";
   for (size_t i = 0; i < r.roots.size(); ++i) {
@@ -287,6 +302,20 @@ std::string tail_markdown(const small_b_tail& t) {
   return s.str();
 }
 
+std::string large_tail_markdown(const large_b_tail& t) {
+  std::ostringstream s;
+  const std::string from = decimal_for_people(t.b_from, MPFR_RNDD);
+  s << "**Large-b tail, b in [" << from << ", inf): " << (t.certified() ? "stable (certified)" : "not certified") << "**. b = infinity is not a point of the "
+    << "model, so the tail is proved in the variable eps = 1/(ab), 0 < eps <= " << decimal_for_people(t.eps_max, MPFR_RNDU)
+    << ": the impact map in the scaled coordinates q = eps^(3/2) X, p + (ab/4) sin q = eps^(1/2) Y is analytic at eps = 0, and so are "
+    << "delta/(ab)^2 and rho/(ab)^2, with the exact limits 3/4 and 1/4 (computed at eps = 0: " << enclosure_text(t.at_zero_delta) << ", "
+    << enclosure_text(t.at_zero_rho) << "). Over " << t.pieces.size() << (t.pieces.size() == 1 ? " box" : " boxes") << " of eps covering [0, eps_max]: delta/(ab)^2 in "
+    << enclosure_text(t.delta_scaled) << ", rho/(ab)^2 in " << enclosure_text(t.rho_scaled) << ", least margin delta/(ab)^2 - rho/(ab)^2 >= "
+    << enclosure_text(t.margin) << (t.certified() ? " > 0, so delta > 0 and |delta| > rho for every b in the tail" : "") << "."
+    << (t.note.empty() ? "" : " (" + t.note + ")") << "\n\n";
+  return s.str();
+}
+
 std::string certify_markdown(const certify_result& r) {
   std::ostringstream s;
   s << "# Certificate: instability sections of the resonance curve of region " << r.region << "\n\n";
@@ -295,14 +324,15 @@ std::string certify_markdown(const certify_result& r) {
   if (r.whole_curve) {
     s << "**Whole curve, b in " << b_range_text(r.range_lo, r.range_hi) << ": " << (r.whole_curve_certified ? "certified" : "not certified")
       << "**: " << r.boxes << " boxes on each of which delta + rho, delta - rho and delta have a certified sign or one simple zero; "
-      << r.undecided.size() << " undecided. Outside this range nothing is claimed. ";
+      << r.undecided.size() << " undecided. " << (r.large_tail && r.tail ? "This is the whole curve. " : "Outside this range nothing is claimed. ");
     if (const auto [n, from] = map_route_boxes(r); n > 0)
       s << n << " of the boxes, from b = " << from << " on, are decided by the map route (the exact impact map's normal form enclosed over the box: signs only; doc/tails.md). ";
     s << "Every decided box, with the enclosures that decide it, "
       << "is listed in the JSON certificate (`certificate.boxes.list`); together with the undecided ones they "
       << (r.cover.ok() ? "tile the range exactly (checked on the exact ends)" : "do **not** tile the range") << ". " << (r.tail ? "On the small-b tail" : "At b = " + r.range_lo) << ": "
-      << range_end_state_text(r.at_range_lo) << "; at b = " << r.range_hi << ": " << range_end_state_text(r.at_range_hi) << ".\n\n";
+      << range_end_state_text(r.at_range_lo) << "; " << (r.large_tail ? std::string("on the large-b tail") : "at b = " + r.range_hi) << ": " << range_end_state_text(r.at_range_hi) << ".\n\n";
     if (r.tail) s << tail_markdown(*r.tail);
+    if (r.large_tail) s << large_tail_markdown(*r.large_tail);
     for (const auto& sec : r.sections)
       if (sec.cut()) s << "An instability section is **cut by the range**: the range " << (!sec.left ? "starts" : "ends")
                        << " inside it, so its " << (!sec.left ? "left" : "right") << " end lies outside the range and is not certified here.\n\n";

@@ -85,4 +85,23 @@ std::string routes_text(const evaluation<I>& paper, const map_evaluation<I>& m, 
   return s.str();
 }
 
+// --route scaled for people (after the quantities): eps, delta/(ab)^2, rho/(ab)^2, and the direct map route
+// beside them where it evaluates the point too.
+template <class I>
+std::string scaled_text(const scaled_evaluation<I>& sc, const map_evaluation<I>* m) {
+  std::ostringstream s;
+  s << "scaled form in eps = 1/(ab) (the impact map in scaled coordinates, jets of degree " << sc.degree << ", normal form at 1:4):\n"
+    << "  eps     " << enclosure_display(sc.eps) << "\n  delta/(ab)^2  " << enclosure_display(sc.delta_scaled) << "\n  rho/(ab)^2    "
+    << enclosure_display(sc.rho_scaled) << "\n";
+  if (!m) return s.str() + "the direct map route cannot evaluate this point in this arithmetic (its cancellations grow like (ab)^2; try --prec)\n";
+  s << "the same invariants by the direct map route:\n";
+  for (const auto& [name, x, y] : route_pairs(sc.ev, m->ev)) {
+    std::string pad = name;
+    pad.resize(8, ' ');
+    s << "  " << pad << enclosure_display(y) << (boost::numeric::overlap(x, y) ? "" : "   DISJOINT from the scaled form") << "\n";
+  }
+  s << "routes agree: " << (routes_agree(sc.ev, m->ev) ? "yes" : "NO") << "\n";
+  return s.str();
+}
+
 }  // namespace diskcert

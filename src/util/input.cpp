@@ -44,9 +44,9 @@ bool decimal_is_zero(const std::string& text) {
 }
 
 std::pair<std::string, std::string> parse_b_range(const std::string& lo, const std::string& hi, const std::string& what, double max_b,
-                                                  bool zero_start) {
-  if (hi == "inf" || hi == "infinity")
-    throw input_error(what + " upper end 'inf' needs a certificate of the large-b tail, which this release does not have; give a finite end");
+                                                  bool zero_start, bool infinite_end) {
+  const bool to_infinity = hi == "inf" || hi == "infinity";
+  if (to_infinity && !infinite_end) throw input_error(what + " upper end 'inf' is taken by certify and by claims of a whole curve only; give a finite end");
   const bool zero = zero_start && decimal_is_zero(lo);
   if (!zero && !zero_start) parse_decimal(lo, 0, max_b, what + " lower end");
   if (!zero && zero_start) {
@@ -58,6 +58,7 @@ std::pair<std::string, std::string> parse_b_range(const std::string& lo, const s
       throw input_error(m.str());
     }
   }
+  if (to_infinity) return {lo, "inf"};
   parse_decimal(hi, 0, max_b, what + " upper end");
   const idouble l = parse_interval<idouble>(lo), h = parse_interval<idouble>(hi);
   if (!(h.lower() > l.upper())) throw input_error(what + " needs LO < HI, got " + lo + ", " + hi);

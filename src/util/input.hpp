@@ -30,10 +30,11 @@ double parse_decimal(const std::string& text, double lo, double hi, const std::s
 bool decimal_is_zero(const std::string& text);
 
 // Two decimal strings with 0 < LO < HI < max_b, each parsed as above; with zero_start, LO may also be
-// exactly 0 (a resonance curve's range, whose small-b tail is then certified).  HI = inf is refused with
-// its own message (no large-b tail certificate exists).
+// exactly 0 (a resonance curve's range, whose small-b tail is then certified).  With infinite_end, HI may
+// be "inf" or "infinity" (a whole curve to infinity, whose large-b tail is then certified); otherwise it is
+// refused with its own message.
 std::pair<std::string, std::string> parse_b_range(const std::string& lo, const std::string& hi, const std::string& what, double max_b = 1e300,
-                                                  bool zero_start = false);
+                                                  bool zero_start = false, bool infinite_end = false);
 
 // The whole of a file; io_error if it cannot be read.
 std::string read_text_file(const std::string& path);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "model/curve_functions.hpp"
+#include "verify/large_b_tail.hpp"
 #include "verify/small_b_tail.hpp"
 #include "interval/mp_real.hpp"
 #include "util/enum_text.hpp"
@@ -40,10 +41,10 @@ inline bool needs_paper(witness w) { return w != witness::map; }
 inline bool needs_map(witness w) { return w != witness::paper; }
 
 // A range of b as text: "[lo, hi]", or "(0, hi]" when it starts at 0 (b = 0 is not a point of the
-// model; such a range's small-b tail is certified on (0, b1]).
+// model; such a range's small-b tail is certified on (0, b1]), and "..., inf)" when it has no end.
 inline bool range_starts_at_zero(const std::string& lo) { return decimal_is_zero(lo); }
 inline std::string b_range_text(const std::string& lo, const std::string& hi) {
-  return (range_starts_at_zero(lo) ? "(" : "[") + lo + ", " + hi + "]";
+  return (range_starts_at_zero(lo) ? "(" : "[") + lo + ", " + hi + (hi == "inf" ? ")" : "]");
 }
 
 // Which route's enclosures decide a box of the whole curve: the paper's (centred forms of the
@@ -56,6 +57,11 @@ inline const char* box_route_text(box_route r) { return r == box_route::paper ? 
 // Boxes of the whole curve above this b are decided by the map route (the sections and the delta = 0
 // crossings of regions 1-3 lie below b = 1.3, those of higher regions lower still); an exact double.
 inline constexpr double map_boxes_from_default = 20;
+
+// A range's upper end "inf" (or "infinity"): the curve on [lo, infinity), its last piece [b_from, infinity)
+// the large-b tail (large_b_tail.hpp), b_from = max(lo, large_b_tail_from_default), the boxes below it.
+inline bool is_infinite_end(const std::string& end) { return end == "inf" || end == "infinity"; }
+inline constexpr double large_b_tail_from_default = 20;
 
 
 // The map route's sign change at a zero's exact bracket ends.
@@ -169,6 +175,8 @@ struct certify_result {
   mp_real range_lo_exact, range_hi_exact;          // the range covered (outward enclosure of the decimals)
   // A range starting at 0: the small-b tail (0, b1] (small_b_tail.hpp); the boxes then tile [b1, hi].
   std::optional<small_b_tail> tail;
+  // A range to infinity: the large-b tail [b_from, infinity) (large_b_tail.hpp); range_hi_exact is then +inf.
+  std::optional<large_b_tail> large_tail;
   cover_check cover;                               // the decided and undecided boxes tile the range
   std::vector<published_check> published;
   std::vector<std::pair<std::string, double>> timings;
@@ -192,6 +200,9 @@ range_end_state motion_at(int l, const mp_real& b);
 // The motion at the range's lower end: motion_at there, or, for a range starting at 0, the small-b
 // tail's verdict on (0, b1] (stable when certified, else undecided).
 range_end_state motion_at_range_lo(const certify_result& res);
+// The motion at the range's upper end: motion_at there, or, for a range to infinity, the large-b tail's
+// verdict on [b_from, infinity) (stable when certified, else undecided).
+range_end_state motion_at_range_hi(const certify_result& res);
 // Step 3 of certify_region: res.sections from res.roots (sorted) and, for a whole curve, the states at
 // the range's ends; returns what does not fit (fits when they fit together).
 structure_status pair_sections(certify_result& res, bool whole_curve);

@@ -2,6 +2,7 @@
 // checker (check/checker.cpp): rounding to printed digits, the published values file, the cover of
 // the range, the motion at a point, the sections read off the zeros, the published comparisons.
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -135,6 +136,7 @@ cover_check cover_of(const certify_result& res) {
   for (const auto& d : res.decided) all.push_back({d.b_lo, d.b_hi});
   for (const auto& u : res.undecided) all.push_back({u.b_lo, u.b_hi});
   if (res.tail) all.push_back({mp_real(0.0), mp_real(res.tail->b1)});
+  if (res.large_tail) all.push_back({mp_real(res.large_tail->b_from), mp_real(std::numeric_limits<double>::infinity())});
   std::stable_sort(all.begin(), all.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   return check_cover(all, res.range_lo_exact, res.range_hi_exact);
 }
@@ -169,6 +171,11 @@ range_end_state motion_at(int l, const mp_real& b) {
 range_end_state motion_at_range_lo(const certify_result& res) {
   if (res.tail) return res.tail->certified() ? range_end_state::stable : range_end_state::undecided;
   return motion_at(res.region, res.range_lo_exact);
+}
+
+range_end_state motion_at_range_hi(const certify_result& res) {
+  if (res.large_tail) return res.large_tail->certified() ? range_end_state::stable : range_end_state::undecided;
+  return motion_at(res.region, res.range_hi_exact);
 }
 
 structure_status pair_sections(certify_result& res, bool whole_curve) {
