@@ -5,6 +5,8 @@
 #define BOOST_TEST_MODULE check
 #include <boost/test/unit_test.hpp>
 
+#include <tuple>
+
 #include <unistd.h>
 
 #include <filesystem>
@@ -420,6 +422,22 @@ BOOST_AUTO_TEST_CASE(a_dashed_curve_with_no_chain_is_undecided) {
 
 // The exact range must contain the decimal range the certificate states (and be a proper interval):
 // an exact lower end moved above the decimal one, or an exact upper end below, is refused at that item.
+// The decimal range is the one certify was given, its exact range those decimals rounded outward to doubles:
+// a narrower, shifted or inverted decimal range under the same exact range is refused (item range), one that is
+// no plain decimal is refused as malformed (format), never with the exit code of bad input.
+BOOST_AUTO_TEST_CASE(the_stated_range_must_be_the_exact_one_rounded_outward) {
+  const std::tuple<const char*, const char*, check_item> edits[] = {
+      {"1.1", "1.4", check_item::range}, {"1.0", "1.3", check_item::range}, {"1.4", "1.0", check_item::format},
+      {"[1.0,1.1]", "1.4", check_item::format}, {"1.0", "nan", check_item::format}, {"1.0", "inf", check_item::range}};
+  for (const auto& [lo, hi, item] : edits) {
+    json::value v = fresh();
+    *at(v, "range").edit("lo") = json::value(lo);
+    *at(v, "range").edit("hi") = json::value(hi);
+    const check_item got = checked(v);
+    BOOST_TEST(got == item, lo << ", " << hi << ": " << check_item_text(got));
+  }
+}
+
 BOOST_AUTO_TEST_CASE(the_exact_range_must_contain_the_stated_range) {
   for (const char* end : {"lo", "hi"}) {
     json::value v = fresh();

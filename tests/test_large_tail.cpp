@@ -249,6 +249,18 @@ BOOST_AUTO_TEST_CASE(eval_scaled_route_and_its_check) {
   low.region = 1;
   low.b_text = "2";
   BOOST_CHECK_THROW(evaluate_scaled_request<idouble>(low), std::domain_error);
+  // beyond b ~ 1e154, (ab)^2 leaves the doubles: refused there, never printed as infinite; MPFR goes on
+  point_request huge;
+  huge.region = 1;
+  huge.b_text = "1e200";
+  BOOST_CHECK_THROW(evaluate_scaled_request<idouble>(huge), std::overflow_error);
+  {
+    precision_guard g(64);
+    huge.b_text = "1e400";
+    const scaled_evaluation<imp> s = evaluate_scaled_request<imp>(huge);
+    BOOST_TEST(s.ev.verdict == stability::stable);
+    BOOST_TEST(boost::numeric::in(mp_real(0.75), s.delta_scaled));
+  }
   for (const char* bt : {"1e3", "1e12"}) {
     const auto r = testing_support::run({"eval", "--region", "2", "--b", bt, "--route", "scaled", "--format", "json"});
     BOOST_TEST_REQUIRE(r.code == 0, r.err);

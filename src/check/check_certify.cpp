@@ -15,6 +15,7 @@
 #include "map/map_route.hpp"
 #include "verify/map_witness.hpp"
 #include "records/certify_words.hpp"
+#include "util/input.hpp"
 #include "util/parallel.hpp"
 
 namespace diskcert {
@@ -381,11 +382,18 @@ void check_range(int l, const json::value& c, certify_result& r, int& items) {
   } else {
     r.range_hi_exact = exact_of(need_string(ex, "hi"), "range_exact.hi");
   }
-  precision_guard g(256);
-  const imp lo = parse_interval<imp>(r.range_lo);
-  const mp_real hi_up = to_infinity ? r.range_hi_exact : parse_interval<imp>(r.range_hi).upper();
-  if (!(r.range_lo_exact <= lo.lower() && hi_up <= r.range_hi_exact && r.range_lo_exact < r.range_hi_exact))
-    fail(check_item::range, "the exact range does not contain the decimal range [" + r.range_lo + ", " + r.range_hi + "]");
+  // the decimal range as certify takes it (plain decimals, LO = 0 or > 0, LO < HI or HI = inf), and the exact
+  // range the one certify encloses it by: its ends rounded outward to doubles
+  try {
+    parse_b_range(r.range_lo, r.range_hi, "range", 1e300, true, true);
+  } catch (const std::exception& e) {
+    fail(check_item::format, e.what());
+  }
+  const idouble lo = parse_interval<idouble>(r.range_lo);
+  const bool exact_lo = r.range_lo_exact == mp_real(lo.lower());
+  const bool exact_hi = to_infinity || r.range_hi_exact == mp_real(parse_interval<idouble>(r.range_hi).upper());
+  if (!(exact_lo && exact_hi && r.range_lo_exact < r.range_hi_exact))
+    fail(check_item::range, "the exact range is not the decimal range [" + r.range_lo + ", " + r.range_hi + "] rounded outward to doubles");
   ++items;
   const bool tail_expected = r.range_lo_exact == mp_real(0.0);
   const json::value* t = c.find("small_b_tail");

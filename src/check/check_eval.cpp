@@ -139,7 +139,10 @@ void check_scaled(const json::value& doc, const point_request& req, std::optiona
     m = evaluate_map_request<I>(req);
   } catch (const std::exception&) {
   }
-  if (m) compare(need(doc, "map"), m->ev, items);
+  if (!m) return;
+  const json::value& rec = need(doc, "map");
+  if (rec.is_null()) fail(check_item::enclosure, "the direct map route evaluates this point again, but the certificate records map: null");
+  compare(rec, m->ev, items);
 }
 
 }  // namespace

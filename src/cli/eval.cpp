@@ -121,10 +121,17 @@ std::string render_scaled(const option_map& o, unsigned want, output_format form
 bool scaled_by_default(const option_map& o) {
   if (!o.has("region") || o.has("route") || o.has("tol")) return false;
   try {
-    return parse_interval<idouble>(*o.get("b")).upper() > 1e6;
+    precision_guard g(64);  // MPFR's exponent range: b beyond the doubles too
+    return parse_interval<imp>(*o.get("b")).upper() > mp_real(1e6);
   } catch (const std::exception&) {
     return false;  // bad input: the paper route reports it
   }
+}
+
+// What to try when a direct route cannot evaluate a point of a curve at large b.
+std::string scaled_hint(const option_map& o) {
+  if (!o.has("region")) return "";
+  return "; at large b the direct routes lose ~log2((ab)^2) bits: --route scaled evaluates any point of the curve (or give --prec)";
 }
 
 }  // namespace
@@ -153,11 +160,21 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out) {
       } else {
         rendered = render_scaled<idouble>(o, want, format, agree);
       }
-    } else if (start_bits > 53) {
-      precision_guard g(start_bits);
-      rendered = render_routes<imp>(o, want, format, route == eval_route::both, agree);
     } else {
-      rendered = render_routes<idouble>(o, want, format, route == eval_route::both, agree);
+      try {
+        if (start_bits > 53) {
+          precision_guard g(start_bits);
+          rendered = render_routes<imp>(o, want, format, route == eval_route::both, agree);
+        } else {
+          rendered = render_routes<idouble>(o, want, format, route == eval_route::both, agree);
+        }
+      } catch (const std::length_error&) {
+        throw;
+      } catch (const std::runtime_error& e) {  // usage and input errors are not runtime errors: they pass unchanged
+        throw std::runtime_error(std::string(e.what()) + scaled_hint(o));
+      } catch (const std::domain_error& e) {
+        throw std::domain_error(std::string(e.what()) + scaled_hint(o));
+      }
     }
     out << rendered;
     if (!agree) throw std::runtime_error(std::string(route == eval_route::scaled ? "the scaled form and the map route" : "the paper route and the map route") +

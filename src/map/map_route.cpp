@@ -1,6 +1,7 @@
 // The map route (see map_route.hpp).
 #include "map/map_route.hpp"
 
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -17,6 +18,12 @@
 namespace diskcert {
 
 namespace {
+
+// Both ends finite numbers (log2 of |x|'s bound is finite or -inf for 0; NaN ends are refused first).
+template <class I>
+bool is_finite_enclosure(const I& x) {
+  return is_valid_enclosure(x) && log2_magnitude(x) < std::numeric_limits<double>::infinity();
+}
 
 // lambda mod 1 from the rotation (cos theta, sin theta), and its representative in region l.
 template <class I>
@@ -132,6 +139,9 @@ scaled_evaluation<I> evaluate_scaled_request(const point_request& r) {
   const I e2 = s.eps * s.eps;
   ev.delta = s.delta_scaled / e2;
   ev.rho = s.rho_scaled / e2;
+  // (ab)^2 = eps^-2 leaves the double range near b ~ 1e154: refused there, not printed as infinite
+  if (!is_finite_enclosure(*ev.delta) || !is_finite_enclosure(*ev.rho) || !certainly_positive(e2))
+    throw std::overflow_error("scaled form: delta = (ab)^2 delta/(ab)^2 overflows this arithmetic at this b (MPFR intervals do not: give --prec 64 or more)");
   // |delta| - rho = (|delta_scaled| - rho_scaled) / eps^2: the sign of the scaled difference
   set_resonant_verdict(ev, I((abs(s.delta_scaled) - s.rho_scaled) / e2), "on the resonance curve (scaled form in eps = 1/(ab))");
   return s;

@@ -53,23 +53,19 @@ struct scaled_map_jets {
 };
 
 namespace scaled_detail {
-// sum_k f_k t^k x^(2k+1) for x without constant term: x g(t x^2) with g's coefficients f.
-template <class I>
-jet<I> odd_series(const jet<I>& x, const I& t, const std::vector<I>& f) {
-  require_nilpotent(x, "scaled map: odd series");
-  const jet<I> x2 = x * x * t;
-  jet<I> r(*x.space(), f.back());
-  for (std::size_t k = f.size() - 1; k-- > 0;) r = r * x2 + f[k];
-  return r * x;
-}
-// sum_k f_k t^k x^(2k) for x without constant term.
+// sum_k f_k t^k x^(2k) for x without constant term (Horner in t x^2; exact in the truncated ring).
 template <class I>
 jet<I> even_series(const jet<I>& x, const I& t, const std::vector<I>& f) {
-  require_nilpotent(x, "scaled map: even series");
+  require_nilpotent(x, "scaled map: series");
   const jet<I> x2 = x * x * t;
   jet<I> r(*x.space(), f.back());
   for (std::size_t k = f.size() - 1; k-- > 0;) r = r * x2 + f[k];
   return r;
+}
+// sum_k f_k t^k x^(2k+1) = x times the even series.
+template <class I>
+jet<I> odd_series(const jet<I>& x, const I& t, const std::vector<I>& f) {
+  return even_series(x, t, f) * x;
 }
 // Taylor coefficients, exact rationals enclosed: sin y / y, cos y, arcsin y / y in powers of y^2.
 template <class I>
