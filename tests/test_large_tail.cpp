@@ -69,6 +69,30 @@ BOOST_AUTO_TEST_CASE(the_map_at_eps_zero_is_the_limit_map) {
   }
 }
 
+// Off the curve, in the band a = l pi/2 - eps tau: on the curve (tau = atan(eps)/(2 eps)) the band map is the
+// curve map; at eps = 0, A = (-1)^l (1 - 2 tau) and delta/(ab)^2 = 3/(4 (1 - A^2)) across the band
+// (doc/tails.md, section 3), the non-resonant normal form away from A = 0.
+BOOST_AUTO_TEST_CASE(the_band_map_and_its_limit_off_the_curve) {
+  for (int l = 1; l <= 2; ++l) {
+    const idouble eps(0.02);
+    const idouble tau = atan(eps) / (idouble(2) * eps);
+    const scaled_map_jets<idouble> c = scaled_curve_map<idouble>(l, eps, 3), b = scaled_band_map<idouble>(l, eps, tau, 3);
+    for (int k = 0; k < c.X1.size(); ++k) {
+      BOOST_TEST(overlap(c.X1[k], b.X1[k]), "l = " << l << ", X1 term " << k);
+      BOOST_TEST(overlap(c.Y1[k], b.Y1[k]), "l = " << l << ", Y1 term " << k);
+    }
+    for (double t : {0.05, 0.2, 0.35, 0.65, 0.8, 0.95}) {
+      const scaled_map_jets<idouble> m = scaled_band_map<idouble>(l, idouble(0), idouble(t), 3);
+      const idouble A = (m.X1.coefficient({1, 0}) + m.Y1.coefficient({0, 1})) / idouble(2);
+      BOOST_TEST(overlap(A, idouble((l % 2 == 0) ? 1 : -1) * (idouble(1) - idouble(2) * idouble(t))));
+      const map_normal_form<idouble> nf = normalise_map(m.X1, m.Y1, 0);
+      const idouble d = nf.c(2, 1).im / (idouble(8) * m.a);
+      BOOST_TEST(overlap(d, idouble(3) / (idouble(4) * (idouble(1) - sq(A)))), "l = " << l << ", tau = " << t);
+      BOOST_TEST(width(d) < 1e-10);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(the_limits_are_three_quarters_and_one_quarter) {
   for (int l = 1; l <= 10; ++l) {
     const scaled_invariants<idouble> z = scaled_curve_invariants<idouble>(l, idouble(0));

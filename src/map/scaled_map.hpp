@@ -91,8 +91,11 @@ std::vector<I> arcsin_series(int terms) {
 }
 }  // namespace scaled_detail
 
+// The map at a = l pi/2 - eps tau, b = 1/(eps a), given the phase of the unperturbed tilt over one flight,
+// 2a - l pi = -2 eps tau, by C0 = cos(2 eps tau) and S0 = -sin(2 eps tau)/eps (both enclosed by the caller):
+// the same flight as on the curve, where tau = atan(eps)/(2 eps).  m.a is set from a.
 template <class I>
-scaled_map_jets<I> scaled_curve_map(int l, const I& eps, int degree) {
+scaled_map_jets<I> scaled_map_with_phase(int l, const I& eps, const I& a, const I& C0, const I& S0, int degree) {
   using scaled_detail::odd_series;
   using scaled_detail::even_series;
   if (!(eps.lower() >= 0 && eps.upper() <= 0.5)) throw std::invalid_argument("scaled map: eps must lie in [0, 1/2]");
@@ -103,9 +106,7 @@ scaled_map_jets<I> scaled_curve_map(int l, const I& eps, int degree) {
   const jet<I> X = jet<I>::variable(S, 0), Y = jet<I>::variable(S, 1);
   const I e2 = eps * eps, e3 = e2 * eps, sigma((l % 2 == 0) ? 1 : -1);
   scaled_map_jets<I> m;
-  m.a = I(l) * constant_pi<I>() / I(2) - atan(eps) / I(2);
-  const I& a = m.a;
-  const I C0 = I(1) / sqrt(I(1) + e2), S0 = -C0;
+  m.a = a;
   const jet<I> s0 = odd_series(X, e3, sin_c);
   const jet<I> c0 = sqrt(I(1) - s0 * s0 * e3);
   const jet<I> K = Y * Y * I(2) - s0 * s0 * eps / (I(4) * a * (c0 + I(1))) + s0 * s0 * e2 / (c0 * c0 * I(8));
@@ -135,6 +136,23 @@ scaled_map_jets<I> scaled_curve_map(int l, const I& eps, int degree) {
   m.X1[0] = I(0);
   m.Y1[0] = I(0);
   return m;
+}
+
+// On the curve: a = l pi/2 - atan(eps)/2, cos(atan eps) = (1 + eps^2)^(-1/2) and S0 = -cos(atan eps), exactly.
+template <class I>
+scaled_map_jets<I> scaled_curve_map(int l, const I& eps, int degree) {
+  const I C0 = I(1) / sqrt(I(1) + eps * eps);
+  return scaled_map_with_phase(l, eps, I(l) * constant_pi<I>() / I(2) - atan(eps) / I(2), C0, I(-C0), degree);
+}
+
+// Off the curve, in the band of region l next to a = l pi/2: a = l pi/2 - eps tau (tau > 0; at eps = 0,
+// A = (-1)^l (1 - 2 tau), so the stable band is 0 < tau < 1).  sin x / x is enclosed by [1 - x^2/6, 1], true
+// for every real x.
+template <class I>
+scaled_map_jets<I> scaled_band_map(int l, const I& eps, const I& tau, int degree) {
+  const I x = I(2) * eps * tau;
+  const I sinc = hull(I(1) - sq(x) / I(6), I(1));
+  return scaled_map_with_phase(l, eps, I(l) * constant_pi<I>() / I(2) - eps * tau, cos(x), I(-(I(2) * tau * sinc)), degree);
 }
 
 // The scaled invariants at the point or box eps of region l's curve: delta/(ab)^2 = Im c21'/(8a),
