@@ -212,6 +212,51 @@ BOOST_AUTO_TEST_CASE(a_cover_too_coarse_is_not_certified) {
   for (const auto& p : fine.pieces) BOOST_TEST(p.margin.lower() > 0);
 }
 
+// The decision takes the pieces as given: a gap, an overlap, a piece beyond eps_max or no piece is refused
+// (pieces_do_not_tile), and so is a certificate whose piece list lost a piece.
+BOOST_AUTO_TEST_CASE(pieces_that_do_not_tile_are_refused) {
+  const large_b_tail t = large_b_tail_from(1, 1.5);
+  BOOST_TEST_REQUIRE(t.pieces.size() > 3u);
+  BOOST_TEST_REQUIRE(t.certified());
+  const auto decided = [&](auto edit) {
+    large_b_tail u = t;
+    edit(u.pieces);
+    decide_large_tail(u);
+    return u.status;
+  };
+  BOOST_TEST(decided([](auto&) {}) == large_tail_status::certified);
+  BOOST_TEST(decided([](auto& v) { v.erase(v.begin() + 1); }) == large_tail_status::pieces_do_not_tile);
+  BOOST_TEST(decided([](auto& v) { v[1].eps_hi = std::nextafter(v[1].eps_hi, 1.0); }) == large_tail_status::pieces_do_not_tile);
+  BOOST_TEST(decided([](auto& v) { v.back().eps_hi = std::nextafter(v.back().eps_hi, 0.0); }) == large_tail_status::pieces_do_not_tile);
+  BOOST_TEST(decided([](auto& v) { v.front().eps_lo = 1e-300; }) == large_tail_status::pieces_do_not_tile);
+  BOOST_TEST(decided([](auto& v) { v.clear(); }) == large_tail_status::pieces_do_not_tile);
+
+  // a certificate of [20, inf) whose tail lists two pieces (any exact tiling is a proof; the checker decides
+  // each piece again and runs no bisection)
+  certify_options o;
+  o.region = 1;
+  o.range_lo = "20";
+  o.range_hi = "inf";
+  o.published = read_published(default_published_path());
+  certify_result r = certify_region(o);
+  BOOST_TEST_REQUIRE(r.large_tail.has_value());
+  large_b_tail& u = *r.large_tail;
+  const double m = u.eps_max / 4, e = u.eps_max;
+  u.pieces.assign(3, large_tail_piece{});
+  u.pieces[0].eps_hi = u.pieces[1].eps_lo = m;
+  u.pieces[1].eps_hi = u.pieces[2].eps_lo = 2 * m;
+  u.pieces[2].eps_hi = e;
+  decide_large_tail(u);
+  BOOST_TEST_REQUIRE(u.certified());
+  const std::string text = certify_json(r).dump();
+  BOOST_TEST(check_document(json::parse(text)).ok());
+  json::value v = json::parse(text);
+  json::array* pieces = v.edit("large_b_tail")->edit("pieces")->edit_array();
+  BOOST_TEST_REQUIRE(pieces->size() == 3u);
+  pieces->erase(pieces->begin() + 1);
+  BOOST_TEST(check_document(v).failed == check_item::large_tail);
+}
+
 BOOST_AUTO_TEST_CASE(the_tail_ends_the_cover_and_the_checker_recomputes_it) {
   certify_options o;
   o.region = 2;

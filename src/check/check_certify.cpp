@@ -349,13 +349,31 @@ small_b_tail check_tail(int l, const json::value& t, const certify_result& r, in
   return again;
 }
 
-// The large-b tail: computed again from (l, b_from) alone; every computed part must be the recomputed one.
+// The large-b tail: decided again from (l, b_from) and the pieces the file lists (their ends exact doubles that
+// must tile [0, eps_max]; the bisection that found them is not rerun); every computed part must be the recomputed one.
 large_b_tail check_large_tail(int l, const json::value& t, const certify_result& r, int& items) {
   const mp_real from = exact_of(need_string(t, "b_from_exact"), "large_b_tail.b_from_exact");
   const double fd = mpfr_get_d(from.get(), MPFR_RNDN);
   if (mpfr_cmp_d(from.get(), fd) != 0 || !(fd > 0) || !(r.range_lo_exact <= from))
     fail(check_item::large_tail, "the large-b tail [b_from, inf) does not lie in the range, or b_from is not a double");
-  const large_b_tail again = large_b_tail_from(l, fd);
+  // the pieces' ends as the file lists them (the search's bisection is not rerun); each piece decided again
+  large_b_tail again;
+  again.region = l;
+  again.b_from = fd;
+  for (const auto& p : need_array(t, "pieces")) {
+    const json::value& e = need(p, "eps_exact");
+    const auto end = [&](const char* k) {
+      const mp_real x = exact_of(need_string(e, k), std::string("large_b_tail.pieces[].eps_exact.") + k);
+      const double d = mpfr_get_d(x.get(), MPFR_RNDN);
+      if (mpfr_cmp_d(x.get(), d) != 0) fail(check_item::large_tail, "a piece's end is not a double");
+      return d;
+    };
+    large_tail_piece piece;
+    piece.eps_lo = end("lo");
+    piece.eps_hi = end("hi");
+    again.pieces.push_back(piece);
+  }
+  decide_large_tail(again);
   const std::string from_text = decimal_down(from, 17);
   require_same(need(t, "range"), json::object{{"lo", from_text}, {"hi", "inf"}}, check_item::large_tail, "the large-b tail's range");
   require_same(need(t, "b_from"), json::value(from_text), check_item::large_tail, "the large-b tail's b_from");

@@ -35,6 +35,8 @@
 // Guarantee: scaled_curve_map<I>(l, eps, D) returns jets (X1, X2) in (X, Y), degree D, whose coefficients
 // enclose the exact Taylor coefficients of the scaled map at its fixed point for every eps in the interval
 // eps (0 <= eps.lower(), eps.upper() <= 1/2), the value at eps = 0 being the limit; a encloses a(eps).
+// scaled_band_map<I>(l, eps, tau, D) does the same off the curve, at a = l pi/2 - eps tau, for every (eps, tau)
+// in the boxes (the same flight with the tilt's phase 2a - l pi = -2 eps tau in place of -atan eps).
 #include <stdexcept>
 #include <vector>
 
@@ -121,7 +123,7 @@ scaled_map_jets<I> scaled_map_with_phase(int l, const I& eps, const I& a, const 
   m.fixed_point_steps = degree;  // each step gains two degrees; the exact jet is a fixed point
   for (int k = 0; k <= m.fixed_point_steps; ++k) {
     T = Th * e3 + I(2) * a;
-    const jet<I> psi = Wh * T + Th * e2;  // (psi + atan eps) / eps, no constant term
+    const jet<I> psi = Wh * T + Th * e2;  // (psi - psi0) / eps, psi0 = 2a - l pi: no constant term
     const jet<I> sn = odd_series(psi, e2, sin_c), cs = even_series(psi, e2, cos_c);  // sin(eps psi')/eps, cos(eps psi')
     const jet<I> cos_psi = cs * C0 - sn * (e2 * S0), sin_psi = cs * S0 + sn * C0;      // cos psi, sin psi / eps
     sT = (s0 * cos_psi + c0 * Qd * sin_psi / W) * sigma;

@@ -16,6 +16,7 @@ const char* large_tail_status_text(large_tail_status s) {
     case large_tail_status::certified: return "certified";
     case large_tail_status::limit_mismatch: return "limit_mismatch";
     case large_tail_status::margin_not_positive: return "margin_not_positive";
+    case large_tail_status::pieces_do_not_tile: return "pieces_do_not_tile";
     case large_tail_status::evaluation_failed: return "evaluation_failed";
   }
   return "";
@@ -45,50 +46,52 @@ bool decide_piece(int l, int degree, large_tail_piece& p) {
   return certainly_positive(p.margin);
 }
 
-// Bisects [lo, hi] until each piece is decided or the depth is reached; false if one is not decided.
-bool cover(int l, int degree, double lo, double hi, int depth, int max_depth, std::vector<large_tail_piece>& out) {
+// Bisects [lo, hi] until each piece is decided or the depth is reached (the search; the pieces are then
+// decided again by decide_large_tail).
+void bisect(int l, int degree, double lo, double hi, int depth, int max_depth, std::vector<large_tail_piece>& out) {
   large_tail_piece p;
   p.eps_lo = lo;
   p.eps_hi = hi;
-  const bool decided = decide_piece(l, degree, p);
-  if (decided || depth == max_depth || !(lo < (lo + hi) / 2 && (lo + hi) / 2 < hi)) {
+  const double mid = lo + (hi - lo) / 2;  // any double strictly inside: the pieces still tile [lo, hi]
+  if (depth == max_depth || !(lo < mid && mid < hi) || decide_piece(l, degree, p)) {
     out.push_back(p);
-    return decided;
+    return;
   }
-  const double mid = (lo + hi) / 2;  // any double strictly inside: the pieces still tile [lo, hi]
-  const bool left = cover(l, degree, lo, mid, depth + 1, max_depth, out);
-  return cover(l, degree, mid, hi, depth + 1, max_depth, out) && left;
+  bisect(l, degree, lo, mid, depth + 1, max_depth, out);
+  bisect(l, degree, mid, hi, depth + 1, max_depth, out);
+}
+
+// Whether the pieces tile [0, eps_max] on exact ends.
+bool tiles(const std::vector<large_tail_piece>& v, double eps_max) {
+  if (v.empty() || v.front().eps_lo != 0 || v.back().eps_hi != eps_max) return false;
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (!(v[i].eps_lo < v[i].eps_hi)) return false;
+    if (i + 1 < v.size() && v[i].eps_hi != v[i + 1].eps_lo) return false;
+  }
+  return true;
 }
 
 }  // namespace
 
-large_b_tail large_b_tail_from(int l, double b_from, double limit_delta, double limit_rho, int depth) {
-  const auto t0 = std::chrono::steady_clock::now();
-  if (!(b_from > 0) || !std::isfinite(b_from)) throw std::invalid_argument("large_b_tail_from: b_from must be a positive number");
-  large_b_tail t;
-  t.region = l;
-  t.b_from = b_from;
-  t.limit_delta = limit_delta;
-  t.limit_rho = limit_rho;
+void decide_large_tail(large_b_tail& t) {
   const auto done = [&](large_tail_status s, std::string note) {
     t.status = s;
     t.note = std::move(note);
-    t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return t;
   };
   bound_eps(t);
   if (!(t.eps_max <= 0.5)) return done(large_tail_status::evaluation_failed, "eps(b_from) is above 1/2, where the scaled form is not set up");
-  bool ok = false;
+  if (!tiles(t.pieces, t.eps_max)) return done(large_tail_status::pieces_do_not_tile, "the pieces do not tile [0, eps_max] exactly");
+  bool ok = true;
   try {
-    const scaled_invariants<idouble> z = scaled_curve_invariants<idouble>(l, idouble(0), t.degree);
+    const scaled_invariants<idouble> z = scaled_curve_invariants<idouble>(t.region, idouble(0), t.degree);
     t.at_zero_delta = z.delta_scaled;
     t.at_zero_rho = z.rho_scaled;
-    ok = cover(l, t.degree, 0, t.eps_max, 0, depth, t.pieces);
+    for (auto& p : t.pieces) ok = decide_piece(t.region, t.degree, p) && ok;
   } catch (const std::exception& e) {
     return done(large_tail_status::evaluation_failed, e.what());
   }
   using boost::numeric::in;
-  if (!in(limit_delta, t.at_zero_delta) || !in(limit_rho, t.at_zero_rho))
+  if (!in(t.limit_delta, t.at_zero_delta) || !in(t.limit_rho, t.at_zero_rho))
     return done(large_tail_status::limit_mismatch, "the enclosures at eps = 0 do not contain the exact limits delta/(ab)^2 = 3/4, rho/(ab)^2 = 1/4");
   t.delta_scaled = t.pieces.front().delta_scaled;
   t.rho_scaled = t.pieces.front().rho_scaled;
@@ -99,7 +102,29 @@ large_b_tail large_b_tail_from(int l, double b_from, double limit_delta, double 
     t.margin = idouble(std::min(t.margin.lower(), p.margin.lower()), std::min(t.margin.upper(), p.margin.upper()));
   }
   if (!ok) return done(large_tail_status::margin_not_positive, "delta/(ab)^2 - rho/(ab)^2 is not certainly positive on every piece of [0, eps_max]");
-  return done(large_tail_status::certified, "");
+  done(large_tail_status::certified, "");
+}
+
+large_b_tail large_b_tail_from(int l, double b_from, double limit_delta, double limit_rho, int depth) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!(b_from > 0) || !std::isfinite(b_from)) throw std::invalid_argument("large_b_tail_from: b_from must be a positive number");
+  large_b_tail t;
+  t.region = l;
+  t.b_from = b_from;
+  t.limit_delta = limit_delta;
+  t.limit_rho = limit_rho;
+  bound_eps(t);
+  if (t.eps_max <= 0.5) {
+    try {
+      bisect(l, t.degree, 0, t.eps_max, 0, depth, t.pieces);
+    } catch (const std::exception&) {  // decide_large_tail meets it again and says why
+      t.pieces.clear();
+      t.pieces.push_back({0, t.eps_max});
+    }
+  }
+  decide_large_tail(t);
+  t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return t;
 }
 
 }  // namespace diskcert

@@ -17,8 +17,9 @@
 // computed at eps = 0 must contain them, else the tail is refused (limit_mismatch).  On each piece E of
 // a cover of [0, eps_max] the margin delta_s.lo - rho_s.hi (rounded down) must be > 0: then delta > 0 and
 // |delta| > rho for every b >= b_from.  The cover starts as [0, eps_max] and a piece whose margin is not
-// certainly positive is bisected, to depth large_tail_depth (8); the pieces and the decision are a function
-// of (l, b_from) alone, so the checker recomputes them.
+// certainly positive is bisected, to depth large_tail_depth (8): that is the search (large_b_tail_from).  The
+// decision (decide_large_tail) takes the pieces' ends as given, checks that they tile [0, eps_max] exactly and
+// decides each piece again: the checker runs it on the pieces a certificate lists, and runs no bisection.
 #include <string>
 #include <vector>
 
@@ -27,7 +28,7 @@
 
 namespace diskcert {
 
-enum class large_tail_status { certified, limit_mismatch, margin_not_positive, evaluation_failed };
+enum class large_tail_status { certified, limit_mismatch, margin_not_positive, pieces_do_not_tile, evaluation_failed };
 const char* large_tail_status_text(large_tail_status s);
 
 struct large_tail_piece {
@@ -58,5 +59,12 @@ inline constexpr int large_tail_depth = 8;
 // and limit_rho are the exact values the computation at eps = 0 is checked against (3/4, 1/4: the
 // mathematics), depth the bisection's (large_tail_depth); the tests pass others to see them refused.
 large_b_tail large_b_tail_from(int l, double b_from, double limit_delta = 0.75, double limit_rho = 0.25, int depth = large_tail_depth);
+
+// The decision on given pieces: from t.region, t.b_from, t.limit_delta, t.limit_rho and the ends of t.pieces
+// (eps_lo, eps_hi), it computes a_lo, eps_max, the enclosures at eps = 0, every piece's enclosures and margin,
+// the hulls, and sets t.status and t.note (pieces_do_not_tile unless the pieces tile [0, eps_max] exactly,
+// limit_mismatch, margin_not_positive unless every piece's margin is certainly positive).  t.seconds is
+// not touched.
+void decide_large_tail(large_b_tail& t);
 
 }  // namespace diskcert
