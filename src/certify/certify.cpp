@@ -281,10 +281,10 @@ certify_result certify_region(const certify_options& opts) {
   if (opts.whole_curve) {
     const bool to_infinity = is_infinite_end(opts.range_hi);
     if (is_infinite_end(opts.range_lo)) throw std::invalid_argument("the range's lower end must be finite");
-    const idouble lo_box = parse_interval<idouble>("[" + opts.range_lo + "," + opts.range_lo + "]");
     // to infinity: the boxes end where the large-b tail starts, b_from = max(20, lo) (a double)
-    const std::string finite_hi = to_infinity ? format_upper(idouble(std::max(large_b_tail_from_default, lo_box.upper())), 17) : opts.range_hi;
-    const idouble range = parse_interval<idouble>("[" + opts.range_lo + "," + finite_hi + "]");
+    const idouble lo_box = parse_interval<idouble>(opts.range_lo);
+    const idouble range = to_infinity ? idouble(lo_box.lower(), std::max(large_b_tail_from_default, lo_box.upper()))
+                                      : parse_interval<idouble>("[" + opts.range_lo + "," + opts.range_hi + "]");
     if (!(range.lower() >= 0)) throw std::invalid_argument("the range of b must be >= 0");
     res.range_lo_exact = to_mp<idouble>(range.lower());
     res.range_hi_exact = to_infinity ? mp_real(std::numeric_limits<double>::infinity()) : to_mp<idouble>(range.upper());

@@ -135,10 +135,7 @@ template <class I>
 void check_scaled(const json::value& doc, const point_request& req, std::optional<scaled_evaluation<I>>& sc, std::optional<map_evaluation<I>>& m, int& items) {
   sc = evaluate_scaled_request<I>(req);
   compare(doc, sc->ev, items);
-  try {
-    m = evaluate_map_request<I>(req);
-  } catch (const std::exception&) {
-  }
+  m = map_request_if_it_evaluates<I>(req);
   if (!m) return;
   const json::value& rec = need(doc, "map");
   if (rec.is_null()) fail(check_item::enclosure, "the direct map route evaluates this point again, but the certificate records map: null");

@@ -103,12 +103,8 @@ std::string render_scaled(const option_map& o, unsigned want, output_format form
   const point_request req = request_of(o, want);
   const scaled_evaluation<I> s = evaluate_scaled_request<I>(req);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::optional<map_evaluation<I>> m;
   const auto t1 = std::chrono::steady_clock::now();
-  try {
-    m = evaluate_map_request<I>(req);
-  } catch (const std::exception&) {  // the direct route cannot evaluate this point in this arithmetic
-  }
+  const std::optional<map_evaluation<I>> m = map_request_if_it_evaluates<I>(req);
   const double map_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   agree = !m || routes_agree(s.ev, m->ev);
   if (format == output_format::json)

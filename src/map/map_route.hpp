@@ -50,6 +50,17 @@ map_evaluation<I> evaluate_map(const I& a, const I& b, int l, bool on_curve, int
 template <class I>
 map_evaluation<I> evaluate_map_request(const point_request& r, int degree = 3);
 
+// The map route for the request where it evaluates it in this arithmetic, else nullopt (at large b its
+// cancellations grow like (ab)^2): the direct route beside the scaled form, in eval and in the checker alike.
+template <class I>
+std::optional<map_evaluation<I>> map_request_if_it_evaluates(const point_request& r) {
+  try {
+    return evaluate_map_request<I>(r);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 // The scaled form on a resonance curve (map/scaled_map.hpp): the map route in eps = 1/(ab) and the scaled
 // coordinates, whose double intervals keep their relative accuracy at every b (the direct routes lose
 // ~log2((ab)^2) bits).  ev carries a, b, A = 0, abs_A = 0, lambda = (2l-1)/4, delta = delta_scaled/eps^2,

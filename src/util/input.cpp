@@ -45,7 +45,7 @@ bool decimal_is_zero(const std::string& text) {
 
 std::pair<std::string, std::string> parse_b_range(const std::string& lo, const std::string& hi, const std::string& what, double max_b,
                                                   bool zero_start, bool infinite_end) {
-  const bool to_infinity = hi == "inf" || hi == "infinity";
+  const bool to_infinity = is_infinite_end(hi);
   if (to_infinity && !infinite_end) throw input_error(what + " upper end 'inf' is taken by certify and by claims of a whole curve only; give a finite end");
   const bool zero = zero_start && decimal_is_zero(lo);
   if (!zero && !zero_start) parse_decimal(lo, 0, max_b, what + " lower end");

@@ -29,6 +29,9 @@ double parse_decimal(const std::string& text, double lo, double hi, const std::s
 // Whether a decimal literal is exactly 0: its digits before any exponent are all 0 ("0", "0.00", "+0e5").
 bool decimal_is_zero(const std::string& text);
 
+// A range end meaning infinity: "inf" or "infinity".
+inline bool is_infinite_end(const std::string& end) { return end == "inf" || end == "infinity"; }
+
 // Two decimal strings with 0 < LO < HI < max_b, each parsed as above; with zero_start, LO may also be
 // exactly 0 (a resonance curve's range, whose small-b tail is then certified).  With infinite_end, HI may
 // be "inf" or "infinity" (a whole curve to infinity, whose large-b tail is then certified); otherwise it is

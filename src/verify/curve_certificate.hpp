@@ -58,9 +58,9 @@ inline const char* box_route_text(box_route r) { return r == box_route::paper ? 
 // crossings of regions 1-3 lie below b = 1.3, those of higher regions lower still); an exact double.
 inline constexpr double map_boxes_from_default = 20;
 
-// A range's upper end "inf" (or "infinity"): the curve on [lo, infinity), its last piece [b_from, infinity)
-// the large-b tail (large_b_tail.hpp), b_from = max(lo, large_b_tail_from_default), the boxes below it.
-inline bool is_infinite_end(const std::string& end) { return end == "inf" || end == "infinity"; }
+// A range's upper end "inf" (or "infinity", is_infinite_end in util/input.hpp): the curve on [lo, infinity),
+// its last piece [b_from, infinity) the large-b tail (large_b_tail.hpp), b_from = max(lo, large_b_tail_from_default),
+// the boxes below it.
 inline constexpr double large_b_tail_from_default = 20;
 
 
