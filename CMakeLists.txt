@@ -100,6 +100,7 @@ add_library(diskcert_verify STATIC
   src/verify/structure.cpp
   src/verify/small_b_tail.cpp
   src/verify/large_b_tail.cpp
+  src/verify/large_b_plane.cpp
   src/verify/map_witness.cpp
   src/verify/plane_certificate.cpp
   src/verify/plane_chains.cpp

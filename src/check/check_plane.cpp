@@ -56,17 +56,20 @@ void require_tally(const json::value& doc, const plane_result& r) {
     if (need_integer(counts, plane_kind_text(static_cast<plane_kind>(k))) != r.count[k]) fail(check_item::verdict, std::string("the count of ") + plane_kind_text(static_cast<plane_kind>(k)) + " boxes differs");
   if (static_cast<size_t>(need_array(doc, "chains").size()) != r.chains.size()) fail(check_item::verdict, "the number of delta = 0 chains differs");
   if (need_string(doc, "verdict") != (r.certified ? "certified" : "undecided")) fail(check_item::verdict, "the plane's verdict computed again differs");
+  if (r.large_b) {
+    const json::value& lb = need(doc, "large_b");
+    const json::value& counts = need(lb, "boxes");
+    for (size_t k = 0; k < r.large_b->count.size(); ++k)
+      if (need_integer(counts, plane_kind_text(static_cast<plane_kind>(k))) != r.large_b->count[k])
+        fail(check_item::verdict, std::string("the large-b chart's count of ") + plane_kind_text(static_cast<plane_kind>(k)) + " boxes differs");
+    if (need_string(lb, "verdict") != (r.large_b->certified ? "certified" : "undecided")) fail(check_item::verdict, "the large-b chart's verdict computed again differs");
+  }
 }
 
-}  // namespace
-
-plane_result check_plane(const json::value& doc, const check_options& opts, int& items) {
-  plane_result r;
-  try {
-    r = read_plane_certificate(doc);
-  } catch (const std::exception& e) {
-    fail(check_item::format, e.what());
-  }
+// The boxes in (a, b): the rectangle of the region and set, its exact cover (a tile's: its a-range), and
+// every box proved again.  A set beyond b = 20 alone has none (the reader saw to it).
+void check_plane_boxes(const plane_result& r, const check_options& opts, int& items) {
+  if (!plane_has_boxes(r.options)) return;
   const plane_rectangle R = plane_rectangle_of(r.options.region, r.options.b_min, r.options.b_max);
   if (!same(R.a, r.a_range) || !same(R.b, r.b_range)) fail(check_item::plane_cover, "the rectangle is not the one of the region and set");
   require_tile_range(r, R);
@@ -82,6 +85,40 @@ plane_result check_plane(const json::value& doc, const check_options& opts, int&
                                     "], b in [" + std::to_string(x.b.lower()) + ", " + std::to_string(x.b.upper()) + "] is not proved again");
   }
   items += static_cast<int>(r.boxes.size());
+}
+
+// The large-b chart (verify/large_b_plane.hpp): its boxes tile [0, 1/b_from] x [1, 2] in (1/b, 1 + tau)
+// exactly (the chart derived from the region and b_from = max(b_min, 20) by the reader), and each is proved
+// again with the chart's functions.
+void check_large_b_chart(const plane_result& r, const check_options& opts, int& items) {
+  if (!r.large_b) return;
+  const plane_large_b& c = *r.large_b;
+  std::vector<cover_box> cover;
+  for (const auto& x : c.boxes) cover.push_back({x.a.lower(), x.a.upper(), x.b.lower(), x.b.upper()});
+  const plane_cover_result k = check_plane_cover(cover, {c.chart.beta.lower(), c.chart.beta.upper(), c.chart.t.lower(), c.chart.t.upper()});
+  if (k.status != plane_cover_status::tiles)
+    fail(check_item::plane_cover, std::string("the large-b chart: ") + plane_cover_text(k.status) + " near 1/b = " + std::to_string(k.a) + ", tau = " + std::to_string(k.b - 1));
+  ++items;
+  if (const auto n = first_unproved_chart_box(c, r.options.eta, opts.threads)) {
+    const auto& x = c.boxes[*n];
+    fail(check_item::plane_box, std::string("the large-b chart's ") + plane_kind_text(x.kind) + " box 1/b in [" + std::to_string(x.a.lower()) + ", " +
+                                    std::to_string(x.a.upper()) + "], tau in [" + std::to_string(x.b.lower() - 1) + ", " + std::to_string(x.b.upper() - 1) +
+                                    "] is not proved again");
+  }
+  items += static_cast<int>(c.boxes.size());
+}
+
+}  // namespace
+
+plane_result check_plane(const json::value& doc, const check_options& opts, int& items) {
+  plane_result r;
+  try {
+    r = read_plane_certificate(doc);
+  } catch (const std::exception& e) {
+    fail(check_item::format, e.what());
+  }
+  check_plane_boxes(r, opts, items);
+  check_large_b_chart(r, opts, items);
   plane_tally(r);
   require_tally(doc, r);
   // everything else derived from the set and the proved boxes: the set's decimals, the chains, the

@@ -115,10 +115,16 @@ certify_result checked_certify(const json::value& cert, const claim& cl, const c
 
 // A plane claim's report carries its certificate without the box list, which is in the file it names:
 // every field it shows must be that file's (rechecked in full).
+// (The large-b chart's block likewise: every field but its own box_list.)
 void same_as_box_list(const json::value& cert, const json::value& boxes) {
   for (const auto& [key, v] : *cert.as_object()) {
     if (key == "box_list_file") continue;
     const json::value* b = boxes.peek(key);
+    if (key == "large_b" && b && b->as_object() && v.as_object()) {
+      same_as_box_list(v, *b);
+      v.mark_read();
+      continue;
+    }
     if (!b || b->dump(-1) != v.dump(-1)) fail(check_item::verdict, "the plane claim report's '" + key + "' is not its box list's");
     v.mark_read();
   }

@@ -1,6 +1,7 @@
 // A plane certificate read back (plane_reader.hpp).
 #include "check/plane_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "interval/decimal.hpp"
@@ -33,8 +34,8 @@ plane_kind kind_of(const std::string& k) {
   if (const auto x = enum_of_text(k, std::array{plane_kind::outside, plane_kind::stable, plane_kind::resonance, plane_kind::zero_curve, plane_kind::excluded, plane_kind::undecided}, plane_kind_text)) return *x;
   bad("unknown box kind '" + k + "'");
 }
-plane_box<idouble> box_of(const json::value& v) {
-  plane_box<idouble> x{exact_pair_of(v, "a"), exact_pair_of(v, "b")};
+// The kind, and a zero_curve box's bottom_sign and meets_resonance.
+void zero_curve_fields(const json::value& v, plane_box<idouble>& x) {
   x.kind = kind_of(text_of(v, "kind"));
   if (x.kind == plane_kind::zero_curve) {
     x.bottom_sign = static_cast<int>(integer_of(v, "bottom_sign"));
@@ -42,7 +43,37 @@ plane_box<idouble> box_of(const json::value& v) {
     if (!m || (x.bottom_sign != 1 && x.bottom_sign != -1)) bad("a zero_curve box without bottom_sign +-1 or meets_resonance");
     x.meets_resonance = *m;
   }
+}
+plane_box<idouble> box_of(const json::value& v) {
+  plane_box<idouble> x{exact_pair_of(v, "a"), exact_pair_of(v, "b")};
+  zero_curve_fields(v, x);
   return x;
+}
+// A chart box: 1/b and tau exact, t = 1 + tau exact (else it is not a box of the chart's t-grid).
+plane_box<idouble> chart_box_of(const json::value& v) {
+  const idouble beta = exact_pair_of(v, "inv_b"), tau = exact_pair_of(v, "tau");
+  const idouble t_lo = idouble(1) + idouble(tau.lower()), t_hi = idouble(1) + idouble(tau.upper());
+  if (!(tau.lower() >= 0) || width(t_lo) != 0 || width(t_hi) != 0) bad("a large-b box's t = 1 + tau is not exact");
+  plane_box<idouble> x{beta, idouble(t_lo.lower(), t_hi.upper())};
+  zero_curve_fields(v, x);
+  return x;
+}
+
+// The large-b chart: b_from derived from the set (options.b_max), its boxes read; the rest is recomputed.
+plane_large_b large_b_of(const json::value& j, const plane_options& o) {
+  plane_large_b c;
+  try {
+    c.chart = large_b_chart_of(o.region, o.b_max);
+  } catch (const std::exception& e) {
+    bad(e.what());
+  }
+  if (exact_double(j, "b_from_exact") != c.chart.b_from) bad("large_b.b_from_exact is not max(b_min, 20) of the set");
+  c.evaluated = integer_of(j, "evaluated");
+  if (const auto sec = field(j, "seconds").as_number()) c.seconds = *sec;
+  const json::array* boxes = field(j, "box_list").as_array();
+  if (!boxes) bad("large_b.box_list is not an array");
+  for (const auto& b : *boxes) c.boxes.push_back(chart_box_of(b));
+  return c;
 }
 }  // namespace
 
@@ -55,10 +86,15 @@ plane_result read_plane_certificate(const json::value& j) {
   const json::value& set = field(j, "set_exact");
   o.eta = exact_double(set, "eta");
   o.b_min = exact_double(set, "b_min");
-  o.b_max = exact_double(set, "b_max");
+  o.b_infinite = text_of(set, "b_max") == "inf";
+  o.b_max = o.b_infinite ? std::max(o.b_min, large_b_plane_from) : exact_double(set, "b_max");
   const json::value& rect = field(j, "rectangle");
-  r.a_range = exact_pair_of(rect, "a");
-  r.b_range = exact_pair_of(rect, "b");
+  if (plane_has_boxes(o)) {
+    r.a_range = exact_pair_of(rect, "a");
+    r.b_range = exact_pair_of(rect, "b");
+  } else if (!rect.is_null()) {
+    bad("a set beyond b = 20 alone has no rectangle in (a, b) (null)");
+  }
   r.tile_a = r.a_range;
   if (const json::value* t = j.find("tile")) {
     const long long index = integer_of(*t, "index"), of = integer_of(*t, "of");
@@ -78,6 +114,13 @@ plane_result read_plane_certificate(const json::value& j) {
   const json::array* boxes = list.as_array();
   if (!boxes) bad("box_list is not an array");
   for (const auto& b : *boxes) r.boxes.push_back(box_of(b));
+  if (!plane_has_boxes(o) && !r.boxes.empty()) bad("boxes in (a, b) for a set beyond b = 20 alone");
+  if (const json::value* lb = j.find("large_b")) {
+    if (!o.b_infinite) bad("large_b in a set that stops at a finite b_max");
+    r.large_b = large_b_of(*lb, o);
+  } else if (o.b_infinite) {
+    bad("a set to b = infinity without its large_b chart");
+  }
   return r;
 }
 

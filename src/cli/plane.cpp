@@ -33,7 +33,7 @@ plane_options parse_plane_set(const option_map& o) {
   plane_options po;
   po.region = static_cast<int>(parse_integer(*o.get("region"), 1, 1000, "--region (this release certifies the plane of regions 1 to 1000)"));
   set_plane_set(po, o.get("eta").value_or("1e-3"), o.get("b-min").value_or("1e-3"), o.get("b-max").value_or("20"));
-  if (!(po.b_min < po.b_max)) throw usage_error("--b-min must be below --b-max");
+  if (!po.b_infinite && !(po.b_min < po.b_max)) throw usage_error("--b-min must be below --b-max");
   po.threads = parse_threads(o);
   po.bnb.max_boxes = parse_integer(o.get("max-boxes").value_or("4000000"), 1, 1000000000, "--max-boxes");
   return po;
@@ -42,6 +42,7 @@ plane_options parse_plane_set(const option_map& o) {
 plane_options parse_plane_options(const option_map& o) {
   plane_options po = parse_plane_set(o);
   if (o.has("tiles") != o.has("tile")) throw usage_error("--tiles N and --tile I go together");
+  if (o.has("tiles") && po.b_infinite) throw usage_error("--b-max inf is not tiled: the chart beyond b = 20 takes seconds; tile the part below with --b-max 20");
   if (o.has("tiles")) {
     po.tiles = static_cast<int>(parse_integer(*o.get("tiles"), 1, 100000, "--tiles"));
     po.tile = static_cast<int>(parse_integer(*o.get("tile"), 0, po.tiles - 1, "--tile (0..N-1)"));
@@ -126,6 +127,7 @@ plane_tile_driver& tile_driver() {
 // certificate computed where the driver puts it; on the process that gets them all, each written to
 // --out DIR (if given) as plane_regionL_tileIofN.json and the set merged as plane merge does.
 int run_driven(plane_options po, const option_map& o, output_format format, std::ostream& out) {
+  if (po.b_infinite) throw usage_error("--b-max inf is not distributed: the chart beyond b = 20 takes seconds; distribute the part below with --b-max 20");
   if (o.has("tile")) throw usage_error("--tile I is for one tile run alone; under an MPI launcher the tiles are handed out (give --tiles N only)");
   po.tiles = o.has("tiles") ? static_cast<int>(parse_integer(*o.get("tiles"), 1, 100000, "--tiles")) : 32;
   const int merge_threads = parse_threads(o);  // the merge proves every box again: every core (or --threads) of the merging process

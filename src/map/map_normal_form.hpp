@@ -18,7 +18,9 @@
 //    w -> w + phi(w) with phi_jk = f_jk / (mu^(j-k) - mu), except the resonant ones: j - k = 1
 //    always, and j - k - 1 divisible by N when resonance order N > 0 is asked for (1:N, mu^N = 1:
 //    taken as exact because the point is certified to lie on the resonance curve, which enclosures
-//    cannot show).  A divisor whose enclosure contains 0 throws small_divisor.  The conjugation
+//    cannot show).  A term whose coefficient is exactly 0 needs no removal (phi_jk = 0: the even degrees of
+//    an odd map, so its 1:3 resonance is no obstacle); otherwise a divisor whose enclosure contains 0
+//    throws small_divisor.  The conjugation
 //    G = Phi^-1 o F o Phi is computed in jets, Phi^-1 by the fixed point Psi = w - phi(Psi), which
 //    gains d - 1 degrees per step (skipped when every phi_jk is exactly 0, as at even degrees of an odd
 //    map).  At degree D the non-resonant terms are dropped, which is what
@@ -126,6 +128,7 @@ cjet<I> normalise_degree(const cjet<I>& F, int d, const cinterval<I>& mu, int or
     if (S.weight(m) != d) continue;
     const int j = S.exponent(m, 0), k = S.exponent(m, 1);
     if (resonant(j, k, order)) continue;
+    if (exactly_zero(F[m])) continue;  // no term to remove (an odd map's even degrees): phi_jk = 0 whatever the divisor
     const cinterval<I> divisor = power_of(mu, j - k) - mu;
     try {
       phi[m] = F[m] / divisor;

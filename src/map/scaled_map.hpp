@@ -40,6 +40,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "autodiff/dual.hpp"
 #include "autodiff/jet.hpp"
 #include "interval/interval.hpp"
 #include "interval/sign.hpp"
@@ -147,13 +148,36 @@ scaled_map_jets<I> scaled_curve_map(int l, const I& eps, int degree) {
   return scaled_map_with_phase(l, eps, I(l) * constant_pi<I>() / I(2) - atan(eps) / I(2), C0, I(-C0), degree);
 }
 
+// sin x / x for every real x in the interval x: sinc x = int_0^1 cos(t x) dt, and for every real y
+// 1 - y^2/2 + y^4/24 - y^6/720 <= cos y <= 1 - y^2/2 + y^4/24 (Taylor's theorem with the Lagrange remainders
+// -cos(xi) y^6/720 and cos(xi) y^4/24, |cos xi| <= 1), so
+//   1 - x^2/6 + x^4/120 - x^6/5040 <= sinc x <= 1 - x^2/6 + x^4/120.
+template <class I>
+I sinc_enclosure(const I& x) {
+  const I x2 = sq(x);
+  const I upper = I(1) - x2 / I(6) + sq(x2) / I(120);
+  return hull(upper - x2 * sq(x2) / I(5040), upper);
+}
+
+// d/dx (sin x / x) = -int_0^1 t sin(t x) dt, and sin y = y - y^3/6 + cos(xi) y^5/120 for every real y, so
+//   d/dx sinc x in -x/3 + x^3/30 + [-1, 1] |x|^5/840.
+template <class I>
+I sinc_slope_enclosure(const I& x) {
+  const I x2 = sq(x), r = sq(x2) * abs(x) / I(840);
+  return -x / I(3) + x * x2 / I(30) + hull(-r, r);
+}
+// sinc and its derivative over a dual number's box (autodiff/dual.hpp): the band map in the derivative's direction.
+template <class T>
+dual<T> sinc_enclosure(const dual<T>& x) {
+  return {sinc_enclosure(x.v), sinc_slope_enclosure(x.v) * x.d};
+}
+
 // Off the curve, in the band of region l next to a = l pi/2: a = l pi/2 - eps tau (tau > 0; at eps = 0,
-// A = (-1)^l (1 - 2 tau), so the stable band is 0 < tau < 1).  sin x / x is enclosed by [1 - x^2/6, 1], true
-// for every real x.
+// A = (-1)^l (1 - 2 tau), so the stable band is 0 < tau < 1).
 template <class I>
 scaled_map_jets<I> scaled_band_map(int l, const I& eps, const I& tau, int degree) {
   const I x = I(2) * eps * tau;
-  const I sinc = hull(I(1) - sq(x) / I(6), I(1));
+  const I sinc = sinc_enclosure(x);
   return scaled_map_with_phase(l, eps, I(l) * constant_pi<I>() / I(2) - eps * tau, cos(x), I(-(I(2) * tau * sinc)), degree);
 }
 

@@ -22,7 +22,7 @@ namespace {
 bool same(const idouble& x, const idouble& y) { return x.lower() == y.lower() && x.upper() == y.upper(); }
 bool same_set(const plane_result& x, const plane_result& y) {
   const plane_options &o = x.options, &p = y.options;
-  return o.region == p.region && o.eta == p.eta && o.b_min == p.b_min && o.b_max == p.b_max && o.tiles == p.tiles && same(x.a_range, y.a_range) &&
+  return o.region == p.region && o.eta == p.eta && o.b_min == p.b_min && o.b_max == p.b_max && !o.b_infinite && !p.b_infinite && o.tiles == p.tiles && same(x.a_range, y.a_range) &&
          same(x.b_range, y.b_range);
 }
 }  // namespace

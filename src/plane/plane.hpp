@@ -18,7 +18,13 @@
 namespace diskcert {
 
 // The boxes of the strip's rectangle (or of tile opts.tile of opts.tiles), found by
-// plane_branch_and_bound_columns with disk_plane_functions and tallied by plane_tally.
+// plane_branch_and_bound_columns with disk_plane_functions and tallied by plane_tally; with
+// opts.b_infinite also the large-b chart from b = opts.b_max (none of the rectangle when b_min >= 20).
+// A set to infinity is not tiled (std::invalid_argument).
 plane_result plane_certify(const plane_options& opts);
+
+// The large-b chart of region l from b_from (>= 20) for the border eta (verify/large_b_plane.hpp): its
+// boxes found by plane_branch_and_bound_columns with large_b_chart_functions over 16 columns in 1/b.
+plane_large_b plane_large_b_certify(int region, double eta, double b_from, long max_boxes, int threads);
 
 }  // namespace diskcert

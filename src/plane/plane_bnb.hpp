@@ -117,6 +117,10 @@ plane_box<I> classify(const F& f, const plane_pending<I>& p, const plane_bnb_opt
     x.value = e.value;
     x.share_a = magnitude(e.da) * (p.a.upper() - p.a.lower());
     x.share_b = magnitude(e.db) * (p.b.upper() - p.b.lower());
+    if (std::isfinite(e.share_a) && std::isfinite(e.share_b)) {
+      x.share_a = e.share_a;
+      x.share_b = e.share_b;
+    }
     if (certain_sign(x.value) != 0) {
       x.kind = may_resonate ? plane_kind::resonance : plane_kind::stable;
       return x;

@@ -10,6 +10,7 @@
 
 #include "interval/decimal.hpp"
 #include "model/first_approximation.hpp"
+#include "records/plane_record.hpp"
 #include "util/input.hpp"
 #include "util/enum_text.hpp"
 
@@ -112,7 +113,8 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
       c.verdict = enum_of_text(val, std::array{stability::stable, stability::unstable}, stability_text);
       if (!c.verdict) throw bad("verdict must be stable or unstable");
     } else if (key == "eta" || key == "b_min" || key == "b_max") {
-      try { parse_decimal(val, key == "eta" ? 0x1p-40 : 1e-12, key == "eta" ? 0.5 : 1e6, key); } catch (const input_error& e) { throw bad(e.what()); }
+      if (!(key == "b_max" && is_infinite_end(val)))
+        try { parse_decimal(val, key == "eta" ? 0x1p-40 : 1e-12, key == "eta" ? 0.5 : 1e6, key); } catch (const input_error& e) { throw bad(e.what()); }
       (key == "eta" ? c.eta : key == "b_min" ? c.b_min : c.b_max) = val;
     } else if (key == "source") {
       c.source = val;
@@ -153,7 +155,7 @@ claim parse_claim_text(const std::string& text, const std::string& file) {
   if (c.kind == claim_kind::plane) {
     if (!c.published.empty() || !c.range_lo.empty() || seen.count("side") || seen.count("witness") || seen.count("width"))
       throw bad("a plane claim takes region, eta, b_min, b_max and source only");
-    if (const plane_options o = plane_job(c); !(o.b_min < o.b_max)) throw bad("b_min must be below b_max");
+    if (const plane_options o = plane_job(c); !o.b_infinite && !(o.b_min < o.b_max)) throw bad("b_min must be below b_max");
   }
   if (c.kind == claim_kind::section && (c.published.size() != 2 || c.range_lo.empty())) throw bad("a section claim needs two 'published:' values and 'range:'");
   if (c.kind == claim_kind::delta_zero_inside_section && c.range_lo.empty()) throw bad("a delta_zero_inside_section claim needs 'range:'");
@@ -417,7 +419,7 @@ std::string claim_statement(const claim& c) {
       return std::string("at the ") + curve_fn_name(c.side) + " end of the instability section of region " + l + " (the end printed as " + c.published[0] +
              ") the motion is " + stability_text(*c.verdict) + " (the paper is silent there: |delta| = rho and the fourth-order test (6.9) does not decide)";
     case claim_kind::plane:
-      return "in region " + l + ", on S = {|A| <= 1 - " + c.eta + ", " + c.b_min + " <= b <= " + c.b_max +
+      return "in region " + l + ", on S = {|A| <= 1 - " + c.eta + ", " + c.b_min + " <= b" + (is_infinite_end(c.b_max) ? std::string("") : " <= " + c.b_max) +
              "}, delta vanishes only on the dashed curves delta = 0 (each the graph of a function of a), so the periodic motion is orbitally "
              "stable in the first approximation at every point of S off them and off the resonance curve A = 0";
     case claim_kind::delta_zero_inside_section:
@@ -438,7 +440,7 @@ claim_verdict judge_plane(const claim& c, const plane_result& r) {
   const auto n = [&](plane_kind k) { return std::to_string(r.count[static_cast<size_t>(k)]); };
   const plane_options& o = r.options;
   const plane_options want = plane_job(c);
-  if (o.region != want.region || o.eta != want.eta || o.b_min != want.b_min || o.b_max != want.b_max) {
+  if (o.region != want.region || o.eta != want.eta || o.b_min != want.b_min || o.b_max != want.b_max || o.b_infinite != want.b_infinite || o.b_infinite != r.large_b.has_value()) {
     v.reasons.push_back("the plane certificate is not of the set the claim states");
     return v;
   }
@@ -452,6 +454,13 @@ claim_verdict judge_plane(const claim& c, const plane_result& r) {
                       n(plane_kind::stable) + " / " + n(plane_kind::resonance) + " / " + n(plane_kind::zero_curve) + " / " + n(plane_kind::excluded) + " / " + n(plane_kind::outside)});
   v.checks.push_back({"undecided boxes", n(plane_kind::undecided)});
   v.checks.push_back({"delta = 0 chains, graphs over a", std::to_string(r.chains.size()) + ", " + std::to_string(graphs)});
+  if (r.large_b) {
+    const plane_large_b& lb = *r.large_b;
+    const auto m = [&](plane_kind k) { return std::to_string(lb.count[static_cast<size_t>(k)]); };
+    v.checks.push_back({"beyond b = " + plane_decimal_down(lb.chart.b_from) + ", boxes covering the chart (1/b, tau) exactly (stable / resonance / zero_curve / excluded / outside)",
+                        m(plane_kind::stable) + " / " + m(plane_kind::resonance) + " / " + m(plane_kind::zero_curve) + " / " + m(plane_kind::excluded) + " / " + m(plane_kind::outside)});
+    v.checks.push_back({"undecided boxes of the chart; its delta = 0 chains", m(plane_kind::undecided) + "; " + std::to_string(lb.chains.size())});
+  }
   v.checks.push_back({"points of A = 0 in S (not claimed by the plane)", "decided by the section claim of region " + std::to_string(o.region) + " on its resonance curve (its own certificate)"});
   if (r.certified) {
     v.outcome = claim_outcome::certified;

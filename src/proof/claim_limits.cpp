@@ -2,6 +2,7 @@
 
 #include "interval/decimal.hpp"
 #include "util/enum_text.hpp"
+#include "util/input.hpp"
 
 namespace diskcert {
 
@@ -36,14 +37,19 @@ std::vector<claim_limit> claim_limits(const claim& c) {
   }
   if (c.kind == claim_kind::plane) {
     v.push_back({limit_kind::beyond_range, "the parameters outside S: |A| > 1 - " + c.eta + " (the strips next to the lines |A| = 1, where delta blows up), b < " +
-                                               c.b_min + " and b > " + c.b_max + ", and the excluded boxes at the boundary of S (their area is in the certificate)"});
+                                               c.b_min + (is_infinite_end(c.b_max) ? std::string("") : " and b > " + c.b_max) +
+                                               ", and the excluded boxes at the boundary of S (their area is in the certificate)"});
     v.push_back({limit_kind::off_curve, "the points on the resonance curve A = 0 (the resonance boxes prove delta != 0 next to it): they are decided by "
                                         "the section claims, which certify the curve itself"});
     v.push_back({limit_kind::section_ends, "the points on the dashed curves delta = 0 themselves, where (6.8) does not decide: the sixth-order twist "
                                            "decides them, not this certificate (diskcert dashed --region L: stable along each curve's chain except "
                                            "its crossing with the resonance curve, unstable; doc/higher-order.md, section 5)"});
-    v.push_back({limit_kind::model, "the model: every number rests on the paper's reduction (4.4)-(4.7) (the second route through the exact impact map is "
-                                    "not used for the plane)"});
+    if (is_infinite_end(c.b_max))
+      v.push_back({limit_kind::model, "the model: below b = 20 every number rests on the paper's reduction (4.4)-(4.7); beyond it on the exact impact map "
+                                      "in its scaled form (map/scaled_map.hpp), which is the second route, not the paper's (each part rests on one route)"});
+    else
+      v.push_back({limit_kind::model, "the model: every number rests on the paper's reduction (4.4)-(4.7) (the second route through the exact impact map is "
+                                      "not used for the plane below b = 20)"});
     v.push_back({limit_kind::framework, "stability of the full nonlinear motion beyond the paper's framework (first approximation, fourth-order "
                                         "normal form, the Arnold-Moser theorem as the paper applies it)"});
     return v;

@@ -42,11 +42,72 @@ json::value box_json(const plane_box<idouble>& x) {
   }
   return o;
 }
+const char* const chart_method_text =
+    "2-D branch and bound in double intervals in the chart (1/b, t = 1 + tau), a and eps = 1/(ab) enclosed over each box: A = (-1)^l (cos x - 2 tau sinc x), x = 2 eps tau, "
+    "sinc x within [-x^6/5040, 0] of 1 - x^2/6 + x^4/120, over each box; delta/(ab)^2 = Im c21'/(8a) from the normal form of the scaled impact map at "
+    "a = l pi/2 - eps tau (scaled_band_map: jets of degree 3 in the scaled coordinates, analytic at eps = 0), over each box, and its "
+    "tau-derivative by dual numbers through the same map; zero_curve: d/dtau != 0 on the box and opposite certified signs on its "
+    "lower- and upper-tau edges";
+const char* const chart_lemma_text =
+    "every (a, b) of region l with |A| <= 1 - eta and b >= b_from has 1/b in (0, 1/b_from] and tau = (l pi/2 - a) ab in (0, 1), and "
+    "a is the larger root of a^2 - (l pi/2) a + tau/b = 0: with u = l pi/2 - a, (-1)^l A = 2 cos^2 u (1 - ab tan u) - 1 > -1 needs "
+    "ab tan u < 1, so u < pi/4 (a > (2l-1) pi/4) and tau = u ab < u / tan u <= 1 (doc/tails.md, section 4)";
+
+// The large-b chart's box: exact ends in 1/b and tau = t - 1 (exact for t in [1, 2]) and its kind; a
+// zero_curve box also the sign of delta on its lower-tau edge and whether A = 0 may meet it.
+json::value chart_box_json(const plane_box<idouble>& x) {
+  json::object o{{"inv_b", exact_pair(x.a)}, {"tau", exact_pair(x.b - idouble(1))}, {"kind", plane_kind_text(x.kind)}};
+  if (x.kind == plane_kind::zero_curve) {
+    o.emplace_back("bottom_sign", x.bottom_sign);
+    o.emplace_back("meets_resonance", x.meets_resonance);
+  }
+  return o;
+}
+
+// The chart's chains: graphs over 1/b, each with its boxes and 1/b-range.
+json::value chart_chains_json(const std::vector<plane_chain>& chains) {
+  json::array out;
+  for (const auto& ch : chains)
+    out.push_back(json::object{{"boxes", static_cast<long>(ch.boxes)}, {"inv_b", json::object{{"lo", down(ch.a_lo)}, {"hi", up(ch.a_hi)}}}, {"graph", ch.graph}});
+  return out;
+}
+
+json::value large_b_json(const plane_large_b& c, bool with_list) {
+  json::object counts, area;
+  for (size_t k = 0; k < c.count.size(); ++k) {
+    counts.emplace_back(plane_kind_text(static_cast<plane_kind>(k)), c.count[k]);
+    area.emplace_back(plane_kind_text(static_cast<plane_kind>(k)), up(c.area[k]));
+  }
+  json::object out{
+      {"b_from", down(c.chart.b_from)},
+      {"b_from_exact", exact_hex(mp_real(c.chart.b_from))},
+      {"chart", json::object{{"variables", "1/b and tau = (l pi/2 - a) ab; a is the larger root of a^2 - (l pi/2) a + tau/b = 0"},
+                             {"inv_b", json::object{{"lo", "0"}, {"hi", up(c.chart.beta.upper())}}},
+                             {"inv_b_max_exact", exact_hex(mp_real(c.chart.beta.upper()))},
+                             {"tau", json::object{{"lo", "0"}, {"hi", "1"}}},
+                             {"holds_the_set", chart_lemma_text}}},
+      {"enclosed_function", "delta/(ab)^2 (the sign of delta), bounded at eps = 0, where it is 3/(4(1 - A^2))"},
+      {"method", chart_method_text},
+      {"border_resolution_tau", exact_hex(mp_real(chart_border_tau))},
+      {"boxes", counts},
+      {"area_inv_b_tau", area},
+      {"chains", chart_chains_json(c.chains)},
+      {"verdict", c.certified ? "certified" : "undecided"},
+      {"evaluated", c.evaluated},
+      {"seconds", c.seconds}};
+  if (with_list) {
+    json::array list;
+    for (const auto& x : c.boxes) list.push_back(chart_box_json(x));
+    out.emplace_back("box_list", list);
+  }
+  return out;
+}
 }  // namespace
 
 std::string plane_decimal_up(double x) { return decimal_up(mp_real(x), 17); }
 std::string plane_decimal_down(double x) { return decimal_down(mp_real(x), 17); }
 const char* plane_method_text() { return method_text; }
+const char* plane_chart_method_text() { return chart_method_text; }
 
 json::value plane_json(const plane_result& r, bool with_list) {
   const plane_options& o = r.options;
@@ -61,12 +122,14 @@ json::value plane_json(const plane_result& r, bool with_list) {
                                   {"ends", json::array{end_json(c.left), end_json(c.right)}}});
   json::object out{
       {"region", o.region},
-      {"set_exact", json::object{{"eta", exact_hex(mp_real(o.eta))}, {"b_min", exact_hex(mp_real(o.b_min))}, {"b_max", exact_hex(mp_real(o.b_max))}}},
-      {"set", json::object{{"eta", down(o.eta)}, {"b_min", down(o.b_min)}, {"b_max", up(o.b_max)},
+      {"set_exact", json::object{{"eta", exact_hex(mp_real(o.eta))}, {"b_min", exact_hex(mp_real(o.b_min))},
+                                 {"b_max", o.b_infinite ? std::string("inf") : exact_hex(mp_real(o.b_max))}}},
+      {"set", json::object{{"eta", down(o.eta)}, {"b_min", down(o.b_min)}, {"b_max", o.b_infinite ? std::string("inf") : up(o.b_max)},
                            {"definition", "S = {(a, b) in region l : |A| <= 1 - eta, b_min <= b <= b_max}"}}},
-      {"rectangle", json::object{{"a", exact_pair(r.a_range)}, {"b", exact_pair(r.b_range)},
+      {"rectangle", !plane_has_boxes(o) ? json::value(nullptr)
+                                        : json::value(json::object{{"a", exact_pair(r.a_range)}, {"b", exact_pair(r.b_range)},
                                  {"note", "the boxes tile this rectangle exactly; the slivers between its a-ends and the strip's ends (a < 2^-40 in region 1, "
-                                          "otherwise less than one ulp) lie outside S"}}},
+                                          "otherwise less than one ulp) lie outside S"}})},
       {"boxes", counts},
       {"undecided_boxes", r.count[static_cast<size_t>(plane_kind::undecided)]},
       {"chains", chains},
@@ -79,6 +142,7 @@ json::value plane_json(const plane_result& r, bool with_list) {
       {"method", method_text},
       {"software", software_json()},
       {"seconds", r.seconds}};
+  if (r.large_b) out.emplace_back("large_b", large_b_json(*r.large_b, with_list));
   if (r.merged_tiles > 0) out.emplace_back("merged_from_tiles", r.merged_tiles);
   else if (o.tiles > 1) out.emplace_back("tile", json::object{{"index", o.tile}, {"of", o.tiles}, {"a", exact_pair(r.tile_a)}});
   if (with_list) {

@@ -20,5 +20,7 @@ json::value plane_json(const plane_result& r, bool with_list);
 std::string plane_decimal_up(double x);
 std::string plane_decimal_down(double x);
 const char* plane_method_text();
+// The method of the large-b chart (verify/large_b_plane.hpp) in words.
+const char* plane_chart_method_text();
 
 }  // namespace diskcert

@@ -18,9 +18,11 @@
 //   plane_enclosure<I> delta(a, b) const;             // delta, d delta/da, d delta/db over the box (may throw)
 //   I delta_edge(a, b) const;                         // delta over a thick-a, thin-b edge (may throw)
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <exception>
 #include <functional>
+#include <vector>
 
 #include "interval/interval.hpp"
 #include "interval/sign.hpp"
@@ -44,6 +46,8 @@ template <class I>
 struct plane_enclosure {
   I value, da, db;  // delta and its partial derivatives, each over the whole box
   I at_mid;         // delta at the box's midpoint (only to estimate where delta = 0 passes)
+  // estimates of the enclosure's width due to a and to b, for the cuts only (NaN: from da, db instead)
+  double share_a = std::nan(""), share_b = std::nan("");
 };
 
 template <class I>
@@ -71,6 +75,22 @@ struct plane_bnb_options {
   // in finished boxes (an estimate in double arithmetic, for a progress line only) and the boxes evaluated.
   std::function<void(double done_share, long evaluated)> progress;
 };
+
+// The boxes put in order (of a, then b), counted and their areas summed by kind (rounded up): the same for
+// every order the boxes came in (the search's, a merge's and the checker's, which reads them as written).
+template <class I>
+void order_and_count(std::vector<plane_box<I>>& boxes, std::array<long, 6>& count, std::array<double, 6>& area) {
+  std::stable_sort(boxes.begin(), boxes.end(), [](const auto& x, const auto& y) {
+    return x.a.lower() < y.a.lower() || (x.a.lower() == y.a.lower() && x.b.lower() < y.b.lower());
+  });
+  count.fill(0);
+  area.fill(0);
+  for (const auto& x : boxes) {
+    const size_t kind = static_cast<size_t>(x.kind);
+    ++count[kind];
+    area[kind] = (I(area[kind]) + (I(x.a.upper()) - I(x.a.lower())) * (I(x.b.upper()) - I(x.b.lower()))).upper();
+  }
+}
 
 namespace detail {
 

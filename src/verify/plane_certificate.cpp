@@ -36,7 +36,8 @@ void set_plane_set(plane_options& o, const std::string& eta, const std::string& 
   };
   o.eta = enclosed(eta, "eta", 0x1p-40, 0.5).lower();
   o.b_min = enclosed(b_min, "b_min", 1e-12, 1e6).lower();
-  o.b_max = enclosed(b_max, "b_max", 1e-12, 1e6).upper();
+  o.b_infinite = is_infinite_end(b_max);
+  o.b_max = o.b_infinite ? std::max(o.b_min, large_b_plane_from) : enclosed(b_max, "b_max", 1e-12, 1e6).upper();
 }
 
 plane_rectangle plane_rectangle_of(int region, double b_min, double b_max) {
@@ -60,21 +61,14 @@ std::pair<size_t, size_t> tile_columns(size_t columns, int tiles, int tile) {
   return {i * columns / t, (i + 1) * columns / t};
 }
 
-// The boxes are put in order first, so that the areas (sums rounded up) are the same for every order the
-// boxes came in: the search's, a merge's and the checker's, which reads them in the written order.
 void plane_tally(plane_result& r) {
-  std::stable_sort(r.boxes.begin(), r.boxes.end(), [](const auto& x, const auto& y) {
-    return x.a.lower() < y.a.lower() || (x.a.lower() == y.a.lower() && x.b.lower() < y.b.lower());
-  });
-  r.count.fill(0);
-  r.area.fill(0);
-  for (const auto& x : r.boxes) {
-    const size_t kind = static_cast<size_t>(x.kind);
-    ++r.count[kind];
-    r.area[kind] = (idouble(r.area[kind]) + (idouble(x.a.upper()) - idouble(x.a.lower())) * (idouble(x.b.upper()) - idouble(x.b.lower()))).upper();
-  }
+  order_and_count(r.boxes, r.count, r.area);
   r.chains = zero_curve_chains(r.boxes);
   r.certified = plane_verdict(r.count, r.chains);
+  if (r.large_b) {
+    large_b_tally(*r.large_b);
+    r.certified = r.certified && r.large_b->certified;
+  }
 }
 
 std::optional<size_t> first_unproved_box(const plane_result& r, int threads) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "verify/large_b_plane.hpp"
 #include "verify/plane_box.hpp"
 
 namespace diskcert {
@@ -28,6 +29,9 @@ struct disk_plane_functions {
 struct plane_options {
   int region = 1;
   double eta = 1e-3, b_min = 1e-3, b_max = 20;
+  // b_infinite: the set reaches b = infinity; then b_max = max(b_min, 20), the boxes in (a, b) cover
+  // [b_min, b_max] (none when b_min >= 20) and the large-b chart (verify/large_b_plane.hpp) b >= b_max
+  bool b_infinite = false;
   int threads = 1;
   int tiles = 1, tile = 0;  // compute tile `tile` of `tiles` (deterministic shares of the columns)
   plane_bnb_options bnb;
@@ -35,8 +39,11 @@ struct plane_options {
 
 // The set S from decimal strings, each checked (eta in (2^-40, 0.5), b in (1e-12, 1e6); input_error
 // otherwise) and enclosed from its string, rounded so that S only grows (eta and b_min down, b_max
-// up): the certified set contains the one asked for.
+// up): the certified set contains the one asked for.  b_max "inf" (or "infinity") sets b_infinite.
 void set_plane_set(plane_options& o, const std::string& eta, const std::string& b_min, const std::string& b_max);
+
+// Whether the set has boxes in (a, b): b_min < b_max (false only for b_infinite with b_min >= 20).
+inline bool plane_has_boxes(const plane_options& o) { return o.b_min < o.b_max; }
 
 // The rectangle the boxes tile: a in the strip (ends rounded inward; a >= 2^-40 in region 1), b in
 // [b_min, b_max] (exact doubles).
@@ -50,26 +57,6 @@ plane_rectangle plane_rectangle_of(int region, double b_min, double b_max);
 std::vector<idouble> plane_columns(const plane_rectangle& R, int tiles);
 std::pair<size_t, size_t> tile_columns(size_t columns, int tiles, int tile);
 
-// One end of a chain: the vertical line a it ends on, the b-range of its last box there, and the kinds
-// of the boxes across that line next to it (none: the rectangle's edge).
-struct plane_chain_end {
-  double a = 0, b_lo = 0, b_hi = 0;
-  std::vector<plane_kind> next_to;
-};
-
-// A maximal run of joined zero_curve boxes.  Two zero_curve boxes join when one's right edge lies on
-// the other's left edge (the same line a = c), their b-ranges overlap in more than a point and delta
-// has the same sign on their bottom edges: then delta is monotone in b on the union of the two edge
-// segments, so the one zero of each is the same point, and the curve runs on from one to the other.
-// graph: the boxes, ordered by a, follow each other with no overlap in a (a_hi of one = a_lo of the
-// next): then each vertical line through the chain's a-range meets its zero set exactly once.
-struct plane_chain {
-  size_t boxes = 0;
-  double a_lo = 0, a_hi = 0;
-  bool graph = true;
-  plane_chain_end left, right;
-};
-
 struct plane_result {
   plane_options options;
   idouble a_range{0}, b_range{0};
@@ -81,6 +68,7 @@ struct plane_result {
   std::vector<plane_chain> chains;
   bool certified = false;
   int merged_tiles = 0;                   // > 0: merged from that many tile results (plane/merge.hpp)
+  std::optional<plane_large_b> large_b;   // options.b_infinite: the chart beyond b = options.b_max
   double seconds = 0;
 };
 
@@ -90,11 +78,9 @@ struct plane_result {
 std::optional<size_t> first_unproved_box(const plane_result& r, int threads);
 
 // Counts, areas (rounded up), the order of the boxes (by a, then b), the chains and the verdict,
-// from r.boxes.
+// from r.boxes, and the large-b chart's (large_b_tally); certified: both parts certified.
 void plane_tally(plane_result& r);
 
-// The zero_curve chains of a finished cover, in order of a_lo (verify/plane_chains.cpp).
-std::vector<plane_chain> zero_curve_chains(const std::vector<plane_box<idouble>>& boxes);
 
 // The boxes whose kind is in `kinds` (bit 1 << kind), as rectangles {a_lo, a_hi, b_lo, b_hi} with every run
 // of boxes on the same a-range, each on top of the last, joined into one (boxes in the order plane_tally
@@ -102,7 +88,5 @@ std::vector<plane_chain> zero_curve_chains(const std::vector<plane_box<idouble>>
 std::vector<std::array<double, 4>> plane_columns(const std::vector<plane_box<idouble>>& boxes, unsigned kinds);
 inline constexpr unsigned plane_kind_bit(plane_kind k) { return 1u << static_cast<unsigned>(k); }
 
-// certified: no box undecided and every chain a graph.
-bool plane_verdict(const std::array<long, 6>& count, const std::vector<plane_chain>& chains);
 
 }  // namespace diskcert
