@@ -229,6 +229,26 @@ BOOST_AUTO_TEST_CASE(the_checker_refuses_a_tampered_chart) {
                for (auto& [k, v] : o)
                  if (k == "set_exact") set_key(*v.edit_object(), "b_max", exact_hex(mp_real(2000.0)));
              }) != check_item::none));
+  // the whole chart as two excluded boxes (each has a corner in S and one outside): wider than the border
+  // resolution, so not proved again, whatever counts and areas are written beside them
+  BOOST_TEST((tampered([&](json::object& o) {
+               json::array& list = boxes(o);
+               const std::string hi = exact_hex(mp_real(r.large_b->chart.beta.upper()));
+               list = json::array{json::object{{"inv_b", json::object{{"lo", "0x0p+0"}, {"hi", hi}}}, {"tau", json::object{{"lo", "0x0p+0"}, {"hi", "0x8p-4"}}}, {"kind", "excluded"}},
+                                  json::object{{"inv_b", json::object{{"lo", "0x0p+0"}, {"hi", hi}}}, {"tau", json::object{{"lo", "0x8p-4"}, {"hi", "0x1p+0"}}}, {"kind", "excluded"}}};
+             }) == check_item::plane_box));
+  // sets diskcert plane does not make: eta <= 0, or b_min = b_max (no boxes, yet a segment of S)
+  BOOST_TEST((tampered([&](json::object& o) {
+               for (auto& [k, v] : o)
+                 if (k == "set_exact") set_key(*v.edit_object(), "eta", exact_hex(mp_real(-1.0)));
+             }) == check_item::format));
+  BOOST_TEST((tampered([&](json::object& o) {
+               for (auto& [k, v] : o)
+                 if (k == "set_exact") {
+                   set_key(*v.edit_object(), "b_min", exact_hex(mp_real(5.0)));
+                   set_key(*v.edit_object(), "b_max", exact_hex(mp_real(5.0)));
+                 }
+             }) == check_item::format));
 }
 
 // A plane claim to b = infinity through prove and check: its report's large_b block must be its box list's.

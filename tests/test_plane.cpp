@@ -198,7 +198,7 @@ struct loose_box_function {
 };
 
 BOOST_AUTO_TEST_CASE(a_box_monotone_in_b_is_decided_by_its_edges) {
-  const auto at = [](I bottom, I top) { return detail::classify(loose_box_function{bottom, top}, I(0.45, 0.55), I(0.33, 0.37), plane_bnb_options{}, false); };
+  const auto at = [](I bottom, I top) { return detail::classify(loose_box_function{bottom, top}, I(0.45, 0.55), I(0.33, 0.37), plane_bnb_options{}); };
   const plane_box<I> same = at(I(0.03, 0.04), I(0.01, 0.02));
   BOOST_TEST((same.kind == plane_kind::stable));
   BOOST_TEST(same.by_edges);
@@ -445,4 +445,16 @@ BOOST_AUTO_TEST_CASE(two_stacked_zero_curves_are_two_chains) {
   const auto chains = zero_curve_chains(v);
   BOOST_TEST_REQUIRE(chains.size() == 2u);
   for (const auto& c : chains) BOOST_TEST((c.graph && c.a_lo == 0.0 && c.a_hi == 1.0));
+}
+
+// The set's eta decides the boxes: a plane with eta = 1e-4 (not the default 1e-3) is searched with it, so every
+// box is proved again with it (an outside box with 1 - 1e-3 < |A| <= 1 - 1e-4 would not be).
+BOOST_AUTO_TEST_CASE(the_sets_eta_decides_the_boxes) {
+  plane_options o;
+  o.region = 2;
+  set_plane_set(o, "1e-4", "0.05", "0.06");
+  o.threads = 2;
+  const plane_result r = plane_certify(o);
+  BOOST_TEST(r.count[static_cast<size_t>(plane_kind::outside)] > 0);
+  BOOST_TEST(!first_unproved_box(r, 2).has_value());
 }

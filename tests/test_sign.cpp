@@ -245,7 +245,7 @@ BOOST_AUTO_TEST_CASE(plane_boxes_are_accepted_only_on_certain_signs) {
   f.value = idouble(-1e-300, 2);
   f.db = idouble(-1, 1);
   plane_bnb_options o;
-  const plane_box<idouble> c = detail::classify(f, detail::plane_pending<idouble>{idouble(1, 1.1), idouble(1, 2)}, o, false);
+  const plane_box<idouble> c = detail::classify(f, detail::plane_pending<idouble>{idouble(1, 1.1), idouble(1, 2)}, o);
   BOOST_TEST(c.kind == plane_kind::undecided);
 }
 
@@ -417,7 +417,7 @@ struct corner_plane : fixed_plane {
   idouble A_left, A_right;
   idouble first_approximation(const idouble& a, const idouble&) const {
     if (a.upper() <= 1.0) return A_left;
-    if (a.lower() >= 1.1) return A_right;
+    if (a.lower() > 1.0) return A_right;
     return A;
   }
 };
@@ -429,7 +429,7 @@ BOOST_AUTO_TEST_CASE(plane_search_and_checker_decide_only_on_certain_signs) {
   const double in = 1 - 1e-3;
   const plane_bnb_options o;
   const detail::plane_pending<idouble> p{idouble(1, 1.1), idouble(1, 2)};
-  const auto kind = [&](const fixed_plane& f) { return detail::classify(f, p, o, false).kind; };
+  const auto kind = [&](const fixed_plane& f) { return detail::classify(f, p, o).kind; };
   fixed_plane f{idouble(0.1, 0.5), idouble(1, 2), idouble(-1, 1), idouble(-1, 1), idouble(1, 2), idouble(1, 2)};
   BOOST_TEST_REQUIRE(kind(f) == plane_kind::stable);
   // A reaching 1 - eta or -(1 - eta): neither outside nor in S
@@ -474,11 +474,16 @@ BOOST_AUTO_TEST_CASE(plane_search_and_checker_decide_only_on_certain_signs) {
   // excluded: one corner certainly in S, one certainly outside; a corner at the threshold proves nothing
   corner_plane c;
   static_cast<fixed_plane&>(c) = fixed_plane{idouble(0.5, 1.5), idouble(1, 2), idouble(-1, 1), idouble(-1, 1), idouble(1, 2), idouble(1, 2)};
-  plane_box<idouble> x{idouble(1, 1.1), idouble(1, 2)};
+  plane_box<idouble> x{idouble(1, 1 + 0x1p-10), idouble(1, 1.01)};  // at the border resolution (1/512 in a, 1/64 relative in b)
   x.kind = plane_kind::excluded;
   c.A_left = idouble(0.5, 0.6);
   c.A_right = idouble(1.1, 1.2);
   BOOST_TEST(detail::verify_plane_box(c, x, 1e-3));
+  for (const plane_box<idouble>& wide : {plane_box<idouble>{idouble(1, 1.1), idouble(1, 1.01)}, plane_box<idouble>{idouble(1, 1 + 0x1p-10), idouble(1, 2)}}) {
+    plane_box<idouble> w = wide;  // an excluded box wider than the resolution could hide any part of S
+    w.kind = plane_kind::excluded;
+    BOOST_TEST(!detail::verify_plane_box(c, w, 1e-3));
+  }
   c.A_right = idouble(in, 1.2);  // may be in S
   BOOST_TEST(!detail::verify_plane_box(c, x, 1e-3));
   c.A_right = idouble(1.1, 1.2);

@@ -88,6 +88,7 @@ plane_result read_plane_certificate(const json::value& j) {
   o.b_min = exact_double(set, "b_min");
   o.b_infinite = text_of(set, "b_max") == "inf";
   o.b_max = o.b_infinite ? std::max(o.b_min, large_b_plane_from) : exact_double(set, "b_max");
+  if (!plane_set_valid(o)) bad("the set is not one diskcert plane makes (eta in [2^-40, 0.5], 1e-12 <= b_min < b_max <= 1e6 or b_max inf)");
   const json::value& rect = field(j, "rectangle");
   if (plane_has_boxes(o)) {
     r.a_range = exact_pair_of(rect, "a");

@@ -52,8 +52,10 @@ plane_result plane_certify(const plane_options& o) {
     r.tile_a = idouble(cols[first].lower(), cols[last - 1].upper());
     std::vector<long> evaluated;
     const disk_plane_functions f;
+    plane_bnb_options bnb = o.bnb;
+    bnb.eta = o.eta;  // the set's eta decides the boxes (the checker proves them with it)
     auto out = plane_branch_and_bound_columns(f, std::vector<idouble>(cols.begin() + static_cast<long>(first), cols.begin() + static_cast<long>(last)), R.b,
-                                              o.bnb, usable_threads(o.threads), evaluated);
+                                              bnb, usable_threads(o.threads), evaluated);
     for (size_t k = 0; k < out.size(); ++k) {
       r.evaluated += evaluated[k];
       for (auto& x : out[k]) r.boxes.push_back(std::move(x));

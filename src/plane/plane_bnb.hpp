@@ -49,13 +49,11 @@
 namespace diskcert {
 
 namespace detail {
-// A box not certainly inside S: outside, excluded (at the boundary resolution, or the smallest width)
+// A box not certainly inside S: outside, excluded (at the boundary resolution: at_border_resolution)
 // or left undecided to be split.
 template <class I, class F>
-void classify_at_boundary(const F& f, plane_box<I>& x, const plane_bnb_options& o, bool smallest) {
-  const I &a = x.a, &b = x.b;
-  const bool fine = a.upper() - a.lower() <= o.boundary_a_width && b.upper() - b.lower() <= o.boundary_b_rel_width * b.upper();
-  if (!fine && !smallest) return;
+void classify_at_boundary(const F& f, plane_box<I>& x, const plane_bnb_options& o) {
+  if (!at_border_resolution(x, o)) return;  // the smallest widths are below the resolution: such a box is at it too
   if (corners_meet_boundary(f, x, o.eta)) x.kind = plane_kind::excluded;
 }
 
@@ -103,14 +101,14 @@ struct plane_pending {
 
 // One box: its kind if decided at this size, else undecided (the caller splits it).
 template <class I, class F>
-plane_box<I> classify(const F& f, const plane_pending<I>& p, const plane_bnb_options& o, bool smallest) {
+plane_box<I> classify(const F& f, const plane_pending<I>& p, const plane_bnb_options& o) {
   plane_box<I> x{p.a, p.b};
   x.bottom = p.bottom;
   x.top = p.top;
   x.A = f.first_approximation(p.a, p.b);
   if (certainly_outside(x.A, o.eta)) { x.kind = plane_kind::outside; return x; }
   // 1 - eta <= 1 - 2^-60 is required so that |A| < 1 holds wherever |A| <= 1 - eta (delta exists there)
-  if (!certainly_inside(x.A, o.eta)) { classify_at_boundary(f, x, o, smallest); return x; }
+  if (!certainly_inside(x.A, o.eta)) { classify_at_boundary(f, x, o); return x; }
   const bool may_resonate = possibly_zero(x.A);
   try {
     const plane_enclosure<I> e = f.delta(p.a, p.b);
@@ -135,8 +133,8 @@ plane_box<I> classify(const F& f, const plane_pending<I>& p, const plane_bnb_opt
   return x;
 }
 template <class I, class F>
-plane_box<I> classify(const F& f, const I& a, const I& b, const plane_bnb_options& o, bool smallest) {
-  return classify(f, plane_pending<I>{a, b}, o, smallest);
+plane_box<I> classify(const F& f, const I& a, const I& b, const plane_bnb_options& o) {
+  return classify(f, plane_pending<I>{a, b}, o);
 }
 
 // delta on the segment a x {b} if it has a certified sign there, else nullopt.
@@ -255,7 +253,7 @@ void bnb_step(const F& f, const plane_pending<I>& p, const plane_bnb_options& o,
   // at the smallest width a boundary box is excluded when its corners allow; at the work limit no
   // box is split, and a boundary box not yet at its resolution stays undecided
   const bool smallest = !(wa > o.min_a_width) && !(wb > o.min_b_rel_width * p.b.upper());
-  plane_box<I> x = classify(f, p, o, smallest);
+  plane_box<I> x = classify(f, p, o);
   if (x.kind != plane_kind::undecided || smallest || at_limit) {
     done.push_back(x);
     return;

@@ -99,7 +99,8 @@ void large_b_tally(plane_large_b& r) {
 std::optional<size_t> first_unproved_chart_box(const plane_large_b& r, double eta, int threads) {
   const large_b_chart_functions f{r.chart.region};
   std::vector<char> ok(r.boxes.size(), 0);
-  parallel_for(r.boxes.size(), threads, [&](size_t k) { ok[k] = detail::verify_plane_box(f, r.boxes[k], eta); });
+  const plane_bnb_options o = large_b_chart_options(eta, 0);
+  parallel_for(r.boxes.size(), threads, [&](size_t k) { ok[k] = detail::verify_plane_box(f, r.boxes[k], o); });
   for (size_t k = 0; k < ok.size(); ++k)
     if (!ok[k]) return k;
   return std::nullopt;

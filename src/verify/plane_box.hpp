@@ -104,6 +104,14 @@ bool certainly_inside(const I& A, double eta) { return certainly_between(A, -(1 
 template <class I>
 double magnitude(const I& x) { return std::max(-x.lower(), x.upper()); }
 
+// Whether the box is at the resolution of boxes meeting the boundary of S (the widths in double arithmetic,
+// the same expression for the search and the checker): an excluded box must be, so that what is left out
+// is a band along the boundary no wider than the resolution.
+template <class I>
+bool at_border_resolution(const plane_box<I>& x, const plane_bnb_options& o) {
+  return x.a.upper() - x.a.lower() <= o.boundary_a_width && x.b.upper() - x.b.lower() <= o.boundary_b_rel_width * x.b.upper();
+}
+
 // Whether the box's corners prove that it meets the boundary of S (one certainly inside, one outside).
 template <class I, class F>
 bool corners_meet_boundary(const F& f, const plane_box<I>& x, double eta) {
@@ -135,20 +143,22 @@ int edge_sign(const F& f, const I& a, double b, int depth) {
   return l != 0 && l == edge_sign(f, I(m, a.upper()), b, depth - 1) ? l : 0;
 }
 
-// Whether the box x has the guarantee of its recorded kind, computed again from its ends alone:
-//   outside: |A| > 1 - eta on it; excluded: A not certainly inside and one corner certainly inside, one
-//   certainly outside; stable / resonance: A certainly inside (stable: and 0 not in A), and delta != 0
+// Whether the box x has the guarantee of its recorded kind, computed again from its ends alone (o: eta and
+// the border resolution):
+//   outside: |A| > 1 - eta on it; excluded: at the border resolution, A not certainly inside and one corner
+//   certainly inside, one certainly outside; stable / resonance: A certainly inside (stable: and 0 not in A), and delta != 0
 //   by the box form, or d delta/db != 0 and the edges of one certified sign; zero_curve: A certainly
 //   inside, d delta/db != 0, the bottom edge of sign bottom_sign and the top edge of the other, and
 //   meets_resonance exactly when the enclosure of A over the box contains 0 (as the search decides it);
 //   undecided: nothing to check (true).
 template <class I, class F>
-bool verify_plane_box(const F& f, const plane_box<I>& x, double eta) {
+bool verify_plane_box(const F& f, const plane_box<I>& x, const plane_bnb_options& o) {
+  const double eta = o.eta;
   const I A = f.first_approximation(x.a, x.b);
   switch (x.kind) {
     case plane_kind::undecided: return true;
     case plane_kind::outside: return certainly_outside(A, eta);
-    case plane_kind::excluded: return !certainly_inside(A, eta) && corners_meet_boundary(f, x, eta);
+    case plane_kind::excluded: return at_border_resolution(x, o) && !certainly_inside(A, eta) && corners_meet_boundary(f, x, eta);
     default: break;
   }
   if (!certainly_inside(A, eta) || (x.kind == plane_kind::stable && possibly_zero(A))) return false;
@@ -163,6 +173,14 @@ bool verify_plane_box(const F& f, const plane_box<I>& x, double eta) {
   } catch (const std::exception&) {
     return false;
   }
+}
+
+// The same with the default resolutions (those of the plane in (a, b)).
+template <class I, class F>
+bool verify_plane_box(const F& f, const plane_box<I>& x, double eta) {
+  plane_bnb_options o;
+  o.eta = eta;
+  return verify_plane_box(f, x, o);
 }
 
 }  // namespace detail

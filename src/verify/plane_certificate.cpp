@@ -40,6 +40,12 @@ void set_plane_set(plane_options& o, const std::string& eta, const std::string& 
   o.b_max = o.b_infinite ? std::max(o.b_min, large_b_plane_from) : enclosed(b_max, "b_max", 1e-12, 1e6).upper();
 }
 
+bool plane_set_valid(const plane_options& o) {
+  const bool eta = o.eta >= 0x1p-41 && o.eta <= 0.5, b_min = o.b_min >= 1e-13 && o.b_min <= 1e6;
+  const bool b_max = o.b_infinite ? o.b_max == std::max(o.b_min, large_b_plane_from) : (o.b_min < o.b_max && o.b_max <= 1.0000001e6);
+  return eta && b_min && b_max;
+}
+
 plane_rectangle plane_rectangle_of(int region, double b_min, double b_max) {
   const idouble pi = constant_pi<idouble>();
   const idouble strip_lo = idouble(region - 1) * pi / idouble(2), strip_hi = idouble(region) * pi / idouble(2);

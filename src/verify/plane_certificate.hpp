@@ -42,6 +42,10 @@ struct plane_options {
 // up): the certified set contains the one asked for.  b_max "inf" (or "infinity") sets b_infinite.
 void set_plane_set(plane_options& o, const std::string& eta, const std::string& b_min, const std::string& b_max);
 
+// Whether a set read back is one set_plane_set can make: eta in [2^-41, 0.5], b_min in [1e-13, 1e6], and
+// b_min < b_max <= 1.0000001e6 unless b_infinite (the decimal limits, with room for their rounding).
+bool plane_set_valid(const plane_options& o);
+
 // Whether the set has boxes in (a, b): b_min < b_max (false only for b_infinite with b_min >= 20).
 inline bool plane_has_boxes(const plane_options& o) { return o.b_min < o.b_max; }
 
