@@ -50,18 +50,21 @@ void require_tile_range(const plane_result& r, const plane_rectangle& R) {
 }
 
 // The counts by kind, the number of chains and the verdict, each with its own message.
+// The counts by kind of one part (the boxes in (a, b), or the large-b chart's, named by `part`).
+void require_counts(const json::value& part_doc, const std::array<long, 6>& count, const std::string& part) {
+  const json::value& counts = need(part_doc, "boxes");
+  for (size_t k = 0; k < count.size(); ++k)
+    if (need_integer(counts, plane_kind_text(static_cast<plane_kind>(k))) != count[k])
+      fail(check_item::verdict, part + "count of " + plane_kind_text(static_cast<plane_kind>(k)) + " boxes differs");
+}
+
 void require_tally(const json::value& doc, const plane_result& r) {
-  const json::value& counts = need(doc, "boxes");
-  for (size_t k = 0; k < r.count.size(); ++k)
-    if (need_integer(counts, plane_kind_text(static_cast<plane_kind>(k))) != r.count[k]) fail(check_item::verdict, std::string("the count of ") + plane_kind_text(static_cast<plane_kind>(k)) + " boxes differs");
+  require_counts(doc, r.count, "the ");
   if (static_cast<size_t>(need_array(doc, "chains").size()) != r.chains.size()) fail(check_item::verdict, "the number of delta = 0 chains differs");
   if (need_string(doc, "verdict") != (r.certified ? "certified" : "undecided")) fail(check_item::verdict, "the plane's verdict computed again differs");
   if (r.large_b) {
     const json::value& lb = need(doc, "large_b");
-    const json::value& counts = need(lb, "boxes");
-    for (size_t k = 0; k < r.large_b->count.size(); ++k)
-      if (need_integer(counts, plane_kind_text(static_cast<plane_kind>(k))) != r.large_b->count[k])
-        fail(check_item::verdict, std::string("the large-b chart's count of ") + plane_kind_text(static_cast<plane_kind>(k)) + " boxes differs");
+    require_counts(lb, r.large_b->count, "the large-b chart's ");
     if (need_string(lb, "verdict") != (r.large_b->certified ? "certified" : "undecided")) fail(check_item::verdict, "the large-b chart's verdict computed again differs");
   }
 }

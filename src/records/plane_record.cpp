@@ -72,12 +72,17 @@ json::value chart_chains_json(const std::vector<plane_chain>& chains) {
   return out;
 }
 
+// Counts and areas (rounded up) by kind, added to the objects given.
+void by_kind(const std::array<long, 6>& count, const std::array<double, 6>& areas, json::object& counts, json::object& area) {
+  for (size_t k = 0; k < count.size(); ++k) {
+    counts.emplace_back(plane_kind_text(static_cast<plane_kind>(k)), count[k]);
+    area.emplace_back(plane_kind_text(static_cast<plane_kind>(k)), up(areas[k]));
+  }
+}
+
 json::value large_b_json(const plane_large_b& c, bool with_list) {
   json::object counts, area;
-  for (size_t k = 0; k < c.count.size(); ++k) {
-    counts.emplace_back(plane_kind_text(static_cast<plane_kind>(k)), c.count[k]);
-    area.emplace_back(plane_kind_text(static_cast<plane_kind>(k)), up(c.area[k]));
-  }
+  by_kind(c.count, c.area, counts, area);
   json::object out{
       {"b_from", down(c.chart.b_from)},
       {"b_from_exact", exact_hex(mp_real(c.chart.b_from))},
@@ -112,10 +117,7 @@ const char* plane_chart_method_text() { return chart_method_text; }
 json::value plane_json(const plane_result& r, bool with_list) {
   const plane_options& o = r.options;
   json::object counts, area{{"certified_stable", up(r.area[static_cast<size_t>(plane_kind::stable)])}};  // the stable boxes' area
-  for (size_t k = 0; k < r.count.size(); ++k) {
-    counts.emplace_back(plane_kind_text(static_cast<plane_kind>(k)), r.count[k]);
-    area.emplace_back(plane_kind_text(static_cast<plane_kind>(k)), up(r.area[k]));
-  }
+  by_kind(r.count, r.area, counts, area);
   json::array chains;
   for (const auto& c : r.chains)
     chains.push_back(json::object{{"boxes", static_cast<long>(c.boxes)}, {"a", json::object{{"lo", down(c.a_lo)}, {"hi", up(c.a_hi)}}}, {"graph", c.graph},
