@@ -73,7 +73,7 @@ configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/diskcert_version
 #   verify     : verify/ (what a certificate states, and the proof of each of its items), records/ (the
 #                JSON records of derived parts), derivation/, proof/ (claims and their judgement)
 #   check      : check/, the checker: links foundation, model and verify, and no search or writer
-#   search     : certify/, plane/, diagram/, dashed/ (the searches that find what certificates state)
+#   search     : certify/, plane/, diagram/, dashed/, regions/ (the searches that find what certificates state)
 #   report     : report/ (every writer: certificates, claim reports, pages, figures)
 #   programs   : cli/ (and mpi/), which parse, call and print
 add_library(diskcert_foundation STATIC
@@ -110,6 +110,7 @@ add_library(diskcert_verify STATIC
   src/records/provenance.cpp
   src/records/dashed_record.cpp
   src/records/plane_record.cpp
+  src/records/regions_record.cpp
   src/derivation/check_derivation.cpp
   src/proof/claim.cpp
   src/proof/claim_limits.cpp)
@@ -123,6 +124,7 @@ add_library(diskcert_check STATIC
   src/check/check_plane.cpp
   src/check/check_diagram.cpp
   src/check/check_dashed.cpp
+  src/check/check_regions.cpp
   src/check/derived.cpp
   src/check/plane_reader.cpp)
 target_link_libraries(diskcert_check PUBLIC diskcert_verify)
@@ -133,7 +135,8 @@ add_library(diskcert_search STATIC
   src/plane/merge.cpp
   src/diagram/trace.cpp
   src/diagram/diagram.cpp
-  src/dashed/dashed.cpp)
+  src/dashed/dashed.cpp
+  src/regions/regions.cpp)
 target_link_libraries(diskcert_search PUBLIC diskcert_verify)
 
 add_library(diskcert_report STATIC
@@ -145,6 +148,7 @@ add_library(diskcert_report STATIC
   src/report/svg_plot.cpp
   src/report/plane_report.cpp
   src/report/dashed_report.cpp
+  src/report/regions_report.cpp
   src/report/derivation_report.cpp
   src/report/diagram_report.cpp
   src/report/simulation_report.cpp)
@@ -165,6 +169,7 @@ add_library(diskcert_cli STATIC
   src/cli/derive.cpp
   src/cli/diagram.cpp
   src/cli/dashed.cpp
+  src/cli/regions.cpp
   src/cli/physical.cpp
   src/cli/simulate.cpp
   src/cli/plane.cpp

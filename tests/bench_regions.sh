@@ -1,63 +1,107 @@
 #!/usr/bin/env bash
-# The whole resonance curve of regions 1-10, b in (0, HI], certified as whole processes:
-#   bash tests/bench_regions.sh [--repeat N] [--out FILE] [--hi HI] [REGION...]
-# (default regions 1..10, HI = inf, data/benchmarks/regions.md).  Each run is `diskcert certify --region L
-# --range 0,HI --threads 2 --higher-order`: the small-b tail, the paper route's boxes to b = 20, then (HI =
-# inf) the large-b tail in eps = 1/(ab) or (HI finite) the map route's boxes; the table gives the verdict,
-# the boxes, the number of sections, the section's certified ends (10 digits, rounded outward), the
-# sixth-order verdict at each end, the large-b tail's least margin and the median wall time.
+# The resonance curves of many regions, each on b in (0, inf), certified and rechecked as whole processes,
+# compared with the law of l -> infinity (doc/regions.md), and the cost of a region as l grows:
+#   bash tests/bench_regions.sh [--to L] [--dashed-to D] [--cost "L1 L2 ..."] [--out FILE]
+# (defaults: regions 1..50, dashed curves of regions 1..3, cost rows 100 200 400,
+# data/benchmarks/regions.md with regions.csv and regions.svg beside it).
+#   1. diskcert regions --from 1 --to L --threads 2 --out DIR, then diskcert check on its certificate;
+#   2. diskcert regions --from 1 --to D --dashed (the dashed curves and their special points);
+#   3. one region at a time for each cost row, and the quadrature's node evaluations of one evaluation
+#      there (eval --format json, proof.quadrature.node_evaluations).
 set -euo pipefail
-repeat=1
+to=50
+dashed_to=3
+cost="100 200 400"
 out=data/benchmarks/regions.md
-hi=inf
-regions=()
-usage="usage: bash tests/bench_regions.sh [--repeat N] [--out FILE] [--hi HI] [REGION...]"
-. "$(dirname "$0")/bench_lib.sh"
-rest=()
+usage="usage: bash tests/bench_regions.sh [--to L] [--dashed-to D] [--cost \"L1 L2 ...\"] [--out FILE]"
 while [ $# -gt 0 ]; do
   case "$1" in
-    --repeat|--out) rest+=("$1" "$2"); shift 2 ;;
-    --hi) hi="$2"; shift 2 ;;
-    [0-9]*) regions+=("$1"); shift ;;
+    --to) to="$2"; shift 2 ;;
+    --dashed-to) dashed_to="$2"; shift 2 ;;
+    --cost) cost="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
     *) echo "$usage" >&2; exit 2 ;;
   esac
 done
-bench_args "${rest[@]+"${rest[@]}"}"
-[ ${#regions[@]} -gt 0 ] || regions=(1 2 3 4 5 6 7 8 9 10)
 cd "$(dirname "$0")/.."
+. tests/bench_lib.sh
 bin=./build/diskcert
 [ -x "$bin" ] || { echo "build first: cmake -S . -B build && cmake --build build -j2" >&2; exit 2; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+timed() {  # timed FILE CMD...: runs CMD, its output into FILE, and prints its wall seconds (exit code kept in $rc)
+  local f="$1" t0
+  shift
+  t0=$EPOCHREALTIME
+  rc=0
+  "$@" > "$f" || rc=$?
+  awk -v a="$t0" -v b="$EPOCHREALTIME" 'BEGIN {printf "%.1f", b - a}'
+}
+t_all=$(timed "$work/all.txt" "$bin" regions --from 1 --to "$to" --threads 2 --out "$work/all")
+rc_all=$rc
+t_check=$(timed "$work/check.txt" "$bin" check "$work/all/regions_1-$to.json" --threads 2)
+rc_check=$rc
+t_dashed=$(timed "$work/dashed.md" "$bin" regions --from 1 --to "$dashed_to" --dashed --threads 2 --digits 8 --format md)
+csv="$work/all/regions_1-$to.csv"
+# the law (doc/regions.md, section 3) and l^3 times the residual of its two terms, from the CSV's brackets
+law_rows() {
+  awk -F, 'NR > 1 {
+    pi = atan2(0, -1); th = atan2(0.5, 1) / 2
+    cL = (8 * th - 64 / 25) / pi^2; cR = (8 * th - 82 / 45) / pi^2; C = 4 * (16 / 25 - 41 / 90) / pi^2
+    l = $1; L = ($5 + $6) / 2; R = ($7 + $8) / 2
+    printf "| %d | %s | %d | %s, %s | %s, %s | %s, %s | %.5f | %.5f | %.5f | %.5f | %s / %s | %s |\n", l,
+      ($3 == "true" ? "certified" : "NOT certified"), $4, $5, $6, $7, $8, $9, $10, l * L, l * R,
+      l^3 * (L - 4 / (pi * l) - cL / l^2), l^3 * ((R - L) - C / l^2), $13, $14, $16
+  }' "$1"
+}
 {
-  if [ "$hi" = inf ]; then span="(0, inf)"; else span="(0, $hi]"; fi
-  echo "# The whole resonance curve of each region, b in $span"
+  echo "# The resonance curves of regions 1-$to, each on b in (0, inf)"
   echo
   echo "Machine: $(machine_line "$bin")."
-  echo "Command: \`diskcert certify --region L --range 0,$hi --threads 2 --digits 10 --higher-order\`, $repeat run(s) each, median wall time."
-  echo "Ends: brackets of the certified zeros of delta + rho (left) and delta - rho (right), existence and uniqueness proved."
   echo
-  echo "Sixth-order verdicts at the ends: Delta6 over each end's bracket (doc/higher-order.md)."
+  echo "Command: \`diskcert regions --from 1 --to $to --threads 2 --out DIR\`, one whole process: $t_all s (exit $rc_all)."
+  echo "Recheck: \`diskcert check DIR/regions_1-$to.json --threads 2\`: $t_check s (exit $rc_check): $(tail -1 "$work/check.txt")"
   echo
-  echo "Large-b tail (HI = inf): [20, inf) in eps = 1/(ab), its least margin delta/(ab)^2 - rho/(ab)^2 over the cover of [0, eps(20)] (doc/tails.md, section 3)."
+  grep '^totals' "$work/all.txt" | sed 's/^totals: /Totals: /'
   echo
-  echo "| region | whole curve | boxes | sections | left end | right end | delta = 0 crossing | sixth order: left / right | large-b tail margin | s |"
-  echo "|---|---|---|---|---|---|---|---|---|---|"
-} > "$work/table.md"
-for l in "${regions[@]}"; do
-  times=()
-  for _ in $(seq "$repeat"); do
-    t0=$EPOCHREALTIME
-    "$bin" certify --region "$l" --range "0,$hi" --threads 2 --digits 10 --higher-order > "$work/out.txt"
-    times+=("$(awk -v a="$t0" -v b="$EPOCHREALTIME" 'BEGIN {print b - a}')")
+  echo "Each row: region l's whole curve (0, inf) as \`certify --range 0,inf --higher-order\` certifies it, the boxes by the"
+  echo "exact impact map from b = 4/l on (doc/regions.md, section 2). Ends: the brackets of the zeros of delta + rho (left)"
+  echo "and delta - rho (right), width <= 1e-30, existence and uniqueness proved (the CSV and JSON carry every digit; here"
+  echo "their first 17). The law (doc/regions.md, section 3): b = 4/(pi l) + c/l^2 + O(1/l^3), c_L = (8 theta - 64/25)/pi^2,"
+  echo "width = C/l^2 + O(1/l^3), C = 4 (16/25 - 41/90)/pi^2, theta = atan(1/2)/2; the columns l^3 res. are l^3 times"
+  echo "(b_L - 4/(pi l) - c_L/l^2) and (width - C/l^2), from the brackets' centres (rounded to nearest: an illustration)."
+  echo
+  echo "| l | whole curve | sections | b_L | b_R | delta = 0 | l b_L | l b_R | l^3 res. b_L | l^3 res. width | sixth order: left / right | s |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+  law_rows "$csv" | awk -F'|' 'BEGIN {OFS = "|"} {for (i = 5; i <= 7; ++i) { split($i, e, ", "); $i = " " substr(e[1], 2, 19) ", " substr(e[2], 1, 19) " " }; print}'
+  echo
+  echo "![b_L, b_R and the width against l](regions.svg)"
+  echo
+  echo "## The cost as l grows"
+  echo
+  echo "One region per whole process (\`diskcert regions --from L --to L --threads 2\`); node evaluations of the paper"
+  echo "route's quadrature in one evaluation at b = 4/(pi L) (\`eval --region L --b B --format json\`). Seconds: in the run above"
+  echo "for l <= $to (per region, in-process), one whole process beyond."
+  echo
+  echo "| l | whole curve | sections | left / right (sixth order) | quadrature node evaluations | s |"
+  echo "|---|---|---|---|---|---|"
+  for l in 1 10 50 $cost; do
+    b=$(awk -v l="$l" 'BEGIN {printf "%.10g", 4 / (atan2(0, -1) * l)}')
+    nodes=$("$bin" eval --region "$l" --b "$b" --format json | grep -o '"node_evaluations": *[0-9]*' | grep -o '[0-9]*$')
+    if [ "$l" -le "$to" ]; then
+      row=$(awk -F, -v l="$l" '$1 == l {print ($3 == "true" ? "certified" : "NOT certified") " | " $4 " | " $13 " / " $14 " | NODES | " $16}' "$csv")
+    else
+      s=$(timed "$work/cost.csv" "$bin" regions --from "$l" --to "$l" --threads 2 --format csv)
+      row=$(awk -F, -v s="$s" 'NR == 2 {print ($3 == "true" ? "certified" : "NOT certified") " | " $4 " | " $13 " / " $14 " | NODES | " s}' "$work/cost.csv")
+    fi
+    echo "| $l | ${row/NODES/$nodes} |"
   done
-  t=$(printf '%s\n' "${times[@]}" | median)
-  verdict=$(sed -n 's/^whole curve on b in [^:]*: \([a-z ]*\) (\([0-9]*\) boxes.*/\1|\2/p' "$work/out.txt")
-  end_of() { sed -n "s/^  $1 *b in \(.*\)  exists.*/\1/p" "$work/out.txt" | tr '\n' ' '; }
-  sixth_of() { sed -n "s/^sixth-order test at the $1 end near [^:]*: \([a-z]*\) .*/\1/p" "$work/out.txt" | tr '\n' ' '; }
-  sections=$(grep -c "^  left end " "$work/out.txt" || true)
-  margin=$(sed -n 's/^  large-b tail .*, margin \[\([^,]*\),.*/\1/p' "$work/out.txt")
-  echo "| $l | ${verdict%%|*} | ${verdict##*|} | $sections | $(end_of 'left end') | $(end_of 'right end') | $(end_of 'delta = 0') | $(sixth_of left)/ $(sixth_of right)| ${margin:--} | $t |" >> "$work/table.md"
-done
+  echo
+  echo "## The dashed curves of regions 1-$dashed_to (\`diskcert regions --from 1 --to $dashed_to --dashed\`: $t_dashed s)"
+  echo
+  sed -n '/^| region/,$p' "$work/dashed.md"
+} > "$work/table.md"
 cp "$work/table.md" "$out"
+cp "$csv" "$(dirname "$out")/regions.csv"
+cp "$work/all/regions_1-$to.svg" "$(dirname "$out")/regions.svg"
 cat "$out"

@@ -5,10 +5,10 @@
 # can form, and the link graph of the CMake targets (one per group of folders) is the include graph.
 # The checker (check/) may in addition include no search header: not roots/branch_and_bound.hpp nor
 # roots/root_refine.hpp (the searches of the generic layer), and by its place no certify/, plane/,
-# diagram/, dashed/, report/ or cli/ header.
+# diagram/, dashed/, regions/, report/ or cli/ header.
 cmake_minimum_required(VERSION 3.18)
 set(order interval json util autodiff quadrature roots model map verify records derivation proof check
-          certify plane diagram dashed report cli mpi)
+          certify plane diagram dashed regions report cli mpi)
 set(check_forbidden roots/branch_and_bound.hpp roots/root_refine.hpp)
 
 if(NOT SRC)

@@ -73,7 +73,7 @@ BOOST_AUTO_TEST_CASE(the_validator_refuses_what_the_schema_does_not_allow) {
 }
 
 BOOST_AUTO_TEST_CASE(a_schema_is_published_for_every_kind) {
-  for (const char* kind : {"certify", "claim-report", "dashed", "derivation", "diagram", "evaluation", "index", "physical", "plane"}) {
+  for (const char* kind : {"certify", "claim-report", "dashed", "derivation", "diagram", "evaluation", "index", "physical", "plane", "regions"}) {
     const json::value& s = schema(kind);
     BOOST_TEST(s.peek("$schema") != nullptr, kind);
     BOOST_TEST(*s.peek("type")->as_string() == "object", kind);
@@ -90,6 +90,8 @@ BOOST_AUTO_TEST_CASE(fresh_certificates_of_every_kind_conform) {
   conforms(output_of({"physical", "--radius", "0.05", "--spin", "20", "--axis", "vertical", "--height", "0.01", "--format", "json"}), "physical", "physical");
   conforms(output_of({"certify", "--region", "1", "--range", "0,20", "--format", "json"}), "certify", "certify, whole curve");
   conforms(output_of({"certify", "--region", "2", "--endpoints-only", "--format", "json"}), "certify", "certify, brackets only");
+  conforms(output_of({"certify", "--region", "1", "--range", "0,20", "--map-boxes-from", "2", "--format", "json"}), "certify", "certify --map-boxes-from");
+  conforms(output_of({"regions", "--from", "1", "--to", "2", "--format", "json"}), "regions", "regions");
   conforms(output_of({"derive", "--format", "json"}), "derivation", "derive");
   conforms(output_of({"dashed", "--region", "1", "--b-max", "1.5", "--cells", "4", "--format", "json"}), "dashed", "dashed");
   const std::string dir = testing_support::temp_dir("schemas_plane");

@@ -27,6 +27,8 @@ def kind_of(path, doc):
         return "diagram"
     if doc.get("certificate") == "dashed":
         return "dashed"
+    if doc.get("certificate") == "regions":
+        return "regions"
     if "set_exact" in doc and "rectangle" in doc:
         return "plane"  # with its box list (box_list) in a certificate file, without it on standard output
     if "inputs" in doc and "mapping" in doc and "evaluation" in doc:

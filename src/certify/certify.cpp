@@ -314,6 +314,7 @@ certify_result certify_region(const certify_options& opts) {
   res.roots.resize(boxes.size());
   res.witnesses = opts.witnesses;
   res.higher_order = opts.higher_order;
+  res.map_boxes_from = opts.map_boxes_from;
   parallel_for(boxes.size(), opts.threads, [&](size_t bi) {
     certified_root& cr = res.roots[bi];
     cr = refine_zero(l, boxes[bi], opts, res.start_bits, res.cap_bits, say);

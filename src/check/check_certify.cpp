@@ -238,13 +238,26 @@ bool box_gives(int l, const box_record& r) {
   return box_gives<I>(curve_box_functions<I>(l, 24), r);
 }
 
-void check_box_signs(int l, const std::vector<box_record>& boxes, const check_options& opts) {
+// Where the boxes change route: map_boxes_from_exact, a double > 0 or "inf" (absent: the default, b = 20).
+double read_map_boxes_from(const json::value& c) {
+  const json::value* m = c.find("map_boxes_from_exact");
+  if (!m) return map_boxes_from_default;
+  const std::string t = need_string(c, "map_boxes_from_exact");
+  if (t == "inf") return std::numeric_limits<double>::infinity();
+  const mp_real x = exact_of(t, "map_boxes_from_exact");
+  const double d = mpfr_get_d(x.get(), MPFR_RNDN);
+  if (mpfr_cmp_d(x.get(), d) != 0 || !(d > 0) || d == map_boxes_from_default)
+    fail(check_item::format, "map_boxes_from_exact must be a double > 0 other than the default 20 (which is written by leaving it out)");
+  return d;
+}
+
+void check_box_signs(int l, const std::vector<box_record>& boxes, double map_from, const check_options& opts) {
   for (const auto& b : boxes) {  // the box evaluated must be exactly the recorded one
     if (mpfr_min_prec(b.lo.get()) > b.bits || mpfr_min_prec(b.hi.get()) > b.bits || !(b.lo < b.hi))
       fail(check_item::box, "a box end is not representable in the box's recorded arithmetic (" + std::to_string(b.bits) + " bits)");
-    // the claims' limits say which numbers rest on which route: the map route decides boxes above b = 20 only
-    if (b.route == box_route::map && b.lo < mp_real(map_boxes_from_default))
-      fail(check_item::box, "a box below b = " + decimal_down(mp_real(map_boxes_from_default), 3) + " decided by the map route, which the search uses above it only");
+    // the certificate says where the map route starts (the claims' limits: at b = 20); no map-route box below it
+    if (b.route == box_route::map && b.lo < mp_real(map_from))
+      fail(check_item::box, "a box below b = " + decimal_down(mp_real(map_from), 3) + " decided by the map route, which the search uses above it only");
   }
   std::vector<char> good(boxes.size(), 0);
   parallel_for(boxes.size(), opts.threads, [&](size_t i) {
@@ -294,7 +307,8 @@ void check_boxes(int l, const json::value& c, certify_result& r, const check_opt
   const json::value& bx = need(c, "boxes");
   std::vector<box_record> boxes;
   for (const auto& b : need_array(bx, "list")) boxes.push_back(read_box(b));
-  check_box_signs(l, boxes, opts);
+  r.map_boxes_from = r.whole_curve ? read_map_boxes_from(c) : map_boxes_from_default;
+  check_box_signs(l, boxes, r.map_boxes_from, opts);
   items += static_cast<int>(boxes.size());
   for (const auto& b : boxes) {
     decided_box d;

@@ -28,6 +28,23 @@
 namespace diskcert {
 using namespace check_detail;
 
+// The published values file of the check (never the certificate's own list); a file that cannot be
+// read fails the published item.
+std::vector<published_endpoint> check_detail::published_values_of(const check_options& opts) {
+  try {
+    return read_published(opts.published_file);
+  } catch (const std::invalid_argument& x) {
+    fail(check_item::published, std::string("the published values file: ") + x.what());
+  }
+}
+
+// A certify certificate on its own compares the published values of the file for its region.
+certify_expectation check_detail::bare_certify_expectation(const check_options& opts) {
+  certify_expectation e;
+  e.published = published_values_of(opts);
+  return e;
+}
+
 namespace {
 
 // ---- derivations -----------------------------------------------------------------------------
@@ -75,22 +92,6 @@ derivation_result check_derivation_doc(const json::value& d, const derivation_op
 
 bool is_derivation_certificate(const json::value& c) { return c.has("checks") && c.has("v_samples"); }
 
-// The published values file of the check (never the certificate's own list); a file that cannot be
-// read fails the published item.
-std::vector<published_endpoint> published_values_of(const check_options& opts) {
-  try {
-    return read_published(opts.published_file);
-  } catch (const std::invalid_argument& x) {
-    fail(check_item::published, std::string("the published values file: ") + x.what());
-  }
-}
-
-// A certify certificate on its own compares the published values of the file for its region.
-certify_expectation bare_certify_expectation(const check_options& opts) {
-  certify_expectation e;
-  e.published = published_values_of(opts);
-  return e;
-}
 
 // The certificate of a certify claim, rechecked against what the claim and the published values file
 // expect (once per run for claims sharing it: the cache is keyed by its text and that expectation).
@@ -109,6 +110,9 @@ certify_result checked_certify(const json::value& cert, const claim& cl, const c
     }
   }
   auto rp = std::make_shared<const certify_result>(check_certify(cert, e, opts, items));
+  // the claims' limits say the map route decides boxes above b = 20 only (proof/claim_limits.cpp)
+  if (rp->map_boxes_from != map_boxes_from_default)
+    fail(check_item::box, "the claim's certificate changes route at b = " + decimal_down(mp_real(rp->map_boxes_from), 6) + ", not at 20 as the claim's limits state");
   if (opts.cache) opts.cache->emplace(key, rp);
   return *rp;
 }
@@ -200,6 +204,7 @@ certificate_kind check_detail::kind_of(const json::value& doc) {
   if (is_diagram_certificate(doc)) return certificate_kind::diagram;
   if (is_plane_certificate(doc)) return certificate_kind::plane;
   if (is_dashed_certificate(doc)) return certificate_kind::dashed;
+  if (is_regions_certificate(doc)) return certificate_kind::regions;
   if (is_physical_certificate(doc)) return certificate_kind::physical;
   if (is_evaluation_certificate(doc)) return certificate_kind::evaluation;
   return certificate_kind::none;
@@ -264,10 +269,11 @@ check_result check_document(const json::value& doc, const check_options& opts) {
       case certificate_kind::diagram: check_diagram(doc, opts, res.items); break;
       case certificate_kind::plane: check_plane(doc, opts, res.items); break;
       case certificate_kind::dashed: check_dashed(doc, opts, res.items); break;
+      case certificate_kind::regions: check_regions(doc, opts, res.items); break;
       case certificate_kind::physical: check_physical(doc, res.items); break;
       case certificate_kind::evaluation: check_evaluation(doc, res.items); break;
       case certificate_kind::none:
-        fail(check_item::not_a_certificate, "not a certificate diskcert writes (a claim report, certify, derive, eval, physical, diagram, plane or dashed JSON)");
+        fail(check_item::not_a_certificate, "not a certificate diskcert writes (a claim report, certify, derive, eval, physical, diagram, plane, dashed or regions JSON)");
     }
     if (reads_strictly(kind)) refuse_unread(doc, "");
   } catch (const failure& f) {

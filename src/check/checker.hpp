@@ -42,8 +42,12 @@
 //   dashed certificates (check_dashed.cpp): the chain as a diagram's (of kind delta_zero), every special
 //     point's box proved again and its record derived from the proof, every chain box's tree walked and
 //     each node tested again and its record derived from the test, the counts and verdict_along_curve
-//     recomputed.
-// Eval, physical, plane, dashed and diagram certificates are read strictly (reads_strictly): a field
+//     recomputed;
+//   regions certificates (check_regions.cpp): every row's certify certificate rechecked as above (a whole
+//     curve on (0, inf) with the sixth-order test, of the row's region) and its dashed certificate, if
+//     any, as above; each row and the totals derived from them (records/regions_record.hpp); the rows
+//     are exactly the regions that from, to and tile give, in order.
+// Eval, physical, plane, dashed, regions and diagram certificates are read strictly (reads_strictly): a field
 // the checker never read fails (unchecked_field); provenance (software, run, timings, seconds) is
 // carried unchecked.
 // The first item that fails ends the check and is named in the result.

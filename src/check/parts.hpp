@@ -17,7 +17,7 @@ enum class chain_kind;
 
 namespace diskcert::check_detail {
 
-enum class certificate_kind { none, claim_report, derivation, certify, diagram, plane, dashed, physical, evaluation };
+enum class certificate_kind { none, claim_report, derivation, certify, diagram, plane, dashed, regions, physical, evaluation };
 certificate_kind kind_of(const json::value& doc);  // by the keys that tell the kinds apart (not marked read)
 bool reads_strictly(certificate_kind k);
 
@@ -26,6 +26,7 @@ bool is_physical_certificate(const json::value& doc);
 bool is_diagram_certificate(const json::value& doc);
 bool is_plane_certificate(const json::value& doc);
 bool is_dashed_certificate(const json::value& doc);
+bool is_regions_certificate(const json::value& doc);
 
 void check_evaluation(const json::value& doc, int& items);  // check_eval.cpp
 void check_physical(const json::value& doc, int& items);    // check_eval.cpp
@@ -38,6 +39,9 @@ json::value read_box_list_file(const json::value& cert, const check_options& opt
 // A dashed-curve certificate (check_dashed.cpp): its chain, every node of every chain box's tree and every
 // special point recomputed, the counts and the verdict.
 void check_dashed(const json::value& doc, const check_options& opts, int& items);
+// A regions certificate (check_regions.cpp): every row's certify and dashed certificate rechecked, the
+// rows and totals derived, the set of regions the one its from, to and tile give.
+void check_regions(const json::value& doc, const check_options& opts, int& items);
 // A chain {kind, guarantee, boxes (exact ends), gaps} of region l whose kind k is derived from where it
 // stands (a dashed certificate's chain is of kind delta_zero; a diagram region's chains are border,
 // resonance, delta_zero in that order): the recorded kind and guarantee must be k's, every box has
@@ -54,6 +58,10 @@ struct certify_expectation {
   std::optional<bool> higher_order;
 };
 certify_result check_certify(const json::value& c, const certify_expectation& e, const check_options& opts, int& items);  // check_certify.cpp
+// The published values of the check's file (a file that cannot be read fails the published item), and
+// what a certify certificate on its own is checked against: those values for its region (checker.cpp).
+std::vector<published_endpoint> published_values_of(const check_options& opts);
+certify_expectation bare_certify_expectation(const check_options& opts);
 // One zero of a certify certificate: re-proved whatever the file says (check_certify.cpp); `bracket`
 // receives its decimal bracket as printed.
 struct zero_check_args {

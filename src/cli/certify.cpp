@@ -33,6 +33,11 @@ certify_options parse_certify_options(const option_map& o) {
   if (o.has("endpoints-only")) c.whole_curve = false;
   if (choice_option(o, "large-b-route", std::array{box_route::map, box_route::paper}, box_route_text, box_route::map) == box_route::paper)
     c.map_boxes_from = std::numeric_limits<double>::infinity();
+  if (o.has("map-boxes-from")) {
+    if (o.has("large-b-route")) throw usage_error("give --map-boxes-from B or --large-b-route, not both");
+    // a choice of route, not a bound: the double nearest B (the certificate records it exactly)
+    c.map_boxes_from = parse_decimal(*o.get("map-boxes-from"), 0, 1e300, "--map-boxes-from");
+  }
   c.higher_order = o.has("higher-order");
   if (o.has("witness")) {
     const auto w = witness_of(*o.get("witness"));
@@ -57,7 +62,7 @@ int certify_exit_code(const certify_result& r) { return r.whole_curve && !r.whol
 }  // namespace
 
 int cmd_certify(const std::vector<std::string>& args, std::ostream& out) {
-  const option_map o(args, {{"region", true}, {"width", true}, {"format", true}, {"range", true}, {"endpoints-only", false}, {"published", true}, {"threads", true}, {"tol", true}, {"digits", true}, {"witness", true}, {"higher-order", false}, {"large-b-route", true}});
+  const option_map o(args, {{"region", true}, {"width", true}, {"format", true}, {"range", true}, {"endpoints-only", false}, {"published", true}, {"threads", true}, {"tol", true}, {"digits", true}, {"witness", true}, {"higher-order", false}, {"large-b-route", true}, {"map-boxes-from", true}});
   apply_digits(o);
   const output_format format = format_option(o, std::array{output_format::json, output_format::md, output_format::text}, output_format::text);
   certify_options c = parse_certify_options(o);

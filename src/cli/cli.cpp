@@ -100,6 +100,8 @@ const std::vector<help_entry>& command_help() {
        "                      large-b tail [max(LO, 20), inf) by the scaled map in eps = 1/(ab) (doc/tails.md)\n"
        "  --large-b-route R   who decides the boxes above b = 20: map (default; the exact impact map's normal form over\n"
        "                      each box, signs only) or paper (the paper route's centred forms, slow beyond b ~ 1000)\n"
+       "  --map-boxes-from B  the map route decides the boxes from b = B on (the double nearest B; default 20): far\n"
+       "                      cheaper than the paper route beyond the sections, whose zeros must lie below B\n"
        "  --width W           width of every certified zero's bracket, 1e-300 < W < 1 (default 1e-30)\n"
        "  --tol T             the same as --width 2T\n"
        "  --endpoints-only    only brackets around the published values (no whole-curve check)\n"
@@ -146,7 +148,8 @@ const std::vector<help_entry>& command_help() {
        "  the plane of region L certified box by box on S = {|A| <= 1 - eta, b_min <= b <= b_max}: each box outside S,\n"
        "  stable (delta != 0), resonance (delta != 0, A = 0 may meet it), zero_curve (one zero of delta on each vertical\n"
        "  line), excluded (meets the boundary of S) or undecided; double intervals\n"
-       "  --region L          1..1000 (this release)\n"
+       "  --region L          1..1000 (this release; not 1..100000 as certify: a plane's boxes cost quadrature nodes in\n"
+       "                      proportion to l, region 1 with the defaults takes minutes, and beyond 1000 it is not measured)\n"
        "  --eta E             default 1e-3\n"
        "  --b-min B, --b-max B  default 1e-3 and 20\n"
        "  --max-boxes N       work limit, boxes evaluated per column (default 4000000)\n"
@@ -184,19 +187,43 @@ const std::vector<help_entry>& command_help() {
       {"diagram", "the paper's Fig. 3 redrawn from certified box chains",
        "diskcert diagram [options]\n"
        "  Fig. 3 from certified box chains: diagram.svg (+ diagram.png with rsvg-convert), diagram_boxes.csv, diagram.md\n"
-       "  --regions L         regions 1..L drawn, L <= 12 (the figure's scale; default 3)\n"
+       "  --regions L         regions 1..L drawn, L <= 12 (the figure's scale: beyond, the regions are thinner than a\n"
+       "                      line; default 3)\n"
        "  --b-max B           0.1 < B <= 20 (default 2.5)\n"
        "  --cells N           a-cells per curve, 4..4096 (default 160)\n"
        "  --out DIR           default reports\n"
        "  --threads N         1..256 (default: every core)\n"
        "  --plane DIR         shade the stable boxes of every plane certificate in DIR (a plane claim's NAME.boxes.json,\n"
        "                      plane --out's plane_regionL.json; tiles are left to their merged certificate)\n"},
+      {"regions", "the resonance curves of regions L1..L2, each on b in (0, inf): a table of certificates",
+       "diskcert regions --from L1 --to L2 [options] | diskcert regions merge DIR [--format F] [--threads N]\n"
+       "  for each region L of L1..L2, its resonance curve on the whole of b in (0, inf) as certify --range 0,inf\n"
+       "  --higher-order certifies it (the boxes by the map route from b = 4/L on): the sections, their ends (existence and\n"
+       "  uniqueness), the delta = 0 crossing, the sixth-order verdict at each end; one regions certificate holding\n"
+       "  every region's certificates, whose rows diskcert check derives again\n"
+       "  --from L1 --to L2   1 <= L1 <= L2 <= 100000\n"
+       "  --width W           width of every certified zero's bracket, 1e-300 < W < 1 (default 1e-30)\n"
+       "  --dashed            also follow each region's dashed curve delta = 0 with its special points (dashed; regions\n"
+       "                      1-12, the dashed curves this release follows)\n"
+       "  --threads N         1..256 (default: every core; the certificate does not depend on it)\n"
+       "  --tiles N --tile I  tile I (0..N-1) alone: regions L1+I, L1+I+N, ..., into DIR/regions_L1-L2_tileIofN.json\n"
+       "                      (needs --out); regions merge DIR rechecks a complete set of tiles and merges them\n"
+       "  --out DIR           also write DIR/regions_L1-L2.json (the certificate), .md, .csv and .svg (b_L, b_R and the\n"
+       "                      width against L)\n"
+       "  --format text|md|json|csv  default text\n"
+       "  --digits N          significant digits of the brackets in text and Markdown, rounded outward\n"
+       "  mpirun -n K diskcert regions --from L1 --to L2 ...: one tile per region (or --tiles N) handed out over MPI\n"
+       "                      (built when Open MPI is found), merged as regions merge does; one thread per process\n"
+       "  exit 0 every region certified (and every dashed curve followed stable), 5 undecided, 2 bad input,\n"
+       "       7 a tile refused by regions merge\n"},
       {"dashed", "one delta = 0 curve decided beyond fourth order, with its special points",
        "diskcert dashed --region L [options]\n"
        "  the delta = 0 curve of region L (the diagram's chain) decided box by box beyond fourth order: stable where the\n"
        "  sixth-order twist beta2 != 0, and its special points (crossing, 1:6, 1:3, beta2_zero) located with existence\n"
        "  and uniqueness and decided by their own criteria (doc/higher-order.md, section 5)\n"
-       "  --region L          1..12 (this release)\n"
+       "  --region L          1..12 (this release; not 1..100000 as certify: the chain and its boxes are set for the first\n"
+       "                      regions, which they decide at the defaults for L = 1..3; from L = 4 on boxes or special\n"
+       "                      points are left undecided, data/benchmarks/regions.md)\n"
        "  --format text|md|json  default text\n"
        "  --out DIR           also write DIR/dashed_regionL.json and .md\n"
        "  --cells N           a-cells of the chain, 4..4096 (default 160)   --b-max B  0.1 < B <= 20 (default 2.5)\n"
@@ -327,6 +354,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     if (cmd == "derive") return cmd_derive(rest, out);
     if (cmd == "diagram") return cmd_diagram(rest, out);
     if (cmd == "dashed") return cmd_dashed(rest, out);
+    if (cmd == "regions") return cmd_regions(rest, out);
     if (cmd == "physical") return cmd_physical(rest, out);
     if (cmd == "check") return cmd_check(rest, out);
     if (cmd == "simulate") return cmd_simulate(rest, out);

@@ -80,6 +80,7 @@ int cmd_prove(const std::vector<std::string>& args, std::ostream& out, std::ostr
 int cmd_derive(const std::vector<std::string>& args, std::ostream& out);
 int cmd_diagram(const std::vector<std::string>& args, std::ostream& out);
 int cmd_dashed(const std::vector<std::string>& args, std::ostream& out);
+int cmd_regions(const std::vector<std::string>& args, std::ostream& out);
 int cmd_physical(const std::vector<std::string>& args, std::ostream& out);
 int cmd_table(const std::vector<std::string>& args, std::ostream& out);
 int cmd_check(const std::vector<std::string>& args, std::ostream& out);
@@ -91,6 +92,8 @@ int cmd_plane(const std::vector<std::string>& args, std::ostream& out);
 // prints nothing).  Set once, before run_cli; without one, `plane` computes in this process.
 using plane_tile_driver = std::function<std::optional<std::vector<std::string>>(int tiles, const std::function<std::string(int)>& tile)>;
 void set_plane_tile_driver(plane_tile_driver d);
+// The driver set (empty without one): `plane` and `regions` hand their tiles to it.
+const plane_tile_driver& current_tile_driver();
 // The certificate files named (files, or folders of *.json but index.json), and their check:
 // 0 if every item holds, 7 at the first that fails (named on out).
 std::vector<std::string> certificate_files(const std::vector<std::string>& names);

@@ -30,12 +30,12 @@ long launched_processes() {
 }
 
 // Started by an MPI launcher with more than one process (a single process runs the plane on its threads,
-// with the same certificate) for a whole `plane` run (not one --tile of it, not merge): the tiles are
+// with the same certificate) for a whole `plane` or `regions` run (not one --tile of it, not merge): the tiles are
 // then handed out by diskcert-mpi, the program beside this one, which is executed in this process with
 // the same arguments.  Returns only if that is not the case; exits 2 if it is and there is no MPI driver.
 void hand_over_to_mpi_driver(char** argv, const std::vector<std::string>& args) {
   if (launched_processes() < 2) return;
-  if (args.empty() || args[0] != "plane" || (args.size() > 1 && args[1] == "merge")) return;
+  if (args.empty() || (args[0] != "plane" && args[0] != "regions") || (args.size() > 1 && args[1] == "merge")) return;
   for (const auto& a : args)
     if (a == "--tile" || a == "--help" || a == "-h") return;
   std::error_code ec;
@@ -46,7 +46,7 @@ void hand_over_to_mpi_driver(char** argv, const std::vector<std::string>& args) 
     std::cerr << "diskcert: cannot start " << driver.string() << ": " << std::strerror(errno) << "\n";
     std::exit(4);
   }
-  std::cerr << "diskcert plane: started by an MPI launcher, but this build has no MPI driver (diskcert-mpi: Open MPI was not found when "
+  std::cerr << "diskcert " << args[0] << ": started by an MPI launcher, but this build has no MPI driver (diskcert-mpi: Open MPI was not found when "
                "cmake configured the build; install libopenmpi-dev openmpi-bin and configure again), or run the tiles with --tiles N --tile I\n";
   std::exit(2);
 }

@@ -153,6 +153,7 @@ int run_driven(plane_options po, const option_map& o, output_format format, std:
 }  // namespace
 
 void set_plane_tile_driver(plane_tile_driver d) { tile_driver() = std::move(d); }
+const plane_tile_driver& current_tile_driver() { return tile_driver(); }
 
 int cmd_plane(const std::vector<std::string>& args, std::ostream& out) {
   if (!args.empty() && args[0] == "merge") return cmd_plane_merge(args, out);

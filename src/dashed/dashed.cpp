@@ -149,20 +149,34 @@ chain_box_tree decide_chain_box(const curve_box& box, const std::vector<curve_bo
   return tree;
 }
 
+// A special point that could not be located, with the reason (the search's note).
+special_point not_located(special_kind kind, const std::string& why) {
+  special_point p;
+  p.kind = kind;
+  p.note = "not located: " + why;
+  return p;
+}
+
 }  // namespace
 
 special_point locate_special_point(special_kind kind, double a, double b) {
   special_point p;
   p.kind = kind;
-  const std::optional<approximate_point> x = newton_point(kind, a, b);
-  if (!x) {
-    p.note = "Newton's method did not converge from the estimate";
-    return p;
-  }
-  for (double s : {1e-7, 1e-6, 1e-8, 1e-5, 1e-9}) {
-    const double S = s * (2 * std::fabs(x->slope) + 1);
-    p = prove_special_point(kind, {x->a - s, x->a + s, x->b - S, x->b + S});
-    if (p.located) return p;
+  try {
+    const std::optional<approximate_point> x = newton_point(kind, a, b);
+    if (!x) {
+      p.note = "Newton's method did not converge from the estimate";
+      return p;
+    }
+    for (double s : {1e-7, 1e-6, 1e-8, 1e-5, 1e-9}) {
+      const double S = s * (2 * std::fabs(x->slope) + 1);
+      p = prove_special_point(kind, {x->a - s, x->a + s, x->b - S, x->b + S});
+      if (p.located) return p;
+    }
+  } catch (const std::domain_error& e) {  // Newton's iterates left the elliptic part of the plane: not located
+    return not_located(kind, e.what());
+  } catch (const std::invalid_argument& e) {  // or left a, b > 0
+    return not_located(kind, e.what());
   }
   return p;
 }

@@ -1,4 +1,4 @@
-// diskcert-mpi: `diskcert plane` with its tiles handed out over MPI (mpi/plane_driver.hpp).  Started
+// diskcert-mpi: `diskcert plane` and `diskcert regions` with their tiles handed out over MPI (mpi/plane_driver.hpp).  Started
 // as `mpirun -n K diskcert plane ...` (diskcert, seeing an MPI launcher, executes this program with the
 // same arguments) or directly as `mpirun -n K diskcert-mpi plane ...`.  Only rank 0 prints; every rank
 // returns the same exit code.
@@ -24,8 +24,8 @@ int main(int argc, char** argv) {
   if (provided < MPI_THREAD_FUNNELED) {
     err << "diskcert-mpi: the MPI library does not provide MPI_THREAD_FUNNELED\n";
     code = 4;
-  } else if (args.empty() || args[0] != "plane" || (args.size() > 1 && args[1] == "merge")) {
-    err << "diskcert-mpi: only `diskcert plane --region L ...` is distributed over MPI; run other commands (and plane merge) without mpirun\n";
+  } else if (args.empty() || (args[0] != "plane" && args[0] != "regions") || (args.size() > 1 && args[1] == "merge")) {
+    err << "diskcert-mpi: only `diskcert plane --region L ...` and `diskcert regions --from L1 --to L2 ...` are distributed over MPI; run other commands (and merge) without mpirun\n";
   } else {
     diskcert::set_command_line(std::vector<std::string>(argv, argv + argc));
     diskcert::set_plane_tile_driver(diskcert::mpi::drive_tiles);

@@ -1,5 +1,6 @@
 #include "report/certificate.hpp"
 
+#include <cmath>
 #include <sstream>
 
 #include "interval/decimal.hpp"
@@ -211,6 +212,9 @@ json::value certify_json(const certify_result& r) {
   o.emplace_back("range", r.whole_curve ? json::value(json::object{{"lo", r.range_lo}, {"hi", r.range_hi}}) : json::value(nullptr));
   if (r.whole_curve) {
     o.emplace_back("range_exact", json::object{{"lo", exact_hex(r.range_lo_exact)}, {"hi", exact_hex(r.range_hi_exact)}});
+    // where the boxes change route, when not at the default b = 20 (absent: 20)
+    if (r.map_boxes_from != map_boxes_from_default)
+      o.emplace_back("map_boxes_from_exact", std::isinf(r.map_boxes_from) ? std::string("inf") : exact_hex(mp_real(r.map_boxes_from)));
     o.emplace_back("state_at_range_lo", range_end_state_text(r.at_range_lo));
     o.emplace_back("state_at_range_hi", range_end_state_text(r.at_range_hi));
     o.emplace_back("boxes_tile_range", r.cover.ok());

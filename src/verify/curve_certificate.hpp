@@ -166,6 +166,9 @@ struct certify_result {
   std::string range_lo, range_hi;
   bool whole_curve = false;
   bool whole_curve_certified = false;
+  // Where the whole curve's boxes change route: the paper route's below, the map route's above (a
+  // double > 0, or +inf for the paper route everywhere); no map-route box starts below it.
+  double map_boxes_from = map_boxes_from_default;
   int boxes = 0, boxes_evaluated = 0, boxes_mpfr = 0;
   std::vector<undecided_box> undecided;
   std::vector<decided_box> decided;                 // in order of b

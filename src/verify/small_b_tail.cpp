@@ -75,14 +75,16 @@ small_b_tail certify_small_b_tail(int l, double b_cap) {
   if (!(b_cap > 0)) throw std::invalid_argument("certify_small_b_tail: the cap must be > 0");
   small_b_tail last;
   bool tried = false;
-  for (int k = 1; k <= 12; ++k) {
+  // b1 = 2^-1, 2^-2, ..., 2^-40: the slopes grow like l^2 (about 6e2 at l = 20, 2e4 at l = 100), so the
+  // b1 that certifies falls like 1/l^2
+  for (int k = 1; k <= 40; ++k) {
     const double b1 = std::ldexp(1.0, -k);
     if (b1 > b_cap) continue;
     last = small_b_tail_on(l, b1);
     tried = true;
     if (last.certified()) return last;
   }
-  if (!tried) {  // a cap below 2^-12: the largest power of two not above it
+  if (!tried) {  // a cap below 2^-40: the largest power of two not above it
     int e = 0;
     std::frexp(b_cap, &e);  // b_cap = f 2^e, f in [1/2, 1)
     last = small_b_tail_on(l, std::ldexp(1.0, e - 1));

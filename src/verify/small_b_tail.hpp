@@ -56,8 +56,8 @@ small_b_tail small_b_tail_on(int l, double b1, double leading_delta = -2);
 // enclosures and calls it; the checker and the tests call it on enclosures they supply.
 void decide_small_b_tail(small_b_tail& t);
 
-// The largest b1 = 2^-k, k = 1 .. 12, with b1 <= b_cap, whose Taylor form is certified; if none is,
-// the attempt at the smallest b1 (not certified).  A cap below 2^-12 gives the largest power of two
+// The largest b1 = 2^-k, k = 1 .. 40, with b1 <= b_cap, whose Taylor form is certified; if none is,
+// the attempt at the smallest b1 (not certified).  A cap below 2^-40 gives the largest power of two
 // not above it.  b_cap > 0.
 small_b_tail certify_small_b_tail(int l, double b_cap);
 
