@@ -29,29 +29,28 @@ bin=./build/diskcert
 [ -x "$bin" ] || { echo "build first: cmake -S . -B build && cmake --build build -j2" >&2; exit 2; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-timed() {  # timed FILE CMD...: runs CMD, its output into FILE, and prints its wall seconds (exit code kept in $rc)
-  local f="$1" t0
+timed() {  # timed FILE CMD...: runs CMD, its output into FILE and its exit code into FILE.rc; prints its wall seconds
+  local f="$1" t0 rc=0
   shift
   t0=$EPOCHREALTIME
-  rc=0
   "$@" > "$f" || rc=$?
+  echo "$rc" > "$f.rc"
   awk -v a="$t0" -v b="$EPOCHREALTIME" 'BEGIN {printf "%.1f", b - a}'
 }
-t_all=$(timed "$work/all.txt" "$bin" regions --from 1 --to "$to" --threads 2 --out "$work/all")
-rc_all=$rc
+t_all=$(timed "$work/all.txt" "$bin" regions --from 1 --to "$to" --threads 2 --digits 10 --out "$work/all")
+rc_all=$(cat "$work/all.txt.rc")
 t_check=$(timed "$work/check.txt" "$bin" check "$work/all/regions_1-$to.json" --threads 2)
-rc_check=$rc
+rc_check=$(cat "$work/check.txt.rc")
 t_dashed=$(timed "$work/dashed.md" "$bin" regions --from 1 --to "$dashed_to" --dashed --threads 2 --digits 8 --format md)
 csv="$work/all/regions_1-$to.csv"
-# the law (doc/regions.md, section 3) and l^3 times the residual of its two terms, from the CSV's brackets
+# the law (doc/regions.md, section 3) and l^3 times the residual of its two terms, from the brackets' centres
 law_rows() {
   awk -F, 'NR > 1 {
     pi = atan2(0, -1); th = atan2(0.5, 1) / 2
     cL = (8 * th - 64 / 25) / pi^2; cR = (8 * th - 82 / 45) / pi^2; C = 4 * (16 / 25 - 41 / 90) / pi^2
     l = $1; L = ($5 + $6) / 2; R = ($7 + $8) / 2
-    printf "| %d | %s | %d | %s, %s | %s, %s | %s, %s | %.5f | %.5f | %.5f | %.5f | %s / %s | %s |\n", l,
-      ($3 == "true" ? "certified" : "NOT certified"), $4, $5, $6, $7, $8, $9, $10, l * L, l * R,
-      l^3 * (L - 4 / (pi * l) - cL / l^2), l^3 * ((R - L) - C / l^2), $13, $14, $16
+    printf "| %d | %.7f | %.7f | %.7f | %.5f | %.5f | %.5f |\n", l, l * L, l * R, l^2 * (R - L),
+      l^3 * (L - 4 / (pi * l) - cL / l^2), l^3 * (R - 4 / (pi * l) - cR / l^2), l^3 * ((R - L) - C / l^2)
   }' "$1"
 }
 {
@@ -60,20 +59,26 @@ law_rows() {
   echo "Machine: $(machine_line "$bin")."
   echo
   echo "Command: \`diskcert regions --from 1 --to $to --threads 2 --out DIR\`, one whole process: $t_all s (exit $rc_all)."
-  echo "Recheck: \`diskcert check DIR/regions_1-$to.json --threads 2\`: $t_check s (exit $rc_check): $(tail -1 "$work/check.txt")"
+  echo "Recheck: \`diskcert check DIR/regions_1-$to.json --threads 2\`: $t_check s (exit $rc_check): $(tail -1 "$work/check.txt" | sed "s|^.*/||")"
   echo
   grep '^totals' "$work/all.txt" | sed 's/^totals: /Totals: /'
   echo
   echo "Each row: region l's whole curve (0, inf) as \`certify --range 0,inf --higher-order\` certifies it, the boxes by the"
   echo "exact impact map from b = 4/l on (doc/regions.md, section 2). Ends: the brackets of the zeros of delta + rho (left)"
-  echo "and delta - rho (right), width <= 1e-30, existence and uniqueness proved (the CSV and JSON carry every digit; here"
-  echo "their first 17). The law (doc/regions.md, section 3): b = 4/(pi l) + c/l^2 + O(1/l^3), c_L = (8 theta - 64/25)/pi^2,"
-  echo "width = C/l^2 + O(1/l^3), C = 4 (16/25 - 41/90)/pi^2, theta = atan(1/2)/2; the columns l^3 res. are l^3 times"
-  echo "(b_L - 4/(pi l) - c_L/l^2) and (width - C/l^2), from the brackets' centres (rounded to nearest: an illustration)."
+  echo "and delta - rho (right), width <= 1e-30, existence and uniqueness proved, shown to 10 digits rounded outward (the"
+  echo "CSV and JSON carry every digit); seconds per region, in-process."
   echo
-  echo "| l | whole curve | sections | b_L | b_R | delta = 0 | l b_L | l b_R | l^3 res. b_L | l^3 res. width | sixth order: left / right | s |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
-  law_rows "$csv" | awk -F'|' 'BEGIN {OFS = "|"} {for (i = 5; i <= 7; ++i) { split($i, e, ", "); $i = " " substr(e[1], 2, 19) ", " substr(e[2], 1, 19) " " }; print}'
+  sed -n '/^| region/,/^$/p' "$work/all/regions_1-$to.md"
+  echo "## The law as l -> infinity against the rows"
+  echo
+  echo "The law (doc/regions.md, section 3): b_L = 4/(pi l) + c_L/l^2 + O(1/l^3), b_R likewise with c_R, b_R - b_L = C/l^2 +"
+  echo "O(1/l^3); c_L = (8 theta - 64/25)/pi^2, c_R = (8 theta - 82/45)/pi^2, C = 4 (16/25 - 41/90)/pi^2, theta = atan(1/2)/2."
+  echo "The columns res. are l^3 times the residual of the two terms, (b_L - 4/(pi l) - c_L/l^2) and so on: they settle"
+  echo "at the third-order coefficients. Computed in doubles from the brackets' centres: an illustration, not a bound."
+  echo
+  echo "| l | l b_L | l b_R | l^2 (b_R - b_L) | l^3 res. b_L | l^3 res. b_R | l^3 res. width |"
+  echo "|---|---|---|---|---|---|---|"
+  law_rows "$csv"
   echo
   echo "![b_L, b_R and the width against l](regions.svg)"
   echo

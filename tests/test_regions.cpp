@@ -205,10 +205,16 @@ BOOST_AUTO_TEST_CASE(edited_regions_certificates_are_refused) {
     *row0(d).edit("certificate")->edit("map_boxes_from_exact") = "0x1p+3";
     BOOST_TEST(check_of(d) == check_item::box);
   }
-  {  // the route change moved below it: the certificate holds, the row's map_boxes_from is not derived
+  {  // the route change moved below the paper route's last box, the row made to match
     json::value d = copy(doc);
-    *row0(d).edit("certificate")->edit("map_boxes_from_exact") = "0x1p-10";
-    BOOST_TEST(check_of(d) == check_item::derived);
+    *row0(d).edit("certificate")->edit("map_boxes_from_exact") = "0x1p+0";
+    *row0(d).edit("row")->edit("map_boxes_from") = "1";
+    BOOST_TEST(check_of(d) == check_item::box);
+  }
+  {  // provenance of the wrong type
+    json::value d = copy(doc);
+    *row0(d).edit("seconds") = "two sections";
+    BOOST_TEST(check_of(d) == check_item::format);
   }
   {  // a dashed certificate for a region this release does not follow (region 30)
     json::value large_copy = copy(large_document());

@@ -255,9 +255,12 @@ void check_box_signs(int l, const std::vector<box_record>& boxes, double map_fro
   for (const auto& b : boxes) {  // the box evaluated must be exactly the recorded one
     if (mpfr_min_prec(b.lo.get()) > b.bits || mpfr_min_prec(b.hi.get()) > b.bits || !(b.lo < b.hi))
       fail(check_item::box, "a box end is not representable in the box's recorded arithmetic (" + std::to_string(b.bits) + " bits)");
-    // the certificate says where the map route starts (the claims' limits: at b = 20); no map-route box below it
+    // the certificate says where the route changes (the claims' limits: at b = 20): no map-route box below
+    // it, no paper-route box above it
     if (b.route == box_route::map && b.lo < mp_real(map_from))
       fail(check_item::box, "a box below b = " + decimal_down(mp_real(map_from), 3) + " decided by the map route, which the search uses above it only");
+    if (b.route == box_route::paper && b.hi > mp_real(map_from))
+      fail(check_item::box, "a box above b = " + decimal_down(mp_real(map_from), 3) + " decided by the paper route, which the search uses below it only");
   }
   std::vector<char> good(boxes.size(), 0);
   parallel_for(boxes.size(), opts.threads, [&](size_t i) {

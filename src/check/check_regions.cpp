@@ -50,16 +50,14 @@ json::value check_row(const json::value& entry, int l, const check_options& opts
   const json::value row = region_row_json(r, d);
   require_derived(need(entry, "row"), row, "the row of region " + std::to_string(l));
   provenance(entry, "seconds");
+  if (!need(entry, "seconds").as_number()) fail(check_item::format, "the row of region " + std::to_string(l) + ": seconds is not a number");
   ++items;
   return row;
 }
 
 }  // namespace
 
-bool is_regions_certificate(const json::value& doc) {
-  const json::value* k = doc.peek("certificate");
-  return k && k->as_string() && *k->as_string() == "regions";
-}
+bool is_regions_certificate(const json::value& doc) { return is_regions_document(doc); }
 
 void check_regions(const json::value& doc, const check_options& opts, int& items) {
   need_string(doc, "certificate");  // "regions": the kind (kind_of)
@@ -72,6 +70,7 @@ void check_regions(const json::value& doc, const check_options& opts, int& items
   for (size_t i = 0; i < ls.size(); ++i) rows.push_back(check_row(entries[i], ls[i], opts, items));
   require_derived(need(doc, "totals"), regions_totals_json(rows), "the totals");
   for (const char* key : {"software", "run", "seconds"}) provenance(doc, key);
+  if (!need(doc, "seconds").as_number()) fail(check_item::format, "seconds is not a number");
   ++items;
 }
 

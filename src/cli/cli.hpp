@@ -52,8 +52,16 @@ E choice_option(const option_map& o, const std::string& name, const std::array<E
 }
 
 // --format: text for people, JSON (the certificate), Markdown.
-enum class output_format { text, json, md };
-inline const char* output_format_text(output_format f) { return f == output_format::text ? "text" : (f == output_format::json ? "json" : "md"); }
+enum class output_format { text, json, md, csv };
+inline const char* output_format_text(output_format f) {
+  switch (f) {
+    case output_format::text: return "text";
+    case output_format::json: return "json";
+    case output_format::md: return "md";
+    case output_format::csv: return "csv";
+  }
+  return "";
+}
 template <std::size_t N>
 output_format format_option(const option_map& o, const std::array<output_format, N>& allowed, output_format fallback) {
   return choice_option(o, "format", allowed, output_format_text, fallback);

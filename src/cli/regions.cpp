@@ -10,6 +10,7 @@
 #include "check/checker.hpp"
 #include "cli/cli.hpp"
 #include "model/first_approximation.hpp"
+#include "records/regions_record.hpp"
 #include "regions/regions.hpp"
 #include "report/regions_report.hpp"
 #include "util/input.hpp"
@@ -20,23 +21,8 @@ namespace diskcert {
 
 namespace {
 
-enum class table_format { text, json, md, csv };
-const char* table_format_text(table_format f) {
-  switch (f) {
-    case table_format::text: return "text";
-    case table_format::json: return "json";
-    case table_format::md: return "md";
-    case table_format::csv: return "csv";
-  }
-  return "";
-}
-table_format table_format_option(const option_map& o) {
-  return choice_option(o, "format", std::array{table_format::text, table_format::json, table_format::md, table_format::csv}, table_format_text, table_format::text);
-}
-
-bool is_regions_document(const json::value& doc) {
-  const json::value* k = doc.peek("certificate");
-  return k && k->as_string() && *k->as_string() == "regions";
+output_format table_format_option(const option_map& o) {
+  return format_option(o, std::array{output_format::text, output_format::json, output_format::md, output_format::csv}, output_format::text);
 }
 
 std::string base_name(int from, int to) { return "regions_" + std::to_string(from) + "-" + std::to_string(to); }
@@ -50,7 +36,7 @@ int exit_code_of(const json::value& doc) {
     const json::value& row = *e.peek("row");
     if (!row.peek("whole_curve_certified")->as_bool().value()) return 5;
     const json::value& d = *row.peek("dashed");
-    if (!d.is_null() && *d.peek("verdict_along_curve")->as_string() != "stable") return 5;
+    if (!d.is_null() && *d.peek("verdict_along_curve")->as_string() != stability_text(stability::stable)) return 5;
   }
   return 0;
 }
@@ -62,10 +48,10 @@ void write_table(const json::value& doc, const std::string& dir, const std::stri
   write_into(dir, base + ".svg", regions_svg(doc));
 }
 
-int print(const json::value& doc, table_format f, std::ostream& out) {
-  if (f == table_format::json) out << doc.dump() << "\n";
-  else if (f == table_format::md) out << regions_markdown(doc);
-  else if (f == table_format::csv) out << regions_csv(doc);
+int print(const json::value& doc, output_format f, std::ostream& out) {
+  if (f == output_format::json) out << doc.dump() << "\n";
+  else if (f == output_format::md) out << regions_markdown(doc);
+  else if (f == output_format::csv) out << regions_csv(doc);
   else out << regions_text(doc);
   return exit_code_of(doc);
 }
@@ -110,7 +96,7 @@ int cmd_regions_merge(const std::vector<std::string>& args, std::ostream& out) {
   const std::string dir = args[1];
   const option_map o(std::vector<std::string>(args.begin() + 2, args.end()), {{"format", true}, {"threads", true}, {"digits", true}});
   apply_digits(o);
-  const table_format format = table_format_option(o);
+  const output_format format = table_format_option(o);
   if (!std::filesystem::is_directory(dir)) throw usage_error("regions merge: '" + dir + "' is not a directory");
   const std::regex name(R"(regions_[0-9]+-[0-9]+_tile[0-9]+of[0-9]+\.json)");
   std::vector<std::string> files;
@@ -143,7 +129,7 @@ int cmd_regions(const std::vector<std::string>& args, std::ostream& out) {
   if (o.has("width")) r.width = parse_decimal(*o.get("width"), 1e-300, 1, "--width");
   r.dashed = o.has("dashed");
   r.threads = parse_threads(o);
-  const table_format format = table_format_option(o);
+  const output_format format = table_format_option(o);
   if (o.has("tiles") != o.has("tile") && !current_tile_driver()) throw usage_error("give --tiles N and --tile I together");
   if (o.has("tiles")) r.tiles = static_cast<int>(parse_integer(*o.get("tiles"), 1, 100000, "--tiles"));
   if (o.has("tile")) r.tile = static_cast<int>(parse_integer(*o.get("tile"), 0, r.tiles - 1, "--tile (0..N-1)"));

@@ -74,6 +74,11 @@ json::value dashed_row_json(const json::value& d) {
 
 }  // namespace
 
+bool is_regions_document(const json::value& doc) {
+  const json::value* k = doc.peek("certificate");
+  return k && k->as_string() && *k->as_string() == "regions";
+}
+
 const json::value& row_member(const json::value& v, const std::string& key) {
   const json::value* f = v.peek(key);
   if (!f) throw std::logic_error("regions certificate: no member '" + key + "'");

@@ -31,6 +31,9 @@ json::value regions_totals_json(const std::vector<json::value>& rows);
 // construction (std::logic_error otherwise); it leaves the read marks (json::value::find) as they are.
 const json::value& row_member(const json::value& v, const std::string& key);
 
+// Whether a document is a regions certificate (its "certificate" is "regions"), without marking it read.
+bool is_regions_document(const json::value& doc);
+
 // The statement and the method of a regions certificate, in one place (the writer writes them, the
 // checker requires them).
 const char* regions_statement_text();
