@@ -5,7 +5,7 @@
 // certificate where none can be); the tiles share out the regions exactly; the limit at eps = 1/2 of the
 // scaled map; the small-b tail of regions 100 and 300; a special point outside the elliptic part not
 // located; the command, its tiles and their merge; a claim's certificate that changes route elsewhere than
-// at b = 20 refused.
+// at b = 20 refused; a row's tails stated inward.
 #define BOOST_TEST_MODULE regions
 #include <boost/test/unit_test.hpp>
 
@@ -145,6 +145,21 @@ BOOST_AUTO_TEST_CASE(two_large_regions_against_the_reference) {
     BOOST_TEST(stability_text(zero(row.curve, curve_fn::left).higher_order->verdict) == std::string("stable"));
     BOOST_TEST(stability_text(zero(row.curve, curve_fn::right).higher_order->verdict) == std::string("unstable"));
   }
+}
+
+// The tails' reach in a row is rounded inward: b1 and b_from that are not short decimals.
+BOOST_AUTO_TEST_CASE(a_rows_tails_are_stated_inward) {
+  certify_result r;
+  r.tail = small_b_tail{};
+  r.tail->b1 = std::ldexp(1.0, -40);
+  r.large_tail = large_b_tail{};
+  r.large_tail->b_from = std::nextafter(20.0, 21.0);
+  const json::value row = region_row_json(r, nullptr);
+  testing_support::mp x(200);
+  mpfr_set_str(x.v, row.peek("small_b_tail_to")->as_string()->c_str(), 10, MPFR_RNDN);
+  BOOST_TEST(mpfr_cmp_d(x.v, r.tail->b1) <= 0);
+  mpfr_set_str(x.v, row.peek("large_b_tail_from")->as_string()->c_str(), 10, MPFR_RNDN);
+  BOOST_TEST(mpfr_cmp_d(x.v, r.large_tail->b_from) >= 0);
 }
 
 BOOST_AUTO_TEST_CASE(the_regions_certificate_is_rechecked) {

@@ -93,8 +93,10 @@ json::value region_row_json(const certify_result& r, const json::value& dashed) 
                  {"undecided_boxes", static_cast<long long>(r.undecided.size())}, {"sections", static_cast<long long>(r.sections.size())}, {"section_list", sections_json(r)}, {"zeros", zeros}};
   o.emplace_back("zero_width_at_most", decimal_for_people(r.width, MPFR_RNDU));
   o.emplace_back("map_boxes_from", std::isinf(r.map_boxes_from) ? std::string("inf") : decimal_for_people(r.map_boxes_from, MPFR_RNDN));
-  o.emplace_back("small_b_tail_to", r.tail ? json::value(decimal_for_people(r.tail->b1, MPFR_RNDN)) : json::value(nullptr));
-  o.emplace_back("large_b_tail_from", r.large_tail ? json::value(decimal_for_people(r.large_tail->b_from, MPFR_RNDN)) : json::value(nullptr));
+  // the tails' reach rounded inward: the tail proved on (0, b1] is stated on (0, small_b_tail_to], the one on
+  // [b_from, inf) on [large_b_tail_from, inf)
+  o.emplace_back("small_b_tail_to", r.tail ? json::value(decimal_for_people(r.tail->b1, MPFR_RNDD)) : json::value(nullptr));
+  o.emplace_back("large_b_tail_from", r.large_tail ? json::value(decimal_for_people(r.large_tail->b_from, MPFR_RNDU)) : json::value(nullptr));
   o.emplace_back("dashed", dashed_row_json(dashed));
   return o;
 }
